@@ -1,0 +1,210 @@
+// onb.glsl — orthonormal bases (tangent frames) from one unit vector.
+//
+// Include it from any shader stage:
+//     #extension GL_GOOGLE_include_directive : require
+//     #include "onb.glsl"
+// and compile with `glslangValidator -V -I<folder of this file> ...`.
+//
+// Contract shared by every onb_* method (and by the C++ twins in src/onb/onb.hpp):
+//   * For a unit input n the result (b1, b2, n) is a right-handed orthonormal
+//     frame: cross(b1, b2) = n, cross(b2, n) = b1, cross(n, b1) = b2.
+//   * The formulas follow their sources operation for operation, so a driver
+//     with correctly rounded division that does not fuse multiply-adds
+//     (lavapipe) gives the same bits as the C++ reference built with
+//     -ffp-contract=off.
+//   * Signed zero: onb_branchless takes its hemisphere from the sign bit of
+//     n.z (a true copysign, as in the paper's Listing 3, pbrt-v4, Mitsuba 3 and
+//     glam): n.z = -0.0 is treated as the southern hemisphere. onb_revised keeps
+//     Listing 2's comparison `n.z < 0.0`, which sends -0.0 north. Both give
+//     valid frames at +-0, but not the same one at -0.
+//   * Non-unit input is not normalised: the frame is then only approximately
+//     orthogonal (error grows with | |n| - 1 |). NaN in any component gives NaN
+//     components; see the notes per method for zero and infinite inputs.
+//
+// Errors quoted below are the footnote-1 metric of Duff et al. 2017 (RMS of the
+// six deviations |n|-1, |b1|-1, |b2|-1, n.b1, n.b2, b1.b2), measured by
+// `onb accuracy`; README.md has the tables and how they were made.
+
+#ifndef ONB_GLSL
+#define ONB_GLSL
+
+// Method ids shared with the host (src/onb/method.hpp) for kernels that pick a
+// method by specialization constant.
+#define ONB_METHOD_BRANCHLESS    0
+#define ONB_METHOD_REVISED       1
+#define ONB_METHOD_FRISVAD       2
+#define ONB_METHOD_HUGHES_MOLLER 3
+#define ONB_METHOD_FRISVAD_MAX   4
+#define ONB_METHOD_STARK         5
+#define ONB_METHOD_CONTINUOUS    6
+
+// copysign(1.0, x): +1.0 or -1.0 with the sign bit of x, so -0.0 gives -1.0.
+// GLSL has no copysign and sign(0.0) is 0.0, which would divide by zero below.
+// Cost: one AND and one OR.
+float onb_copysign_one(float x)
+{
+    return uintBitsToFloat((floatBitsToUint(x) & 0x80000000u) | 0x3f800000u);
+}
+
+// Duff et al. 2017, "Building an Orthonormal Basis, Revisited", Listing 3.
+// The default. Cost: 1 division, ~10 mul/add, no branch.
+// Precision: about 2.1e-8 RMS, 1.0e-7 largest error over random unit vectors;
+// uniformly good up to and at both poles.
+// Fails: nowhere for unit input, but the frame jumps across the equator
+// (n.z changes sign): at n = (cos p, sin p, 0) b1 turns by 180 deg - 2p, so
+// anything differentiated across z = 0 (bump mapping by finite differences)
+// sees a seam. Use onb_continuous there. Zero input gives a NaN-free but
+// meaningless frame; NaN in n.z or |n.z| = inf gives NaNs.
+void onb_branchless(vec3 n, out vec3 b1, out vec3 b2)
+{
+    float sign = onb_copysign_one(n.z);
+    float a = -1.0 / (sign + n.z);
+    float b = n.x * n.y * a;
+    b1 = vec3(1.0 + sign * n.x * n.x * a, sign * b, -sign * n.x);
+    b2 = vec3(b, sign + n.y * n.y * a, -n.y);
+}
+
+// Duff et al. 2017, Listing 2: Frisvad's formula, mirrored for n.z < 0 by a
+// branch. Same frames and precision as onb_branchless except at n.z = -0.0
+// (this one goes north, see the contract above). Cost: as branchless plus a
+// branch, which diverges on GPUs when neighbouring lanes straddle the equator.
+// Fails: same equator seam as onb_branchless.
+void onb_revised(vec3 n, out vec3 b1, out vec3 b2)
+{
+    if (n.z < 0.0) {
+        float a = 1.0 / (1.0 - n.z);
+        float b = n.x * n.y * a;
+        b1 = vec3(1.0 - n.x * n.x * a, -b, n.x);
+        b2 = vec3(b, n.y * n.y * a - 1.0, -n.y);
+    } else {
+        float a = 1.0 / (1.0 + n.z);
+        float b = -n.x * n.y * a;
+        b1 = vec3(1.0 - n.x * n.x * a, b, -n.x);
+        b2 = vec3(b, 1.0 - n.y * n.y * a, -n.y);
+    }
+}
+
+// Frisvad 2012, "Building an orthonormal basis from a 3D unit vector without
+// normalization", as reproduced in Duff et al. 2017, Listing 1.
+// Cost: 1 division, ~8 mul/add, one rarely taken branch.
+// Precision: excellent for n.z > -0.9, then lost: 1 + n.z cancels as
+// n.z -> -1, so the frame can be far from orthogonal (largest error about 0.3)
+// or even left-handed just above the special case n.z < -0.9999999.
+// Continuous everywhere except at n = (0, 0, -1) (no equator seam).
+void onb_frisvad(vec3 n, out vec3 b1, out vec3 b2)
+{
+    if (n.z < -0.9999999) {
+        b1 = vec3(0.0, -1.0, 0.0);
+        b2 = vec3(-1.0, 0.0, 0.0);
+        return;
+    }
+    float a = 1.0 / (1.0 + n.z);
+    float b = -n.x * n.y * a;
+    b1 = vec3(1.0 - n.x * n.x * a, b, -n.x);
+    b2 = vec3(b, 1.0 - n.y * n.y * a, -n.y);
+}
+
+// Frisvad's formula with Nelson Max's threshold (Max 2017, "Improved accuracy
+// when building an orthonormal basis", JCGT 6(1)): the special case is taken
+// for n.z < -0.99998796, which bounds the orthogonality error near the pole at
+// about 5e-3 instead of 0.3 (nvpro_core uses this). Cost: as onb_frisvad.
+// Fails: still far less precise than branchless for n.z near -1.
+void onb_frisvad_max(vec3 n, out vec3 b1, out vec3 b2)
+{
+    if (n.z < -0.99998796) {
+        b1 = vec3(0.0, -1.0, 0.0);
+        b2 = vec3(-1.0, 0.0, 0.0);
+        return;
+    }
+    float a = 1.0 / (1.0 + n.z);
+    float b = -n.x * n.y * a;
+    b1 = vec3(1.0 - n.x * n.x * a, b, -n.x);
+    b2 = vec3(b, 1.0 - n.y * n.y * a, -n.y);
+}
+
+// Hughes & Moller 1999, "Building an orthonormal basis from a unit vector",
+// in the form of Frisvad's comparison code: b2 is n's perpendicular with the
+// smaller of |x|, |z| zeroed, normalised; b1 = cross(b2, n).
+// Cost: 1 inversesqrt, a compare, ~15 mul/add: the slowest here on CPUs.
+// Precision: about 3e-8 RMS, 1.2e-7 largest error, everywhere.
+// Fails: the frame jumps where |n.x| = |n.z| (two planes through the y axis).
+// inversesqrt is not correctly rounded on most drivers (Vulkan allows 2 ULP),
+// so this one is compared with the C++ reference within a derived tolerance.
+void onb_hughes_moller(vec3 n, out vec3 b1, out vec3 b2)
+{
+    if (abs(n.x) > abs(n.z)) {
+        b2 = vec3(-n.y, n.x, 0.0);
+    } else {
+        b2 = vec3(0.0, -n.z, n.y);
+    }
+    b2 *= inversesqrt(dot(b2, b2));
+    b1 = cross(b2, n);
+}
+
+// Stark 2009, "Efficient construction of perpendicular vectors without
+// branching" (JGT 14(1)); the selection is Falcor's perp_stark.
+// b1 = normalize(cross(n, e)) with e the axis of n's smallest |component|
+// (ties go to the later axis), b2 = cross(n, b1).
+// Cost: 1 inversesqrt, 3 compares, 2 cross products.
+// Precision: about 3e-8 RMS, everywhere.
+// Fails: jumps wherever the smallest component changes (six seams).
+void onb_stark(vec3 n, out vec3 b1, out vec3 b2)
+{
+    vec3 m = abs(n);
+    bool x_smallest = m.x < m.y && m.x < m.z;
+    bool y_smallest = !x_smallest && m.y < m.z;
+    vec3 e = vec3(x_smallest ? 1.0 : 0.0, y_smallest ? 1.0 : 0.0,
+                  (x_smallest || y_smallest) ? 0.0 : 1.0);
+    vec3 v = cross(n, e);
+    b1 = v * inversesqrt(dot(v, v));
+    b2 = cross(n, b1);
+}
+
+// onb's own continuous frame: Frisvad's field (continuous everywhere but
+// n = (0, 0, -1), no equator seam) computed without its cancellation. For
+// unit n, 1 + z = (x^2 + y^2) / (1 - z); south of the equator that form is
+// used, since x and y are exact near the pole and 1 - z does not cancel.
+// Cost: 1 division, ~12 mul/add, two selects, no branch.
+// Precision: about 2.6e-8 RMS over random unit vectors; largest error
+// ~1.2e-7 on inputs with exact x and y (pole sweeps, disc grid). Near -z it
+// cannot match branchless (whose components are 1 - tiny there): the frame
+// spins twice per turn around the pole, as every continuous field must.
+// Fails: at n = (0, 0, -1) exactly, or x^2 + y^2 < 2^-100 with z < 0, where it
+// returns the fixed frame b1 = (1, 0, 0), b2 = (0, -1, 0).
+void onb_continuous(vec3 n, out vec3 b1, out vec3 b2)
+{
+    bool south = n.z < 0.0;
+    float rho2 = n.x * n.x + n.y * n.y;
+    float a = south ? (1.0 - n.z) / rho2 : 1.0 / (1.0 + n.z);
+    float b = -n.x * n.y * a;
+    b1 = vec3(1.0 - n.x * n.x * a, b, -n.x);
+    b2 = vec3(b, 1.0 - n.y * n.y * a, -n.y);
+    if (south && rho2 < 7.88860905e-31) { // 2^-100: x^2, y^2 underflow below it
+        b1 = vec3(1.0, 0.0, 0.0);
+        b2 = vec3(0.0, -1.0, 0.0);
+    }
+}
+
+// The default shading frame: mat3(b1, b2, n) from onb_branchless, columns in
+// that order, so frame * (0, 0, 1) = n.
+mat3 onb_frame(vec3 n)
+{
+    vec3 b1, b2;
+    onb_branchless(n, b1, b2);
+    return mat3(b1, b2, n);
+}
+
+// Local (tangent space, z along n) to world: frame * v.
+vec3 onb_to_world(mat3 frame, vec3 v)
+{
+    return frame * v;
+}
+
+// World to local: transpose(frame) * v, computed as v * frame (one dot per
+// axis), exact inverse of onb_to_world for an orthonormal frame.
+vec3 onb_to_local(mat3 frame, vec3 v)
+{
+    return v * frame;
+}
+
+#endif // ONB_GLSL

@@ -1,0 +1,108 @@
+// device.hpp — the Vulkan compute layer: pick a device, make storage buffers
+// and compute kernels, run dispatches (optionally timed). Vulkan types stay in
+// device.cpp; everything else talks through these few types.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <memory>
+#include <span>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace onb::gpu {
+
+// Everything that goes wrong in here: one line for the user, naming what
+// failed (no loader, no device, a missing feature, an allocation, ...).
+class Error : public std::runtime_error {
+public:
+    using std::runtime_error::runtime_error;
+    // True when the failure was running out of host or device memory, which
+    // callers may answer by retrying with smaller buffers.
+    bool out_of_memory = false;
+};
+
+struct DeviceInfo {
+    std::uint32_t index = 0;
+    std::string name;
+    std::string driver;        // driverName and driverInfo
+    std::string type;          // "cpu", "discrete-gpu", ...
+    std::string api_version;   // "1.3.230"
+    std::uint32_t subgroup_size = 0;
+    bool float64 = false;      // shaderFloat64
+    bool int64 = false;        // shaderInt64
+    double timestamp_period_ns = 0;       // ns per timestamp tick
+    std::uint32_t timestamp_valid_bits = 0; // of the compute queue; 0: no timestamps
+    std::uint32_t max_group_count_x = 0;
+    std::uint64_t max_storage_buffer_range = 0;
+    std::uint64_t max_allocation_size = 0;
+    bool is_lavapipe() const;
+};
+
+// All Vulkan devices the loader sees. Throws Error when there is no loader,
+// no driver or no device.
+std::vector<DeviceInfo> list_devices();
+
+struct DeviceOptions {
+    // "" picks lavapipe (or the only device); digits pick by index; anything
+    // else is a case-insensitive substring of the device name.
+    std::string selector;
+    // Enable VK_LAYER_KHRONOS_validation with synchronization validation; every
+    // message it sends is printed to stderr and counted.
+    bool validation = false;
+};
+
+class Device;
+
+// A storage buffer the host can fill and read. Device-local; when that memory
+// is not host-visible, reads and writes go through a staging copy.
+class Buffer {
+public:
+    virtual ~Buffer() = default;
+    virtual std::size_t size() const = 0;
+    virtual void write(const void* src, std::size_t bytes, std::size_t offset = 0) = 0;
+    virtual void read(void* dst, std::size_t bytes, std::size_t offset = 0) = 0;
+};
+
+struct SpecConstant {
+    std::uint32_t id;
+    std::uint32_t value;
+};
+
+// A compute pipeline with `buffer_count` storage buffers at bindings 0..n-1 of
+// set 0 and `push_bytes` of push constants.
+class Kernel {
+public:
+    virtual ~Kernel() = default;
+};
+
+struct Dispatch {
+    const Kernel* kernel = nullptr;
+    std::vector<Buffer*> buffers;
+    std::vector<std::uint32_t> push; // push-constant words
+    std::uint32_t groups = 1;        // workgroups along x
+};
+
+class Device {
+public:
+    // Throws Error naming what is missing.
+    static std::unique_ptr<Device> open(const DeviceOptions& options);
+    virtual ~Device() = default;
+
+    virtual const DeviceInfo& info() const = 0;
+    virtual std::unique_ptr<Buffer> make_buffer(std::size_t bytes) = 0;
+    virtual std::unique_ptr<Kernel> make_kernel(std::span<const std::uint32_t> spirv,
+                                                std::uint32_t buffer_count,
+                                                std::uint32_t push_bytes,
+                                                std::span<const SpecConstant> constants) = 0;
+    // Records the dispatches in order, with a barrier between each, submits
+    // them and waits. With `timed`, returns each dispatch's GPU time in ns
+    // (timestamps scaled by timestampPeriod, masked by timestampValidBits);
+    // otherwise an empty vector.
+    virtual std::vector<double> run(std::span<const Dispatch> dispatches, bool timed = false) = 0;
+    // Messages the validation layer has sent so far (0 when it is off).
+    virtual std::uint64_t validation_messages() const = 0;
+};
+
+} // namespace onb::gpu

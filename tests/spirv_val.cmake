@@ -1,0 +1,13 @@
+# Runs spirv-val on every .spv in DIR; fails if there are none or any fails.
+file(GLOB modules "${DIR}/*.spv")
+list(LENGTH modules n)
+if(n EQUAL 0)
+  message(FATAL_ERROR "no SPIR-V modules in ${DIR}")
+endif()
+foreach(m IN LISTS modules)
+  execute_process(COMMAND ${SPIRV_VAL} --target-env ${ENV} ${m} RESULT_VARIABLE rc)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "spirv-val failed on ${m}")
+  endif()
+endforeach()
+message(STATUS "spirv-val: ${n} modules valid")

@@ -1,0 +1,107 @@
+// The device against the reference, on lavapipe (or ONB_TEST_DEVICE), with
+// the validation layer on when ONB_TEST_VALIDATION is set.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+
+#include "check.hpp"
+#include "device.hpp"
+#include "runner.hpp"
+#include "vectors.hpp"
+
+using namespace onb;
+
+namespace {
+
+gpu::Device& device()
+{
+    static std::unique_ptr<gpu::Device> d = [] {
+        const char* sel = std::getenv("ONB_TEST_DEVICE");
+        const char* val = std::getenv("ONB_TEST_VALIDATION");
+        return gpu::Device::open({sel ? sel : "", val && *val == '1'});
+    }();
+    return *d;
+}
+
+// Every test ends with the validation layer silent.
+class Device : public ::testing::Test {
+protected:
+    void TearDown() override { EXPECT_EQ(device().validation_messages(), 0u) << "validation layer messages"; }
+};
+
+TEST_F(Device, IsTheExpectedDriver)
+{
+    const auto& info = device().info();
+    if (!std::getenv("ONB_TEST_DEVICE")) {
+        EXPECT_TRUE(info.is_lavapipe()) << info.name;
+    }
+    EXPECT_GT(info.timestamp_period_ns, 0.0);
+    EXPECT_GT(info.max_group_count_x, 0u);
+}
+
+class DeviceMethod : public Device, public ::testing::WithParamInterface<Method> {};
+
+// Bit for bit on lavapipe for the division-only methods, within the Vulkan
+// bound for the inversesqrt ones, on every built-in set.
+TEST_P(DeviceMethod, AgreesWithReferenceOnEveryBuiltinSet)
+{
+    const Method m = GetParam();
+    FrameRunner runner(device());
+    const ToleranceMode mode = tolerance_mode(device().info());
+    for (const auto& set : builtin_sets(1 << 16, 11)) {
+        const Frames frames = runner.compute(m, set.normals);
+        const Agreement a = compare(m, set.normals, frames, mode);
+        EXPECT_EQ(a.beyond_tolerance, 0u) << name(m) << " on " << set.name << ", first at " << a.first_beyond;
+        if (mode == ToleranceMode::bit_exact_where_possible && exact_on_ieee_driver(m)) {
+            EXPECT_EQ(a.differing, 0u) << name(m) << " on " << set.name << ": max ulp " << a.max_ulp;
+        }
+    }
+}
+
+INSTANTIATE_TEST_SUITE_P(Methods, DeviceMethod, ::testing::ValuesIn(all_methods),
+                         [](const auto& info) {
+                             std::string s(name(info.param));
+                             for (char& c : s)
+                                 if (c == '-') c = '_';
+                             return s;
+                         });
+
+// Duff et al. 2017, Section 2, on the device.
+TEST_F(Device, PaperFailuresReproduce)
+{
+    FrameRunner runner(device());
+    const Normals p = paper_set();
+    const Frames f = runner.compute(Method::frisvad, p);
+    EXPECT_NEAR(frame_error(p[0], f[0].b1, f[0].b2), 0.29, 0.01);
+    EXPECT_LT(determinant(p[1], f[1].b1, f[1].b2), 0.0);
+    const Frames g = runner.compute(Method::branchless, p);
+    for (int i = 0; i < 2; ++i) {
+        EXPECT_LT(frame_error(p[i], g[i].b1, g[i].b2), 1.5e-7);
+        EXPECT_GT(determinant(p[i], g[i].b1, g[i].b2), 0.0);
+    }
+}
+
+// Counts of 0, 1, a prime, not a multiple of the workgroup, and more than one
+// buffer and one dispatch hold (limits lowered so the split happens at small
+// sizes): all correct, all written.
+TEST_F(Device, AnyCountSplitsIntoBuffersAndDispatches)
+{
+    RunnerLimits limits;
+    limits.local_size = 32;
+    limits.max_chunk = 1000;
+    limits.max_groups = 7;
+    FrameRunner runner(device(), limits);
+    for (std::size_t count : {0u, 1u, 31u, 997u, 1000u, 1001u, 4099u}) {
+        const Normals n = uniform_set(count, 3);
+        const Frames f = runner.compute(Method::branchless, n);
+        ASSERT_EQ(f.size(), count);
+        EXPECT_EQ(compare(Method::branchless, n, f, ToleranceMode::bit_exact_where_possible).differing, 0u);
+        EXPECT_EQ(runner.stats().chunks, (count + 999) / 1000);
+        // 1000 elements = 32 groups of 32 = 5 dispatches of at most 7 groups.
+        if (count == 4099) {
+            EXPECT_EQ(runner.stats().dispatches, 4u * 5u + 1u);
+        }
+    }
+}
+
+} // namespace

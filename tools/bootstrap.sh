@@ -1,0 +1,43 @@
+#!/usr/bin/env bash
+# Sets up a Debian 12 machine for onb and runs it: installs what is missing
+# (apt, as root), configures, builds, then either runs `onb check` on lavapipe
+# or the whole test suite.
+#   tools/bootstrap.sh check   # build, then onb check
+#   tools/bootstrap.sh test    # build, then every test (what CI runs)
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+mode=${1:-check}
+case "$mode" in check | test) ;; *) echo "usage: $0 check|test" >&2; exit 2 ;; esac
+
+packages=(
+    cmake ninja-build g++ clang libclang-rt-14-dev pkg-config
+    glslang-tools spirv-tools glslc
+    mesa-vulkan-drivers libvulkan-dev vulkan-validationlayers
+    libglm-dev googletest libgtest-dev libbenchmark-dev
+    libcli11-dev nlohmann-json3-dev libfmt-dev
+    python3 python3-matplotlib
+)
+missing=()
+for p in "${packages[@]}"; do
+    dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -gt 0 ]; then
+    echo "bootstrap: installing ${missing[*]}"
+    SUDO=""
+    [ "$(id -u)" -eq 0 ] || SUDO=sudo
+    $SUDO apt-get update -q
+    DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -q --no-install-recommends "${missing[@]}"
+fi
+
+if [ "$mode" = check ]; then
+    cmake --preset default
+    cmake --build --preset default
+    exec ./build/onb check
+fi
+
+# The whole suite: a -Werror build with its tests (ctest), then the same
+# tests under AddressSanitizer and UndefinedBehaviorSanitizer.
+cmake --preset ci
+cmake --build --preset ci
+ctest --preset ci
