@@ -53,10 +53,11 @@ function(onb_compile_shader src out_var)
   set(${out_var} ${spv} PARENT_SCOPE)
 endfunction()
 
-set(ONB_KERNELS onb_frames.comp)
+# Every compute kernel in shaders/ is compiled and embedded in the host.
+file(GLOB ONB_KERNELS CONFIGURE_DEPENDS ${ONB_GLSL_DIR}/*.comp)
 set(kernel_spv)
 foreach(k IN LISTS ONB_KERNELS)
-  onb_compile_shader(${ONB_GLSL_DIR}/${k} spv)
+  onb_compile_shader(${k} spv)
   list(APPEND kernel_spv ${spv})
 endforeach()
 # Not run: they prove onb.glsl compiles in other stages.
@@ -93,7 +94,7 @@ endif()
 # message, not a failure to start.
 target_compile_definitions(onb_core PRIVATE VULKAN_HPP_DISPATCH_LOADER_DYNAMIC=1)
 
-add_executable(onb_cli src/main.cpp)
+add_executable(onb_cli src/main.cpp src/cmd_basic.cpp)
 set_target_properties(onb_cli PROPERTIES OUTPUT_NAME onb)
 target_link_libraries(onb_cli PRIVATE onb_core CLI11::CLI11)
 target_compile_definitions(onb_cli PRIVATE ONB_VERSION="${PROJECT_VERSION}")

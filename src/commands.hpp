@@ -1,0 +1,42 @@
+// commands.hpp — how each subcommand joins the command line. A subcommand
+// lives in its own cmd_*.cpp, registers its flags here and runs after
+// parsing; main.cpp maps the errors to exit codes.
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+#include <functional>
+#include <stdexcept>
+#include <string>
+
+#include "onb/method.hpp"
+
+namespace onb::cli {
+
+// Exit codes: 0 fine, 1 the device disagreed with the reference (a check
+// failed), 2 a user error (flag, file), 3 the device or driver failed,
+// 130 interrupted.
+inline constexpr int exit_mismatch = 1;
+inline constexpr int exit_usage = 2;
+inline constexpr int exit_device = 3;
+inline constexpr int exit_interrupted = 130;
+
+// A user error not caught by CLI11 (an unknown method, an unwritable path).
+struct UsageError : std::runtime_error {
+    using std::runtime_error::runtime_error;
+};
+
+// What a registered subcommand runs once the flags are parsed.
+using Action = std::function<int()>;
+
+// Adds `--device` to a subcommand.
+void add_device_option(CLI::App* sub, std::string& selector);
+// Parses a method name or throws UsageError naming the flag.
+Method method_from(const std::string& flag, const std::string& s);
+
+// Registrations (one per cmd_*.cpp).
+Action register_devices(CLI::App& app);
+Action register_frames(CLI::App& app);
+Action register_check(CLI::App& app);
+
+} // namespace onb::cli
