@@ -161,24 +161,38 @@ void onb_stark(vec3 n, out vec3 b1, out vec3 b2)
 }
 
 // onb's own continuous frame: Frisvad's field (continuous everywhere but
-// n = (0, 0, -1), no equator seam) computed without its cancellation. For
-// unit n, 1 + z = (x^2 + y^2) / (1 - z); south of the equator that form is
-// used, since x and y are exact near the pole and 1 - z does not cancel.
-// Cost: 1 division, ~12 mul/add, two selects, no branch.
-// Precision: about 2.6e-8 RMS over random unit vectors; largest error
-// ~1.2e-7 on inputs with exact x and y (pole sweeps, disc grid). Near -z it
-// cannot match branchless (whose components are 1 - tiny there): the frame
-// spins twice per turn around the pole, as every continuous field must.
-// Fails: at n = (0, 0, -1) exactly, or x^2 + y^2 < 2^-100 with z < 0, where it
-// returns the fixed frame b1 = (1, 0, 0), b2 = (0, -1, 0).
+// n = (0, 0, -1), so no equator seam) computed without its cancellation.
+// North of the equator it is Frisvad's formula, bit for bit. South of it,
+// 1 + z is not formed from z (whose rounding is all that is left of 1 + z
+// near the pole) but taken from x and y, which are exact there: with
+// rho2 = x^2 + y^2 = (1 - z)(1 + z) for unit n,
+//     1 - x^2 / (1 + z) = (y^2 + x^2 z) / rho2,   x y / (1 + z) = x y (1 - z) / rho2.
+// These frames are orthogonal to n for any input (b1.n = b2.n = 0 exactly in
+// real arithmetic); their lengths are off by about | |n| - 1 |.
+// Cost: 1 division, ~20 mul/add/select, no branch.
+// Precision: about 1.3x branchless's RMS error and 1.6x its largest over
+// random unit vectors (measured by `onb accuracy`); largest error about
+// 1e-7 on exact-coordinate stress sets (pole sweeps, disc grid). Near -z no
+// continuous frame can match branchless, whose components are 1 - tiny there:
+// this frame spins twice per turn around the pole, as every continuous tangent
+// field on the sphere must somewhere (hairy ball theorem).
+// Fails: at n = (0, 0, -1) exactly, or x^2 + y^2 < 2^-100 with z < 0, where
+// it returns the fixed frame b1 = (1, 0, 0), b2 = (0, -1, 0).
 void onb_continuous(vec3 n, out vec3 b1, out vec3 b2)
 {
     bool south = n.z < 0.0;
-    float rho2 = n.x * n.x + n.y * n.y;
-    float a = south ? (1.0 - n.z) / rho2 : 1.0 / (1.0 + n.z);
-    float b = -n.x * n.y * a;
-    b1 = vec3(1.0 - n.x * n.x * a, b, -n.x);
-    b2 = vec3(b, 1.0 - n.y * n.y * a, -n.y);
+    float xx = n.x * n.x;
+    float yy = n.y * n.y;
+    float rho2 = xx + yy;
+    // mix(p, q, bool) selects without branching; only the chosen denominator
+    // is divided by.
+    float inv = 1.0 / mix(1.0 + n.z, rho2, south);
+    float num = mix(1.0, 1.0 - n.z, south);
+    float p = mix(1.0 - xx * inv, (yy + xx * n.z) * inv, south);
+    float q = mix(1.0 - yy * inv, (xx + yy * n.z) * inv, south);
+    float b = -(n.x * n.y) * (num * inv);
+    b1 = vec3(p, b, -n.x);
+    b2 = vec3(b, q, -n.y);
     if (south && rho2 < 7.88860905e-31) { // 2^-100: x^2, y^2 underflow below it
         b1 = vec3(1.0, 0.0, 0.0);
         b2 = vec3(0.0, -1.0, 0.0);

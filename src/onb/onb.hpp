@@ -132,11 +132,16 @@ template <typename T>
 void continuous(const vec3<T>& n, vec3<T>& b1, vec3<T>& b2)
 {
     const bool south = n.z < T(0);
-    const T rho2 = n.x * n.x + n.y * n.y;
-    const T a = south ? (T(1) - n.z) / rho2 : T(1) / (T(1) + n.z);
-    const T b = -n.x * n.y * a;
-    b1 = vec3<T>(T(1) - n.x * n.x * a, b, -n.x);
-    b2 = vec3<T>(b, T(1) - n.y * n.y * a, -n.y);
+    const T xx = n.x * n.x;
+    const T yy = n.y * n.y;
+    const T rho2 = xx + yy;
+    const T inv = T(1) / (south ? rho2 : T(1) + n.z);
+    const T num = south ? T(1) - n.z : T(1);
+    const T p = south ? (yy + xx * n.z) * inv : T(1) - xx * inv;
+    const T q = south ? (xx + yy * n.z) * inv : T(1) - yy * inv;
+    const T b = -(n.x * n.y) * (num * inv);
+    b1 = vec3<T>(p, b, -n.x);
+    b2 = vec3<T>(b, q, -n.y);
     if (south && rho2 < T(7.88860905e-31f)) {
         b1 = vec3<T>(T(1), T(0), T(0));
         b2 = vec3<T>(T(0), T(-1), T(0));
