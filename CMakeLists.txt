@@ -16,6 +16,7 @@ include(GNUInstallDirs)
 find_package(glm REQUIRED)
 find_package(VulkanHeaders CONFIG QUIET)
 find_package(CLI11 CONFIG REQUIRED)
+find_package(nlohmann_json CONFIG REQUIRED)
 find_program(GLSLANG_VALIDATOR glslangValidator REQUIRED)
 find_program(SPIRV_VAL spirv-val REQUIRED)
 
@@ -84,9 +85,10 @@ add_library(onb_core STATIC
   src/runner.cpp
   src/tolerance.cpp
   src/check.cpp
+  src/accuracy.cpp
   ${gen}/spirv.cpp)
 target_include_directories(onb_core PUBLIC src ${gen})
-target_link_libraries(onb_core PUBLIC onb::onb onb_flags PRIVATE ${CMAKE_DL_LIBS})
+target_link_libraries(onb_core PUBLIC onb::onb onb_flags PRIVATE nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS})
 if(TARGET Vulkan::Headers)
   target_link_libraries(onb_core PRIVATE Vulkan::Headers)
 endif()
@@ -94,7 +96,7 @@ endif()
 # message, not a failure to start.
 target_compile_definitions(onb_core PRIVATE VULKAN_HPP_DISPATCH_LOADER_DYNAMIC=1)
 
-add_executable(onb_cli src/main.cpp src/cmd_basic.cpp)
+add_executable(onb_cli src/main.cpp src/cmd_basic.cpp src/cmd_accuracy.cpp)
 set_target_properties(onb_cli PROPERTIES OUTPUT_NAME onb)
 target_link_libraries(onb_cli PRIVATE onb_core CLI11::CLI11)
 target_compile_definitions(onb_cli PRIVATE ONB_VERSION="${PROJECT_VERSION}")

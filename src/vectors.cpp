@@ -15,7 +15,7 @@ namespace onb {
 Normals uniform_set(std::size_t count, std::uint32_t seed)
 {
     Normals out(count);
-    for (std::size_t i = 0; i < count; ++i) out[i] = glm::vec3(uniform_direction(seed, std::uint32_t(i)));
+    for (std::size_t i = 0; i < count; ++i) out[i] = generate(Generator::double_rounded, seed, i);
     return out;
 }
 

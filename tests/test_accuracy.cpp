@@ -1,0 +1,175 @@
+// `onb accuracy` at CI size (1e6 samples per method and generator): the
+// device's figures against bounds measured on lavapipe, the CPU scoring path
+// against the device one, and continuous against its targets.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <map>
+
+#include "accuracy.hpp"
+#include "check.hpp"
+#include "device.hpp"
+#include "random.hpp"
+#include "vectors.hpp"
+
+using namespace onb;
+
+namespace {
+
+gpu::Device& device()
+{
+    static std::unique_ptr<gpu::Device> d = [] {
+        const char* sel = std::getenv("ONB_TEST_DEVICE");
+        const char* val = std::getenv("ONB_TEST_VALIDATION");
+        return gpu::Device::open({sel ? sel : "", val && *val == '1'});
+    }();
+    return *d;
+}
+
+struct Bound {
+    double rms, max;
+};
+
+// Measured with `onb accuracy --samples 1e6 --method all --generator G` on
+// lavapipe (seed 1). The runs are deterministic; the margins (RMS +10%,
+// largest +25%) leave room for drivers that round differently, not for a
+// method that got worse: a real regression moves these by far more.
+const std::map<Generator, std::map<Method, Bound>> measured = {
+    {Generator::double_rounded,
+     {{Method::branchless, {1.904e-08, 8.519e-08}},
+      {Method::revised, {1.904e-08, 8.519e-08}},
+      {Method::frisvad, {7.754e-06, 5.988e-03}},
+      {Method::hughes_moller, {2.976e-08, 1.074e-07}},
+      {Method::frisvad_max, {5.703e-06, 1.948e-03}},
+      {Method::stark, {3.009e-08, 1.074e-07}},
+      {Method::continuous, {2.477e-08, 1.314e-07}}}},
+    {Generator::float_angles,
+     {{Method::branchless, {2.363e-08, 1.348e-07}},
+      {Method::revised, {2.363e-08, 1.348e-07}},
+      {Method::frisvad, {6.235e-07, 8.357e-05}},
+      {Method::hughes_moller, {3.175e-08, 1.123e-07}},
+      {Method::frisvad_max, {4.104e-06, 1.953e-03}},
+      {Method::stark, {3.212e-08, 1.141e-07}},
+      {Method::continuous, {2.742e-08, 1.215e-07}}}},
+    {Generator::gaussian,
+     {{Method::branchless, {3.397e-08, 1.781e-07}},
+      {Method::revised, {3.397e-08, 1.781e-07}},
+      {Method::frisvad, {2.246e-05, 1.494e-02}},
+      {Method::hughes_moller, {3.792e-08, 1.398e-07}},
+      {Method::frisvad_max, {1.080e-05, 4.995e-03}},
+      {Method::stark, {3.819e-08, 1.398e-07}},
+      {Method::continuous, {3.629e-08, 1.781e-07}}}},
+};
+
+bool stable(Method m)
+{
+    return m != Method::frisvad && m != Method::frisvad_max;
+}
+
+class Accuracy : public ::testing::TestWithParam<Generator> {
+protected:
+    void TearDown() override { EXPECT_EQ(device().validation_messages(), 0u); }
+};
+
+TEST_P(Accuracy, EveryMethodWithinItsMeasuredBounds)
+{
+    AccuracyOptions o;
+    o.samples = 1000000;
+    o.generator = GetParam();
+    o.methods = {all_methods.begin(), all_methods.end()};
+    const AccuracyResult r = run_accuracy(device(), o); // throws if a recomputed sample disagrees
+    ASSERT_EQ(r.methods.size(), all_methods.size());
+    std::map<Method, MethodAccuracy> by;
+    for (const auto& m : r.methods) {
+        by[m.method] = m;
+        const Bound b = measured.at(o.generator).at(m.method);
+        EXPECT_LE(m.rms, 1.10 * b.rms) << name(m.method);
+        EXPECT_LE(m.max_error, 1.25 * b.max) << name(m.method);
+        EXPECT_GT(m.rms, 0.0);
+        EXPECT_EQ(m.nonfinite, 0u) << name(m.method);
+        if (stable(m.method)) {
+            EXPECT_EQ(m.negative_det, 0u) << name(m.method);
+        }
+        EXPECT_GT(m.verified, 10u);
+        // The worst input is the generator's vector at the worst index.
+        EXPECT_EQ(m.worst_input, generate(o.generator, o.seed, m.worst_index)) << name(m.method);
+    }
+    // Frisvad's failure shows even at this size: far worse than branchless.
+    EXPECT_GT(by[Method::frisvad].rms, 10 * by[Method::branchless].rms);
+    EXPECT_GT(by[Method::frisvad].max_error, 100 * by[Method::branchless].max_error);
+    // continuous: RMS at most 1.5x and largest at most 2x branchless's, on the same samples.
+    EXPECT_LE(by[Method::continuous].rms, 1.5 * by[Method::branchless].rms);
+    EXPECT_LE(by[Method::continuous].max_error, 2.0 * by[Method::branchless].max_error);
+}
+
+INSTANTIATE_TEST_SUITE_P(Generators, Accuracy,
+                         ::testing::Values(Generator::double_rounded, Generator::float_angles, Generator::gaussian),
+                         [](const auto& info) {
+                             std::string s(name(info.param));
+                             for (char& c : s)
+                                 if (c == '-') c = '_';
+                             return s;
+                         });
+
+// The fused kernel's double-precision scoring and reduction against scoring
+// on the CPU of the same vectors and the device's frames.
+TEST(AccuracyReduction, DeviceAgreesWithCpuScoring)
+{
+    for (Method m : {Method::frisvad, Method::continuous}) {
+        AccuracyOptions o;
+        o.samples = (1 << 18) + 77; // not a multiple of any batch size
+        o.methods = {m};
+        o.reduction = Reduction::device;
+        const auto dev = run_accuracy(device(), o).methods.at(0);
+        o.reduction = Reduction::cpu;
+        const auto cpu = run_accuracy(device(), o).methods.at(0);
+        EXPECT_NEAR(dev.rms, cpu.rms, 1e-12 * cpu.rms) << name(m);
+        // The device's |v| - 1 uses a series near 1 (error below e^4): the
+        // largest error agrees to far better than a float ulp.
+        EXPECT_NEAR(dev.max_error, cpu.max_error, 1e-9 * cpu.max_error) << name(m);
+        EXPECT_EQ(dev.worst_index, cpu.worst_index) << name(m);
+        EXPECT_EQ(dev.negative_det, cpu.negative_det) << name(m);
+        EXPECT_EQ(dev.samples, o.samples);
+    }
+    EXPECT_EQ(device().validation_messages(), 0u);
+}
+
+// continuous on the stress sets made from exact coordinates: largest error
+// at most 1.5e-7, on the device (bit-exact with the CPU there, see
+// test_device.cpp).
+TEST(Continuous, StressSetsWithinTarget)
+{
+    FrameRunner runner(device());
+    for (const auto& set : builtin_sets(1, 1)) {
+        if (set.name == "uniform" || set.name == "paper") continue;
+        const Frames f = runner.compute(Method::continuous, set.normals);
+        const ErrorStats s = error_stats(set.normals, f);
+        EXPECT_LE(s.max_error, 1.5e-7) << set.name;
+        EXPECT_EQ(s.negative_det, 0u) << set.name;
+        EXPECT_EQ(s.nonfinite, 0u) << set.name;
+    }
+}
+
+TEST(Generators, AreUnitAndDistinct)
+{
+    for (Generator g : {Generator::double_rounded, Generator::float_angles, Generator::gaussian}) {
+        double mean_z = 0;
+        for (std::uint64_t i = 0; i < 10000; ++i) {
+            const glm::vec3 n = generate(g, 1, i);
+            ASSERT_NEAR(glm::length(glm::dvec3(n)), 1.0, 4e-7) << name(g);
+            mean_z += n.z;
+        }
+        EXPECT_NEAR(mean_z / 10000, 0.0, 0.03) << name(g); // 5 sigma
+        EXPECT_NE(generate(g, 1, 5), generate(g, 2, 5));
+        EXPECT_NE(generate(g, 1, 5), generate(g, 1, std::uint64_t(5) + (std::uint64_t(1) << 32)));
+    }
+    // The Taylor-polynomial trigonometry and log are what the generators claim.
+    for (float t = 0; t < 1; t += 1.0f / 1024) {
+        const glm::vec2 cs = cos_sin_turns(t);
+        EXPECT_NEAR(cs.x, std::cos(2 * M_PI * t), 2e-7);
+        EXPECT_NEAR(cs.y, std::sin(2 * M_PI * t), 2e-7);
+    }
+    for (float x = 1e-7f; x <= 1; x *= 1.37f) EXPECT_NEAR(log_unit(x), std::log(double(x)), 4e-7 * (1 + std::abs(std::log(x))));
+}
+
+} // namespace
