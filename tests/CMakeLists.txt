@@ -5,7 +5,8 @@ add_executable(onb_tests
   test_reference.cpp
   test_vectors.cpp
   test_device.cpp
-  test_accuracy.cpp)
+  test_accuracy.cpp
+  test_tolerance.cpp)
 target_link_libraries(onb_tests PRIVATE onb_core GTest::gtest_main)
 # Device tests run on lavapipe with the validation layer on.
 gtest_discover_tests(onb_tests
