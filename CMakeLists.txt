@@ -105,3 +105,7 @@ if(ONB_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
+
+# --- Why our Table 1 differs from the paper's (CPU only; see README).
+add_executable(paper_variants tools/paper_variants.cpp)
+target_link_libraries(paper_variants PRIVATE onb_core)
