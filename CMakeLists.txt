@@ -5,19 +5,24 @@ project(onb VERSION 0.1.0 LANGUAGES CXX
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
-if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+# Only our own build picks a build type; as a subproject the parent's rules.
+if(PROJECT_IS_TOP_LEVEL AND NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
 endif()
 
-option(ONB_BUILD_TESTS "Build the test suite" ON)
+# Through add_subdirectory() or FetchContent, onb gives its parent onb::onb,
+# ONB_GLSL_DIR and onb_add_shaders() and builds nothing else, so a renderer
+# needs neither CLI11 nor the Vulkan headers for it.
+option(ONB_BUILD_CLI "Build the onb command (Vulkan host and kernels)" ${PROJECT_IS_TOP_LEVEL})
+option(ONB_BUILD_TESTS "Build the test suite (needs ONB_BUILD_CLI)" ${PROJECT_IS_TOP_LEVEL})
+option(ONB_INSTALL "Generate install rules and the CMake package" ${PROJECT_IS_TOP_LEVEL})
 option(ONB_WERROR "Treat compiler warnings as errors" OFF)
+if(ONB_BUILD_TESTS AND NOT ONB_BUILD_CLI)
+  message(FATAL_ERROR "ONB_BUILD_TESTS needs ONB_BUILD_CLI: the tests run the onb command and its kernels")
+endif()
 
 include(GNUInstallDirs)
 find_package(glm REQUIRED)
-find_package(VulkanHeaders CONFIG QUIET)
-find_package(CLI11 CONFIG REQUIRED)
-find_program(GLSLANG_VALIDATOR glslangValidator REQUIRED)
-find_program(SPIRV_VAL spirv-val REQUIRED)
 
 # The header-only GLM reference, for this project and for users (onb::onb).
 add_library(onb INTERFACE)
@@ -26,47 +31,76 @@ target_include_directories(onb INTERFACE
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/src>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(onb INTERFACE glm::glm)
+# What the headers need; our own code builds as C++20.
+target_compile_features(onb INTERFACE cxx_std_17)
+
+# onb.glsl's folder and onb_add_shaders(), the same function the installed
+# package gives.
+set(ONB_GLSL_DIR ${CMAKE_CURRENT_SOURCE_DIR}/shaders)
+include(cmake/onbShaders.cmake)
+if(NOT PROJECT_IS_TOP_LEVEL)
+  set(ONB_GLSL_DIR ${ONB_GLSL_DIR} PARENT_SCOPE)
+endif()
+
+# --- Install: the headers, onb.glsl, the CMake package (the onb command below).
+if(ONB_INSTALL)
+  include(CMakePackageConfigHelpers)
+  # Headers, a shader include and CMake code: the same on every architecture.
+  set(ONB_INSTALL_CMAKEDIR ${CMAKE_INSTALL_DATADIR}/cmake/onb CACHE STRING
+      "Where onbConfig.cmake is installed, relative to the prefix")
+  set(ONB_INSTALL_GLSLDIR ${CMAKE_INSTALL_DATADIR}/onb/glsl)
+
+  install(TARGETS onb EXPORT onbTargets)
+  install(DIRECTORY src/onb/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/onb FILES_MATCHING PATTERN "*.hpp")
+  # Only the public include: onb_method.glsl belongs to our kernels.
+  install(FILES shaders/onb.glsl DESTINATION ${ONB_INSTALL_GLSLDIR})
+  install(FILES LICENSE README.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
+
+  install(EXPORT onbTargets NAMESPACE onb:: DESTINATION ${ONB_INSTALL_CMAKEDIR})
+  configure_package_config_file(cmake/onbConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/onbConfig.cmake
+    INSTALL_DESTINATION ${ONB_INSTALL_CMAKEDIR}
+    PATH_VARS ONB_INSTALL_GLSLDIR)
+  write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/onbConfigVersion.cmake
+    COMPATIBILITY SameMajorVersion ARCH_INDEPENDENT)
+  install(FILES ${CMAKE_CURRENT_BINARY_DIR}/onbConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/onbConfigVersion.cmake
+                cmake/onbShaders.cmake
+          DESTINATION ${ONB_INSTALL_CMAKEDIR})
+endif()
+
+if(NOT ONB_BUILD_CLI)
+  return()
+endif()
+find_package(VulkanHeaders CONFIG QUIET)
+find_package(CLI11 CONFIG REQUIRED)
+foreach(tool ONB_GLSLANG_VALIDATOR ONB_SPIRV_VAL)
+  if(NOT ${tool})
+    message(FATAL_ERROR "${tool} not found: install glslang-tools and spirv-tools (tools/bootstrap.sh does)")
+  endif()
+endforeach()
+# The names the tests use.
+set(GLSLANG_VALIDATOR ${ONB_GLSLANG_VALIDATOR})
+set(SPIRV_VAL ${ONB_SPIRV_VAL})
 
 # Flags for everything compiled here: the reference must not contract a*b+c
 # into fma, or it stops matching a driver that does not either.
 add_library(onb_flags INTERFACE)
 target_compile_options(onb_flags INTERFACE -ffp-contract=off -Wall -Wextra $<$<BOOL:${ONB_WERROR}>:-Werror>)
 
-# --- Shaders: GLSL -> SPIR-V with glslangValidator, validated with spirv-val.
-set(ONB_GLSL_DIR ${CMAKE_CURRENT_SOURCE_DIR}/shaders)
+# --- Shaders: GLSL -> SPIR-V with onb_add_shaders (glslangValidator, spirv-val).
 set(ONB_SPIRV_ENV vulkan1.2)
 set(ONB_SPIRV_DIR ${CMAKE_CURRENT_BINARY_DIR}/spirv)
-file(MAKE_DIRECTORY ${ONB_SPIRV_DIR})
-
-function(onb_compile_shader src out_var)
-  get_filename_component(name ${src} NAME)
-  set(spv ${ONB_SPIRV_DIR}/${name}.spv)
-  add_custom_command(
-    OUTPUT ${spv}
-    COMMAND ${GLSLANG_VALIDATOR} -V --target-env ${ONB_SPIRV_ENV} -I${ONB_GLSL_DIR}
-            --depfile ${spv}.d ${src} -o ${spv}
-    COMMAND ${SPIRV_VAL} --target-env ${ONB_SPIRV_ENV} ${spv}
-    MAIN_DEPENDENCY ${src}
-    DEPFILE ${spv}.d
-    COMMENT "SPIR-V ${name} (glslangValidator, spirv-val)"
-    VERBATIM)
-  set(${out_var} ${spv} PARENT_SCOPE)
-endfunction()
 
 # Every compute kernel in shaders/ is compiled and embedded in the host.
 file(GLOB ONB_KERNELS CONFIGURE_DEPENDS ${ONB_GLSL_DIR}/*.comp)
-set(kernel_spv)
-foreach(k IN LISTS ONB_KERNELS)
-  onb_compile_shader(${k} spv)
-  list(APPEND kernel_spv ${spv})
-endforeach()
+add_custom_target(onb_kernels)
+onb_add_shaders(onb_kernels SOURCES ${ONB_KERNELS} OUTPUT_DIR ${ONB_SPIRV_DIR} TARGET_ENV ${ONB_SPIRV_ENV})
+get_target_property(kernel_spv onb_kernels ONB_SPIRV_FILES)
 # Not run: they prove onb.glsl compiles in other stages.
-set(stage_spv)
-foreach(s onb_shading.vert onb_shading.frag onb_shading.rchit)
-  onb_compile_shader(${ONB_GLSL_DIR}/stages/${s} spv)
-  list(APPEND stage_spv ${spv})
-endforeach()
-add_custom_target(onb_stage_shaders ALL DEPENDS ${stage_spv})
+add_custom_target(onb_stage_shaders ALL)
+onb_add_shaders(onb_stage_shaders
+  SOURCES ${ONB_GLSL_DIR}/stages/onb_shading.vert ${ONB_GLSL_DIR}/stages/onb_shading.frag
+          ${ONB_GLSL_DIR}/stages/onb_shading.rchit
+  OUTPUT_DIR ${ONB_SPIRV_DIR} TARGET_ENV ${ONB_SPIRV_ENV})
 
 set(gen ${CMAKE_CURRENT_BINARY_DIR}/generated)
 add_custom_command(
@@ -87,6 +121,9 @@ add_library(onb_core STATIC
   ${gen}/spirv.cpp)
 target_include_directories(onb_core PUBLIC src ${gen})
 target_link_libraries(onb_core PUBLIC onb::onb onb_flags PRIVATE ${CMAKE_DL_LIBS})
+# The kernels are built in their own target first, so no generator runs
+# their commands twice.
+add_dependencies(onb_core onb_kernels)
 if(TARGET Vulkan::Headers)
   target_link_libraries(onb_core PRIVATE Vulkan::Headers)
 endif()
@@ -98,6 +135,9 @@ add_executable(onb_cli src/main.cpp src/cmd_basic.cpp)
 set_target_properties(onb_cli PROPERTIES OUTPUT_NAME onb)
 target_link_libraries(onb_cli PRIVATE onb_core CLI11::CLI11)
 target_compile_definitions(onb_cli PRIVATE ONB_VERSION="${PROJECT_VERSION}")
+if(ONB_INSTALL)
+  install(TARGETS onb_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+endif()
 
 if(ONB_BUILD_TESTS)
   enable_testing()
