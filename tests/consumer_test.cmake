@@ -1,0 +1,66 @@
+# Builds tests/consumer against onb one way and runs it on lavapipe.
+# cmake -DVIA=package|subdirectory|fetchcontent -DCONSUMER_DIR=<tests/consumer>
+#       -DWORK_DIR=<fresh build folder> -DGENERATOR=<gen> -DCXX_COMPILER=<c++> -DBUILD_TYPE=<cfg>
+#       -DWERROR=ON|OFF [-DPREFIX=<installed onb> (package)] [-DONB_SOURCE_DIR=<onb> (the others)]
+#       -P consumer_test.cmake
+file(REMOVE_RECURSE "${WORK_DIR}")
+
+set(via_args "-DONB_CONSUMER_VIA=${VIA}")
+if(VIA STREQUAL "package")
+  # Only the prefix under test, never a user's or the system's onb.
+  list(APPEND via_args "-DCMAKE_PREFIX_PATH=${PREFIX}" -DCMAKE_FIND_USE_PACKAGE_REGISTRY=OFF
+       -DCMAKE_FIND_PACKAGE_NO_SYSTEM_PACKAGE_REGISTRY=ON)
+else()
+  list(APPEND via_args "-DONB_SOURCE_DIR=${ONB_SOURCE_DIR}")
+endif()
+execute_process(
+  COMMAND "${CMAKE_COMMAND}" -S "${CONSUMER_DIR}" -B "${WORK_DIR}" -G "${GENERATOR}"
+          "-DCMAKE_CXX_COMPILER=${CXX_COMPILER}" "-DCMAKE_BUILD_TYPE=${BUILD_TYPE}"
+          "-DCMAKE_COMPILE_WARNING_AS_ERROR=${WERROR}" ${via_args}
+  COMMAND_ERROR_IS_FATAL ANY)
+
+if(VIA STREQUAL "package")
+  file(STRINGS "${WORK_DIR}/CMakeCache.txt" found REGEX "^onb_DIR:")
+  if(NOT found STREQUAL "onb_DIR:PATH=${PREFIX}/share/cmake/onb")
+    message(FATAL_ERROR "found the wrong onb: '${found}', expected ${PREFIX}/share/cmake/onb")
+  endif()
+endif()
+
+function(build out_var)
+  execute_process(COMMAND "${CMAKE_COMMAND}" --build "${WORK_DIR}" --config "${BUILD_TYPE}" -j 2
+                  OUTPUT_VARIABLE log ERROR_VARIABLE log RESULT_VARIABLE rc)
+  message("${log}")
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "building the consumer failed")
+  endif()
+  set(${out_var} "${log}" PARENT_SCOPE)
+endfunction()
+build(log)
+if(NOT log MATCHES "onb_add_shaders: shading_frames.comp")
+  message(FATAL_ERROR "the first build did not compile shading_frames.comp")
+endif()
+
+if(VIA STREQUAL "package")
+  # The depfile at work: a build with nothing changed leaves the shader
+  # alone; a newer onb.glsl (the prefix's own copy, so the source tree is
+  # untouched) recompiles it.
+  build(log)
+  if(log MATCHES "onb_add_shaders: shading_frames.comp")
+    message(FATAL_ERROR "a build with nothing changed recompiled shading_frames.comp")
+  endif()
+  execute_process(COMMAND "${CMAKE_COMMAND}" -E sleep 1.1) # mtimes may count whole seconds
+  file(TOUCH "${PREFIX}/share/onb/glsl/onb.glsl")
+  build(log)
+  if(NOT log MATCHES "onb_add_shaders: shading_frames.comp")
+    message(FATAL_ERROR "touching the included onb.glsl did not recompile shading_frames.comp (depfile)")
+  endif()
+endif()
+
+set(program "${WORK_DIR}/onb_consumer")
+if(NOT EXISTS "${program}")
+  set(program "${WORK_DIR}/${BUILD_TYPE}/onb_consumer") # multi-config generators
+endif()
+execute_process(COMMAND "${program}" RESULT_VARIABLE rc)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "onb_consumer (${VIA}) exited ${rc}")
+endif()
