@@ -1,6 +1,7 @@
 // onb_accuracy.comp — the paper's protocol fused: make unit vectors from a
 // counter-based generator, build each frame, score it with footnote 1 in
-// double, and reduce per workgroup. Method and generator are specialization
+// double, and reduce per invocation (ITEMS samples each; the host adds the
+// partials up). Method and generator are specialization
 // constants. Every DUMP_STRIDE-th sample is also written out whole so the host
 // can recompute it on the CPU.
 #version 450
@@ -42,11 +43,6 @@ layout(push_constant) uniform Job {
     uint dump_base;    // first Dump slot of this dispatch
 } job;
 
-shared double s_sum[gl_WorkGroupSize.x];
-shared double s_max[gl_WorkGroupSize.x];
-shared uint s_worst[gl_WorkGroupSize.x];
-shared uint s_negative[gl_WorkGroupSize.x];
-shared uint s_nonfinite[gl_WorkGroupSize.x];
 
 // |v| - 1 without a square root when |v|^2 is close to 1 (three terms of
 // sqrt(1 + e) - 1, error below e^4 / 10 relative), exactly otherwise.
@@ -87,7 +83,8 @@ void main()
         dvec3 N = dvec3(n), U = dvec3(b1), V = dvec3(b2);
         double en = length_minus_one(N), eu = length_minus_one(U), ev = length_minus_one(V);
         double nu = dot(N, U), nv = dot(N, V), uv = dot(U, V);
-        double e2 = (en * en + eu * eu + ev * ev + nu * nu + nv * nv + uv * uv) / 6.0LF;
+        // Six times footnote 1's squared error: the division by 6 is done once, at the end.
+        double e2 = en * en + eu * eu + ev * ev + nu * nu + nv * nv + uv * uv;
         sum += e2;
         if (e2 > worst_err) {
             worst_err = e2;
@@ -95,37 +92,17 @@ void main()
         }
         if (dot(cross(U, V), N) < 0.0LF) negative++;
     }
-    s_sum[lid] = sum;
-    s_max[lid] = worst_err;
-    s_worst[lid] = worst;
-    s_negative[lid] = negative;
-    s_nonfinite[lid] = nonfinite;
-    barrier();
-    for (uint stride = gl_WorkGroupSize.x / 2u; stride > 0u; stride /= 2u) {
-        if (lid < stride) {
-            s_sum[lid] += s_sum[lid + stride];
-            // Ties go to the lower index, so the answer does not depend on timing.
-            double other = s_max[lid + stride];
-            if (other > s_max[lid] || (other == s_max[lid] && s_worst[lid + stride] < s_worst[lid])) {
-                s_max[lid] = other;
-                s_worst[lid] = s_worst[lid + stride];
-            }
-            s_negative[lid] += s_negative[lid + stride];
-            s_nonfinite[lid] += s_nonfinite[lid + stride];
-        }
-        barrier();
+    // One partial per invocation: no barrier and no shared memory, which
+    // lavapipe serves by running the workgroup as coroutines (slower here
+    // than adding 64 times more partials on the host).
+    vec4 worst_input = vec4(0.0);
+    uint wlo = 0u, whi = 0u;
+    if (worst != 0xffffffffu) {
+        wlo = job.base_lo + worst;
+        whi = job.base_hi + (wlo < job.base_lo ? 1u : 0u);
+        worst_input = vec4(onb_generate(GENERATOR, job.seed, wlo, whi), 0.0);
     }
-    if (lid == 0u) {
-        uint w = s_worst[0];
-        vec4 worst_input = vec4(0.0);
-        uint wlo = 0u, whi = 0u;
-        if (w != 0xffffffffu) {
-            wlo = job.base_lo + w;
-            whi = job.base_hi + (wlo < job.base_lo ? 1u : 0u);
-            worst_input = vec4(onb_generate(GENERATOR, job.seed, wlo, whi), 0.0);
-        }
-        partials[job.partial_base + gl_WorkGroupID.x] =
-            Partial(s_sum[0], s_max[0] < 0.0LF ? 0.0LF : sqrt(s_max[0]), wlo, whi, s_negative[0], s_nonfinite[0],
-                    worst_input);
-    }
+    partials[job.partial_base + gl_GlobalInvocationID.x] =
+        Partial(sum / 6.0LF, worst_err < 0.0LF ? 0.0LF : sqrt(worst_err / 6.0LF), wlo, whi, negative, nonfinite,
+                worst_input);
 }

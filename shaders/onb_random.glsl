@@ -28,24 +28,26 @@ uvec4 onb_draw(uint seed, uint index_lo, uint index_hi, uint k, uint salt)
     return onb_pcg4d(uvec4(index_lo, seed, k, salt ^ index_hi));
 }
 
-double onb_unit_double(uint hi, uint lo)
-{
-    return (double(hi >> 5u) * 67108864.0LF + double(lo >> 6u)) * (1.0LF / 9007199254740992.0LF);
-}
-
+// The shifted words are below 2^31, so they convert as signed ints: exact,
+// and one vector instruction on CPUs without unsigned conversions (AVX2),
+// where lavapipe would otherwise convert lane by lane.
 float onb_unit_float(uint w)
 {
-    return float(w >> 8u) * 5.96046448e-08;
+    return float(int(w >> 8u)) * 5.96046448e-08;
 }
 
+// Two candidate points per hash, so one draw is enough 95% of the time.
 dvec3 onb_uniform_direction(uint seed, uint index_lo, uint index_hi)
 {
     for (uint k = 0u;; ++k) {
         uvec4 r = onb_draw(seed, index_lo, index_hi, k, 0x6f6e62u);
-        double u = 2.0LF * onb_unit_double(r.x, r.y) - 1.0LF;
-        double v = 2.0LF * onb_unit_double(r.z, r.w) - 1.0LF;
-        double s = u * u + v * v;
-        if (s < 1.0LF && s > 0.0LF) {
+        dvec4 c = dvec4(ivec4(r >> 1u)) * (1.0LF / 1073741824.0LF) - 1.0LF; // [-1, 1) on a 2^-30 grid
+        double s1 = c.x * c.x + c.y * c.y;
+        double s2 = c.z * c.z + c.w * c.w;
+        bool first = s1 < 1.0LF && s1 > 0.0LF;
+        bool second = s2 < 1.0LF && s2 > 0.0LF;
+        if (first || second) {
+            double u = first ? c.x : c.z, v = first ? c.y : c.w, s = first ? s1 : s2;
             double f = 2.0LF * sqrt(1.0LF - s);
             return dvec3(u * f, v * f, 1.0LF - 2.0LF * s);
         }

@@ -32,9 +32,9 @@ struct Dump {
 static_assert(sizeof(Dump) == 48);
 
 constexpr std::uint32_t local_size = 64;
-constexpr std::uint32_t items = 64;
+constexpr std::uint32_t items = 128;
 constexpr std::uint32_t dump_stride = 1u << 16;
-constexpr std::uint32_t groups_per_dispatch = 1024;
+constexpr std::uint32_t groups_per_dispatch = 512;
 constexpr std::uint32_t dispatches_per_batch = 8;
 constexpr std::uint64_t samples_per_dispatch = std::uint64_t(groups_per_dispatch) * local_size * items;
 
@@ -120,7 +120,7 @@ void run_on_device(gpu::Device& device, const AccuracyOptions& o, MethodAccuracy
     const gpu::SpecConstant constants[] = {
         {0, local_size}, {1, std::uint32_t(out.method)}, {2, std::uint32_t(o.generator)}, {3, items}, {4, dump_stride}};
     auto kernel = device.make_kernel(spirv::onb_accuracy_comp, 2, 6 * sizeof(std::uint32_t), constants);
-    const std::size_t partial_slots = std::size_t(groups_per_dispatch) * dispatches_per_batch;
+    const std::size_t partial_slots = std::size_t(groups_per_dispatch) * local_size * dispatches_per_batch;
     const std::size_t dump_slots = (samples_per_dispatch / dump_stride + 1) * dispatches_per_batch;
     auto partials = device.make_buffer(partial_slots * sizeof(Partial));
     auto dumps = device.make_buffer(dump_slots * sizeof(Dump));
@@ -142,7 +142,7 @@ void run_on_device(gpu::Device& device, const AccuracyOptions& o, MethodAccuracy
             batch.push_back({kernel.get(),
                              {partials.get(), dumps.get()},
                              {o.seed, std::uint32_t(next), std::uint32_t(next >> 32), std::uint32_t(count),
-                              d * groups_per_dispatch, std::uint32_t(dump_used)},
+                              d * groups_per_dispatch * local_size, std::uint32_t(dump_used)},
                              groups});
             firsts.push_back(next);
             counts.push_back(count);
@@ -153,8 +153,8 @@ void run_on_device(gpu::Device& device, const AccuracyOptions& o, MethodAccuracy
         partials->read(host_partials.data(), partial_slots * sizeof(Partial));
         dumps->read(host_dumps.data(), dump_used * sizeof(Dump));
         for (std::size_t d = 0; d < batch.size(); ++d) {
-            for (std::uint32_t g = 0; g < batch[d].groups; ++g) {
-                const Partial& p = host_partials[d * groups_per_dispatch + g];
+            for (std::uint32_t g = 0; g < batch[d].groups * local_size; ++g) {
+                const Partial& p = host_partials[std::size_t(d) * groups_per_dispatch * local_size + g];
                 const std::uint64_t worst = (std::uint64_t(p.worst_hi) << 32) | p.worst_lo;
                 totals.add(p.sum_squared, p.max_error, worst, {p.worst_input[0], p.worst_input[1], p.worst_input[2]},
                            p.negative_det, p.nonfinite);

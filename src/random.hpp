@@ -13,6 +13,7 @@
 #include <glm/vec3.hpp>
 #include <glm/vec2.hpp>
 #include <glm/vec4.hpp>
+#include <glm/gtc/type_precision.hpp>
 
 namespace onb {
 
@@ -33,16 +34,10 @@ inline glm::uvec4 pcg4d(glm::uvec4 v)
     return v;
 }
 
-// A double in [0, 1) with 53 random bits from two 32-bit words.
-inline double unit_double(std::uint32_t hi, std::uint32_t lo)
-{
-    return (double(hi >> 5) * 0x1p26 + double(lo >> 6)) * 0x1p-53;
-}
-
 // A float in [0, 1) on the 2^-24 grid from one word.
 inline float unit_float(std::uint32_t w)
 {
-    return float(w >> 8) * 0x1p-24f;
+    return float(std::int32_t(w >> 8)) * 0x1p-24f;
 }
 
 // How `onb accuracy` makes its unit vectors. The paper does not say how it
@@ -81,15 +76,22 @@ inline glm::uvec4 draw(std::uint32_t seed, std::uint64_t index, std::uint32_t k,
     return pcg4d(glm::uvec4(std::uint32_t(index), seed, k, salt ^ std::uint32_t(index >> 32)));
 }
 
-// Generator::double_rounded before rounding.
+// Generator::double_rounded before rounding: Marsaglia's point uniform in
+// the unit disc, lifted to the sphere, all in double. Each hash gives two
+// candidate points with 31-bit coordinates (a 2^-30 grid: far finer than the
+// float the result is rounded to); the first inside the disc is kept, and a
+// further draw is needed only when both fall outside (4.6%).
 inline glm::dvec3 uniform_direction(std::uint32_t seed, std::uint64_t index)
 {
     for (std::uint32_t k = 0;; ++k) {
         const glm::uvec4 r = draw(seed, index, k, 0x6f6e62u);
-        const double u = 2.0 * unit_double(r.x, r.y) - 1.0;
-        const double v = 2.0 * unit_double(r.z, r.w) - 1.0;
-        const double s = u * u + v * v;
-        if (s < 1.0 && s > 0.0) {
+        const glm::dvec4 c = glm::dvec4(glm::ivec4(r >> 1u)) * 0x1p-30 - 1.0;
+        const double s1 = c.x * c.x + c.y * c.y;
+        const double s2 = c.z * c.z + c.w * c.w;
+        const bool first = s1 < 1.0 && s1 > 0.0;
+        const bool second = s2 < 1.0 && s2 > 0.0;
+        if (first || second) {
+            const double u = first ? c.x : c.z, v = first ? c.y : c.w, s = first ? s1 : s2;
             const double f = 2.0 * std::sqrt(1.0 - s);
             return glm::dvec3(u * f, v * f, 1.0 - 2.0 * s);
         }

@@ -64,8 +64,8 @@ TEST(Random, Pcg4dIsTheReferenceHash)
     const glm::uvec4 again = pcg4d(glm::uvec4(0, 0, 0, 0));
     EXPECT_EQ(r, again);
     EXPECT_NE(pcg4d(glm::uvec4(1, 0, 0, 0)), r);
-    EXPECT_EQ(unit_double(0, 0), 0.0);
-    EXPECT_LT(unit_double(0xffffffffu, 0xffffffffu), 1.0);
+    EXPECT_EQ(unit_float(0), 0.0f);
+    EXPECT_EQ(unit_float(0xffffffffu), 1.0f - 0x1p-24f);
 }
 
 struct Parse : ::testing::Test {
