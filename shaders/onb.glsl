@@ -84,16 +84,11 @@ void onb_revised(vec3 n, out vec3 b1, out vec3 b2)
     }
 }
 
-// Frisvad 2012, "Building an orthonormal basis from a 3D unit vector without
-// normalization", as reproduced in Duff et al. 2017, Listing 1.
-// Cost: 1 division, ~8 mul/add, one rarely taken branch.
-// Precision: excellent for n.z > -0.9, then lost: 1 + n.z cancels as
-// n.z -> -1, so the frame can be far from orthogonal (largest error about 0.3)
-// or even left-handed just above the special case n.z < -0.9999999.
-// Continuous everywhere except at n = (0, 0, -1) (no equator seam).
-void onb_frisvad(vec3 n, out vec3 b1, out vec3 b2)
+// Frisvad's formula with its special case for n.z < threshold; the two
+// Frisvad variants below differ only in the threshold.
+void onb_frisvad_threshold(vec3 n, float threshold, out vec3 b1, out vec3 b2)
 {
-    if (n.z < -0.9999999) {
+    if (n.z < threshold) {
         b1 = vec3(0.0, -1.0, 0.0);
         b2 = vec3(-1.0, 0.0, 0.0);
         return;
@@ -104,6 +99,18 @@ void onb_frisvad(vec3 n, out vec3 b1, out vec3 b2)
     b2 = vec3(b, 1.0 - n.y * n.y * a, -n.y);
 }
 
+// Frisvad 2012, "Building an orthonormal basis from a 3D unit vector without
+// normalization", as reproduced in Duff et al. 2017, Listing 1.
+// Cost: 1 division, ~8 mul/add, one rarely taken branch.
+// Precision: excellent for n.z > -0.9, then lost: 1 + n.z cancels as
+// n.z -> -1, so the frame can be far from orthogonal (largest error about 0.3)
+// or even left-handed just above the special case n.z < -0.9999999.
+// Continuous everywhere except at n = (0, 0, -1) (no equator seam).
+void onb_frisvad(vec3 n, out vec3 b1, out vec3 b2)
+{
+    onb_frisvad_threshold(n, -0.9999999, b1, b2);
+}
+
 // Frisvad's formula with Nelson Max's threshold (Max 2017, "Improved accuracy
 // when building an orthonormal basis", JCGT 6(1)): the special case is taken
 // for n.z < -0.99998796, which bounds the orthogonality error near the pole at
@@ -111,15 +118,7 @@ void onb_frisvad(vec3 n, out vec3 b1, out vec3 b2)
 // Fails: still far less precise than branchless for n.z near -1.
 void onb_frisvad_max(vec3 n, out vec3 b1, out vec3 b2)
 {
-    if (n.z < -0.99998796) {
-        b1 = vec3(0.0, -1.0, 0.0);
-        b2 = vec3(-1.0, 0.0, 0.0);
-        return;
-    }
-    float a = 1.0 / (1.0 + n.z);
-    float b = -n.x * n.y * a;
-    b1 = vec3(1.0 - n.x * n.x * a, b, -n.x);
-    b2 = vec3(b, 1.0 - n.y * n.y * a, -n.y);
+    onb_frisvad_threshold(n, -0.99998796, b1, b2);
 }
 
 // Hughes & Moller 1999, "Building an orthonormal basis from a unit vector",
