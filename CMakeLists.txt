@@ -94,7 +94,7 @@ endif()
 # message, not a failure to start.
 target_compile_definitions(onb_core PRIVATE VULKAN_HPP_DISPATCH_LOADER_DYNAMIC=1)
 
-add_executable(onb_cli src/main.cpp src/cmd_basic.cpp)
+add_executable(onb_cli src/main.cpp src/app.cpp src/cmd_basic.cpp)
 set_target_properties(onb_cli PROPERTIES OUTPUT_NAME onb)
 target_link_libraries(onb_cli PRIVATE onb_core CLI11::CLI11)
 target_compile_definitions(onb_cli PRIVATE ONB_VERSION="${PROJECT_VERSION}")
