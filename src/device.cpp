@@ -46,7 +46,16 @@ struct Instance {
     static vk::raii::Context load()
     {
         try {
+            // raii::Context calls vkGetInstanceProcAddr unchecked: a libvulkan
+            // without it (a broken or stub library first on the path) would
+            // crash there, so probe with the same loader first.
+            vk::DynamicLoader probe;
+            if (!probe.getProcAddress<PFN_vkGetInstanceProcAddr>("vkGetInstanceProcAddr"))
+                throw Error("no Vulkan loader: the libvulkan found has no vkGetInstanceProcAddr (install "
+                            "libvulkan1)");
             return vk::raii::Context();
+        } catch (const Error&) {
+            throw;
         } catch (const std::exception&) {
             throw Error("no Vulkan loader: libvulkan.so.1 could not be loaded (install libvulkan1 and "
                         "mesa-vulkan-drivers)");
