@@ -1,8 +1,11 @@
 #include "vectors.hpp"
 
+#include <algorithm>
+#include <cerrno>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <limits>
 #include <numbers>
@@ -107,10 +110,18 @@ std::vector<VectorSet> builtin_sets(std::size_t uniform_count, std::uint32_t see
 }
 
 namespace {
+// A token as quoted in a message: at most 32 bytes, so a 4 KiB token does not
+// make a 4 KiB error line.
+std::string quoted(const char* first, const char* last)
+{
+    constexpr std::size_t shown = 32;
+    const auto n = std::size_t(last - first);
+    return "'" + std::string(first, std::min(n, shown)) + (n > shown ? "...'" : "'");
+}
+
 // One number from [first, last); throws on anything that is not a float.
 float parse_float(const char* first, const char* last, const std::string& where)
 {
-    const std::string token(first, last);
     const char* p = first;
     if (p != last && *p == '+') ++p; // from_chars takes no leading '+'
     float f = 0;
@@ -121,9 +132,9 @@ float parse_float(const char* first, const char* last, const std::string& where)
         auto [dend, dec] = std::from_chars(p, last, d);
         if (dec == std::errc() && dend == last && std::abs(d) <= double(std::numeric_limits<float>::max()))
             return float(d);
-        throw InputError(where + ": number '" + token + "' does not fit in float32");
+        throw InputError(where + ": number " + quoted(first, last) + " does not fit in float32");
     }
-    if (ec != std::errc() || end != last) throw InputError(where + ": '" + token + "' is not a number");
+    if (ec != std::errc() || end != last) throw InputError(where + ": " + quoted(first, last) + " is not a number");
     return f;
 }
 } // namespace
@@ -148,26 +159,85 @@ bool parse_vector_line(const std::string& line, const std::string& where, glm::v
     return true;
 }
 
+namespace {
+constexpr std::size_t read_chunk_bytes = std::size_t(1) << 16;
+} // namespace
+
 VectorReader::VectorReader(const std::string& path) : path_(path)
 {
     std::error_code ec;
+    if (path.empty()) throw InputError("'': empty file name, cannot open for reading");
     if (std::filesystem::is_directory(path, ec)) throw InputError(path + ": is a directory, not a vector file");
-    in_.open(path, std::ios::binary);
-    if (!in_) throw InputError(path + ": cannot open for reading");
+    file_ = std::fopen(path.c_str(), "rb");
+    if (!file_) throw InputError(path + ": cannot open for reading (" + std::strerror(errno) + ")");
+    owned_ = true;
+    chunk_.resize(read_chunk_bytes);
+}
+
+VectorReader::VectorReader(std::FILE* file, std::string name) : path_(std::move(name)), file_(file)
+{
+    chunk_.resize(read_chunk_bytes);
+}
+
+VectorReader::~VectorReader()
+{
+    if (owned_) std::fclose(file_);
+}
+
+std::string VectorReader::where() const
+{
+    return path_ + ":" + std::to_string(line_);
+}
+
+bool VectorReader::read_line()
+{
+    line_buf_.clear();
+    bool any = false; // bytes of this line seen, so a last line without '\n' counts
+    while (true) {
+        if (pos_ == end_) {
+            if (eof_) break;
+            end_ = std::fread(chunk_.data(), 1, chunk_.size(), file_);
+            pos_ = 0;
+            if (end_ == 0) {
+                if (std::ferror(file_))
+                    throw InputError(path_ + ": read error after line " + std::to_string(line_) + " (" +
+                                     std::strerror(errno) + ")");
+                eof_ = true;
+                break;
+            }
+        }
+        any = true;
+        const char* start = chunk_.data() + pos_;
+        const auto* nl = static_cast<const char*>(std::memchr(start, '\n', end_ - pos_));
+        const std::size_t n = nl ? std::size_t(nl - start) : end_ - pos_;
+        if (line_buf_.size() + n > max_line_bytes)
+            throw InputError(path_ + ":" + std::to_string(line_ + 1) + ": line longer than " +
+                             std::to_string(max_line_bytes) + " bytes");
+        line_buf_.append(start, n);
+        pos_ += n;
+        if (nl) {
+            ++pos_;
+            break;
+        }
+    }
+    if (!any) return false;
+    ++line_;
+    return true;
 }
 
 bool VectorReader::next(Normals& out, std::size_t max_count)
 {
     out.clear();
-    std::string line;
-    while (out.size() < max_count && std::getline(in_, line)) {
-        ++line_;
-        if (line.find('\0') != std::string::npos)
-            throw InputError(path_ + ":" + std::to_string(line_) + ": binary data, not text");
+    while (out.size() < max_count && read_line()) {
+        if (line_buf_.find('\0') != std::string::npos) throw InputError(where() + ": binary data, not text");
         glm::vec3 v;
-        if (parse_vector_line(line, path_ + ":" + std::to_string(line_), v)) out.push_back(v);
+        if (parse_vector_line(line_buf_, where(), v)) out.push_back(v);
     }
-    if (in_.bad()) throw InputError(path_ + ": read error");
+    vectors_ += out.size();
+    if (out.empty() && vectors_ == 0 && max_count > 0) {
+        if (line_ == 0) throw InputError(path_ + ": empty file, no vectors");
+        throw InputError(where() + ": no vectors, only comments and blank lines");
+    }
     return !out.empty();
 }
 

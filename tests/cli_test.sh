@@ -1,35 +1,54 @@
 #!/usr/bin/env bash
 # The onb command line as a user runs it: good input, every kind of malformed
 # input (exit 2, one line naming file and line, no output file), bad flags.
-# Usage: cli_test.sh <path to onb> <tests/data>
+# Usage: cli_test.sh <path to onb> <tests/data> [<dir of a stub libvulkan.so>]
 set -u
 onb=$1
 data=$2
+stub_loader=${3:-}
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 cd "$work" || exit 1
 passed=0
 failed=0
 
-ok() { passed=$((passed + 1)); }
-bad() { failed=$((failed + 1)); echo "FAIL: $*"; }
+# Inputs tried, by class (docs/reliability.md quotes the summary line).
+declare -A tried
+class=other
+ok() { passed=$((passed + 1)); tried[$class]=$((${tried[$class]:-0} + 1)); }
+bad() { failed=$((failed + 1)); tried[$class]=$((${tried[$class]:-0} + 1)); echo "FAIL: $*"; }
 
 # expect_error <name> <expected exit> <stderr pattern> -- <args...>
+# With $feed set, its output is piped to onb's stdin (for --input /dev/stdin).
+feed=""
 expect_error() {
     local name=$1 code=$2 pattern=$3
     shift 4
     rm -f out.txt
-    "$onb" "$@" >stdout.txt 2>stderr.txt
-    local rc=$?
+    if [ -n "$feed" ]; then
+        bash -c "$feed" | "$onb" "$@" >stdout.txt 2>stderr.txt
+        local rc=${PIPESTATUS[1]}
+    else
+        "$onb" "$@" >stdout.txt 2>stderr.txt
+        local rc=$?
+    fi
     local lines
     lines=$(wc -l <stderr.txt)
-    if [ "$rc" -ne "$code" ]; then bad "$name: exit $rc, expected $code ($(cat stderr.txt))"; return; fi
-    if ! grep -q -- "$pattern" stderr.txt; then bad "$name: stderr '$(cat stderr.txt)' lacks '$pattern'"; return; fi
+    if [ "$rc" -ne "$code" ]; then bad "$name: exit $rc, expected $code ($(head -c 300 stderr.txt))"; return; fi
+    if ! grep -q -- "$pattern" stderr.txt; then bad "$name: stderr '$(head -c 300 stderr.txt)' lacks '$pattern'"; return; fi
     if [ "$lines" -ne 1 ]; then bad "$name: $lines lines on stderr, expected one"; return; fi
+    if [ -s stdout.txt ]; then bad "$name: wrote to stdout"; return; fi
     if [ -e out.txt ] || ls ./*.onb-partial >/dev/null 2>&1; then bad "$name: left an output file"; return; fi
     ok
 }
 
+# Peak resident memory of one onb run, in KiB (GNU time), with $feed on stdin.
+peak_kib() {
+    bash -c "$feed" | /usr/bin/time -f %M -o rss.txt "$onb" "$@" >/dev/null 2>&1
+    tail -1 rss.txt
+}
+
+class=good
 # A good file: one line out per vector, six numbers each.
 if "$onb" frames --method branchless --input "$data/good.txt" --output out.txt 2>stderr.txt; then
     n=$(wc -l <out.txt)
@@ -47,34 +66,122 @@ for m in branchless revised frisvad hughes-moller frisvad-max stark continuous; 
 done
 
 # Malformed inputs.
+class=file
 printf '1 0 0\n1 2\n' >two.txt
 printf '1 0 0\n1 2 3 4\n' >four.txt
 printf '0 0 1\n\n# c\n1e999 0 0\n' >overflow.txt
+printf '0 0 1\n1e-50 -3.5e38 0\n' >overflow2.txt
 printf '1 0 x\n' >word.txt
 printf '1,0,0\n' >commas.txt
+printf '0x1p3 0 0\n' >hex.txt
+printf '1 0 0\r\n0 1 0\r\n1 -- 0\r\n' >crlf.txt
 printf '' >empty.txt
 printf '# nothing\n\n# here\n' >comments.txt
+printf '\n\n\n' >blank.txt
 printf '1 0 0\n\0\0\0\n' >binary.bin
+printf '1 0 0\n0 1 \0\n' >nul.txt
+printf '1 0 0\n%s\n' "$(head -c 5000 /dev/zero | tr '\0' 7)" >long.txt
+printf '1 0 0\n# %s\n' "$(head -c 5000 /dev/zero | tr '\0' c)" >longcomment.txt
+printf '0 0 1\n0 1 0 # fine\n1 0' >noeol.txt
 expect_error "two numbers" 2 "two.txt:2: expected three numbers, found 2" -- frames --input two.txt --output out.txt
 expect_error "four numbers" 2 "four.txt:2: more than three numbers" -- frames --input four.txt --output out.txt
 expect_error "overflow" 2 "overflow.txt:4: number '1e999' does not fit in float32" -- frames --input overflow.txt --output out.txt
+expect_error "negative overflow" 2 "overflow2.txt:2: number '-3.5e38' does not fit in float32" -- frames --input overflow2.txt --output out.txt
 expect_error "word" 2 "word.txt:1: 'x' is not a number" -- frames --input word.txt --output out.txt
-expect_error "commas" 2 "commas.txt:1:" -- frames --input commas.txt --output out.txt
+expect_error "commas" 2 "commas.txt:1: '1,0,0' is not a number" -- frames --input commas.txt --output out.txt
+expect_error "hex float" 2 "hex.txt:1: '0x1p3' is not a number" -- frames --input hex.txt --output out.txt
+expect_error "crlf, bad third line" 2 "crlf.txt:3: '--' is not a number" -- frames --input crlf.txt --output out.txt
+expect_error "empty file" 2 "empty.txt: empty file, no vectors" -- frames --input empty.txt --output out.txt
+expect_error "only comments" 2 "comments.txt:3: no vectors, only comments and blank lines" -- frames --input comments.txt --output out.txt
+expect_error "only blank lines" 2 "blank.txt:3: no vectors" -- frames --input blank.txt --output out.txt
 expect_error "binary" 2 "binary.bin:2: binary data" -- frames --input binary.bin --output out.txt
-expect_error "missing file" 2 "nope.txt: cannot open" -- frames --input nope.txt --output out.txt
+expect_error "nul in a line" 2 "nul.txt:2: binary data" -- frames --input nul.txt --output out.txt
+expect_error "long line" 2 "long.txt:2: line longer than 4096 bytes" -- frames --input long.txt --output out.txt
+expect_error "long comment" 2 "longcomment.txt:2: line longer than 4096 bytes" -- frames --input longcomment.txt --output out.txt
+expect_error "last line without newline" 2 "noeol.txt:3: expected three numbers, found 2" -- frames --input noeol.txt --output out.txt
+expect_error "missing file" 2 "nope.txt: cannot open for reading (No such file or directory)" -- frames --input nope.txt --output out.txt
+expect_error "empty file name" 2 "'': empty file name" -- frames --input '' --output out.txt
 expect_error "directory" 2 "is a directory" -- frames --input "$work" --output out.txt
-expect_error "unknown method" 2 "unknown method 'fast'" -- frames --method fast --input "$data/good.txt" --output out.txt
-expect_error "unwritable output" 2 "cannot write output" -- frames --input "$data/good.txt" --output /nonexistent/dir/out.txt
-expect_error "bad flag" 2 "--bogus" -- frames --bogus --input "$data/good.txt" --output out.txt
-expect_error "no subcommand" 2 "subcommand" --
-expect_error "bad count" 2 "--count" -- check --count 0
-expect_error "missing device" 3 "no Vulkan device 7" -- check --device 7 --count 10
-expect_error "unknown device name" 3 "no Vulkan device matches 'geforce-9999'" -- check --device geforce-9999 --count 10
+expect_error "file name with a newline" 2 'no\\nsuch.txt: cannot open' -- frames --input $'no\nsuch.txt' --output out.txt
+# A bad line after the first chunk (2^20 vectors) was computed and written:
+# still one line, exit 2 and no output, not a partial file.
+{ yes '0.6 0.8 0' | head -n 1100000; echo '1 2'; } >late.txt
+expect_error "bad line after the first chunk" 2 "late.txt:1100001: expected three numbers, found 2" -- frames --input late.txt --output out.txt
+# Streams: a 300 MB line through a pipe fails after 4 KiB, in bounded memory.
+feed="head -c 300000000 /dev/zero | tr '\\0' ' '"
+expect_error "300 MB line on a pipe" 2 "/dev/stdin:1: line longer than 4096 bytes" -- frames --input /dev/stdin --output out.txt
+feed=""
+rm -f late.txt
 
-# Empty and comment-only files are valid: no vectors, an empty output.
-for f in empty.txt comments.txt; do
-    if "$onb" frames --input "$f" --output out.txt 2>/dev/null && [ -f out.txt ] && [ ! -s out.txt ]; then ok; else bad "$f"; fi
+class=output
+expect_error "output in a missing directory" 2 "cannot write output" -- frames --input "$data/good.txt" --output /nonexistent/dir/out.txt
+expect_error "output under a file" 2 "good.txt/out.txt: cannot write output (Not a directory)" -- frames --input "$data/good.txt" --output "$data/good.txt/out.txt"
+expect_error "output is a directory" 2 "is a directory, cannot write output there" -- frames --input "$data/good.txt" --output "$work"
+expect_error "output on a read-only file system" 2 "/proc/onb-out.txt: cannot write output" -- frames --input "$data/good.txt" --output /proc/onb-out.txt
+expect_error "empty output name" 2 "cannot write output" -- frames --input "$data/good.txt" --output ''
+
+class=flag
+expect_error "unknown method" 2 "--method: unknown method 'fast'" -- frames --method fast --input "$data/good.txt" --output out.txt
+expect_error "empty method" 2 "--method: unknown method ''" -- frames --method '' --input "$data/good.txt" --output out.txt
+expect_error "bad flag" 2 "--bogus" -- frames --bogus --input "$data/good.txt" --output out.txt
+expect_error "missing --input" 2 "--input is required" -- frames --output out.txt
+expect_error "missing --output" 2 "--output is required" -- frames --input "$data/good.txt"
+expect_error "--input twice" 2 "--input" -- frames --input "$data/good.txt" --input "$data/good.txt" --output out.txt
+expect_error "stray argument" 2 "not expected: extra" -- check extra
+expect_error "no subcommand" 2 "subcommand" --
+expect_error "unknown subcommand" 2 "subcommand" -- bogus
+expect_error "count 0" 2 "--count" -- check --count 0
+expect_error "count -1" 2 "--count" -- check --count -1
+expect_error "count 1e3" 2 "--count" -- check --count 1e3
+expect_error "count abc" 2 "--count" -- check --count abc
+expect_error "count 2^30 + 1" 2 "--count" -- check --count 1073741825
+expect_error "count beyond 64 bits" 2 "--count" -- check --count 99999999999999999999999
+expect_error "count without value" 2 "--count" -- check --count
+expect_error "seed -1" 2 "--seed" -- check --seed -1 --count 10
+expect_error "seed 2^32" 2 "--seed" -- check --seed 4294967296 --count 10
+expect_error "seed abc" 2 "--seed" -- check --seed abc --count 10
+expect_error "value with control characters" 2 'seed = a\\nb\\x01' -- check --seed $'a\nb\x01' --count 10
+
+class=device
+expect_error "missing device" 3 "no Vulkan device 7" -- check --device 7 --count 10
+expect_error "device index beyond 32 bits" 3 "no Vulkan device 99999999999" -- check --device 99999999999 --count 10
+expect_error "unknown device name" 3 "no Vulkan device matches 'geforce-9999'" -- check --device geforce-9999 --count 10
+expect_error "unknown device for frames" 3 "no Vulkan device matches 'nope'" -- frames --device nope --input "$data/good.txt" --output out.txt
+for sub in devices "check --count 10" "frames --input $data/good.txt --output out.txt"; do
+    # shellcheck disable=SC2086 # $sub is words on purpose
+    VK_DRIVER_FILES=/nonexistent.json expect_error "no driver: $sub" 3 "no Vulkan driver" -- $sub
 done
+if [ -n "$stub_loader" ]; then
+    # A libvulkan without vkGetInstanceProcAddr first on the library path.
+    LD_LIBRARY_PATH=$stub_loader expect_error "stub loader" 3 "no Vulkan loader" -- devices
+fi
+
+# Memory stays bounded whatever the input's size: 3 million vectors through
+# a pipe peak no higher than 1.5 million (both hold one 2^20 chunk at a time;
+# reading it whole would add >= 1.5e6 * 36 bytes of host arrays alone).
+class=stream
+feed="yes '0.6 0.8 0' | head -n 1500000"
+small=$(peak_kib frames --input /dev/stdin --output out.txt)
+feed="yes '0.6 0.8 0' | head -n 3000000"
+large=$(peak_kib frames --input /dev/stdin --output out.txt)
+lines=$(wc -l <out.txt)
+if [ "$lines" -eq 3000000 ] && [ $((large - small)) -lt 16384 ]; then ok; else bad "stream: $lines lines, peak $small KiB at 1.5M, $large KiB at 3M"; fi
+echo "cli: peak RSS $small KiB for 1.5M vectors, $large KiB for 3M"
+feed="head -c 300000000 /dev/zero | tr '\\0' ' '"
+giant=$(peak_kib frames --input /dev/stdin --output out.txt)
+feed="cat $data/good.txt"
+base=$(peak_kib frames --input /dev/stdin --output out.txt)
+if [ $((giant - base)) -lt 8192 ]; then ok; else bad "300 MB line: peak $giant KiB against $base KiB for good.txt"; fi
+echo "cli: peak RSS $base KiB for good.txt, $giant KiB for a 300 MB line"
+feed=""
+rm -f out.txt
+
+class=good
+# Good files in other shapes: CRLF, no final newline, comments.
+printf '1 0 0\r\n0 1 0\r\n' >crlf-good.txt
+if "$onb" frames --input crlf-good.txt --output out.txt 2>/dev/null && [ "$(wc -l <out.txt)" -eq 2 ]; then ok; else bad "crlf good"; fi
+printf '0 0 1\n# c\n1 0 0' >noeol-good.txt
+if "$onb" frames --input noeol-good.txt --output out.txt 2>/dev/null && [ "$(wc -l <out.txt)" -eq 2 ]; then ok; else bad "no final newline"; fi
 
 # --help succeeds and names the subcommands.
 if "$onb" --help | grep -q "check" && "$onb" frames --help | grep -q -- "--method"; then ok; else bad "--help"; fi
@@ -83,5 +190,8 @@ if "$onb" --help | grep -q "check" && "$onb" frames --help | grep -q -- "--metho
 if "$onb" devices | grep -q "llvmpipe"; then ok; else bad "devices"; fi
 if "$onb" check --count 5000 >check.txt 2>&1 && grep -q "llvmpipe" check.txt && grep -q "all .* agree" check.txt; then ok; else bad "check: $(tail -3 check.txt)"; fi
 
+summary=""
+for c in good file flag output device stream other; do [ -n "${tried[$c]:-}" ] && summary+=" $c=${tried[$c]}"; done
+echo "cli: inputs by class:$summary"
 echo "cli: $passed passed, $failed failed"
 [ "$failed" -eq 0 ]
