@@ -120,26 +120,31 @@ std::string quoted(const char* first, const char* last)
 }
 
 // One number from [first, last); throws on anything that is not a float.
-float parse_float(const char* first, const char* last, const std::string& where)
+template <class Where>
+float parse_float(const char* first, const char* last, const Where& where)
 {
     const char* p = first;
     if (p != last && *p == '+') ++p; // from_chars takes no leading '+'
     float f = 0;
     auto [end, ec] = std::from_chars(p, last, f);
-    if (ec == std::errc::result_out_of_range) {
+    // A token that is a number only in part is "not a number", even when the
+    // part overflows ("1e99x").
+    if (ec == std::errc::result_out_of_range && end == last) {
         // Underflow is rounding (to a denormal or zero); overflow is an error.
         double d = 0;
         auto [dend, dec] = std::from_chars(p, last, d);
         if (dec == std::errc() && dend == last && std::abs(d) <= double(std::numeric_limits<float>::max()))
             return float(d);
-        throw InputError(where + ": number " + quoted(first, last) + " does not fit in float32");
+        throw InputError(where() + ": number " + quoted(first, last) + " does not fit in float32");
     }
-    if (ec != std::errc() || end != last) throw InputError(where + ": " + quoted(first, last) + " is not a number");
+    if (ec != std::errc() || end != last) throw InputError(where() + ": " + quoted(first, last) + " is not a number");
     return f;
 }
-} // namespace
 
-bool parse_vector_line(const std::string& line, const std::string& where, glm::vec3& out)
+// `where` makes the "FILE:LINE" string only when there is an error to report:
+// the reader calls this for every line of files of any size.
+template <class Where>
+bool parse_line(const std::string& line, const Where& where, glm::vec3& out)
 {
     const char* p = line.data();
     const char* end = p + line.size();
@@ -151,12 +156,18 @@ bool parse_vector_line(const std::string& line, const std::string& where, glm::v
         if (p == end) break;
         const char* start = p;
         while (p != end && !is_space(*p)) ++p;
-        if (count == 3) throw InputError(where + ": more than three numbers");
+        if (count == 3) throw InputError(where() + ": more than three numbers");
         out[count++] = parse_float(start, p, where);
     }
     if (count == 0) return false;
-    if (count != 3) throw InputError(where + ": expected three numbers, found " + std::to_string(count));
+    if (count != 3) throw InputError(where() + ": expected three numbers, found " + std::to_string(count));
     return true;
+}
+} // namespace
+
+bool parse_vector_line(const std::string& line, const std::string& where, glm::vec3& out)
+{
+    return parse_line(line, [&] { return where; }, out);
 }
 
 namespace {
@@ -231,7 +242,7 @@ bool VectorReader::next(Normals& out, std::size_t max_count)
     while (out.size() < max_count && read_line()) {
         if (line_buf_.find('\0') != std::string::npos) throw InputError(where() + ": binary data, not text");
         glm::vec3 v;
-        if (parse_vector_line(line_buf_, where(), v)) out.push_back(v);
+        if (parse_line(line_buf_, [this] { return where(); }, v)) out.push_back(v);
     }
     vectors_ += out.size();
     if (out.empty() && vectors_ == 0 && max_count > 0) {

@@ -1,10 +1,14 @@
 // The test-vector sets and the text format.
 #include <gtest/gtest.h>
 
+#include <sys/resource.h>
+#include <unistd.h>
+
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <thread>
 
 #include <glm/geometric.hpp>
 
@@ -108,6 +112,22 @@ TEST_F(Parse, RejectsWhatIsNotThreeFloats)
     EXPECT_EQ(error("1e999 0 0"), "f:1: number '1e999' does not fit in float32");
     EXPECT_EQ(error("0 -3.5e38 0"), "f:1: number '-3.5e38' does not fit in float32");
     EXPECT_EQ(error("1,2,3"), "f:1: '1,2,3' is not a number");
+    EXPECT_EQ(error("0x1p3 0 0"), "f:1: '0x1p3' is not a number");
+    EXPECT_EQ(error("++1 0 0"), "f:1: '++1' is not a number");
+    EXPECT_EQ(error("1 2 3 # 4"), "");
+    EXPECT_EQ(error("1 2 #3"), "f:1: expected three numbers, found 2");
+    // A long token is cut in the message, so the error stays a short line.
+    EXPECT_EQ(error(std::string(100, '7') + "x 0 0"), "f:1: '" + std::string(32, '7') + "...' is not a number");
+}
+
+TEST_F(Parse, UnderflowRoundsOverflowFails)
+{
+    EXPECT_TRUE(parse("1e-50 -1e-50 3.4028234e38"));
+    EXPECT_EQ(v.x, 0.0f);
+    EXPECT_TRUE(std::signbit(v.y));
+    EXPECT_EQ(v.z, 3.4028234e38f);
+    EXPECT_EQ(error("0 0 1e39"), "f:1: number '1e39' does not fit in float32");
+    EXPECT_EQ(error("0 0 1e39x"), "f:1: '1e39x' is not a number");
 }
 
 TEST(Reader, NamesFileAndLine)
@@ -130,6 +150,127 @@ TEST(Reader, NamesFileAndLine)
     std::filesystem::remove(path);
     EXPECT_THROW(VectorReader("/nonexistent/onb.txt"), InputError);
     EXPECT_THROW(VectorReader(std::filesystem::temp_directory_path().string()), InputError);
+}
+
+// A temporary file, removed at the end of the test.
+struct TempFile {
+    std::filesystem::path path;
+    explicit TempFile(const std::string& contents)
+        : path(std::filesystem::temp_directory_path() / ("onb_test_" + std::to_string(::getpid()) + ".txt"))
+    {
+        std::ofstream(path, std::ios::binary) << contents;
+    }
+    ~TempFile() { std::filesystem::remove(path); }
+    std::string name() const { return path.string(); }
+};
+
+std::string reader_error(const std::string& contents, std::size_t chunk = 1000)
+{
+    TempFile f(contents);
+    try {
+        VectorReader r(f.name());
+        Normals n;
+        while (r.next(n, chunk)) {
+        }
+    } catch (const InputError& e) {
+        const std::string what = e.what();
+        return what.substr(f.name().size()); // ":LINE: ..." without the temporary name
+    }
+    return "";
+}
+
+TEST(Reader, FilesWithoutVectorsAreErrors)
+{
+    EXPECT_EQ(reader_error(""), ": empty file, no vectors");
+    EXPECT_EQ(reader_error("# a\n\n  # b\n"), ":3: no vectors, only comments and blank lines");
+    EXPECT_EQ(reader_error("\n"), ":1: no vectors, only comments and blank lines");
+    EXPECT_EQ(reader_error("1 0 0"), ""); // no final newline is fine
+}
+
+TEST(Reader, LinesAreCappedAt4KiB)
+{
+    const std::size_t cap = VectorReader::max_line_bytes;
+    const std::string pad(cap - 5, ' ');
+    EXPECT_EQ(reader_error("1 0 0" + pad + "\n"), "");                  // exactly the cap
+    EXPECT_EQ(reader_error("1 0 0" + pad + " \n"), ":1: line longer than 4096 bytes");
+    EXPECT_EQ(reader_error("0 0 1\n#" + std::string(cap, 'c')), ":2: line longer than 4096 bytes");
+    // Lines across the 64 KiB read buffer's edges are whole: 20 000 lines of
+    // varied length, every vector read back.
+    std::string many;
+    for (int i = 0; i < 20000; ++i) many += std::to_string(i) + std::string(std::size_t(i % 7), ' ') + " 0 1\n";
+    TempFile f(many);
+    VectorReader r(f.name());
+    Normals n, all;
+    while (r.next(n, 333)) all.insert(all.end(), n.begin(), n.end());
+    ASSERT_EQ(all.size(), 20000u);
+    for (int i = 0; i < 20000; ++i) ASSERT_EQ(all[std::size_t(i)], glm::vec3(float(i), 0, 1)) << i;
+    EXPECT_EQ(r.lines_read(), 20000u);
+    EXPECT_EQ(r.vectors_read(), 20000u);
+}
+
+TEST(Reader, ErrorsNameEveryKindOfLine)
+{
+    EXPECT_EQ(reader_error("1 0 0\r\n0 1 0\r\n1 2\r\n"), ":3: expected three numbers, found 2");
+    EXPECT_EQ(reader_error(std::string("1 0 0\n0 1 \0\n", 12), 1), ":2: binary data, not text");
+    EXPECT_EQ(reader_error("1 0 0\n\n\n1 1 1 1\n", 1), ":4: more than three numbers");
+    EXPECT_THROW(VectorReader(""), InputError);
+}
+
+// Peak resident set of this process, in KiB (Linux reports ru_maxrss in KiB).
+long peak_rss_kib()
+{
+    rusage u{};
+    getrusage(RUSAGE_SELF, &u);
+    return u.ru_maxrss;
+}
+
+// Memory stays bounded whatever the input's size: 256 MiB through a pipe
+// (4 KiB comment lines and a vector after each, then 2 million short vector
+// lines), read in chunks of 2^16, raise the peak RSS by far less than the
+// input. Reading it whole would need 256 MiB.
+TEST(Reader, StreamsAPipeInBoundedMemory)
+{
+    int fds[2];
+    ASSERT_EQ(::pipe(fds), 0);
+    constexpr std::size_t comment_lines = 60000, short_lines = 2000000;
+    std::thread writer([fd = fds[1]] {
+        std::string block = "#" + std::string(4094, 'c') + "\n0.6 0.8 0\n";
+        auto put = [fd](const std::string& s) {
+            for (std::size_t done = 0; done < s.size();) {
+                const auto n = ::write(fd, s.data() + done, s.size() - done);
+                if (n <= 0) return false;
+                done += std::size_t(n);
+            }
+            return true;
+        };
+        bool open = true;
+        for (std::size_t i = 0; open && i < comment_lines; ++i) open = put(block);
+        std::string lines;
+        for (std::size_t i = 0; open && i < short_lines; ++i) {
+            lines += "0 0 1\n";
+            if (lines.size() > 60000) open = put(lines), lines.clear();
+        }
+        if (open) put(lines);
+        ::close(fd);
+    });
+    std::FILE* in = ::fdopen(fds[0], "rb");
+    ASSERT_NE(in, nullptr);
+    const long before = peak_rss_kib();
+    std::size_t vectors = 0;
+    {
+        VectorReader r(in, "pipe");
+        Normals chunk;
+        while (r.next(chunk, 1 << 16)) vectors += chunk.size();
+        EXPECT_EQ(r.lines_read(), 2 * comment_lines + short_lines);
+    }
+    const long after = peak_rss_kib();
+    std::fclose(in);
+    writer.join();
+    EXPECT_EQ(vectors, comment_lines + short_lines);
+    // 245 MiB + 12 MiB went through; the reader holds 64 KiB + 4 KiB + a chunk of 768 KiB.
+    EXPECT_LT(after - before, 8 * 1024) << "peak RSS grew from " << before << " to " << after << " KiB";
+    std::printf("streamed %zu vectors in %.0f MiB: peak RSS %ld -> %ld KiB\n", vectors,
+                double(comment_lines * 4106 + short_lines * 6) / (1 << 20), before, after);
 }
 
 TEST(Format, NineDigitsRoundTrip)
