@@ -27,10 +27,10 @@ Frames FrameRunner::compute(Method method, const Normals& normals)
     const auto& info = device_.info();
     // Elements per buffer: bounded by the storage-buffer range and allocation
     // size of the output (the larger buffer), and by the caller's limit.
-    const std::size_t frame_bytes = 6 * sizeof(float);
-    std::size_t chunk = std::min<std::uint64_t>(info.max_storage_buffer_range, info.max_allocation_size) /
-                            frame_bytes -
-                        2 * guard_words;
+    // The output holds 6 words a frame plus 2 * guard_words words of guard.
+    const std::uint64_t max_words =
+        std::min<std::uint64_t>(info.max_storage_buffer_range, info.max_allocation_size) / sizeof(float);
+    std::size_t chunk = max_words > 2 * guard_words ? std::size_t((max_words - 2 * guard_words) / 6) : 1;
     if (limits_.max_chunk) chunk = std::min(chunk, limits_.max_chunk);
     chunk = std::max<std::size_t>(chunk, 1);
     std::size_t done = 0;
@@ -79,10 +79,13 @@ void FrameRunner::compute_chunk(Method method, const glm::vec3* normals, std::si
     frames->read(host.data(), out_words * 4);
 
     auto where = [&](std::size_t word) { return std::to_string(word); };
+    // Guard words are counted from the output's edge (0 is the adjacent one)
+    // and the side is named, so a report says which way the write strayed.
     for (std::size_t w = 0; w < guard_words; ++w)
-        if (host[w] != poison_word || host[out_words - 1 - w] != poison_word)
-            throw gpu::Error("device wrote outside its output range (guard word " + where(w) + " changed) on '" +
-                             device_.info().name + "'");
+        for (const bool after : {false, true})
+            if (host[after ? out_words - guard_words + w : guard_words - 1 - w] != poison_word)
+                throw gpu::Error("device wrote outside its output range (guard word " + where(w) +
+                                 (after ? " after" : " before") + " it changed) on '" + device_.info().name + "'");
     for (std::size_t w = guard_words; w < out_words - guard_words; ++w)
         if (host[w] == poison_word)
             throw gpu::Error("device left output element " + where((w - guard_words) / 6) + " of " +
