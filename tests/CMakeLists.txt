@@ -4,16 +4,36 @@ include(GoogleTest)
 add_executable(onb_tests
   test_reference.cpp
   test_vectors.cpp
-  test_device.cpp)
+  test_device.cpp
+  test_faults.cpp)
 target_link_libraries(onb_tests PRIVATE onb_core GTest::gtest_main)
 # Device tests run on lavapipe with the validation layer on.
 gtest_discover_tests(onb_tests
   DISCOVERY_TIMEOUT 60
   PROPERTIES ENVIRONMENT "ONB_TEST_VALIDATION=1")
 
+# --- Reliability (issue 6): fault injection, poisoned driver memory, a stub
+# loader, fuzzing.
+# A kernel with injectable faults (test_faults.cpp), read at run time.
+onb_compile_shader(${CMAKE_CURRENT_SOURCE_DIR}/faulty_frames.comp faulty_spv)
+add_custom_target(onb_test_shaders DEPENDS ${faulty_spv})
+add_dependencies(onb_tests onb_test_shaders)
+target_compile_definitions(onb_tests PRIVATE ONB_TEST_SPIRV="${faulty_spv}")
+# The device tests again with lavapipe poisoning every allocation, so a read
+# of memory nobody wrote shows up as garbage rather than as lucky zeros.
+gtest_discover_tests(onb_tests
+  TEST_PREFIX "poison:"
+  TEST_FILTER "Device*:Methods/DeviceMethod*:Faults*:Kernel/FaultyKernel*"
+  DISCOVERY_TIMEOUT 60
+  PROPERTIES ENVIRONMENT "ONB_TEST_VALIDATION=1;LVP_POISON_MEMORY=1")
+# libvulkan.so without entry points, for cli_test.sh's broken-loader case.
+add_library(onb_vulkan_stub SHARED vulkan_stub.cpp)
+set_target_properties(onb_vulkan_stub PROPERTIES OUTPUT_NAME vulkan LIBRARY_OUTPUT_DIRECTORY
+                      ${CMAKE_CURRENT_BINARY_DIR}/stub_loader)
+
 # The command line as a user runs it.
 add_test(NAME cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_FILE:onb_cli>
-                  ${CMAKE_CURRENT_SOURCE_DIR}/data)
+                  ${CMAKE_CURRENT_SOURCE_DIR}/data $<TARGET_FILE_DIR:onb_vulkan_stub>)
 # Every module the build made passes spirv-val (the build runs it too; this
 # makes it visible as a test).
 add_test(NAME spirv_val COMMAND ${CMAKE_COMMAND} -DSPIRV_VAL=${SPIRV_VAL} -DDIR=${ONB_SPIRV_DIR}
