@@ -38,3 +38,9 @@ add_test(NAME cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_
 # makes it visible as a test).
 add_test(NAME spirv_val COMMAND ${CMAKE_COMMAND} -DSPIRV_VAL=${SPIRV_VAL} -DDIR=${ONB_SPIRV_DIR}
                         -DENV=${ONB_SPIRV_ENV} -P ${CMAKE_CURRENT_SOURCE_DIR}/spirv_val.cmake)
+
+# libFuzzer targets: clang only, in their own build (the `fuzz` preset).
+option(ONB_FUZZ "Build the libFuzzer targets in tests/fuzz (clang only)" OFF)
+if(ONB_FUZZ)
+  add_subdirectory(fuzz)
+endif()

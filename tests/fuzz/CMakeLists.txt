@@ -1,0 +1,32 @@
+# libFuzzer targets (ONB_FUZZ=ON, clang only; the `fuzz` preset): the
+# vector-file parser and the flag parser, with ASan and UBSan. The preset
+# instruments all our code (-fsanitize=fuzzer-no-link); only these link the
+# fuzzer's main. run_fuzz.sh runs them for a bounded time.
+if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  message(FATAL_ERROR "ONB_FUZZ needs clang++ (libFuzzer); use `cmake --preset fuzz`")
+endif()
+
+set(onb_fuzz_link -fsanitize=fuzzer,address,undefined)
+
+add_executable(fuzz_vectors fuzz_vectors.cpp)
+target_link_libraries(fuzz_vectors PRIVATE onb_core)
+target_link_options(fuzz_vectors PRIVATE ${onb_fuzz_link})
+
+# The command line without main(): every source of onb_cli except main.cpp,
+# so subcommands added to onb_cli are fuzzed too.
+get_target_property(onb_cli_sources onb_cli SOURCES)
+set(fuzz_cli_sources)
+foreach(s IN LISTS onb_cli_sources)
+  if(NOT s MATCHES "main\\.cpp$")
+    if(NOT IS_ABSOLUTE ${s})
+      set(s ${PROJECT_SOURCE_DIR}/${s})
+    endif()
+    list(APPEND fuzz_cli_sources ${s})
+  endif()
+endforeach()
+add_executable(fuzz_cli fuzz_cli.cpp ${fuzz_cli_sources})
+target_link_libraries(fuzz_cli PRIVATE onb_core CLI11::CLI11)
+target_compile_definitions(fuzz_cli PRIVATE ONB_VERSION="${PROJECT_VERSION}")
+target_link_options(fuzz_cli PRIVATE ${onb_fuzz_link})
+
+add_custom_target(onb_fuzz DEPENDS fuzz_vectors fuzz_cli)

@@ -1,0 +1,48 @@
+#!/usr/bin/env bash
+# A bounded libFuzzer run of every fuzz target: starts from the seed corpus in
+# tests/fuzz/corpus/<target>/ (copied, so the tree is not changed), runs each
+# target for SECONDS, fails on any crash, leak, timeout or sanitizer report, and
+# prints the executions and time of each. Crash inputs are kept in
+# <build>/fuzz-artifacts/ to reproduce with `<build>/tests/fuzz/fuzz_X FILE`.
+# Usage: run_fuzz.sh <fuzz build dir> [SECONDS per target, default 30]
+set -euo pipefail
+build=$(cd "$1" && pwd)
+seconds=${2:-30}
+here=$(cd "$(dirname "$0")" && pwd)
+artifacts=$build/fuzz-artifacts
+mkdir -p "$artifacts"
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+
+status=0
+for target in vectors cli; do
+    bin=$build/tests/fuzz/fuzz_$target
+    corpus=$work/$target
+    mkdir -p "$corpus"
+    cp "$here/corpus/$target/"* "$corpus/"
+    seeds=$(find "$corpus" -type f | wc -l)
+    dict=()
+    [ -f "$here/$target.dict" ] && dict=(-dict="$here/$target.dict")
+    log=$work/$target.log
+    start=$(date +%s.%N)
+    # One process, bounded time and memory; leaks are checked (ASan's default).
+    if "$bin" "$corpus" "${dict[@]}" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
+        -max_len=8192 -print_final_stats=1 -artifact_prefix="$artifacts/$target-" >"$log" 2>&1; then
+        rc=0
+    else
+        rc=$?
+    fi
+    end=$(date +%s.%N)
+    execs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log" | tail -1)
+    rss=$(sed -n 's/^stat::peak_rss_mb: *//p' "$log" | tail -1)
+    cov=$( (grep -o 'cov: [0-9]*' "$log" || true) | tail -1 | cut -d' ' -f2)
+    units=$(find "$corpus" -type f | wc -l)
+    printf 'fuzz_%s: %s executions in %.1f s, coverage %s edges, corpus %s seeds -> %s inputs, peak RSS %s MB, exit %s\n' \
+        "$target" "${execs:-?}" "$(awk -v a="$start" -v b="$end" 'BEGIN { print b - a }')" "${cov:-?}" "$seeds" "$units" "${rss:-?}" "$rc"
+    if [ "$rc" -ne 0 ] || grep -qE 'ERROR: (AddressSanitizer|LeakSanitizer|libFuzzer)|runtime error:' "$log"; then
+        echo "fuzz_$target FAILED; last lines of its log:"
+        tail -40 "$log"
+        status=1
+    fi
+done
+exit $status
