@@ -7,6 +7,21 @@ add_executable(onb_tests
   test_device.cpp
   test_faults.cpp)
 target_link_libraries(onb_tests PRIVATE onb_core GTest::gtest_main)
+# Sanitizer builds (the asan preset; issue 6): the gtest processes run under `env` with
+# every library the Vulkan loader opens kept mapped (no_dlclose.cpp, preloaded
+# after the ASan runtime, which must come first) and LeakSanitizer reading
+# tests/lsan.supp. (gtest_discover_tests takes its executor from
+# CROSSCOMPILING_EMULATOR, read when it is called: set it first.)
+if(CMAKE_CXX_FLAGS MATCHES "-fsanitize=[^ ]*address")
+  add_library(onb_no_dlclose SHARED no_dlclose.cpp)
+  target_compile_options(onb_no_dlclose PRIVATE -fno-sanitize=all)
+  set_target_properties(onb_no_dlclose PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  add_dependencies(onb_tests onb_no_dlclose)
+  execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libasan.so
+                  OUTPUT_VARIABLE onb_asan_runtime OUTPUT_STRIP_TRAILING_WHITESPACE)
+  set_target_properties(onb_tests PROPERTIES CROSSCOMPILING_EMULATOR
+    "env;LD_PRELOAD=${onb_asan_runtime} ${CMAKE_CURRENT_BINARY_DIR}/libonb_no_dlclose.so;LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp:print_suppressions=1")
+endif()
 # Device tests run on lavapipe with the validation layer on.
 gtest_discover_tests(onb_tests
   DISCOVERY_TIMEOUT 60
@@ -21,11 +36,12 @@ add_dependencies(onb_tests onb_test_shaders)
 target_compile_definitions(onb_tests PRIVATE ONB_TEST_SPIRV="${faulty_spv}")
 # The device tests again with lavapipe poisoning every allocation, so a read
 # of memory nobody wrote shows up as garbage rather than as lucky zeros.
+# (One variable per property: gtest_discover_tests splits lists.)
 gtest_discover_tests(onb_tests
   TEST_PREFIX "poison:"
   TEST_FILTER "Device*:Methods/DeviceMethod*:Faults*:Kernel/FaultyKernel*"
   DISCOVERY_TIMEOUT 60
-  PROPERTIES ENVIRONMENT "ONB_TEST_VALIDATION=1;LVP_POISON_MEMORY=1")
+  PROPERTIES ENVIRONMENT "ONB_TEST_VALIDATION=1" ENVIRONMENT_MODIFICATION "LVP_POISON_MEMORY=set:1")
 # libvulkan.so without entry points, for cli_test.sh's broken-loader case.
 add_library(onb_vulkan_stub SHARED vulkan_stub.cpp)
 set_target_properties(onb_vulkan_stub PROPERTIES OUTPUT_NAME vulkan LIBRARY_OUTPUT_DIRECTORY

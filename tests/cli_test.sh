@@ -43,8 +43,11 @@ expect_error() {
 }
 
 # Peak resident memory of one onb run, in KiB (GNU time), with $feed on stdin.
+# Under ASan its quarantine holds freed memory (256 MB by default) and would
+# count as growth: these runs go without it.
 peak_kib() {
-    bash -c "$feed" | /usr/bin/time -f %M -o rss.txt "$onb" "$@" >/dev/null 2>&1
+    bash -c "$feed" | ASAN_OPTIONS=${ASAN_OPTIONS:+$ASAN_OPTIONS:}quarantine_size_mb=0 \
+        /usr/bin/time -f %M -o rss.txt "$onb" "$@" >/dev/null 2>&1
     tail -1 rss.txt
 }
 
@@ -156,17 +159,18 @@ if [ -n "$stub_loader" ]; then
     LD_LIBRARY_PATH=$stub_loader expect_error "stub loader" 3 "no Vulkan loader" -- devices
 fi
 
-# Memory stays bounded whatever the input's size: 3 million vectors through
-# a pipe peak no higher than 1.5 million (both hold one 2^20 chunk at a time;
-# reading it whole would add >= 1.5e6 * 36 bytes of host arrays alone).
+# Memory stays bounded whatever the input's size: 2.2 million vectors (3
+# chunks of 2^20) through a pipe peak no higher than 1.1 million (2 chunks);
+# reading the input whole would add 1.1e6 * 36 bytes = 38 MiB of host arrays
+# alone, more than the 16 MiB allowed.
 class=stream
-feed="yes '0.6 0.8 0' | head -n 1500000"
+feed="yes '0.6 0.8 0' | head -n 1100000"
 small=$(peak_kib frames --input /dev/stdin --output out.txt)
-feed="yes '0.6 0.8 0' | head -n 3000000"
+feed="yes '0.6 0.8 0' | head -n 2200000"
 large=$(peak_kib frames --input /dev/stdin --output out.txt)
 lines=$(wc -l <out.txt)
-if [ "$lines" -eq 3000000 ] && [ $((large - small)) -lt 16384 ]; then ok; else bad "stream: $lines lines, peak $small KiB at 1.5M, $large KiB at 3M"; fi
-echo "cli: peak RSS $small KiB for 1.5M vectors, $large KiB for 3M"
+if [ "$lines" -eq 2200000 ] && [ $((large - small)) -lt 16384 ]; then ok; else bad "stream: $lines lines, peak $small KiB at 1.1M, $large KiB at 2.2M"; fi
+echo "cli: peak RSS $small KiB for 1.1M vectors, $large KiB for 2.2M"
 feed="head -c 300000000 /dev/zero | tr '\\0' ' '"
 giant=$(peak_kib frames --input /dev/stdin --output out.txt)
 feed="cat $data/good.txt"

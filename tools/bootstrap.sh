@@ -16,7 +16,7 @@ packages=(
     mesa-vulkan-drivers libvulkan-dev vulkan-validationlayers
     libglm-dev googletest libgtest-dev libbenchmark-dev
     libcli11-dev nlohmann-json3-dev libfmt-dev
-    python3 python3-matplotlib
+    python3 python3-matplotlib time
 )
 missing=()
 for p in "${packages[@]}"; do
@@ -37,7 +37,25 @@ if [ "$mode" = check ]; then
 fi
 
 # The whole suite: a -Werror build with its tests (ctest), then the same
-# tests under AddressSanitizer and UndefinedBehaviorSanitizer.
+# tests under AddressSanitizer and UndefinedBehaviorSanitizer, then a bounded
+# libFuzzer run of the vector-file and flag parsers (clang, its own build).
+# Each stage prints how long it took.
+stage() { echo "bootstrap: $1 took $((SECONDS - $2)) s"; }
+t=$SECONDS
 cmake --preset ci
 cmake --build --preset ci
 ctest --preset ci
+stage "ci build + tests" $t
+
+t=$SECONDS
+cmake --preset asan
+cmake --build --preset asan
+ctest --preset asan
+stage "asan build + tests" $t
+
+t=$SECONDS
+cmake --preset fuzz
+cmake --build --preset fuzz
+tests/fuzz/run_fuzz.sh build-fuzz 30
+stage "fuzz build + 2 x 30 s run" $t
+echo "bootstrap: test mode took $SECONDS s in all"
