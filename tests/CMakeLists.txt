@@ -17,10 +17,16 @@ if(CMAKE_CXX_FLAGS MATCHES "-fsanitize=[^ ]*address")
   target_compile_options(onb_no_dlclose PRIVATE -fno-sanitize=all)
   set_target_properties(onb_no_dlclose PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
   add_dependencies(onb_tests onb_no_dlclose)
-  execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libasan.so
-                  OUTPUT_VARIABLE onb_asan_runtime OUTPUT_STRIP_TRAILING_WHITESPACE)
+  # gcc links the ASan runtime as a shared library, which must be preloaded
+  # first; clang links it into the executable.
+  set(onb_preload ${CMAKE_CURRENT_BINARY_DIR}/libonb_no_dlclose.so)
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libasan.so
+                    OUTPUT_VARIABLE onb_asan_runtime OUTPUT_STRIP_TRAILING_WHITESPACE)
+    set(onb_preload "${onb_asan_runtime} ${onb_preload}")
+  endif()
   set_target_properties(onb_tests PROPERTIES CROSSCOMPILING_EMULATOR
-    "env;LD_PRELOAD=${onb_asan_runtime} ${CMAKE_CURRENT_BINARY_DIR}/libonb_no_dlclose.so;LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp:print_suppressions=1")
+    "env;LD_PRELOAD=${onb_preload};LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp:print_suppressions=1")
 endif()
 # Device tests run on lavapipe with the validation layer on.
 gtest_discover_tests(onb_tests
