@@ -6,16 +6,60 @@ add_executable(onb_tests
   test_vectors.cpp
   test_device.cpp
   test_accuracy.cpp
-  test_tolerance.cpp)
+  test_tolerance.cpp
+  test_faults.cpp)
 target_link_libraries(onb_tests PRIVATE onb_core GTest::gtest_main)
+# Sanitizer builds (the asan preset; issue 6): the gtest processes run under `env` with
+# every library the Vulkan loader opens kept mapped (no_dlclose.cpp, preloaded
+# after the ASan runtime, which must come first) and LeakSanitizer reading
+# tests/lsan.supp. (gtest_discover_tests takes its executor from
+# CROSSCOMPILING_EMULATOR, read when it is called: set it first.)
+if(CMAKE_CXX_FLAGS MATCHES "-fsanitize=[^ ]*address")
+  add_library(onb_no_dlclose SHARED no_dlclose.cpp)
+  target_compile_options(onb_no_dlclose PRIVATE -fno-sanitize=all)
+  set_target_properties(onb_no_dlclose PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  add_dependencies(onb_tests onb_no_dlclose)
+  # gcc links the ASan runtime as a shared library, which must be preloaded
+  # first; clang links it into the executable.
+  set(onb_preload ${CMAKE_CURRENT_BINARY_DIR}/libonb_no_dlclose.so)
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libasan.so
+                    OUTPUT_VARIABLE onb_asan_runtime OUTPUT_STRIP_TRAILING_WHITESPACE)
+    set(onb_preload "${onb_asan_runtime} ${onb_preload}")
+  endif()
+  set_target_properties(onb_tests PROPERTIES CROSSCOMPILING_EMULATOR
+    "env;LD_PRELOAD=${onb_preload};LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp:print_suppressions=1")
+endif()
 # Device tests run on lavapipe with the validation layer on.
 gtest_discover_tests(onb_tests
   DISCOVERY_TIMEOUT 60
   PROPERTIES ENVIRONMENT "ONB_TEST_VALIDATION=1")
 
+# --- Reliability (issue 6): fault injection, poisoned driver memory, a stub
+# loader, fuzzing.
+# A kernel with injectable faults (test_faults.cpp), read at run time.
+add_custom_target(onb_test_shaders)
+onb_add_shaders(onb_test_shaders SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/faulty_frames.comp
+                OUTPUT_DIR ${CMAKE_CURRENT_BINARY_DIR}/spirv TARGET_ENV ${ONB_SPIRV_ENV})
+get_target_property(faulty_spv onb_test_shaders ONB_SPIRV_FILES)
+add_dependencies(onb_tests onb_test_shaders)
+target_compile_definitions(onb_tests PRIVATE ONB_TEST_SPIRV="${faulty_spv}")
+# The device tests again with lavapipe poisoning every allocation, so a read
+# of memory nobody wrote shows up as garbage rather than as lucky zeros.
+# (One variable per property: gtest_discover_tests splits lists.)
+gtest_discover_tests(onb_tests
+  TEST_PREFIX "poison:"
+  TEST_FILTER "Device*:Methods/DeviceMethod*:Faults*:Kernel/FaultyKernel*"
+  DISCOVERY_TIMEOUT 60
+  PROPERTIES ENVIRONMENT "ONB_TEST_VALIDATION=1" ENVIRONMENT_MODIFICATION "LVP_POISON_MEMORY=set:1")
+# libvulkan.so without entry points, for cli_test.sh's broken-loader case.
+add_library(onb_vulkan_stub SHARED vulkan_stub.cpp)
+set_target_properties(onb_vulkan_stub PROPERTIES OUTPUT_NAME vulkan LIBRARY_OUTPUT_DIRECTORY
+                      ${CMAKE_CURRENT_BINARY_DIR}/stub_loader)
+
 # The command line as a user runs it.
 add_test(NAME cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_FILE:onb_cli>
-                  ${CMAKE_CURRENT_SOURCE_DIR}/data)
+                  ${CMAKE_CURRENT_SOURCE_DIR}/data $<TARGET_FILE_DIR:onb_vulkan_stub>)
 # Every module the build made passes spirv-val (the build runs it too; this
 # makes it visible as a test).
 add_test(NAME spirv_val COMMAND ${CMAKE_COMMAND} -DSPIRV_VAL=${SPIRV_VAL} -DDIR=${ONB_SPIRV_DIR}
@@ -63,3 +107,8 @@ add_test(NAME arb_include
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/arb_include_test.sh ${GLSLANG_VALIDATOR} "${GLSLC}" ${SPIRV_VAL}
                  ${ONB_SPIRV_ENV} ${ONB_GLSL_DIR})
 set_tests_properties(glslc arb_include PROPERTIES SKIP_RETURN_CODE 77)
+# libFuzzer targets: clang only, in their own build (the `fuzz` preset).
+option(ONB_FUZZ "Build the libFuzzer targets in tests/fuzz (clang only)" OFF)
+if(ONB_FUZZ)
+  add_subdirectory(fuzz)
+endif()
