@@ -99,6 +99,13 @@ set_target_properties(onb_cli PROPERTIES OUTPUT_NAME onb)
 target_link_libraries(onb_cli PRIVATE onb_core CLI11::CLI11)
 target_compile_definitions(onb_cli PRIVATE ONB_VERSION="${PROJECT_VERSION}")
 
+# --- Stability reports (issue 3, parts 3-4): onb disc, onb seams, onb bad-inputs.
+find_package(nlohmann_json 3 REQUIRED)
+target_sources(onb_core PRIVATE src/stability.cpp)
+target_link_libraries(onb_core PRIVATE nlohmann_json::nlohmann_json)
+target_sources(onb_cli PRIVATE src/cmd_stability.cpp)
+# --- end stability
+
 if(ONB_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

@@ -38,5 +38,9 @@ Method method_from(const std::string& flag, const std::string& s);
 Action register_devices(CLI::App& app);
 Action register_frames(CLI::App& app);
 Action register_check(CLI::App& app);
+// cmd_stability.cpp
+Action register_disc(CLI::App& app);
+Action register_seams(CLI::App& app);
+Action register_bad_inputs(CLI::App& app);
 
 } // namespace onb::cli

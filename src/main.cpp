@@ -36,6 +36,9 @@ int main(int argc, char** argv)
         register_devices(app),
         register_frames(app),
         register_check(app),
+        register_disc(app),
+        register_seams(app),
+        register_bad_inputs(app),
     };
 
     try {
