@@ -221,6 +221,26 @@ double distance_from_seam(Singularity s, const glm::dvec3& n)
     return 0;
 }
 
+// The largest turn per radian moved of the method's frame field at angle
+// `dist` from its singular set, off the seams (docs/stability.md):
+// Frisvad's field is the minimal rotation from +z, turning
+// sqrt(1 + tan^2(theta/2)) <= 1 / sin(eps/2) at eps from -z (eps shrinks by
+// up to delta along the step); branchless and revised use it, or its mirror,
+// only on their own hemisphere (eps >= 90 deg: sqrt 2); Hughes-Moller's two
+// fields turn about the z or x axis, sqrt(1 + (n_axis / rho)^2) <= sqrt 2 in
+// their regions; Stark's turns about the axis of the smallest component,
+// |n_e| <= 1/sqrt 3, so at most sqrt(3/2).
+double smooth_rate(Singularity s, double dist, double delta)
+{
+    switch (s) {
+    case Singularity::south_pole: return 1.0 / std::sin((dist - delta) / 2.0);
+    case Singularity::none_equator_seam:
+    case Singularity::planes_x_eq_z: return std::numbers::sqrt2;
+    case Singularity::smallest_component: return std::sqrt(1.5);
+    }
+    return 0;
+}
+
 // The seam law at n = (cos phi, sin phi, +-0): the northern and southern
 // frames differ by a turn of acos(-cos 2 phi) about n, 180 deg - 2 phi for
 // phi in [0, 90 deg] (folded into [0, 180 deg] elsewhere).
@@ -236,15 +256,15 @@ SeamReport run_seams(FrameRunner& runner, const gpu::DeviceInfo& info, const std
     SeamReport report;
     report.options = o;
     const double delta = o.delta, cap = o.cap_degrees * pi / 180.0;
-    // Bounds (docs/stability.md): on the equator the southern frame field is
-    // Frisvad's mirrored, singular at +z, 90 deg away, where it turns at most
-    // sqrt 2 per radian moved; so the turn to the southern neighbour is the
-    // law within sqrt(2) delta, plus float noise of the frames (1e-6 rad,
-    // ten times the largest seen). Off the pole the minimal-rotation field
-    // turns at most 1 / sin(eps / 2) per radian; relative slack for float
-    // noise measured on the frames (docs/stability.md).
+    // Bounds (docs/stability.md derives them). Across the equator the turn
+    // is the seam law within sqrt(2) delta (the southern field turns at most
+    // sqrt 2 per radian there) plus 1e-6 rad of float noise, ten times the
+    // largest the frames' 1.2e-7 orthonormality error can cause. Off the
+    // seams, each field turns at most smooth_rate(n) per radian moved; 1%
+    // slack covers the float noise (largest relative effect: Frisvad's
+    // 1.6e-5 frame error at the edge of a 5 deg cap, 0.2%).
     report.equator_law_tolerance = std::numbers::sqrt2 * delta + 1e-6;
-    report.pole_law_tolerance = 0.02;
+    report.smooth_law_tolerance = 0.01;
 
     const std::size_t W = o.width, H = o.height, cells = W * H;
     // Blocks of `cells` normals: n, then its neighbours north, south, east, west.
@@ -292,8 +312,7 @@ SeamReport run_seams(FrameRunner& runner, const gpu::DeviceInfo& info, const std
             const bool in_cap = sing == Singularity::south_pole && dist <= cap;
             if (!in_cap && t > s.max_outside_cap) s.max_outside_cap = t, s.max_outside_cap_at = n;
             if (dist > cap && t > s.max_off_seams) s.max_off_seams = t, s.max_off_seams_at = n;
-            if (sing == Singularity::south_pole && dist > cap)
-                s.pole_law_ratio = std::max(s.pole_law_ratio, t / (delta / std::sin((dist - delta) / 2.0)));
+            if (dist > cap) s.smooth_law_ratio = std::max(s.smooth_law_ratio, t / (delta * smooth_rate(sing, dist, delta)));
         }
         if (sing == Singularity::none_equator_seam && has_equator_row) {
             for (std::size_t c = 0; c < W; ++c) {
@@ -302,13 +321,13 @@ SeamReport run_seams(FrameRunner& runner, const gpu::DeviceInfo& info, const std
                 const double t = turn_angle(normals[k], frames[k], normals[south], frames[south]);
                 const double phi = std::atan2(double(normals[k].y), double(normals[k].x));
                 s.equator_law_error = std::max(s.equator_law_error, std::abs(t - equator_law(phi)));
-                s.equator_min_turn_at_x = std::max(s.equator_min_turn_at_x, t);
+                s.equator_max_turn = std::max(s.equator_max_turn, t);
             }
         }
         bool law_ok = true;
         if (sing == Singularity::none_equator_seam)
             law_ok = has_equator_row && s.equator_law_error <= report.equator_law_tolerance;
-        if (sing == Singularity::south_pole) law_ok = s.pole_law_ratio <= 1.0 + report.pole_law_tolerance;
+        law_ok = law_ok && s.smooth_law_ratio <= 1.0 + report.smooth_law_tolerance;
         s.pass = agreement_ok(s.agreement, s.must_be_bit_exact) && law_ok;
         report.methods.push_back(std::move(s));
     }
@@ -565,7 +584,7 @@ std::string seams_json(const gpu::DeviceInfo& info, const SeamReport& seams)
     j["grid"] = "turn[method][row][col] radians, row r: latitude -90 + 180 r / (height - 1) deg, col c: "
                 "longitude -180 + 360 (c + 1/2) / width deg; max over the four neighbours at delta";
     j["equator_law_tolerance"] = seams.equator_law_tolerance;
-    j["pole_law_tolerance"] = seams.pole_law_tolerance;
+    j["smooth_law_tolerance"] = seams.smooth_law_tolerance;
     json methods = json::object();
     json order = json::array();
     for (const auto& s : seams.methods) {
@@ -578,10 +597,10 @@ std::string seams_json(const gpu::DeviceInfo& info, const SeamReport& seams)
                   {"max_outside_cap_at", vec_json(s.max_outside_cap_at)},
                   {"max_off_seams", s.max_off_seams},
                   {"max_off_seams_at", vec_json(s.max_off_seams_at)}};
-        if (sing == Singularity::south_pole) m["pole_law_ratio"] = s.pole_law_ratio;
+        m["smooth_law_ratio"] = s.smooth_law_ratio;
         if (sing == Singularity::none_equator_seam) {
             m["equator_law_error"] = s.equator_law_error;
-            m["equator_max_turn"] = s.equator_min_turn_at_x;
+            m["equator_max_turn"] = s.equator_max_turn;
         }
         m["agreement"] = agreement_json(s.agreement, s.must_be_bit_exact);
         m["pass"] = s.pass;
@@ -759,22 +778,21 @@ void print_seams(std::ostream& out, const SeamReport& seams)
                   "caps and seam bands of %.3g deg left out\n",
                   o.delta, o.width, o.height, o.cap_degrees);
     out << line;
-    std::snprintf(line, sizeof line, "%-14s %11s %15s %15s %12s %8s  %s\n", "method", "max (deg)", "outside cap (deg)",
-                  "off seams (deg)", "law", "differ", "result");
+    std::snprintf(line, sizeof line, "%-14s %11s %15s %15s %20s %8s  %s\n", "method", "max (deg)", "outside cap (deg)",
+                  "off seams (deg)", "smooth law, seam law", "differ", "result");
     out << line;
     for (const auto& s : seams.methods) {
         const Singularity sing = singularity(s.method);
-        std::string law = "-";
-        if (sing == Singularity::south_pole) law = "ratio " + sci(s.pole_law_ratio);
-        if (sing == Singularity::none_equator_seam) law = "err " + sci(s.equator_law_error * deg) + " deg";
-        std::snprintf(line, sizeof line, "%-14s %11.4g %15.4g %15.4g %12s %8" PRIu64 "  %s\n",
+        std::string law = sci(s.smooth_law_ratio);
+        if (sing == Singularity::none_equator_seam) law += ", " + sci(s.equator_law_error * deg) + " deg";
+        std::snprintf(line, sizeof line, "%-14s %11.4g %15.4g %15.4g %20s %8" PRIu64 "  %s\n",
                       std::string(name(s.method)).c_str(), s.max_turn * deg, s.max_outside_cap * deg,
                       s.max_off_seams * deg, law.c_str(), s.agreement.differing, s.pass ? "ok" : "FAIL");
         out << line;
     }
-    out << "law: branchless/revised: |turn across the equator - (180 - 2 phi)| <= " << sci(seams.equator_law_tolerance * deg)
-        << " deg; frisvad family: turn / (delta / sin((eps - delta)/2)) <= " << sci(1 + seams.pole_law_tolerance)
-        << " outside the cap\n";
+    out << "law: off the caps and seam bands, turn / (delta x the field's largest rate) <= "
+        << sci(1 + seams.smooth_law_tolerance) << "; branchless/revised: |turn across the equator - (180 - 2 phi)| <= "
+        << sci(seams.equator_law_tolerance * deg) << " deg\n";
 }
 
 void print_bad_inputs(std::ostream& out, const BadInputReport& report)

@@ -95,13 +95,15 @@ struct SeamMethod {
     glm::dvec3 max_outside_cap_at{0};
     double max_off_seams = 0;   // leaving out caps and seam bands too
     glm::dvec3 max_off_seams_at{0};
-    // south_pole methods: the largest turn / (delta / sin((eps - delta) / 2)),
-    // eps = angle from -z, outside the cap: <= 1 where the law holds.
-    double pole_law_ratio = 0;
+    // Off caps and seam bands: the largest turn / (delta x the field's
+    // largest turn rate there), <= 1 where the field is smooth (for the
+    // south_pole methods the rate is 1 / sin((eps - delta) / 2), eps = angle
+    // from -z; see smooth_rate in stability.cpp).
+    double smooth_law_ratio = 0;
     // none_equator_seam methods: on the equator row, the largest
     // |turn to the southern neighbour - acos(-cos 2 phi)| (radians).
     double equator_law_error = 0;
-    double equator_min_turn_at_x = 0; // turn at n = (1, 0, 0): the half turn
+    double equator_max_turn = 0;      // the largest turn across the equator
     Agreement agreement;              // device frames against the CPU reference
     bool must_be_bit_exact = false;
     bool pass = false;                // agreement and, where it applies, the law
@@ -112,7 +114,7 @@ struct SeamReport {
     std::vector<SeamMethod> methods;
     // The bounds the pass flags use (docs/stability.md derives them).
     double equator_law_tolerance = 0;
-    double pole_law_tolerance = 0;
+    double smooth_law_tolerance = 0; // relative
 };
 
 // The rotation angle of R = F(n') F(n)^T, F = [b1 b2 n] in double from the

@@ -1,0 +1,255 @@
+// Where the methods fail (src/stability.hpp), CI-sized, on lavapipe (or
+// ONB_TEST_DEVICE): device against CPU on the Figure 1 disc and Figure 2,
+// the branchless seam law and the absence of seams for the Frisvad family,
+// the bad-input table identical on device and CPU, finite frames for every
+// finite unit input.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <numbers>
+
+#include "check.hpp"
+#include "device.hpp"
+#include "runner.hpp"
+#include "stability.hpp"
+#include "vectors.hpp"
+
+using namespace onb;
+using namespace onb::stability;
+
+namespace {
+
+gpu::Device& device()
+{
+    static std::unique_ptr<gpu::Device> d = [] {
+        const char* sel = std::getenv("ONB_TEST_DEVICE");
+        const char* val = std::getenv("ONB_TEST_VALIDATION");
+        return gpu::Device::open({sel ? sel : "", val && *val == '1'});
+    }();
+    return *d;
+}
+
+class Stability : public ::testing::Test {
+protected:
+    void TearDown() override { EXPECT_EQ(device().validation_messages(), 0u) << "validation layer messages"; }
+};
+
+const std::vector<Method> every_method{all_methods.begin(), all_methods.end()};
+
+bool lavapipe()
+{
+    return device().info().is_lavapipe();
+}
+
+TEST_F(Stability, DiscDeviceEqualsCpu)
+{
+    FrameRunner runner(device());
+    const std::size_t side = 128;
+    const DiscReport disc = run_disc(runner, device().info(), every_method, side);
+    ASSERT_EQ(disc.methods.size(), every_method.size());
+    const std::size_t points = disc_grid(side).size();
+    for (const auto& d : disc.methods) {
+        EXPECT_TRUE(d.pass) << name(d.method);
+        EXPECT_EQ(d.agreement.beyond_tolerance, 0u) << name(d.method);
+        if (lavapipe() && exact_on_ieee_driver(d.method)) {
+            EXPECT_EQ(d.agreement.differing, 0u) << name(d.method) << " must be bit-exact on lavapipe";
+        }
+        // Every disc point landed in its own cell; the rest are NaN.
+        std::size_t filled = 0;
+        float largest = 0;
+        for (float e : d.error)
+            if (!std::isnan(e)) filled++, largest = std::max(largest, e);
+        EXPECT_EQ(filled, points) << name(d.method);
+        EXPECT_EQ(largest, float(d.stats.max_error)) << name(d.method);
+        EXPECT_EQ(d.stats.nonfinite, 0u) << name(d.method);
+    }
+    // The picture Figure 1 draws: Frisvad loses precision towards the
+    // centre (measured 9.6e-5 at side 256, above 1e-5 at every side >= 64),
+    // the revised method does not (measured 4.3e-8; bound: 2 float ulps).
+    auto stats = [&](Method m) {
+        for (const auto& d : disc.methods)
+            if (d.method == m) return d.stats;
+        return ErrorStats{};
+    };
+    EXPECT_GT(stats(Method::frisvad).max_error, 1e-5);
+    EXPECT_LT(stats(Method::revised).max_error, 1.2e-7);
+    EXPECT_LT(stats(Method::branchless).max_error, 1.2e-7);
+}
+
+// 1 / (1 + z) in float: float(z) is within 2^-25 of z here (ulp 2^-24 on
+// [-1, -0.5]), so the ratio double / float = (1 + float(z)) / (1 + z) is
+// within 2^-25 / (1 + z) of 1, and at the left end it reaches nearly 2: the
+// paper's "wrong by up to a factor of 2".
+TEST_F(Stability, Figure2RatioFollowsTheRoundingOfZ)
+{
+    const Figure2 f = run_figure2(device(), 500);
+    EXPECT_TRUE(f.device_matches_cpu);
+    double largest = 0;
+    for (std::size_t i = 0; i < f.z.size(); ++i) {
+        const double slack = 0x1p-25 / (1.0 + f.z[i]);
+        EXPECT_LE(std::abs(f.ratio[i] - 1.0), slack * (1 + 1e-9)) << "z = -1 + " << 1 + f.z[i];
+        largest = std::max(largest, f.ratio[i]);
+    }
+    EXPECT_GT(largest, 1.9);
+}
+
+// Branchless at n = (cos phi, sin phi, +-0): the frames of the two
+// hemispheres differ by a turn of 180 deg - 2 phi about n. The frames are
+// orthonormal within 1.2e-7, which moves the angle by under 1e-6 rad; 1e-5
+// is the margin.
+TEST_F(Stability, BranchlessEquatorTurnIs180MinusTwoPhi)
+{
+    FrameRunner runner(device());
+    Normals north, south;
+    std::vector<double> phis;
+    for (int k = 0; k <= 90; ++k) {
+        const double phi = std::numbers::pi / 2 * k / 90.0;
+        phis.push_back(phi);
+        north.push_back({float(std::cos(phi)), float(std::sin(phi)), 0.0f});
+        south.push_back({float(std::cos(phi)), float(std::sin(phi)), -0.0f});
+    }
+    const Frames fn = runner.compute(Method::branchless, north), fs = runner.compute(Method::branchless, south);
+    for (std::size_t i = 0; i < phis.size(); ++i) {
+        const double phi = std::atan2(double(north[i].y), double(north[i].x));
+        const double turn = turn_angle(north[i], fn[i], south[i], fs[i]);
+        EXPECT_NEAR(turn, std::numbers::pi - 2 * phi, 1e-5) << "phi = " << phi;
+    }
+}
+
+SeamReport small_seams(double delta = 1e-3)
+{
+    static FrameRunner runner(device());
+    SeamOptions o;
+    o.delta = delta;
+    o.width = 120;
+    o.height = 61; // odd: the equator is a row
+    return run_seams(runner, device().info(), every_method, o);
+}
+
+const SeamMethod& row(const SeamReport& r, Method m)
+{
+    for (const auto& s : r.methods)
+        if (s.method == m) return s;
+    throw std::runtime_error("no row");
+}
+
+TEST_F(Stability, SeamPresentForBranchlessAndRevised)
+{
+    const SeamReport r = small_seams();
+    for (Method m : {Method::branchless, Method::revised}) {
+        const SeamMethod& s = row(r, m);
+        EXPECT_TRUE(s.pass) << name(m);
+        // The law across the equator, within sqrt(2) delta (derivation in
+        // docs/stability.md; measured 2.9e-5 rad).
+        EXPECT_LE(s.equator_law_error, r.equator_law_tolerance) << name(m);
+        // Next to +-x the seam is nearly a half turn (grid's nearest phi: 1.5 deg).
+        EXPECT_GT(s.equator_max_turn, std::numbers::pi - 2 * (3.1 * std::numbers::pi / 180)) << name(m);
+        // And off the equator the field is smooth: at most sqrt 2 delta.
+        EXPECT_LE(s.max_off_seams, std::numbers::sqrt2 * r.options.delta * (1 + r.smooth_law_tolerance)) << name(m);
+    }
+}
+
+TEST_F(Stability, NoSeamForTheFrisvadFamily)
+{
+    for (double delta : {1e-3, 1e-2}) {
+        const SeamReport r = small_seams(delta);
+        const double cap = r.options.cap_degrees * std::numbers::pi / 180;
+        for (Method m : {Method::frisvad, Method::frisvad_max, Method::continuous}) {
+            const SeamMethod& s = row(r, m);
+            EXPECT_TRUE(s.pass) << name(m);
+            // Outside the cap around -z, never more than the minimal-rotation
+            // field's own rate allows (measured ratio 1 - 1e-7: the bound is
+            // sharp for east-west steps).
+            EXPECT_LE(s.smooth_law_ratio, 1 + r.smooth_law_tolerance) << name(m);
+            EXPECT_LE(s.max_outside_cap, delta / std::sin((cap - delta) / 2) * (1 + r.smooth_law_tolerance))
+                << name(m);
+            // Nothing seam-like: with a 5 deg cap that bound is 23 delta, a
+            // seam on the equator would be a turn of order 1 rad.
+            EXPECT_LT(s.max_outside_cap, 25 * delta) << name(m);
+        }
+    }
+}
+
+TEST_F(Stability, SeamsPresentForHughesMollerAndStark)
+{
+    const SeamReport r = small_seams();
+    for (Method m : {Method::hughes_moller, Method::stark}) {
+        const SeamMethod& s = row(r, m);
+        EXPECT_TRUE(s.pass) << name(m);
+        EXPECT_GT(s.max_turn, 1.0) << name(m) << ": its seams should show";
+        EXPECT_LE(s.smooth_law_ratio, 1 + r.smooth_law_tolerance) << name(m);
+    }
+}
+
+TEST_F(Stability, SeamFramesAgreeWithCpu)
+{
+    const SeamReport r = small_seams();
+    for (const auto& s : r.methods) {
+        EXPECT_EQ(s.agreement.beyond_tolerance, 0u) << name(s.method);
+        if (lavapipe() && exact_on_ieee_driver(s.method)) {
+            EXPECT_EQ(s.agreement.differing, 0u) << name(s.method);
+        }
+    }
+}
+
+TEST_F(Stability, BadInputsIdenticalOnDeviceAndCpu)
+{
+    FrameRunner runner(device());
+    const BadInputReport r = run_bad_inputs(runner, device(), every_method, std::size_t(1) << 16);
+    EXPECT_TRUE(r.pass);
+    EXPECT_TRUE(r.device_matches_cpu);
+    for (const auto& row : r.rows) {
+        // Bit for bit, but a NaN's sign: x86 makes the default NaN negative,
+        // and which operand's NaN propagates differs between the two compilers.
+        EXPECT_EQ(row.differing_bits, row.nan_payload_only) << row.input_class << ", " << name(row.method);
+        if (lavapipe()) {
+            EXPECT_EQ(row.nan_payload_only, row.nan_sign_only) << row.input_class << ", " << name(row.method);
+        }
+    }
+    if (lavapipe()) {
+        // What docs/bad-inputs.md states about lavapipe: denormals kept, as on the CPU.
+        EXPECT_TRUE(r.denormals.matches_cpu) << r.denormals.summary();
+        EXPECT_TRUE(r.denormals.inputs_preserved && r.denormals.results_preserved) << r.denormals.summary();
+    }
+}
+
+TEST_F(Stability, FiniteUnitInputsGiveFiniteFrames)
+{
+    FrameRunner runner(device());
+    const BadInputReport r = run_bad_inputs(runner, device(), every_method, std::size_t(1) << 18);
+    EXPECT_EQ(r.unit_nonfinite_frames, 0u);
+    EXPECT_EQ(r.unit_inputs_checked, every_method.size() << 18);
+    std::size_t unit_rows = 0;
+    for (const auto& row : r.rows) {
+        if (!row.finite_unit) continue;
+        unit_rows++;
+        EXPECT_EQ(row.finite_frames, row.count) << row.input_class << ", " << name(row.method);
+        EXPECT_EQ(row.right_handed, row.count) << row.input_class << ", " << name(row.method);
+    }
+    EXPECT_EQ(unit_rows, 3 * every_method.size()); // unit, +-0 components, denormal component
+}
+
+// The angle measure itself: exact for known rotations, at 0 and near pi.
+TEST(TurnAngle, MeasuresKnownRotations)
+{
+    const glm::vec3 n(0, 0, 1);
+    for (double a : {0.0, 1e-6, 1e-3, 1.0, 3.0, std::numbers::pi}) {
+        const Basis<float> f{{1, 0, 0}, {0, 1, 0}};
+        const Basis<float> g{{float(std::cos(a)), float(std::sin(a)), 0}, {float(-std::sin(a)), float(std::cos(a)), 0}};
+        EXPECT_NEAR(turn_angle(n, f, n, g), a, 1e-7) << a;
+    }
+}
+
+TEST(Npy, HeaderIsAlignedAndDescribesTheShape)
+{
+    const std::string npy = npy_float32({2, 3}, {1, 2, 3, 4, 5, 6});
+    ASSERT_GT(npy.size(), 10u);
+    EXPECT_EQ(npy.substr(0, 6), "\x93NUMPY");
+    const std::size_t header = std::size_t(std::uint8_t(npy[8])) | std::size_t(std::uint8_t(npy[9])) << 8;
+    EXPECT_EQ((10 + header) % 64, 0u);
+    EXPECT_NE(npy.find("'shape': (2, 3)"), std::string::npos);
+    EXPECT_EQ(npy.size(), 10 + header + 6 * 4);
+}
+
+} // namespace
