@@ -103,7 +103,8 @@ Action register_seams(CLI::App& app)
         ->capture_default_str()
         ->check(CLI::Range(0.01, 45.0));
     sub->add_option("--json", f->json, "per-method summary (JSON)");
-    sub->add_option("--map", f->map, "seam map: largest turn (rad), float32 .npy of shape (methods, height, width)");
+    sub->add_option("--map", f->map, "seam maps (rad), float32 .npy of shape (methods, 2, height, width): [0] the largest turn to the "
+                    "neighbours delta away, [1] to the adjacent grid cells");
     add_device_option(sub, f->device);
     return [sub, f] {
         if (!*sub) return -1;
@@ -120,8 +121,12 @@ Action register_seams(CLI::App& app)
         }
         if (map) {
             std::vector<float> all;
-            for (const auto& s : seams.methods) all.insert(all.end(), s.turn.begin(), s.turn.end());
-            map->stream() << stability::npy_float32({seams.methods.size(), f->options.height, f->options.width}, all);
+            for (const auto& s : seams.methods) {
+                all.insert(all.end(), s.turn.begin(), s.turn.end());
+                all.insert(all.end(), s.adjacent_turn.begin(), s.adjacent_turn.end());
+            }
+            map->stream() << stability::npy_float32({seams.methods.size(), 2, f->options.height, f->options.width},
+                                                    all);
             map->commit();
         }
         bool pass = true;

@@ -295,6 +295,7 @@ SeamReport run_seams(FrameRunner& runner, const gpu::DeviceInfo& info, const std
         s.method = m;
         s.must_be_bit_exact = bit_exact_required(info, m);
         s.turn.assign(cells, 0.0f);
+        s.adjacent_turn.assign(cells, 0.0f);
         const Frames frames = runner.compute(m, normals);
         s.agreement = compare(m, normals, frames, mode_of(info));
         const Singularity sing = singularity(m);
@@ -314,6 +315,16 @@ SeamReport run_seams(FrameRunner& runner, const gpu::DeviceInfo& info, const std
             if (dist > cap && t > s.max_off_seams) s.max_off_seams = t, s.max_off_seams_at = n;
             if (dist > cap) s.smooth_law_ratio = std::max(s.smooth_law_ratio, t / (delta * smooth_rate(sing, dist, delta)));
         }
+        for (std::size_t r = 0; r < H; ++r)
+            for (std::size_t c = 0; c < W; ++c) {
+                const std::size_t k = r * W + c, east = r * W + (c + 1) % W, north = (r + 1 < H ? k + W : k);
+                double t = 0;
+                for (std::size_t k2 : {east, north}) {
+                    const double a = turn_angle(normals[k], frames[k], normals[k2], frames[k2]);
+                    t = std::max(t, std::isnan(a) ? pi : a);
+                }
+                s.adjacent_turn[k] = float(t);
+            }
         if (sing == Singularity::none_equator_seam && has_equator_row) {
             for (std::size_t c = 0; c < W; ++c) {
                 const std::size_t k = equator_row * W + c;
@@ -581,8 +592,9 @@ std::string seams_json(const gpu::DeviceInfo& info, const SeamReport& seams)
     j["width"] = o.width;
     j["height"] = o.height;
     j["cap_degrees"] = o.cap_degrees;
-    j["grid"] = "turn[method][row][col] radians, row r: latitude -90 + 180 r / (height - 1) deg, col c: "
-                "longitude -180 + 360 (c + 1/2) / width deg; max over the four neighbours at delta";
+    j["grid"] = "turn[method][layer][row][col] radians, row r: latitude -90 + 180 r / (height - 1) deg, col c: "
+                "longitude -180 + 360 (c + 1/2) / width deg; layer 0: max over the four neighbours at delta, "
+                "layer 1: max over the adjacent cells east and north";
     j["equator_law_tolerance"] = seams.equator_law_tolerance;
     j["smooth_law_tolerance"] = seams.smooth_law_tolerance;
     json methods = json::object();

@@ -89,6 +89,10 @@ struct SeamMethod {
     // height * width, row 0 = latitude -90: the largest turn (radians) from n
     // to any of its four neighbours (delta north, south, east, west).
     std::vector<float> turn;
+    // height * width: the largest turn (radians) to the adjacent grid cells
+    // east and north, which shows every seam as a line, while `turn` shows
+    // only the cells within delta of one.
+    std::vector<float> adjacent_turn;
     double max_turn = 0;
     glm::dvec3 max_turn_at{0};
     double max_outside_cap = 0; // leaving out the cap around a singular point (south_pole only)

@@ -1,0 +1,78 @@
+#!/usr/bin/env bash
+# `onb disc`, `onb seams`, `onb bad-inputs` as a user runs them, small: they
+# succeed and write what they promise; user errors exit 2 with one line and
+# leave no file; then tools/charts.py turns their output (and a made-up
+# accuracy file in the documented schema) into every chart and table.
+# Usage: stability_cli_test.sh <onb> <python3 with matplotlib> <tools/charts.py>
+set -u
+onb=$1
+python=$2
+charts=$3
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+cd "$work" || exit 1
+passed=0
+failed=0
+ok() { passed=$((passed + 1)); }
+bad() { failed=$((failed + 1)); echo "FAIL: $*"; }
+
+mkdir results
+if "$onb" disc --side 48 --figure2-points 64 --json results/disc.json --grid results/disc.npy >disc.txt 2>&1; then ok; else bad "disc: $(cat disc.txt)"; fi
+if "$onb" seams --width 48 --height 25 --json results/seams.json --map results/seams.npy >seams.txt 2>&1; then ok; else bad "seams: $(cat seams.txt)"; fi
+if "$onb" bad-inputs --unit-count 4096 --json results/bad-inputs.json --markdown results/bad-inputs.md >bad.txt 2>&1; then ok; else bad "bad-inputs: $(cat bad.txt)"; fi
+if "$onb" disc --method continuous --side 16 >one.txt 2>&1 && [ "$(grep -c '^continuous ' one.txt)" -eq 1 ] && [ "$(grep -c '^branchless ' one.txt)" -eq 0 ]; then ok; else bad "disc --method continuous: $(cat one.txt)"; fi
+for f in disc.json disc.npy seams.json seams.npy bad-inputs.json bad-inputs.md; do
+    if [ -s "results/$f" ]; then ok; else bad "results/$f missing or empty"; fi
+done
+# The .npy shapes the charts rely on.
+if "$python" - <<'PY'
+import json, numpy as np
+d = np.load("results/disc.npy"); s = np.load("results/seams.npy")
+assert d.shape == (7, 48, 48), d.shape
+assert s.shape == (7, 2, 25, 48), s.shape
+assert json.load(open("results/disc.json"))["order"][0] == "branchless"
+PY
+then ok; else bad "npy shapes"; fi
+
+# expect_error <name> <stderr pattern> <file that must not appear> -- <args...>
+expect_error() {
+    local name=$1 pattern=$2 file=$3
+    shift 4
+    "$onb" "$@" >stdout.txt 2>stderr.txt
+    local rc=$?
+    if [ "$rc" -ne 2 ]; then bad "$name: exit $rc, expected 2 ($(cat stderr.txt))"; return; fi
+    if ! grep -q -- "$pattern" stderr.txt; then bad "$name: stderr '$(cat stderr.txt)' lacks '$pattern'"; return; fi
+    if [ "$(wc -l <stderr.txt)" -ne 1 ]; then bad "$name: more than one line on stderr"; return; fi
+    if [ -e "$file" ] || ls ./*.onb-partial >/dev/null 2>&1; then bad "$name: left an output file"; return; fi
+    ok
+}
+mkdir adir
+expect_error "unknown method" "unknown method 'nope'" x.json -- disc --method nope --json x.json
+expect_error "json is a folder" "adir: is a directory" x.npy -- seams --json adir --map x.npy --width 8 --height 5
+expect_error "unwritable markdown" "cannot write output" x.json -- bad-inputs --json x.json --markdown no/such/dir/t.md
+expect_error "side too small" "side" x.json -- disc --side 1 --json x.json
+expect_error "delta out of range" "delta" x.json -- seams --delta 2 --json x.json
+
+# Charts from those results and a made-up accuracy run.
+cat >results/accuracy-double.json <<'JSON'
+{"device": "test", "samples": 1000, "generator": "double", "methods": {
+ "branchless": {"rms": 2.1e-8, "max": 1.0e-7, "negative_det": 0, "nonfinite": 0, "worst_input": [0.1, 0.2, -0.97]},
+ "frisvad": {"rms": 3.9e-5, "max": 0.29, "negative_det": 1, "nonfinite": 0, "worst_input": [0.0004, 0.0004, -0.9999999]}}}
+JSON
+if "$python" "$charts" --results results --out charts >charts.txt 2>&1; then ok; else bad "charts.py: $(cat charts.txt)"; fi
+for m in branchless revised frisvad hughes-moller frisvad-max stark continuous; do
+    for f in "disc_$m.png" "seams_$m.png"; do
+        if [ -s "charts/$f" ] && head -c 8 "charts/$f" | grep -q PNG; then ok; else bad "charts/$f missing or not a PNG"; fi
+    done
+done
+for f in disc_all.png figure2.png seams_all.png seams.md bad-inputs.md table1.md table1.png; do
+    if [ -s "charts/$f" ]; then ok; else bad "charts/$f missing or empty"; fi
+done
+if grep -q "2.91e-01" charts/table1.md && grep -q "3.90e-05" charts/table1.md; then ok; else bad "table1.md lacks the paper's or the measured figures"; fi
+if "$python" "$charts" --results no-such-folder --out charts2 >/dev/null 2>&1; then bad "charts.py accepted a missing folder"; else ok; fi
+# Without any input, nothing is written and it still succeeds (a missing accuracy run is fine).
+mkdir empty
+if "$python" "$charts" --results empty --out charts3 >/dev/null 2>&1 && [ -z "$(ls charts3)" ]; then ok; else bad "charts.py on an empty folder"; fi
+
+echo "stability cli: $passed passed, $failed failed"
+[ "$failed" -eq 0 ]

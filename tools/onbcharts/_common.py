@@ -1,0 +1,43 @@
+"""Helpers shared by the chart modules (not a chart: charts.py skips '_' names)."""
+import json
+import pathlib
+
+import numpy as np
+from matplotlib.colors import LinearSegmentedColormap
+
+METHOD_LABELS = {
+    "branchless": "Branchless (Duff et al., Listing 3)",
+    "revised": "Revised (Listing 2)",
+    "frisvad": "Frisvad 2012",
+    "hughes-moller": "Hughes-Möller 1999",
+    "frisvad-max": "Frisvad, Max's threshold",
+    "stark": "Stark 2009",
+    "continuous": "Continuous (onb)",
+}
+
+# The paper's Figure 1 scale on log10(error): blue <= 1e-9, green 1e-7,
+# yellow 1e-5, red 1e-3, white >= 1e-1.
+FIGURE1_LOG_RANGE = (-9.0, -1.0)
+FIGURE1_CMAP = LinearSegmentedColormap.from_list(
+    "figure1", [(0.0, "blue"), (0.25, "green"), (0.5, "yellow"), (0.75, "red"), (1.0, "white")])
+
+
+def load_json(path):
+    path = pathlib.Path(path)
+    if not path.is_file():
+        return None
+    with open(path) as f:
+        return json.load(f)
+
+
+def load_npy(path):
+    """A float32 .npy as written by onb (numpy.load would do; kept explicit so
+    a wrong file fails with a clear message)."""
+    path = pathlib.Path(path)
+    if not path.is_file():
+        return None
+    return np.load(path, allow_pickle=False)
+
+
+def label(method):
+    return METHOD_LABELS.get(method, method)
