@@ -445,6 +445,10 @@ namespace {
 // Orthonormality of (n/|n|, b1, b2) as footnote 1 (in double), or of (b1, b2)
 // alone where n/|n| is undefined (zero, infinite or NaN n); the determinant
 // det[b1 b2 n/|n|] (NaN where undefined).
+// Below this |det[b1 b2 n/|n|]| a frame counts as degenerate rather than
+// right- or left-handed: a frame from a non-unit n can have |det| = |n|
+// (Hughes-Moller at |n| = 0.5) and still be plainly right-handed.
+constexpr double degenerate_det = 0.1;
 struct FrameQuality {
     double error, det;
 };
@@ -494,9 +498,9 @@ BadInputReport run_bad_inputs(FrameRunner& runner, gpu::Device& device, const st
                 max_error = std::max(max_error, q.error);
                 if (std::isnan(q.det))
                     row.undefined_handedness++;
-                else if (q.det > 0.5)
+                else if (q.det > degenerate_det)
                     row.right_handed++;
-                else if (q.det < -0.5)
+                else if (q.det < -degenerate_det)
                     row.left_handed++;
                 else
                     row.degenerate++;
@@ -697,7 +701,7 @@ std::string bad_inputs_markdown(const gpu::DeviceInfo& info, const BadInputRepor
     std::ostringstream s;
     s << "Measured by `onb bad-inputs` on " << info.name << ". Each cell: finite frames / inputs, the largest "
       << "orthonormality error (footnote 1 over n/|n|, b1, b2; over b1, b2 alone where n/|n| is undefined) "
-      << "and the handedness of det[b1 b2 n/|n|] (R right, L left, D degenerate |det| < 1/2, U undefined).\n\n";
+      << "and the handedness of det[b1 b2 n/|n|] (R right, L left, D degenerate |det| < 0.1, U undefined).\n\n";
     s << "| input |";
     for (Method m : methods) s << " " << name(m) << " |";
     s << "\n|---|";

@@ -15,6 +15,10 @@
 #include "stability.hpp"
 #include "vectors.hpp"
 
+#if defined(__SSE2__)
+#include <xmmintrin.h>
+#endif
+
 using namespace onb;
 using namespace onb::stability;
 
@@ -229,6 +233,37 @@ TEST_F(Stability, FiniteUnitInputsGiveFiniteFrames)
     }
     EXPECT_EQ(unit_rows, 3 * every_method.size()); // unit, +-0 components, denormal component
 }
+
+#if defined(__SSE2__)
+// Drivers that flush denormals (most GPUs by default; lavapipe does not) must
+// still give finite right-handed frames for finite unit input: simulated on
+// the CPU with x86's flush-to-zero and denormals-are-zero modes.
+TEST(FlushToZero, FiniteUnitInputsStayFiniteWhenDenormalsFlush)
+{
+    std::vector<InputClass> unit;
+    for (auto& c : bad_input_classes())
+        if (c.finite_unit) unit.push_back(c);
+    unit.push_back({"random", "", uniform_set(1 << 16, 5), true});
+    const unsigned saved = _mm_getcsr();
+    _mm_setcsr(saved | 0x8040u); // FTZ (bit 15) | DAZ (bit 6)
+    std::vector<std::pair<std::string, Frames>> frames;
+    for (const auto& c : unit)
+        for (Method m : all_methods) frames.emplace_back(c.name + ", " + std::string(name(m)), reference_frames(m, c.normals));
+    volatile float one = 1.0f; // not folded: a real multiply under the FTZ/DAZ mode
+    const float flushed = unit[2].normals[0].x * one; // a denormal operand, read as zero
+    _mm_setcsr(saved);
+    ASSERT_EQ(flushed, 0.0f) << "the FTZ/DAZ mode did not take effect";
+    std::size_t k = 0;
+    for (const auto& c : unit)
+        for (std::size_t mi = 0; mi < all_methods.size(); ++mi, ++k) {
+            const Frames& f = frames[k].second;
+            for (std::size_t i = 0; i < f.size(); ++i) {
+                ASSERT_TRUE(all_finite(f[i].b1) && all_finite(f[i].b2)) << frames[k].first << " #" << i;
+                EXPECT_GT(determinant(c.normals[i], f[i].b1, f[i].b2), 0.5) << frames[k].first << " #" << i;
+            }
+        }
+}
+#endif
 
 // The angle measure itself: exact for known rotations, at 0 and near pi.
 TEST(TurnAngle, MeasuresKnownRotations)

@@ -1,5 +1,7 @@
 """The bad-input table (markdown): what each method returns for each input
 class, from bad-inputs.json (`onb bad-inputs`)."""
+import pathlib
+
 from ._common import load_json
 
 
@@ -21,6 +23,7 @@ def _cell(r):
 
 
 def render(results_dir, out_dir):
+    results_dir, out_dir = pathlib.Path(results_dir), pathlib.Path(out_dir)
     data = load_json(results_dir / "bad-inputs.json")
     if data is None:
         return []
@@ -34,7 +37,7 @@ def render(results_dir, out_dir):
     lines = [
         f"Bad inputs on {data['device']}. Each cell: finite frames / inputs · largest orthonormality error "
         "(footnote 1 over n/|n|, b1, b2; over b1, b2 alone where n/|n| is undefined) · handedness of "
-        "det[b1 b2 n/|n|] (R right, L left, D degenerate |det| < 1/2, U undefined).",
+        "det[b1 b2 n/|n|] (R right, L left, D degenerate |det| < 0.1, U undefined).",
         "",
         "| input | " + " | ".join(methods) + " |",
         "|---|" + "---|" * len(methods),

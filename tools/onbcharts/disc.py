@@ -1,5 +1,7 @@
 """Figure 1: per-method heatmaps of the footnote-1 error over the disc
 (x, y, -sqrt(1 - x^2 - y^2)), from disc.json + disc.npy (`onb disc`)."""
+import pathlib
+
 import math
 
 import matplotlib.pyplot as plt
@@ -37,6 +39,7 @@ def _colorbar(fig, im, ax):
 
 
 def render(results_dir, out_dir):
+    results_dir, out_dir = pathlib.Path(results_dir), pathlib.Path(out_dir)
     meta = load_json(results_dir / "disc.json")
     grids = load_npy(results_dir / "disc.npy")
     if meta is None or grids is None:

@@ -1,5 +1,7 @@
 """Figure 2: 1/(1 + z) near z = -1 in float (device) and double, and their
 ratio, from the "figure2" block of disc.json (`onb disc`)."""
+import pathlib
+
 import matplotlib.pyplot as plt
 import numpy as np
 
@@ -7,6 +9,7 @@ from ._common import load_json
 
 
 def render(results_dir, out_dir):
+    results_dir, out_dir = pathlib.Path(results_dir), pathlib.Path(out_dir)
     meta = load_json(results_dir / "disc.json")
     if meta is None or "figure2" not in meta:
         return []

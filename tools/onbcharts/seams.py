@@ -4,6 +4,8 @@ turn (degrees) between the frame at n and at its neighbours delta away
 within delta of it) and between adjacent grid cells (layer 1, where every
 seam shows as a line); all methods' layer 1 in one figure; and the summary
 table. From seams.json + seams.npy (`onb seams`)."""
+import pathlib
+
 import math
 
 import matplotlib.pyplot as plt
@@ -51,6 +53,7 @@ def _table(meta):
 
 
 def render(results_dir, out_dir):
+    results_dir, out_dir = pathlib.Path(results_dir), pathlib.Path(out_dir)
     meta = load_json(results_dir / "seams.json")
     maps = load_npy(results_dir / "seams.npy")
     if meta is None or maps is None:
@@ -63,9 +66,10 @@ def render(results_dir, out_dir):
     written = []
     for i, m in enumerate(order):
         fig, axes = plt.subplots(1, 2, figsize=(13, 3.8), layout="constrained")
-        _draw(axes[0], maps[i][0], delta, f"{label(m)}: to neighbours {delta:g} rad away")
-        im = _draw(axes[1], maps[i][1], step, f"{label(m)}: to adjacent cells ({math.degrees(step):.2g} deg)")
-        fig.colorbar(im, ax=axes, label="turn (deg)")
+        im0 = _draw(axes[0], maps[i][0], delta, f"{label(m)}: to neighbours {delta:g} rad away")
+        im1 = _draw(axes[1], maps[i][1], step, f"{label(m)}: to adjacent cells ({math.degrees(step):.2g} deg)")
+        fig.colorbar(im0, ax=axes[0], label="turn (deg)")
+        fig.colorbar(im1, ax=axes[1], label="turn (deg)")
         path = out_dir / f"seams_{m}.png"
         fig.savefig(path, dpi=100)
         plt.close(fig)

@@ -1,6 +1,8 @@
 """Table 1, measured: RMS and largest footnote-1 error per method from each
 accuracy*.json (`onb accuracy`, one file per generator), beside the paper's
 values. Writes table1.md and table1.png."""
+import pathlib
+
 import matplotlib.pyplot as plt
 import numpy as np
 
@@ -25,6 +27,7 @@ def _runs(results_dir):
 
 
 def render(results_dir, out_dir):
+    results_dir, out_dir = pathlib.Path(results_dir), pathlib.Path(out_dir)
     runs = _runs(results_dir)
     if not runs:
         return []

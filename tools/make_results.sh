@@ -1,0 +1,42 @@
+#!/usr/bin/env bash
+# Every result the charts need, then the charts: runs `onb disc`, `onb seams`,
+# `onb bad-inputs` and, where this build has it, `onb accuracy` (one run per
+# generator) into RESULTS, then tools/charts.py into CHARTS.
+#
+#   tools/make_results.sh [BUILD_DIR] [RESULTS] [CHARTS]
+#   defaults: build, docs/results, docs/charts
+#
+# Environment: ONB_DEVICE (--device, default lavapipe), ACCURACY_SAMPLES
+# (default 1e8; the paper's 1e9 takes a long while on lavapipe),
+# ACCURACY_GENERATORS (default "double float-angles gaussian").
+# A missing `onb accuracy` (or generator) is reported and skipped, not fatal.
+set -euo pipefail
+here=$(cd "$(dirname "$0")/.." && pwd)
+build=${1:-$here/build}
+results=${2:-$here/docs/results}
+charts=${3:-$here/docs/charts}
+onb=$build/onb
+samples=${ACCURACY_SAMPLES:-1e8}
+generators=${ACCURACY_GENERATORS:-double float-angles gaussian}
+device=()
+if [ -n "${ONB_DEVICE:-}" ]; then device=(--device "$ONB_DEVICE"); fi
+[ -x "$onb" ] || { echo "make_results.sh: $onb not built (cmake --build --preset default)" >&2; exit 2; }
+mkdir -p "$results" "$charts"
+
+run() { echo "+ onb $*" >&2; "$onb" "$@" "${device[@]}"; }
+
+run disc --side 512 --json "$results/disc.json" --grid "$results/disc.npy" | tee "$results/disc.txt"
+run seams --delta 1e-3 --width 720 --height 361 --json "$results/seams.json" --map "$results/seams.npy" |
+    tee "$results/seams.txt"
+run bad-inputs --json "$results/bad-inputs.json" --markdown "$results/bad-inputs.md" | tee "$results/bad-inputs.txt"
+
+if "$onb" accuracy --help >/dev/null 2>&1; then
+    for g in $generators; do
+        run accuracy --samples "$samples" --method all --generator "$g" --json "$results/accuracy-$g.json" ||
+            echo "make_results.sh: onb accuracy --generator $g failed; no accuracy-$g.json" >&2
+    done
+else
+    echo "make_results.sh: this onb has no 'accuracy' subcommand; Table 1 is left out" >&2
+fi
+
+/usr/bin/python3 "$here/tools/charts.py" --results "$results" --out "$charts"
