@@ -46,7 +46,7 @@ def _table(meta):
         eq = f"{math.degrees(r['equator_law_error']):.2g}" if "equator_law_error" in r else "-"
         agree = "bit for bit" if r["agreement"]["differing"] == 0 else (
             "within tolerance" if r["agreement"]["beyond_tolerance"] == 0 else "**no**")
-        lines.append(f"| {m} | {r['singularity']} | {math.degrees(r['max_turn']):.4g} | "
+        lines.append(f"| {m} | {r['singularity'].replace('|', chr(92) + '|')} | {math.degrees(r['max_turn']):.4g} | "
                      f"{math.degrees(r['max_outside_cap']):.4g} | {math.degrees(r['max_off_seams']):.4g} | "
                      f"{r['smooth_law_ratio']:.4f} | {eq} | {agree} |")
     return "\n".join(lines) + "\n"
