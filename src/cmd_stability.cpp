@@ -48,7 +48,7 @@ Action register_disc(CLI::App& app)
     add_method_option(sub, f->method);
     sub->add_option("--side", f->side, "grid points along each side of the disc")
         ->capture_default_str()
-        ->check(CLI::Range(std::size_t(2), std::size_t(8192)));
+        ->check(CLI::Range(std::size_t(2), std::size_t(4096))); // 4096: ~1 GB of frames and errors
     sub->add_option("--figure2-points", f->figure2_points, "values of z for Figure 2")
         ->capture_default_str()
         ->check(CLI::Range(std::size_t(2), std::size_t(1) << 20));
@@ -95,10 +95,10 @@ Action register_seams(CLI::App& app)
         ->check(CLI::Range(1e-6, 0.1));
     sub->add_option("--width", f->options.width, "longitudes of the equirectangular grid")
         ->capture_default_str()
-        ->check(CLI::Range(std::size_t(4), std::size_t(8192)));
+        ->check(CLI::Range(std::size_t(4), std::size_t(2880))); // 2880 x 1441: ~1.5 GB of frames
     sub->add_option("--height", f->options.height, "latitudes, poles included; odd puts a row on the equator")
         ->capture_default_str()
-        ->check(CLI::Range(std::size_t(3), std::size_t(4097)));
+        ->check(CLI::Range(std::size_t(3), std::size_t(1441)));
     sub->add_option("--cap", f->options.cap_degrees, "cap or band left out around singular points and seams (deg)")
         ->capture_default_str()
         ->check(CLI::Range(0.01, 45.0));

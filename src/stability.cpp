@@ -150,12 +150,13 @@ Figure2 run_figure2(gpu::Device& device, std::size_t points)
     }
     const auto dev = device_arith(device, pairs);
     const auto cpu = cpu_arith(pairs);
-    f.device_matches_cpu = true;
+    f.allowed_ulp = device.info().is_lavapipe() ? 0 : 3;
     for (std::size_t i = 0; i < points; ++i) {
         f.single.push_back(dev[i].reciprocal_of_sum);
         f.ratio.push_back(f.dbl[i] / double(dev[i].reciprocal_of_sum));
-        f.device_matches_cpu = f.device_matches_cpu && bits(dev[i].reciprocal_of_sum) == bits(cpu[i].reciprocal_of_sum);
+        f.max_ulp = std::max(f.max_ulp, ulp_distance(dev[i].reciprocal_of_sum, cpu[i].reciprocal_of_sum));
     }
+    f.device_matches_cpu = f.max_ulp <= f.allowed_ulp;
     return f;
 }
 
@@ -478,6 +479,8 @@ BadInputReport run_bad_inputs(FrameRunner& runner, gpu::Device& device, const st
             row.finite_unit = cls.finite_unit;
             const Frames dev = runner.compute(m, cls.normals);
             const Frames cpu = reference_frames(m, cls.normals);
+            const Agreement a = compare(m, cls.normals, dev, tolerance_mode(device.info()));
+            row.beyond_tolerance = a.beyond_tolerance;
             row.first_input = cls.normals.front();
             row.first_frame = dev.front();
             double max_error = -1;
@@ -506,7 +509,11 @@ BadInputReport run_bad_inputs(FrameRunner& runner, gpu::Device& device, const st
                     row.degenerate++;
             }
             row.max_error = max_error < 0 ? std::numeric_limits<double>::quiet_NaN() : max_error;
-            if (row.differing_bits != row.nan_payload_only) report.device_matches_cpu = false;
+            bool finite_inputs = true;
+            for (const auto& n : cls.normals) finite_inputs = finite_inputs && all_finite(n);
+            row.agrees = bit_exact_required(device.info(), m) ? row.differing_bits == row.nan_payload_only
+                                                              : row.beyond_tolerance == 0 || !finite_inputs;
+            if (!row.agrees) report.device_matches_cpu = false;
             report.rows.push_back(row);
         }
     }
@@ -583,6 +590,8 @@ std::string disc_json(const gpu::DeviceInfo& info, const DiscReport& disc, const
                     {"single", fig2.single},
                     {"double", fig2.dbl},
                     {"ratio", fig2.ratio},
+                    {"max_ulp", fig2.max_ulp},
+                    {"allowed_ulp", fig2.allowed_ulp},
                     {"device_matches_cpu", fig2.device_matches_cpu}};
     return j.dump(1) + "\n";
 }
@@ -677,6 +686,8 @@ std::string bad_inputs_json(const gpu::DeviceInfo& info, const BadInputReport& r
                         {"differing_bits", r.differing_bits},
                         {"nan_payload_only", r.nan_payload_only},
                         {"nan_sign_only", r.nan_sign_only},
+                        {"beyond_tolerance", r.beyond_tolerance},
+                        {"agrees", r.agrees},
                         {"finite_unit", r.finite_unit},
                         {"first_input", format_floats(&r.first_input.x, 3)},
                         {"first_frame", format_floats(&f.b1.x, 6)}});
@@ -729,7 +740,7 @@ std::string bad_inputs_markdown(const gpu::DeviceInfo& info, const BadInputRepor
                 add(r->undefined_handedness, "U");
                 s << h;
             }
-            if (r->differing_bits != r->nan_payload_only) s << " · **device ≠ CPU**";
+            if (!r->agrees) s << " · **device ≠ CPU**";
             s << " |";
         }
         s << "\n";
@@ -781,7 +792,8 @@ void print_disc(std::ostream& out, const DiscReport& disc, const Figure2& fig2)
     double worst = 1;
     for (double r : fig2.ratio) worst = std::max(worst, std::max(r, 1.0 / r));
     out << "Figure 2: 1/(1 + z) at " << fig2.z.size() << " z in [-1 + 3e-8, -1 + 5e-7]: float off by up to a factor "
-        << sci(worst) << "; device " << (fig2.device_matches_cpu ? "==" : "!=") << " CPU bit for bit\n";
+        << sci(worst) << "; device against CPU: " << fig2.max_ulp << " ulp (allowed " << fig2.allowed_ulp << ")"
+        << (fig2.device_matches_cpu ? "" : " FAIL") << "\n";
 }
 
 void print_seams(std::ostream& out, const SeamReport& seams)
@@ -818,7 +830,8 @@ void print_bad_inputs(std::ostream& out, const BadInputReport& report)
                   "max err", "handedness", "device vs cpu");
     out << line;
     for (const auto& r : report.rows) {
-        std::string agree = r.differing_bits == 0 ? "identical"
+        std::string agree = !r.agrees                  ? "DIFFERENT"
+                            : r.differing_bits == 0 ? "identical"
                             : r.differing_bits == r.nan_payload_only
                                 ? "NaN payloads differ"
                                 : std::to_string(r.differing_bits) + " components differ";

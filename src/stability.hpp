@@ -59,7 +59,9 @@ struct Figure2 {
     std::vector<float> single;       // 1 / (1 + float(z)), device
     std::vector<double> dbl;         // 1 / (1 + z) in double
     std::vector<double> ratio;       // dbl / single
-    bool device_matches_cpu = false; // the device's floats against the CPU's, bit for bit
+    std::uint64_t max_ulp = 0;       // the device's floats against the CPU's
+    std::uint64_t allowed_ulp = 0;   // 0 on lavapipe (IEEE division); 3 elsewhere (Vulkan: 2.5 ULP)
+    bool device_matches_cpu = false; // max_ulp <= allowed_ulp
 };
 
 // `points` values of z evenly spaced over [-1 + 3e-8, -1 + 5e-7] (the paper's range).
@@ -147,6 +149,11 @@ struct BadInputRow {
     std::size_t differing_bits = 0;   // components whose bits differ between device and CPU
     std::size_t nan_payload_only = 0; // of those, NaN on both sides (sign or payload bits differ)
     std::size_t nan_sign_only = 0;    // of those, only the sign bit differs
+    std::size_t beyond_tolerance = 0; // frames outside the Vulkan bound (check.hpp compare())
+    // Where the device must equal the CPU: bit for bit (NaN bits aside) on
+    // lavapipe for the exact methods; within the Vulkan bound elsewhere, and
+    // only for finite inputs, as Vulkan promises nothing for Inf and NaN.
+    bool agrees = true;
     bool finite_unit = false;
     Basis<float> first_frame{};       // the device's frame of the class's first input
     glm::vec3 first_input{0};

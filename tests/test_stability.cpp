@@ -88,7 +88,10 @@ TEST_F(Stability, DiscDeviceEqualsCpu)
 TEST_F(Stability, Figure2RatioFollowsTheRoundingOfZ)
 {
     const Figure2 f = run_figure2(device(), 500);
-    EXPECT_TRUE(f.device_matches_cpu);
+    EXPECT_TRUE(f.device_matches_cpu) << f.max_ulp << " ulp";
+    if (lavapipe()) {
+        EXPECT_EQ(f.max_ulp, 0u) << "lavapipe divides as IEEE: bit for bit";
+    }
     double largest = 0;
     for (std::size_t i = 0; i < f.z.size(); ++i) {
         const double slack = 0x1p-25 / (1.0 + f.z[i]);
@@ -204,12 +207,12 @@ TEST_F(Stability, BadInputsIdenticalOnDeviceAndCpu)
     EXPECT_TRUE(r.pass);
     EXPECT_TRUE(r.device_matches_cpu);
     for (const auto& row : r.rows) {
+        EXPECT_TRUE(row.agrees) << row.input_class << ", " << name(row.method);
+        if (!lavapipe()) continue;
         // Bit for bit, but a NaN's sign: x86 makes the default NaN negative,
         // and which operand's NaN propagates differs between the two compilers.
         EXPECT_EQ(row.differing_bits, row.nan_payload_only) << row.input_class << ", " << name(row.method);
-        if (lavapipe()) {
-            EXPECT_EQ(row.nan_payload_only, row.nan_sign_only) << row.input_class << ", " << name(row.method);
-        }
+        EXPECT_EQ(row.nan_payload_only, row.nan_sign_only) << row.input_class << ", " << name(row.method);
     }
     if (lavapipe()) {
         // What docs/bad-inputs.md states about lavapipe: denormals kept, as on the CPU.

@@ -17,7 +17,7 @@ def _cell(r):
             if k:
                 hand += letter if k == r["finite_frames"] else f"{k}{letter}"
         s += f" · {hand}"
-    if r["differing_bits"] != r["nan_payload_only"]:
+    if not r.get("agrees", r["differing_bits"] == r["nan_payload_only"]):
         s += " · **device ≠ CPU**"
     return s
 

@@ -28,7 +28,9 @@ def render(results_dir, out_dir):
     b.set_xlabel("n.z + 1")
     b.set_ylabel("double / single")
     b.set_title("(b) ratio")
-    agree = "device == CPU bit for bit" if f.get("device_matches_cpu") else "device differs from CPU"
+    ulp = f.get("max_ulp", 0)
+    agree = ("device == CPU bit for bit" if ulp == 0 else f"device within {ulp} ulp of CPU") \
+        if f.get("device_matches_cpu") else "device differs from CPU"
     fig.suptitle(f"Figure 2 on {meta['device']} ({agree})", fontsize=10)
     fig.tight_layout()
     path = out_dir / "figure2.png"
