@@ -42,5 +42,6 @@ Action register_check(CLI::App& app);
 Action register_disc(CLI::App& app);
 Action register_seams(CLI::App& app);
 Action register_bad_inputs(CLI::App& app);
+Action register_accuracy(CLI::App& app);
 
 } // namespace onb::cli

@@ -39,6 +39,7 @@ int main(int argc, char** argv)
         register_disc(app),
         register_seams(app),
         register_bad_inputs(app),
+        register_accuracy(app),
     };
 
     try {
