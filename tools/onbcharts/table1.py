@@ -34,30 +34,38 @@ def render(results_dir, out_dir):
     methods = list(PAPER)
     for run in runs:
         methods += [m for m in run["methods"] if m not in methods]
-    head = "| method | paper RMS | paper max |"
-    rule = "|---|---|---|"
-    for run in runs:
-        g = run.get("generator", "?")
-        head += f" {g}: RMS | {g}: max | {g}: neg det | {g}: non-finite | {g}: worst input |"
-        rule += "---|---|---|---|---|"
+    gens = [r.get("generator", "?") for r in runs]
     lines = [
         "Table 1 measured by `onb accuracy` on " + ", ".join(sorted({r.get("device", "?") for r in runs}))
         + "; " + ", ".join(f"{r.get('generator', '?')}: {r.get('samples', 0):,} samples" for r in runs)
-        + ". Paper: Duff et al. 2017, Table 1 (1e9 samples; copysign = branchless).",
+        + ". Paper: Duff et al. 2017, Table 1 (1e9 samples; copysign = branchless). RMS / largest error.",
         "",
-        head,
-        rule,
+        "| method | paper | " + " | ".join(gens) + " |",
+        "|---|---|" + "---|" * len(runs),
     ]
     for m in methods:
         paper = PAPER.get(m)
-        row = f"| {m} | " + (f"{paper[0]:.2e} | {paper[1]:.2e} |" if paper else "- | - |")
+        row = f"| {m} | " + (f"{paper[0]:.2e} / {paper[1]:.2e}" if paper else "-") + " |"
+        for run in runs:
+            r = run["methods"].get(m)
+            row += f" {r['rms']:.2e} / {r['max']:.2e} |" if r else " - |"
+        lines.append(row)
+    lines += [
+        "",
+        "Negative determinants, non-finite frames and the input with the largest error:",
+        "",
+        "| method | " + " | ".join(gens) + " |",
+        "|---|" + "---|" * len(runs),
+    ]
+    for m in methods:
+        row = f"| {m} |"
         for run in runs:
             r = run["methods"].get(m)
             if r is None:
-                row += " - | - | - | - | - |"
+                row += " - |"
                 continue
             worst = ", ".join(f"{v:.9g}" for v in r.get("worst_input", []))
-            row += f" {r['rms']:.2e} | {r['max']:.2e} | {r['negative_det']} | {r['nonfinite']} | ({worst}) |"
+            row += f" {r['negative_det']} · {r['nonfinite']} · ({worst}) |"
         lines.append(row)
     md = out_dir / "table1.md"
     md.write_text("\n".join(lines) + "\n")
