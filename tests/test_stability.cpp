@@ -69,8 +69,9 @@ TEST_F(Stability, DiscDeviceEqualsCpu)
         EXPECT_EQ(d.stats.nonfinite, 0u) << name(d.method);
     }
     // The picture Figure 1 draws: Frisvad loses precision towards the
-    // centre (measured 9.6e-5 at side 256, above 1e-5 at every side >= 64),
-    // the revised method does not (measured 4.3e-8; bound: 2 float ulps).
+    // centre (measured 5.1e-5 at this side, 1.2e-4 at 64 and 512: a 5x
+    // margin), the revised method does not (measured 3.8e-8; bound 1.2e-7,
+    // about 2 float ulps of 1, the largest seen on any set).
     auto stats = [&](Method m) {
         for (const auto& d : disc.methods)
             if (d.method == m) return d.stats;
