@@ -326,6 +326,10 @@ SeamReport run_seams(FrameRunner& runner, const gpu::DeviceInfo& info, const std
                 }
                 s.adjacent_turn[k] = float(t);
             }
+        // With an even height no row lies on the equator: the law is not
+        // measured (NaN), and only the smooth law is checked.
+        if (sing == Singularity::none_equator_seam && !has_equator_row)
+            s.equator_law_error = s.equator_max_turn = std::numeric_limits<double>::quiet_NaN();
         if (sing == Singularity::none_equator_seam && has_equator_row) {
             for (std::size_t c = 0; c < W; ++c) {
                 const std::size_t k = equator_row * W + c;
@@ -338,7 +342,7 @@ SeamReport run_seams(FrameRunner& runner, const gpu::DeviceInfo& info, const std
         }
         bool law_ok = true;
         if (sing == Singularity::none_equator_seam)
-            law_ok = has_equator_row && s.equator_law_error <= report.equator_law_tolerance;
+            law_ok = !has_equator_row || s.equator_law_error <= report.equator_law_tolerance;
         law_ok = law_ok && s.smooth_law_ratio <= 1.0 + report.smooth_law_tolerance;
         s.pass = agreement_ok(s.agreement, s.must_be_bit_exact) && law_ok;
         report.methods.push_back(std::move(s));

@@ -24,6 +24,8 @@ if "$onb" disc --method continuous --side 16 >one.txt 2>&1 && [ "$(grep -c '^con
 for f in disc.json disc.npy seams.json seams.npy bad-inputs.json bad-inputs.md; do
     if [ -s "results/$f" ]; then ok; else bad "results/$f missing or empty"; fi
 done
+# An even height has no equator row: the seam law is not measured, not failed.
+if "$onb" seams --method branchless --width 16 --height 10 >even.txt 2>&1 && grep -q "nan deg" even.txt; then ok; else bad "seams --height 10: $(cat even.txt)"; fi
 # The .npy shapes the charts rely on.
 if "$python" - <<'PY'
 import json, numpy as np

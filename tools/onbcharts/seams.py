@@ -43,7 +43,7 @@ def _table(meta):
     ]
     for m in meta["order"]:
         r = meta["methods"][m]
-        eq = f"{math.degrees(r['equator_law_error']):.2g}" if "equator_law_error" in r else "-"
+        eq = f"{math.degrees(r['equator_law_error']):.2g}" if r.get("equator_law_error") is not None else "-"
         agree = "bit for bit" if r["agreement"]["differing"] == 0 else (
             "within tolerance" if r["agreement"]["beyond_tolerance"] == 0 else "**no**")
         lines.append(f"| {m} | {r['singularity'].replace('|', chr(92) + '|')} | {math.degrees(r['max_turn']):.4g} | "
