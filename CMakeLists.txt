@@ -145,6 +145,13 @@ endif()
 add_executable(paper_variants tools/paper_variants.cpp)
 target_link_libraries(paper_variants PRIVATE onb_core)
 
+# --- Stability reports (issue 3, parts 3-4): onb disc, onb seams, onb bad-inputs.
+find_package(nlohmann_json 3 REQUIRED)
+target_sources(onb_core PRIVATE src/stability.cpp)
+target_link_libraries(onb_core PRIVATE nlohmann_json::nlohmann_json)
+target_sources(onb_cli PRIVATE src/cmd_stability.cpp)
+# --- end stability
+
 if(ONB_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

@@ -62,6 +62,9 @@ App build_app()
         register_frames(app),
         register_check(app),
         register_accuracy(app),
+        register_disc(app),
+        register_seams(app),
+        register_bad_inputs(app),
     };
     return a;
 }
