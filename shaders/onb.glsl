@@ -18,12 +18,15 @@
 //     Listing 2's comparison `n.z < 0.0`, which sends -0.0 north. Both give
 //     valid frames at +-0, but not the same one at -0.
 //   * Non-unit input is not normalised: the frame is then only approximately
-//     orthogonal (error grows with | |n| - 1 |). NaN in any component gives NaN
-//     components; see the notes per method for zero and infinite inputs.
+//     orthogonal (error grows with | |n| - 1 |). No method returns a
+//     non-finite frame for a finite unit input (denormal components included,
+//     flushed or not). NaN and infinite inputs: see each method, and
+//     docs/bad-inputs.md for the measured table.
 //
 // Errors quoted below are the footnote-1 metric of Duff et al. 2017 (RMS of the
 // six deviations |n|-1, |b1|-1, |b2|-1, n.b1, n.b2, b1.b2), measured by
-// `onb accuracy`; README.md has the tables and how they were made.
+// `onb accuracy` over 10^9 random unit vectors drawn in double and rounded
+// (README.md has all generators and how they were made).
 
 #ifndef ONB_GLSL
 #define ONB_GLSL
@@ -48,13 +51,15 @@ float onb_copysign_one(float x)
 
 // Duff et al. 2017, "Building an Orthonormal Basis, Revisited", Listing 3.
 // The default. Cost: 1 division, ~10 mul/add, no branch.
-// Precision: about 2.1e-8 RMS, 1.0e-7 largest error over random unit vectors;
+// Precision: 1.9e-8 RMS, 9.4e-8 largest error over random unit vectors;
 // uniformly good up to and at both poles.
 // Fails: nowhere for unit input, but the frame jumps across the equator
 // (n.z changes sign): at n = (cos p, sin p, 0) b1 turns by 180 deg - 2p, so
 // anything differentiated across z = 0 (bump mapping by finite differences)
-// sees a seam. Use onb_continuous there. Zero input gives a NaN-free but
-// meaningless frame; NaN in n.z or |n.z| = inf gives NaNs.
+// sees a seam. Use onb_continuous there. Elsewhere it turns at most sqrt(2)
+// radians per radian n moves. Bad input: zero gives the frame of +z (of -z
+// for z = -0); z = +-inf gives a finite frame that is not orthonormal; NaN in
+// x or y leaves some components finite; non-unit n stays right-handed.
 void onb_branchless(vec3 n, out vec3 b1, out vec3 b2)
 {
     float sign = onb_copysign_one(n.z);
@@ -68,7 +73,7 @@ void onb_branchless(vec3 n, out vec3 b1, out vec3 b2)
 // branch. Same frames and precision as onb_branchless except at n.z = -0.0
 // (this one goes north, see the contract above). Cost: as branchless plus a
 // branch, which diverges on GPUs when neighbouring lanes straddle the equator.
-// Fails: same equator seam as onb_branchless.
+// Fails: same equator seam as onb_branchless; bad input as branchless.
 void onb_revised(vec3 n, out vec3 b1, out vec3 b2)
 {
     if (n.z < 0.0) {
@@ -102,10 +107,14 @@ void onb_frisvad_threshold(vec3 n, float threshold, out vec3 b1, out vec3 b2)
 // Frisvad 2012, "Building an orthonormal basis from a 3D unit vector without
 // normalization", as reproduced in Duff et al. 2017, Listing 1.
 // Cost: 1 division, ~8 mul/add, one rarely taken branch.
-// Precision: excellent for n.z > -0.9, then lost: 1 + n.z cancels as
-// n.z -> -1, so the frame can be far from orthogonal (largest error about 0.3)
-// or even left-handed just above the special case n.z < -0.9999999.
+// Precision: 3.9e-5 RMS and 0.24 largest error over random unit vectors:
+// excellent for n.z > -0.9, then lost, since 1 + n.z cancels as n.z -> -1
+// (the paper's vectors give 0.29 and a left-handed frame just above the
+// special case n.z < -0.9999999).
 // Continuous everywhere except at n = (0, 0, -1) (no equator seam).
+// Bad input: |n| > 1 is catastrophic (error 140 at |n| = 1.1), |n| < 1 gives
+// left-handed frames; NaN in x or y below the threshold returns the fixed
+// frame, since only z is tested.
 void onb_frisvad(vec3 n, out vec3 b1, out vec3 b2)
 {
     onb_frisvad_threshold(n, -0.9999999, b1, b2);
@@ -113,9 +122,12 @@ void onb_frisvad(vec3 n, out vec3 b1, out vec3 b2)
 
 // Frisvad's formula with Nelson Max's threshold (Max 2017, "Improved accuracy
 // when building an orthonormal basis", JCGT 6(1)): the special case is taken
-// for n.z < -0.99998796, which bounds the orthogonality error near the pole at
-// about 5e-3 instead of 0.3 (nvpro_core uses this). Cost: as onb_frisvad.
-// Fails: still far less precise than branchless for n.z near -1.
+// for n.z < -0.99998796, which bounds the orthogonality error near the pole
+// (measured: 4.7e-6 RMS, 2.4e-3 largest; nvpro_core uses this).
+// Cost: as onb_frisvad.
+// Fails: still far less precise than branchless for n.z near -1, and the
+// frame jumps (about 13 degrees) where the threshold switches to the fixed
+// frame. Bad input as onb_frisvad.
 void onb_frisvad_max(vec3 n, out vec3 b1, out vec3 b2)
 {
     onb_frisvad_threshold(n, -0.99998796, b1, b2);
@@ -125,8 +137,10 @@ void onb_frisvad_max(vec3 n, out vec3 b1, out vec3 b2)
 // in the form of Frisvad's comparison code: b2 is n's perpendicular with the
 // smaller of |x|, |z| zeroed, normalised; b1 = cross(b2, n).
 // Cost: 1 inversesqrt, a compare, ~15 mul/add: the slowest here on CPUs.
-// Precision: about 3e-8 RMS, 1.2e-7 largest error, everywhere.
+// Precision: 3.0e-8 RMS, 1.2e-7 largest error, everywhere.
 // Fails: the frame jumps where |n.x| = |n.z| (two planes through the y axis).
+// Bad input: zero, tiny (squared length underflows) or infinite input gives
+// NaN; for |n| != 1 b2 is still unit and the frame right-handed.
 // inversesqrt is not correctly rounded on most drivers (Vulkan allows 2 ULP),
 // so this one is compared with the C++ reference within a derived tolerance.
 void onb_hughes_moller(vec3 n, out vec3 b1, out vec3 b2)
@@ -145,8 +159,9 @@ void onb_hughes_moller(vec3 n, out vec3 b1, out vec3 b2)
 // b1 = normalize(cross(n, e)) with e the axis of n's smallest |component|
 // (ties go to the later axis), b2 = cross(n, b1).
 // Cost: 1 inversesqrt, 3 compares, 2 cross products.
-// Precision: about 3e-8 RMS, everywhere.
-// Fails: jumps wherever the smallest component changes (six seams).
+// Precision: 3.0e-8 RMS, 1.2e-7 largest error, everywhere.
+// Fails: jumps wherever the smallest component changes (where the two
+// smallest |components| tie). Bad input as onb_hughes_moller.
 void onb_stark(vec3 n, out vec3 b1, out vec3 b2)
 {
     vec3 m = abs(n);
@@ -169,14 +184,16 @@ void onb_stark(vec3 n, out vec3 b1, out vec3 b2)
 // These frames are orthogonal to n for any input (b1.n = b2.n = 0 exactly in
 // real arithmetic); their lengths are off by about | |n| - 1 |.
 // Cost: 1 division, ~20 mul/add/select, no branch.
-// Precision: about 1.3x branchless's RMS error and 1.6x its largest over
-// random unit vectors (measured by `onb accuracy`); largest error about
-// 1e-7 on exact-coordinate stress sets (pole sweeps, disc grid). Near -z no
+// Precision: 2.5e-8 RMS, 1.5e-7 largest error over random unit vectors
+// (1.3x and 1.6x branchless's); largest error 1.0e-7 on exact-coordinate
+// stress sets (pole sweeps, disc grid). Near -z no
 // continuous frame can match branchless, whose components are 1 - tiny there:
 // this frame spins twice per turn around the pole, as every continuous tangent
 // field on the sphere must somewhere (hairy ball theorem).
 // Fails: at n = (0, 0, -1) exactly, or x^2 + y^2 < 2^-100 with z < 0, where
-// it returns the fixed frame b1 = (1, 0, 0), b2 = (0, -1, 0).
+// it returns the fixed frame b1 = (1, 0, 0), b2 = (0, -1, 0). Bad input:
+// zero gives the frame of +z (z = -0 goes north); z = +inf a finite frame
+// that is not orthonormal; non-unit n stays right-handed.
 void onb_continuous(vec3 n, out vec3 b1, out vec3 b2)
 {
     bool south = n.z < 0.0;
