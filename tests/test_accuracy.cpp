@@ -9,6 +9,7 @@
 #include "accuracy.hpp"
 #include "check.hpp"
 #include "device.hpp"
+#include "test_support.hpp"
 #include "random.hpp"
 #include "vectors.hpp"
 
@@ -16,15 +17,7 @@ using namespace onb;
 
 namespace {
 
-gpu::Device& device()
-{
-    static std::unique_ptr<gpu::Device> d = [] {
-        const char* sel = std::getenv("ONB_TEST_DEVICE");
-        const char* val = std::getenv("ONB_TEST_VALIDATION");
-        return gpu::Device::open({sel ? sel : "", val && *val == '1'});
-    }();
-    return *d;
-}
+using test::device;
 
 struct Bound {
     double rms, max;
@@ -104,12 +97,7 @@ TEST_P(Accuracy, EveryMethodWithinItsMeasuredBounds)
 
 INSTANTIATE_TEST_SUITE_P(Generators, Accuracy,
                          ::testing::Values(Generator::double_rounded, Generator::float_angles, Generator::gaussian),
-                         [](const auto& info) {
-                             std::string s(name(info.param));
-                             for (char& c : s)
-                                 if (c == '-') c = '_';
-                             return s;
-                         });
+                         test::NameParam());
 
 // The fused kernel's double-precision scoring and reduction against scoring
 // on the CPU of the same vectors and the device's frames.

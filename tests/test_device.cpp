@@ -6,6 +6,7 @@
 
 #include "check.hpp"
 #include "device.hpp"
+#include "test_support.hpp"
 #include "runner.hpp"
 #include "vectors.hpp"
 
@@ -13,15 +14,7 @@ using namespace onb;
 
 namespace {
 
-gpu::Device& device()
-{
-    static std::unique_ptr<gpu::Device> d = [] {
-        const char* sel = std::getenv("ONB_TEST_DEVICE");
-        const char* val = std::getenv("ONB_TEST_VALIDATION");
-        return gpu::Device::open({sel ? sel : "", val && *val == '1'});
-    }();
-    return *d;
-}
+using test::device;
 
 // Every test ends with the validation layer silent.
 class Device : public ::testing::Test {
@@ -59,12 +52,7 @@ TEST_P(DeviceMethod, AgreesWithReferenceOnEveryBuiltinSet)
 }
 
 INSTANTIATE_TEST_SUITE_P(Methods, DeviceMethod, ::testing::ValuesIn(all_methods),
-                         [](const auto& info) {
-                             std::string s(name(info.param));
-                             for (char& c : s)
-                                 if (c == '-') c = '_';
-                             return s;
-                         });
+                         test::NameParam());
 
 // Duff et al. 2017, Section 2, on the device.
 TEST_F(Device, PaperFailuresReproduce)

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "check.hpp"
+#include "test_support.hpp"
 #include "onb/metrics.hpp"
 #include "onb/method.hpp"
 #include "vectors.hpp"
@@ -13,14 +14,6 @@ using namespace onb;
 namespace {
 
 class EveryMethod : public ::testing::TestWithParam<Method> {};
-
-std::string method_label(const ::testing::TestParamInfo<Method>& info)
-{
-    std::string s(name(info.param));
-    for (char& c : s)
-        if (c == '-') c = '_';
-    return s;
-}
 
 // Right-handed and orthonormal to float precision on random unit vectors, in
 // float and in double. The bound is 4e-7 (about 7 float ulps of 1) for every
@@ -69,7 +62,7 @@ TEST_P(EveryMethod, AxesGiveExactSignedPermutations)
     }
 }
 
-INSTANTIATE_TEST_SUITE_P(Reference, EveryMethod, ::testing::ValuesIn(all_methods), method_label);
+INSTANTIATE_TEST_SUITE_P(Reference, EveryMethod, ::testing::ValuesIn(all_methods), test::NameParam());
 
 // The documented signed-zero rule: branchless takes the hemisphere from the
 // sign bit (copysign), so z = -0 gives the southern frame; revised compares

@@ -11,6 +11,7 @@
 
 #include "check.hpp"
 #include "device.hpp"
+#include "test_support.hpp"
 #include "runner.hpp"
 #include "stability.hpp"
 #include "vectors.hpp"
@@ -24,15 +25,7 @@ using namespace onb::stability;
 
 namespace {
 
-gpu::Device& device()
-{
-    static std::unique_ptr<gpu::Device> d = [] {
-        const char* sel = std::getenv("ONB_TEST_DEVICE");
-        const char* val = std::getenv("ONB_TEST_VALIDATION");
-        return gpu::Device::open({sel ? sel : "", val && *val == '1'});
-    }();
-    return *d;
-}
+using test::device;
 
 class Stability : public ::testing::Test {
 protected:
