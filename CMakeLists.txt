@@ -103,3 +103,35 @@ if(ONB_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
+
+# ===== onb bench (issue 4): `onb bench` and the CPU benchmark it runs. =====
+find_package(nlohmann_json REQUIRED)
+target_sources(onb_cli PRIVATE src/bench.cpp src/cmd_bench.cpp)
+target_link_libraries(onb_cli PRIVATE nlohmann_json::nlohmann_json)
+# tools/cpubench, built once per compiler as its own project (one CMake build
+# has one compiler). Nothing is downloaded: both use Debian's packages.
+include(ExternalProject)
+set(ONB_CPUBENCH_DIR ${CMAKE_CURRENT_BINARY_DIR}/cpubench)
+find_program(ONB_GXX NAMES g++ g++-12)
+find_program(ONB_CLANGXX NAMES clang++ clang++-14)
+foreach(c gcc clang)
+  if(c STREQUAL "gcc")
+    set(cxx ${ONB_GXX})
+  else()
+    set(cxx ${ONB_CLANGXX})
+  endif()
+  if(NOT cxx)
+    message(STATUS "onb bench: no ${c} C++ compiler, its CPU benchmark is left out")
+    continue()
+  endif()
+  ExternalProject_Add(onb_cpubench_${c}
+    SOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR}/tools/cpubench
+    BINARY_DIR ${ONB_CPUBENCH_DIR}/${c}
+    CMAKE_ARGS -DCMAKE_CXX_COMPILER=${cxx} -DONB_SRC=${CMAKE_CURRENT_SOURCE_DIR}/src -DONB_WERROR=${ONB_WERROR}
+    INSTALL_COMMAND ""
+    BUILD_ALWAYS ON  # the sub-build tracks its own sources; this only asks it
+    USES_TERMINAL_BUILD OFF)
+  add_dependencies(onb_cli onb_cpubench_${c})
+endforeach()
+target_compile_definitions(onb_cli PRIVATE ONB_CPUBENCH_DIR="${ONB_CPUBENCH_DIR}")
+# ===== end onb bench =====

@@ -38,5 +38,6 @@ Method method_from(const std::string& flag, const std::string& s);
 Action register_devices(CLI::App& app);
 Action register_frames(CLI::App& app);
 Action register_check(CLI::App& app);
+Action register_bench(CLI::App& app);
 
 } // namespace onb::cli

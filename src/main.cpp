@@ -36,6 +36,7 @@ int main(int argc, char** argv)
         register_devices(app),
         register_frames(app),
         register_check(app),
+        register_bench(app),
     };
 
     try {
