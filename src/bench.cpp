@@ -89,8 +89,11 @@ std::vector<gpu::Dispatch> dispatches(const gpu::Device& device, const gpu::Kern
 
 // Several timed kernels, each a run of dispatches: `reps` rounds after one
 // warm-up round, the kernels interleaved within each round (A B C A B C ...),
-// one submission per round. Returns each kernel's GPU ns per round (the sum of
+// one submission per round (the GPU time of a round over its wall time goes
+// to timestamp_coverage). Returns each kernel's GPU ns per round (the sum of
 // its dispatches' timestamp intervals).
+std::vector<double> timestamp_coverage;
+
 std::vector<std::vector<double>> time_interleaved(gpu::Device& device,
                                                   const std::vector<std::vector<gpu::Dispatch>>& kernels, int reps)
 {
@@ -98,8 +101,15 @@ std::vector<std::vector<double>> time_interleaved(gpu::Device& device,
     for (const auto& k : kernels) round.insert(round.end(), k.begin(), k.end());
     std::vector<std::vector<double>> ns(kernels.size());
     for (int r = -1; r < reps; ++r) {
+        const auto t0 = std::chrono::steady_clock::now();
         const auto t = device.run(round, true);
+        const double wall = std::chrono::duration<double, std::nano>(std::chrono::steady_clock::now() - t0).count();
         if (r < 0) continue; // warm-up: first touch of pages, caches, thread pool
+        // Sanity of the timestamps: the GPU intervals must fit in the host's
+        // wall time of the submission (which adds recording and the wait).
+        double gpu = 0;
+        for (double x : t) gpu += x;
+        timestamp_coverage.push_back(gpu / wall);
         std::size_t d = 0;
         for (std::size_t k = 0; k < kernels.size(); ++k) {
             double sum = 0;
@@ -214,12 +224,15 @@ json run(const Options& o, std::ostream& log)
 
     auto device = gpu::Device::open({o.device, false});
     const auto& info = device->info();
-    // Every layout's largest buffer (vec4 frames, 32 B each) must fit one
-    // binding and one allocation: fewer frames, never a split buffer.
+    // Buffers hold at most `chunk` elements, so the largest (vec4 frames,
+    // 32 B each) fits one binding and one allocation (lavapipe: 128 MiB); N
+    // elements are then several buffer pairs, each its own dispatches.
     const std::uint64_t limit = std::min(info.max_storage_buffer_range, info.max_allocation_size);
-    N = std::min<std::size_t>(N, limit / 32);
-    N -= N % 4096; // whole packed4 groups at any local size
-    if (N == 0) throw gpu::Error("device '" + info.name + "' allows no storage buffer big enough to benchmark");
+    std::size_t chunk = std::size_t(std::min<std::uint64_t>(limit / 32, N));
+    chunk -= chunk % 4096; // whole packed4 groups at any local size
+    if (chunk == 0) throw gpu::Error("device '" + info.name + "' allows no storage buffer big enough to benchmark");
+    N -= N % chunk;
+    const std::size_t chunks = N / chunk;
 
     json j;
     j["device"] = info.name;
@@ -231,6 +244,7 @@ json run(const Options& o, std::ostream& log)
     if (const char* t = std::getenv("LP_NUM_THREADS")) j["lp_num_threads"] = t;
     j["host_threads"] = std::thread::hardware_concurrency();
     j["n"] = N;
+    j["buffer_elements"] = chunk;
     j["reps"] = reps;
     j["seed"] = o.seed;
     j["quick"] = quick;
@@ -239,8 +253,19 @@ json run(const Options& o, std::ostream& log)
     std::vector<glm::vec3> normals(N);
     for (std::size_t i = 0; i < N; ++i) normals[i] = glm::vec3(uniform_direction(o.seed, std::uint32_t(i)));
 
-    auto in = device->make_buffer(N * 16);
-    auto out = device->make_buffer(N * 32);
+    std::vector<std::unique_ptr<gpu::Buffer>> ins, outs;
+    for (std::size_t c = 0; c < chunks; ++c) {
+        ins.push_back(device->make_buffer(chunk * 16));
+        outs.push_back(device->make_buffer(chunk * 32));
+    }
+    // The normals in a layout, chunk by chunk.
+    auto load = [&](Layout l) {
+        for (std::size_t c = 0; c < chunks; ++c) {
+            const std::vector<glm::vec3> part(normals.begin() + c * chunk, normals.begin() + (c + 1) * chunk);
+            const auto words = layout_words(l, part);
+            ins[c]->write(words.data(), words.size() * 4);
+        }
+    };
     std::map<std::tuple<int, int, int, std::uint32_t>, std::unique_ptr<gpu::Kernel>> kernels;
     // method -1 is the copy kernel
     auto stream_kernel = [&](Layout l, int method, std::uint32_t local) -> const gpu::Kernel& {
@@ -259,18 +284,26 @@ json run(const Options& o, std::ostream& log)
         return dispatches(*device, stream_kernel(l, method, local), {src, dst}, count / per_invocation(l), local,
                           std::uint32_t(count));
     };
+    // All N elements: every chunk's dispatches, timed as one kernel.
+    auto stream_all = [&](Layout l, int method, std::uint32_t local) {
+        std::vector<gpu::Dispatch> all;
+        for (std::size_t c = 0; c < chunks; ++c) {
+            auto d = stream_dispatches(l, method, local, ins[c].get(), outs[c].get(), chunk);
+            all.insert(all.end(), d.begin(), d.end());
+        }
+        return all;
+    };
 
     // --- Layout x workgroup size: copy and branchless, interleaved per layout.
     log << "layout sweep\n" << std::flush;
     json sweep = json::array();
     double best = 0;
     for (Layout l : all_layouts) {
-        const auto words = layout_words(l, normals);
-        in->write(words.data(), words.size() * 4);
+        load(l);
         std::vector<std::vector<gpu::Dispatch>> ks;
         for (std::uint32_t local : local_sizes)
             for (int m : {-1, int(Method::branchless)})
-                ks.push_back(stream_dispatches(l, m, local, in.get(), out.get(), N));
+                ks.push_back(stream_all(l, m, local));
         const auto ns = time_interleaved(*device, ks, reps);
         std::size_t k = 0;
         for (std::uint32_t local : local_sizes) {
@@ -294,10 +327,9 @@ json run(const Options& o, std::ostream& log)
     const std::size_t bpf = in_bytes(L) + out_bytes(L);
     log << "streaming (" << name(L) << ", local size " << local << ")\n" << std::flush;
     {
-        const auto words = layout_words(L, normals);
-        in->write(words.data(), words.size() * 4);
-        std::vector<std::vector<gpu::Dispatch>> ks{stream_dispatches(L, -1, local, in.get(), out.get(), N)};
-        for (Method m : all_methods) ks.push_back(stream_dispatches(L, int(m), local, in.get(), out.get(), N));
+        load(L);
+        std::vector<std::vector<gpu::Dispatch>> ks{stream_all(L, -1, local)};
+        for (Method m : all_methods) ks.push_back(stream_all(L, int(m), local));
         const auto ns = time_interleaved(*device, ks, reps);
         json s;
         s["layout"] = name(L);
@@ -403,6 +435,13 @@ json run(const Options& o, std::ostream& log)
         cpu["skipped"] = "--no-cpu";
     }
     j["cpu"] = cpu;
+
+    {
+        const Stats c = stats(timestamp_coverage);
+        j["timestamp_coverage"] = {{"median", c.median}, {"min", c.min}, {"max", c.max},
+                                   {"what", "sum of GPU timestamp intervals over host wall time, per submission"}};
+        timestamp_coverage.clear();
+    }
 
     // --- The targets, as ratios from this run.
     json r;

@@ -20,7 +20,7 @@ const char* name(Layout l);
 // The defaults the sweep chose on lavapipe (docs/bench.md says why): packed
 // float triples, four per invocation as vec4 loads and stores.
 inline constexpr Layout default_layout = Layout::packed4;
-inline constexpr std::uint32_t default_local_size = 64;
+inline constexpr std::uint32_t default_local_size = 256;
 
 struct Options {
     std::string device;        // --device selector

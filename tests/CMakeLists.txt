@@ -18,3 +18,14 @@ add_test(NAME cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_
 # makes it visible as a test).
 add_test(NAME spirv_val COMMAND ${CMAKE_COMMAND} -DSPIRV_VAL=${SPIRV_VAL} -DDIR=${ONB_SPIRV_DIR}
                         -DENV=${ONB_SPIRV_ENV} -P ${CMAKE_CURRENT_SOURCE_DIR}/spirv_val.cmake)
+
+# ===== onb bench (issue 4): runs, writes valid JSON, charts; not timed. =====
+add_test(NAME bench_quick
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bench_test.sh run $<TARGET_FILE:onb_cli>
+                 ${CMAKE_CURRENT_BINARY_DIR}/bench_test)
+add_test(NAME bench_chart
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bench_test.sh chart ${PROJECT_SOURCE_DIR}
+                 ${CMAKE_CURRENT_BINARY_DIR}/bench_test)
+set_tests_properties(bench_quick PROPERTIES TIMEOUT 300 FIXTURES_SETUP onb_bench_json)
+set_tests_properties(bench_chart PROPERTIES TIMEOUT 120 FIXTURES_REQUIRED onb_bench_json)
+# ===== end onb bench =====

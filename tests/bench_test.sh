@@ -1,0 +1,89 @@
+#!/usr/bin/env bash
+# `onb bench --quick` runs and writes valid JSON with positive times (no
+# figure is checked: benchmarks are not timed tests); an unwritable --json
+# path is one line on stderr, exit 2, no file; the speed chart renders from
+# the JSON.
+# Usage: bench_test.sh run <onb> <work dir>     (writes <work dir>/results/bench-quick.json)
+#        bench_test.sh chart <source dir> <work dir>
+set -u
+mode=$1
+py=/usr/bin/python3
+failed=0
+bad() { failed=$((failed + 1)); echo "FAIL: $*"; }
+
+if [ "$mode" = run ]; then
+onb=$2
+work=$3
+rm -rf "$work" && mkdir -p "$work/results" || exit 1
+
+if "$onb" bench --quick --json "$work/results/bench-quick.json" >"$work/log.txt" 2>&1; then
+    "$py" - "$work/results/bench-quick.json" <<'PY' || bad "JSON structure (above)"
+import json, math, sys
+j = json.load(open(sys.argv[1]))
+methods = ["branchless", "revised", "frisvad", "hughes-moller", "frisvad-max", "stark", "continuous"]
+errors = []
+def positive(where, v):
+    if not (isinstance(v, (int, float)) and math.isfinite(v) and v > 0):
+        errors.append("%s = %r, expected a positive number" % (where, v))
+if not isinstance(j.get("device"), str) or not j["device"]:
+    errors.append("device: %r" % j.get("device"))
+for m in ["copy"] + methods:
+    for k in ("ns_per_frame", "min", "max", "gb_per_s"):
+        positive("streaming.%s.%s" % (m, k), j.get("streaming", {}).get(m, {}).get(k))
+    s = j.get("streaming", {}).get(m, {})
+    if s and not s["min"] <= s["ns_per_frame"] <= s["max"]:
+        errors.append("streaming.%s: median outside [min, max]" % m)
+for m in methods:
+    v = j.get("alu", {}).get(m, {}).get("net_ns_per_frame")
+    if not isinstance(v, (int, float)) or not math.isfinite(v):  # a net cost may be ~0 or below in noise
+        errors.append("alu.%s.net_ns_per_frame = %r" % (m, v))
+    positive("alu.%s.ns_per_frame" % m, j.get("alu", {}).get(m, {}).get("ns_per_frame"))
+positive("scene_ms", j.get("scene_ms"))
+positive("memcpy.all_threads.gb_per_s", j.get("memcpy", {}).get("all_threads", {}).get("gb_per_s"))
+if len(j.get("layouts", [])) < 8:
+    errors.append("layouts: %d rows" % len(j.get("layouts", [])))
+cpu = j.get("cpu", {})
+builds = [k for k, v in cpu.items() if isinstance(v, dict) and "threads" in v]
+if not builds:
+    errors.append("cpu: no build ran (%r)" % cpu)
+for b in builds:
+    for m in methods:
+        positive("cpu[%s].threads.1.%s" % (b, m), cpu[b]["threads"].get("1", {}).get(m, {}).get("ns_per_frame"))
+for e in errors:
+    print(e)
+sys.exit(1 if errors else 0)
+PY
+else
+    bad "onb bench --quick failed: $(tail -3 "$work/log.txt")"
+fi
+
+# Output errors: one line, exit 2, nothing left behind.
+"$onb" bench --quick --no-cpu --json "$work/no/such/dir/b.json" >/dev/null 2>"$work/err.txt"
+rc=$?
+if [ "$rc" -ne 2 ] || [ "$(wc -l <"$work/err.txt")" -ne 1 ] || ls "$work/no" >/dev/null 2>&1; then
+    bad "unwritable --json: exit $rc, stderr '$(cat "$work/err.txt")'"
+fi
+
+fi
+
+# The chart module, standalone, from the quick JSON and an accuracy fixture.
+if [ "$mode" = chart ]; then
+    src=$2
+    work=$3
+    rm -rf "$work/charts" "$work/results/accuracy-fixture.json"
+    [ -f "$work/results/bench-quick.json" ] || bad "no bench JSON from the bench_quick test"
+    cp "$src/tests/data/accuracy-fixture.json" "$work/results/accuracy-fixture.json"
+    if "$py" "$src/tools/onbcharts/speed.py" "$work/results" "$work/charts" >"$work/chart.txt" 2>&1; then
+        for f in speed_accuracy.png speed_table.md; do
+            [ -s "$work/charts/$f" ] || bad "chart: $f missing or empty"
+            grep -qx "$work/charts/$f" "$work/chart.txt" || bad "chart: render() did not return $f"
+        done
+        grep -q "| branchless |" "$work/charts/speed_table.md" || bad "table lacks a branchless row"
+        "$py" -c "import sys; sys.exit(open(sys.argv[1],'rb').read(8) != b'\x89PNG\r\n\x1a\n')" \
+            "$work/charts/speed_accuracy.png" || bad "chart is not a PNG"
+    else
+        bad "speed.py failed: $(tail -3 "$work/chart.txt")"
+    fi
+fi
+
+[ "$failed" -eq 0 ] && echo "bench test passed" || exit 1
