@@ -253,19 +253,19 @@ json run(const Options& o, std::ostream& log)
     std::vector<glm::vec3> normals(N);
     for (std::size_t i = 0; i < N; ++i) normals[i] = glm::vec3(uniform_direction(o.seed, std::uint32_t(i)));
 
-    std::vector<std::unique_ptr<gpu::Buffer>> ins, outs;
-    for (std::size_t c = 0; c < chunks; ++c) {
-        ins.push_back(device->make_buffer(chunk * 16));
-        outs.push_back(device->make_buffer(chunk * 32));
-    }
-    // The normals in a layout, chunk by chunk.
-    auto load = [&](Layout l) {
+    // One input per format (packed4 reads the packed one), loaded once, so
+    // the sweep can interleave every layout in each round; one shared output.
+    std::map<Layout, std::vector<std::unique_ptr<gpu::Buffer>>> ins;
+    std::vector<std::unique_ptr<gpu::Buffer>> outs;
+    for (std::size_t c = 0; c < chunks; ++c) outs.push_back(device->make_buffer(chunk * 32));
+    for (Layout l : {Layout::packed, Layout::vec4, Layout::soa})
         for (std::size_t c = 0; c < chunks; ++c) {
             const std::vector<glm::vec3> part(normals.begin() + c * chunk, normals.begin() + (c + 1) * chunk);
             const auto words = layout_words(l, part);
-            ins[c]->write(words.data(), words.size() * 4);
+            ins[l].push_back(device->make_buffer(words.size() * 4));
+            ins[l].back()->write(words.data(), words.size() * 4);
         }
-    };
+    auto input = [&](Layout l, std::size_t c) { return ins[l == Layout::packed4 ? Layout::packed : l][c].get(); };
     std::map<std::tuple<int, int, int, std::uint32_t>, std::unique_ptr<gpu::Kernel>> kernels;
     // method -1 is the copy kernel
     auto stream_kernel = [&](Layout l, int method, std::uint32_t local) -> const gpu::Kernel& {
@@ -288,36 +288,38 @@ json run(const Options& o, std::ostream& log)
     auto stream_all = [&](Layout l, int method, std::uint32_t local) {
         std::vector<gpu::Dispatch> all;
         for (std::size_t c = 0; c < chunks; ++c) {
-            auto d = stream_dispatches(l, method, local, ins[c].get(), outs[c].get(), chunk);
+            auto d = stream_dispatches(l, method, local, input(l, c), outs[c].get(), chunk);
             all.insert(all.end(), d.begin(), d.end());
         }
         return all;
     };
 
-    // --- Layout x workgroup size: copy and branchless, interleaved per layout.
+    // --- Layout x workgroup size: copy and branchless, all interleaved in
+    // each round, so load that changes over time hits every shape alike.
     log << "layout sweep\n" << std::flush;
     json sweep = json::array();
-    double best = 0;
-    for (Layout l : all_layouts) {
-        load(l);
+    {
         std::vector<std::vector<gpu::Dispatch>> ks;
-        for (std::uint32_t local : local_sizes)
-            for (int m : {-1, int(Method::branchless)})
-                ks.push_back(stream_all(l, m, local));
+        for (Layout l : all_layouts)
+            for (std::uint32_t local : local_sizes)
+                for (int m : {-1, int(Method::branchless)}) ks.push_back(stream_all(l, m, local));
         const auto ns = time_interleaved(*device, ks, reps);
         std::size_t k = 0;
-        for (std::uint32_t local : local_sizes) {
-            json row = {{"layout", name(l)}, {"local_size", local}, {"per_invocation", per_invocation(l)},
-                        {"bytes_per_frame", in_bytes(l) + out_bytes(l)}};
-            row["copy"] = frame_json(ns[k++], N, in_bytes(l) + out_bytes(l));
-            row["branchless"] = frame_json(ns[k++], N, in_bytes(l) + out_bytes(l));
-            const double t = row["branchless"]["ns_per_frame"];
-            if (best == 0 || t < best) {
-                best = t;
-                j["sweep_fastest"] = {{"layout", name(l)}, {"local_size", local}, {"ns_per_frame", t}};
+        double best = 0;
+        for (Layout l : all_layouts)
+            for (std::uint32_t local : local_sizes) {
+                const std::size_t b = in_bytes(l) + out_bytes(l);
+                json row = {{"layout", name(l)}, {"local_size", local}, {"per_invocation", per_invocation(l)},
+                            {"bytes_per_frame", b}};
+                row["copy"] = frame_json(ns[k++], N, b);
+                row["branchless"] = frame_json(ns[k++], N, b);
+                const double t = row["branchless"]["ns_per_frame"];
+                if (best == 0 || t < best) {
+                    best = t;
+                    j["sweep_fastest"] = {{"layout", name(l)}, {"local_size", local}, {"ns_per_frame", t}};
+                }
+                sweep.push_back(row);
             }
-            sweep.push_back(row);
-        }
     }
     j["layouts"] = sweep;
 
@@ -327,7 +329,6 @@ json run(const Options& o, std::ostream& log)
     const std::size_t bpf = in_bytes(L) + out_bytes(L);
     log << "streaming (" << name(L) << ", local size " << local << ")\n" << std::flush;
     {
-        load(L);
         std::vector<std::vector<gpu::Dispatch>> ks{stream_all(L, -1, local)};
         for (Method m : all_methods) ks.push_back(stream_all(L, int(m), local));
         const auto ns = time_interleaved(*device, ks, reps);
