@@ -24,6 +24,7 @@ layout(std430, set = 0, binding = 1) writeonly buffer OutF { float out_f[]; };
 layout(std430, set = 0, binding = 1) writeonly buffer OutV { vec4 out_v[]; };
 
 layout(push_constant) uniform Range {
+    uint first; // invocation index of this dispatch's first invocation
     uint count; // elements in the buffers
 } range;
 
@@ -41,7 +42,7 @@ void frame(vec3 n, out vec3 b1, out vec3 b2)
 
 void main()
 {
-    uint i = gl_GlobalInvocationID.x;
+    uint i = range.first + gl_GlobalInvocationID.x;
     uint N = range.count;
     vec3 b1, b2;
     if (LAYOUT == 1) {

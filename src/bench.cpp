@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -134,19 +135,23 @@ std::vector<float> layout_words(Layout l, const std::vector<glm::vec3>& n)
     return w;
 }
 
-// Native memcpy of `bytes` on `threads` threads, each copying its slice;
-// median/min/max seconds over `reps` after one warm-up.
-Stats memcpy_seconds(std::size_t bytes, unsigned threads, int reps)
+// Native memcpy on `threads` threads, each its slice, moving what the copy
+// kernel moves: `in_bytes` read from one buffer, twice as many written to
+// another (each input slice copied to both halves of its output slice), so
+// the bytes and the footprint match. Median/min/max seconds over `reps`
+// after one warm-up.
+Stats memcpy_seconds(std::size_t in_bytes, unsigned threads, int reps)
 {
-    std::vector<char> src(bytes, 1), dst(bytes, 0);
+    std::vector<char> src(in_bytes, 1), dst(2 * in_bytes, 0);
     std::vector<double> s;
     for (int r = -1; r < reps; ++r) {
         const auto t0 = std::chrono::steady_clock::now();
         std::vector<std::thread> pool;
         for (unsigned t = 0; t < threads; ++t)
             pool.emplace_back([&, t] {
-                const std::size_t lo = bytes * t / threads, hi = bytes * (t + 1) / threads;
-                std::memcpy(dst.data() + lo, src.data() + lo, hi - lo);
+                const std::size_t lo = in_bytes * t / threads, hi = in_bytes * (t + 1) / threads;
+                std::memcpy(dst.data() + 2 * lo, src.data() + lo, hi - lo);
+                std::memcpy(dst.data() + lo + hi, src.data() + lo, hi - lo);
             });
         for (auto& p : pool) p.join();
         const double dt = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -294,6 +299,48 @@ json run(const Options& o, std::ostream& log)
         return all;
     };
 
+    // A fast wrong kernel proves nothing: run one shape, read back the first
+    // buffer and compare with the GLM reference (bit for bit where the driver
+    // must match it, else within 1e-5), or the copy with its input.
+    json verified;
+    auto verify = [&](Layout l, int m, std::uint32_t local) {
+        // Poisoned first, so a kernel that writes nothing cannot pass on what
+        // the one before it left.
+        const std::vector<std::uint32_t> poison(chunk * 8, 0x7fa5a5a5u);
+        outs[0]->write(poison.data(), poison.size() * 4);
+        device->run(stream_all(l, m, local), false);
+        std::vector<float> got(chunk * 8);
+        outs[0]->read(got.data(), chunk * out_bytes(l));
+        const bool exact = m < 0 || (info.is_lavapipe() && exact_on_ieee_driver(Method(m)));
+        std::size_t bad = 0;
+        for (std::size_t i = 0; i < chunk; ++i) {
+            float want[6];
+            if (m < 0) {
+                for (int c = 0; c < 6; ++c) want[c] = normals[i][c % 3];
+            } else {
+                const auto f = compute(Method(m), normals[i]);
+                std::memcpy(want, &f, sizeof want);
+            }
+            for (std::size_t c = 0; c < 6; ++c) {
+                const float g = l == Layout::vec4  ? got[8 * i + c + (c >= 3)]
+                                : l == Layout::soa ? got[c * chunk + i]
+                                                   : got[6 * i + c];
+                if (exact ? std::memcmp(&g, &want[c], 4) != 0 : !(std::abs(g - want[c]) <= 1e-5f)) {
+                    ++bad;
+                    break;
+                }
+            }
+        }
+        const std::string what = m < 0 ? std::string("copy") : std::string(name(Method(m)));
+        verified[std::string(name(l)) + "/" + std::to_string(local) + "/" + what] = {
+            {"checked", chunk}, {"differing", bad}, {"bit_exact", exact}};
+        if (bad) log << "warning: " << what << " (" << name(l) << ", local size " << local << "): " << bad << " of "
+                     << chunk << " frames differ from the reference\n";
+    };
+    for (Layout l : all_layouts)
+        for (int m : {-1, int(Method::branchless)}) verify(l, m, 32); // 32: the most dispatches
+    for (int m = -1; m < int(all_methods.size()); ++m) verify(default_layout, m, default_local_size);
+
     // --- Layout x workgroup size: copy and branchless, all interleaved in
     // each round, so load that changes over time hits every shape alike.
     log << "layout sweep\n" << std::flush;
@@ -322,6 +369,7 @@ json run(const Options& o, std::ostream& log)
             }
     }
     j["layouts"] = sweep;
+    j["verified"] = verified;
 
     // --- Streaming: every method and the copy kernel at the default shape.
     const Layout L = default_layout;
@@ -342,17 +390,19 @@ json run(const Options& o, std::ostream& log)
         j["streaming"] = s;
     }
 
-    // --- Native memcpy of the frame buffer's bytes, counted as read + write
-    // like the copy kernel's.
+    // --- Native memcpy of the same bytes as the copy kernel (12 B read and
+    // 24 B written per frame, same footprint), GB/s counted the same way.
     {
-        const std::size_t bytes = N * out_bytes(L);
+        const std::size_t bytes = N * in_bytes(Layout::packed);
         const unsigned all = std::max(1u, std::thread::hardware_concurrency());
         json m;
-        m["bytes"] = bytes;
+        m["bytes_read"] = bytes;
+        m["bytes_written"] = 2 * bytes;
         for (unsigned t : {1u, all}) {
             const Stats s = memcpy_seconds(bytes, t, reps);
             m[t == 1 ? "one_thread" : "all_threads"] = {{"threads", t},
-                                                        {"gb_per_s", 2.0 * double(bytes) / s.median / 1e9},
+                                                        {"gb_per_s", 3.0 * double(bytes) / s.median / 1e9},
+                                                        {"ns_per_frame", s.median * 1e9 / double(N)},
                                                         {"seconds", s.median}, {"min", s.min}, {"max", s.max}};
             if (all == 1) break;
         }

@@ -38,6 +38,12 @@ for m in methods:
     if not isinstance(v, (int, float)) or not math.isfinite(v):  # a net cost may be ~0 or below in noise
         errors.append("alu.%s.net_ns_per_frame = %r" % (m, v))
     positive("alu.%s.ns_per_frame" % m, j.get("alu", {}).get(m, {}).get("ns_per_frame"))
+verified = j.get("verified", {})
+if not any(k.endswith("/branchless") for k in verified):
+    errors.append("verified: no branchless check")
+for k, v in verified.items():
+    if v.get("checked", 0) <= 0 or v.get("differing") != 0:
+        errors.append("verified[%s] = %r: the kernel's frames differ from the reference" % (k, v))
 positive("scene_ms", j.get("scene_ms"))
 positive("memcpy.all_threads.gb_per_s", j.get("memcpy", {}).get("all_threads", {}).get("gb_per_s"))
 if len(j.get("layouts", [])) < 8:
