@@ -9,6 +9,8 @@
 //   2 packed4:  as packed, 4 elements per invocation as 3 vec4 loads and 6 vec4
 //               stores (N % 4 == 0): fewer, wider memory operations
 //   3 soa:      b0 = x[N] y[N] z[N], b1 = six arrays of N; 1 per invocation
+//   4 packed8:  as packed4, two groups of 4 per invocation (N % 8 == 0), to see
+//               whether per-invocation overhead still counts
 #version 450
 #extension GL_GOOGLE_include_directive : require
 #include "onb.glsl"
@@ -40,6 +42,24 @@ void frame(vec3 n, out vec3 b1, out vec3 b2)
     }
 }
 
+// Elements 4g .. 4g+3 of the packed buffers: 3 vec4 loads, 6 vec4 stores.
+void group4(uint g, uint N)
+{
+    if (4 * g >= N) return;
+    vec4 a = in_v[3 * g], b = in_v[3 * g + 1], c = in_v[3 * g + 2];
+    vec3 b1, b2, c1, c2, d1, d2, e1, e2;
+    frame(a.xyz, b1, b2);
+    frame(vec3(a.w, b.xy), c1, c2);
+    frame(vec3(b.zw, c.x), d1, d2);
+    frame(c.yzw, e1, e2);
+    out_v[6 * g + 0] = vec4(b1, b2.x);
+    out_v[6 * g + 1] = vec4(b2.yz, c1.xy);
+    out_v[6 * g + 2] = vec4(c1.z, c2);
+    out_v[6 * g + 3] = vec4(d1, d2.x);
+    out_v[6 * g + 4] = vec4(d2.yz, e1.xy);
+    out_v[6 * g + 5] = vec4(e1.z, e2);
+}
+
 void main()
 {
     uint i = range.first + gl_GlobalInvocationID.x;
@@ -51,19 +71,10 @@ void main()
         out_v[2 * i] = vec4(b1, 0.0);
         out_v[2 * i + 1] = vec4(b2, 0.0);
     } else if (LAYOUT == 2) {
-        if (4 * i >= N) return;
-        vec4 a = in_v[3 * i], b = in_v[3 * i + 1], c = in_v[3 * i + 2];
-        vec3 c1, c2, d1, d2, e1, e2;
-        frame(a.xyz, b1, b2);
-        frame(vec3(a.w, b.xy), c1, c2);
-        frame(vec3(b.zw, c.x), d1, d2);
-        frame(c.yzw, e1, e2);
-        out_v[6 * i + 0] = vec4(b1, b2.x);
-        out_v[6 * i + 1] = vec4(b2.yz, c1.xy);
-        out_v[6 * i + 2] = vec4(c1.z, c2);
-        out_v[6 * i + 3] = vec4(d1, d2.x);
-        out_v[6 * i + 4] = vec4(d2.yz, e1.xy);
-        out_v[6 * i + 5] = vec4(e1.z, e2);
+        group4(i, N);
+    } else if (LAYOUT == 4) {
+        group4(2 * i, N);
+        group4(2 * i + 1, N);
     } else if (LAYOUT == 3) {
         if (i >= N) return;
         frame(vec3(in_f[i], in_f[N + i], in_f[2 * N + i]), b1, b2);

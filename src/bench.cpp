@@ -35,19 +35,20 @@ const char* name(Layout l)
     case Layout::vec4: return "vec4";
     case Layout::packed4: return "packed4";
     case Layout::soa: return "soa";
+    case Layout::packed8: return "packed8";
     }
     return "?";
 }
 
 namespace {
 
-constexpr Layout all_layouts[] = {Layout::packed, Layout::vec4, Layout::packed4, Layout::soa};
+constexpr Layout all_layouts[] = {Layout::packed, Layout::vec4, Layout::packed4, Layout::packed8, Layout::soa};
 constexpr std::uint32_t local_sizes[] = {32, 64, 128, 256, 512, 1024};
 
 // Bytes read + written per frame, which is what GB/s counts.
 std::size_t in_bytes(Layout l) { return l == Layout::vec4 ? 16 : 12; }
 std::size_t out_bytes(Layout l) { return l == Layout::vec4 ? 32 : 24; }
-std::uint32_t per_invocation(Layout l) { return l == Layout::packed4 ? 4 : 1; }
+std::uint32_t per_invocation(Layout l) { return l == Layout::packed4 ? 4 : l == Layout::packed8 ? 8 : 1; }
 
 struct Stats {
     double median = 0, min = 0, max = 0;
@@ -258,7 +259,7 @@ json run(const Options& o, std::ostream& log)
     std::vector<glm::vec3> normals(N);
     for (std::size_t i = 0; i < N; ++i) normals[i] = glm::vec3(uniform_direction(o.seed, std::uint32_t(i)));
 
-    // One input per format (packed4 reads the packed one), loaded once, so
+    // One input per format (packed4 and packed8 read the packed one), loaded once, so
     // the sweep can interleave every layout in each round; one shared output.
     std::map<Layout, std::vector<std::unique_ptr<gpu::Buffer>>> ins;
     std::vector<std::unique_ptr<gpu::Buffer>> outs;
@@ -270,7 +271,7 @@ json run(const Options& o, std::ostream& log)
             ins[l].push_back(device->make_buffer(words.size() * 4));
             ins[l].back()->write(words.data(), words.size() * 4);
         }
-    auto input = [&](Layout l, std::size_t c) { return ins[l == Layout::packed4 ? Layout::packed : l][c].get(); };
+    auto input = [&](Layout l, std::size_t c) { return ins[l == Layout::packed4 || l == Layout::packed8 ? Layout::packed : l][c].get(); };
     std::map<std::tuple<int, int, int, std::uint32_t>, std::unique_ptr<gpu::Kernel>> kernels;
     // method -1 is the copy kernel
     auto stream_kernel = [&](Layout l, int method, std::uint32_t local) -> const gpu::Kernel& {

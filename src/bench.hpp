@@ -14,7 +14,7 @@
 namespace onb::bench {
 
 // Buffer layouts of shaders/onb_bench_stream.comp (its LAYOUT constant).
-enum class Layout : std::uint32_t { packed = 0, vec4 = 1, packed4 = 2, soa = 3 };
+enum class Layout : std::uint32_t { packed = 0, vec4 = 1, packed4 = 2, soa = 3, packed8 = 4 };
 const char* name(Layout l);
 
 // The defaults the sweep chose on lavapipe (docs/bench.md says why): packed
