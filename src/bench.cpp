@@ -510,7 +510,8 @@ json run(const Options& o, std::ostream& log)
         s["copy"]["gb_per_s"].get<double>() / j["memcpy"]["all_threads"]["gb_per_s"].get<double>();
     // > 1: the device's streaming loop is faster than one CPU thread.
     for (const char* key : {"g++ vec", "g++ scalar", "clang vec", "clang scalar"})
-        if (cpu.contains(key) && cpu[key].contains("threads") && cpu[key]["threads"].contains("1"))
+        if (cpu.contains(key) && cpu[key].contains("threads") && cpu[key]["threads"].contains("1") &&
+            cpu[key]["threads"]["1"].contains("branchless"))
             r[std::string("branchless_streaming_speedup_over_") + key + " 1 thread"] =
                 cpu[key]["threads"]["1"]["branchless"]["ns_per_frame"].get<double>() /
                 s["branchless"]["ns_per_frame"].get<double>();
