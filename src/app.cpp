@@ -65,6 +65,7 @@ App build_app()
         register_disc(app),
         register_seams(app),
         register_bad_inputs(app),
+        register_bench(app),
     };
     return a;
 }

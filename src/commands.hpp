@@ -43,5 +43,6 @@ Action register_disc(CLI::App& app);
 Action register_seams(CLI::App& app);
 Action register_bad_inputs(CLI::App& app);
 Action register_accuracy(CLI::App& app);
+Action register_bench(CLI::App& app);
 
 } // namespace onb::cli

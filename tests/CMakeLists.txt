@@ -128,3 +128,13 @@ option(ONB_FUZZ "Build the libFuzzer targets in tests/fuzz (clang only)" OFF)
 if(ONB_FUZZ)
   add_subdirectory(fuzz)
 endif()
+# ===== onb bench (issue 4): runs, writes valid JSON, charts; not timed. =====
+add_test(NAME bench_quick
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bench_test.sh run $<TARGET_FILE:onb_cli>
+                 ${CMAKE_CURRENT_BINARY_DIR}/bench_test)
+add_test(NAME bench_chart
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bench_test.sh chart ${PROJECT_SOURCE_DIR}
+                 ${CMAKE_CURRENT_BINARY_DIR}/bench_test)
+set_tests_properties(bench_quick PROPERTIES TIMEOUT 300 FIXTURES_SETUP onb_bench_json)
+set_tests_properties(bench_chart PROPERTIES TIMEOUT 120 FIXTURES_REQUIRED onb_bench_json)
+# ===== end onb bench =====
