@@ -7,7 +7,8 @@ add_executable(onb_tests
   test_device.cpp
   test_accuracy.cpp
   test_tolerance.cpp
-  test_faults.cpp)
+  test_faults.cpp
+  test_stability.cpp)
 target_link_libraries(onb_tests PRIVATE onb_core GTest::gtest_main)
 # Sanitizer builds (the asan preset; issue 6): the gtest processes run under `env` with
 # every library the Vulkan loader opens kept mapped (no_dlclose.cpp, preloaded
@@ -66,11 +67,7 @@ add_test(NAME spirv_val COMMAND ${CMAKE_COMMAND} -DSPIRV_VAL=${SPIRV_VAL} -DDIR=
                         -DENV=${ONB_SPIRV_ENV} -P ${CMAKE_CURRENT_SOURCE_DIR}/spirv_val.cmake)
 
 # --- Stability reports (issue 3): onb disc, seams, bad-inputs, and the charts.
-add_executable(onb_stability_tests test_stability.cpp)
-target_link_libraries(onb_stability_tests PRIVATE onb_core GTest::gtest_main)
-gtest_discover_tests(onb_stability_tests
-  DISCOVERY_TIMEOUT 60
-  PROPERTIES ENVIRONMENT "ONB_TEST_VALIDATION=1")
+# (test_stability.cpp is part of onb_tests.)
 # The charts use Debian's python3-matplotlib, so the system interpreter.
 find_program(ONB_SYSTEM_PYTHON3 NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
 if(NOT ONB_SYSTEM_PYTHON3)
