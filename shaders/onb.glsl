@@ -51,7 +51,7 @@ float onb_copysign_one(float x)
 
 // Duff et al. 2017, "Building an Orthonormal Basis, Revisited", Listing 3.
 // The default. Cost: 1 division, ~10 mul/add, no branch.
-// Precision: 1.9e-8 RMS, 9.4e-8 largest error over random unit vectors;
+// Precision: 1.9e-8 RMS, 9.6e-8 largest error over random unit vectors;
 // uniformly good up to and at both poles.
 // Fails: nowhere for unit input, but the frame jumps across the equator
 // (n.z changes sign): at n = (cos p, sin p, 0) b1 turns by 180 deg - 2p, so
@@ -107,7 +107,7 @@ void onb_frisvad_threshold(vec3 n, float threshold, out vec3 b1, out vec3 b2)
 // Frisvad 2012, "Building an orthonormal basis from a 3D unit vector without
 // normalization", as reproduced in Duff et al. 2017, Listing 1.
 // Cost: 1 division, ~8 mul/add, one rarely taken branch.
-// Precision: 3.9e-5 RMS and 0.24 largest error over random unit vectors:
+// Precision: 3.6e-5 RMS and 0.27 largest error over random unit vectors:
 // excellent for n.z > -0.9, then lost, since 1 + n.z cancels as n.z -> -1
 // (the paper's vectors give 0.29 and a left-handed frame just above the
 // special case n.z < -0.9999999).
@@ -184,8 +184,8 @@ void onb_stark(vec3 n, out vec3 b1, out vec3 b2)
 // These frames are orthogonal to n for any input (b1.n = b2.n = 0 exactly in
 // real arithmetic); their lengths are off by about | |n| - 1 |.
 // Cost: 1 division, ~20 mul/add/select, no branch.
-// Precision: 2.5e-8 RMS, 1.5e-7 largest error over random unit vectors
-// (1.3x and 1.6x branchless's); largest error 1.0e-7 on exact-coordinate
+// Precision: 2.5e-8 RMS, 1.6e-7 largest error over random unit vectors
+// (1.3x and 1.65x branchless's); largest error 1.0e-7 on exact-coordinate
 // stress sets (pole sweeps, disc grid). Near -z no
 // continuous frame can match branchless, whose components are 1 - tiny there:
 // this frame spins twice per turn around the pole, as every continuous tangent
