@@ -141,22 +141,6 @@ if(ONB_INSTALL)
   install(TARGETS onb_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 endif()
 
-# Why our Table 1 differs from the paper's (CPU only; see README).
-add_executable(paper_variants tools/paper_variants.cpp)
-target_link_libraries(paper_variants PRIVATE onb_core)
-
-# --- Stability reports (issue 3, parts 3-4): onb disc, onb seams, onb bad-inputs.
-find_package(nlohmann_json 3 REQUIRED)
-target_sources(onb_core PRIVATE src/stability.cpp)
-target_link_libraries(onb_core PRIVATE nlohmann_json::nlohmann_json)
-target_sources(onb_cli PRIVATE src/cmd_stability.cpp)
-# --- end stability
-
-if(ONB_BUILD_TESTS)
-  enable_testing()
-  add_subdirectory(tests)
-endif()
-
 # ===== onb bench (issue 4): `onb bench` and the CPU benchmark it runs. =====
 find_package(nlohmann_json REQUIRED)
 target_sources(onb_cli PRIVATE src/bench.cpp src/cmd_bench.cpp)
@@ -188,3 +172,20 @@ foreach(c gcc clang)
 endforeach()
 target_compile_definitions(onb_cli PRIVATE ONB_CPUBENCH_DIR="${ONB_CPUBENCH_DIR}")
 # ===== end onb bench =====
+
+# Why our Table 1 differs from the paper's (CPU only; see README).
+add_executable(paper_variants tools/paper_variants.cpp)
+target_link_libraries(paper_variants PRIVATE onb_core)
+
+# --- Stability reports (issue 3, parts 3-4): onb disc, onb seams, onb bad-inputs.
+find_package(nlohmann_json 3 REQUIRED)
+target_sources(onb_core PRIVATE src/stability.cpp)
+target_link_libraries(onb_core PRIVATE nlohmann_json::nlohmann_json)
+target_sources(onb_cli PRIVATE src/cmd_stability.cpp)
+# --- end stability
+
+if(ONB_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+

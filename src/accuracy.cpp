@@ -134,7 +134,6 @@ void run_on_device(gpu::Device& device, const AccuracyOptions& o, MethodAccuracy
             return;
         }
         std::vector<gpu::Dispatch> batch;
-        std::vector<std::uint64_t> firsts, counts;
         std::size_t dump_used = 0;
         for (std::uint32_t d = 0; d < dispatches_per_batch && next < o.samples; ++d) {
             const std::uint64_t count = std::min(samples_per_dispatch, o.samples - next);
@@ -144,8 +143,6 @@ void run_on_device(gpu::Device& device, const AccuracyOptions& o, MethodAccuracy
                              {o.seed, std::uint32_t(next), std::uint32_t(next >> 32), std::uint32_t(count),
                               d * groups_per_dispatch * local_size, std::uint32_t(dump_used)},
                              groups});
-            firsts.push_back(next);
-            counts.push_back(count);
             dump_used += (count + dump_stride - 1) / dump_stride;
             next += count;
         }

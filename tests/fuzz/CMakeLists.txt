@@ -25,8 +25,11 @@ foreach(s IN LISTS onb_cli_sources)
   endif()
 endforeach()
 add_executable(fuzz_cli fuzz_cli.cpp ${fuzz_cli_sources})
-target_link_libraries(fuzz_cli PRIVATE onb_core CLI11::CLI11)
-target_compile_definitions(fuzz_cli PRIVATE ONB_VERSION="${PROJECT_VERSION}")
+# Built as onb_cli is: its libraries and definitions.
+get_target_property(onb_cli_libraries onb_cli LINK_LIBRARIES)
+get_target_property(onb_cli_definitions onb_cli COMPILE_DEFINITIONS)
+target_link_libraries(fuzz_cli PRIVATE ${onb_cli_libraries})
+target_compile_definitions(fuzz_cli PRIVATE ${onb_cli_definitions})
 target_link_options(fuzz_cli PRIVATE ${onb_fuzz_link})
 
 add_custom_target(onb_fuzz DEPENDS fuzz_vectors fuzz_cli)
