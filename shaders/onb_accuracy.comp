@@ -64,33 +64,39 @@ void main()
     uint first = gl_GlobalInvocationID.x * ITEMS;
     double sum = 0.0LF, worst_err = -1.0LF;
     uint worst = 0xffffffffu, negative = 0u, nonfinite = 0u;
-    for (uint k = 0u; k < ITEMS; ++k) {
+    // The loop bound is the same for every invocation but the last ones, and
+    // the body has no data-dependent branch: lavapipe runs it as plain SIMD.
+    uint limit = first < job.count ? min(ITEMS, job.count - first) : 0u;
+    for (uint k = 0u; k < limit; ++k) {
         uint local_index = first + k;
-        if (local_index >= job.count) break;
         uint lo = job.base_lo + local_index;
         uint hi = job.base_hi + (lo < job.base_lo ? 1u : 0u);
         vec3 n = onb_generate(GENERATOR, job.seed, lo, hi);
         vec3 b1, b2;
         onb_method(n, b1, b2);
-        if (local_index % DUMP_STRIDE == 0u) {
-            dumps[job.dump_base + local_index / DUMP_STRIDE] =
-                Dump(vec4(n, 0.0), vec4(b1, uintBitsToFloat(lo)), vec4(b2, uintBitsToFloat(hi)));
-        }
-        if (!finite3(b1) || !finite3(b2)) {
-            nonfinite++;
-            continue;
-        }
+        bool finite = finite3(b1) && finite3(b2);
         dvec3 N = dvec3(n), U = dvec3(b1), V = dvec3(b2);
         double en = length_minus_one(N), eu = length_minus_one(U), ev = length_minus_one(V);
         double nu = dot(N, U), nv = dot(N, V), uv = dot(U, V);
         // Six times footnote 1's squared error: the division by 6 is done once, at the end.
-        double e2 = en * en + eu * eu + ev * ev + nu * nu + nv * nv + uv * uv;
+        double e2 = finite ? en * en + eu * eu + ev * ev + nu * nu + nv * nv + uv * uv : 0.0LF;
         sum += e2;
-        if (e2 > worst_err) {
-            worst_err = e2;
-            worst = local_index;
-        }
-        if (dot(cross(U, V), N) < 0.0LF) negative++;
+        bool worse = finite && e2 > worst_err;
+        worst_err = worse ? e2 : worst_err;
+        worst = worse ? local_index : worst;
+        nonfinite += finite ? 0u : 1u;
+        negative += (finite && dot(cross(U, V), N) < 0.0LF) ? 1u : 0u;
+    }
+    // The first sample of every DUMP_STRIDE-th run is made again and written
+    // out whole for the host to recompute (once per 65536 samples).
+    if (first % DUMP_STRIDE == 0u && first < job.count) {
+        uint lo = job.base_lo + first;
+        uint hi = job.base_hi + (lo < job.base_lo ? 1u : 0u);
+        vec3 n = onb_generate(GENERATOR, job.seed, lo, hi);
+        vec3 b1, b2;
+        onb_method(n, b1, b2);
+        dumps[job.dump_base + first / DUMP_STRIDE] =
+            Dump(vec4(n, 0.0), vec4(b1, uintBitsToFloat(lo)), vec4(b2, uintBitsToFloat(hi)));
     }
     // One partial per invocation: no barrier and no shared memory, which
     // lavapipe serves by running the workgroup as coroutines (slower here
