@@ -76,17 +76,11 @@ json frame_json(const std::vector<double>& ns, std::size_t frames, std::size_t b
 }
 
 // The dispatches for `invocations` of a 1-D kernel, split where the device's
-// group-count limit requires (push word 0 is the first invocation).
+// group-count limit requires (push words: first invocation, count).
 std::vector<gpu::Dispatch> dispatches(const gpu::Device& device, const gpu::Kernel& k, std::vector<gpu::Buffer*> bufs,
                                       std::size_t invocations, std::uint32_t local, std::uint32_t count)
 {
-    const std::size_t groups = (invocations + local - 1) / local;
-    const std::size_t max_groups = std::max<std::uint32_t>(1, device.info().max_group_count_x);
-    std::vector<gpu::Dispatch> out;
-    for (std::size_t g = 0; g < groups; g += max_groups)
-        out.push_back({&k, bufs, {std::uint32_t(g * local), count},
-                       std::uint32_t(std::min(max_groups, groups - g))});
-    return out;
+    return gpu::split_dispatches(k, bufs, invocations, local, device.info().max_group_count_x, {count});
 }
 
 // Several timed kernels, each a run of dispatches: `reps` rounds after one

@@ -494,6 +494,21 @@ void VulkanBuffer::read(void* dst, std::size_t bytes, std::size_t offset)
 
 } // namespace
 
+std::vector<Dispatch> split_dispatches(const Kernel& kernel, const std::vector<Buffer*>& buffers,
+                                       std::size_t invocations, std::uint32_t local_size, std::uint32_t max_groups,
+                                       const std::vector<std::uint32_t>& push_tail)
+{
+    const std::size_t groups = (invocations + local_size - 1) / local_size;
+    const std::size_t step = std::max<std::uint32_t>(1, max_groups);
+    std::vector<Dispatch> out;
+    for (std::size_t g = 0; g < groups; g += step) {
+        std::vector<std::uint32_t> push{std::uint32_t(g * local_size)};
+        push.insert(push.end(), push_tail.begin(), push_tail.end());
+        out.push_back({&kernel, buffers, std::move(push), std::uint32_t(std::min(step, groups - g))});
+    }
+    return out;
+}
+
 bool DeviceInfo::is_lavapipe() const
 {
     return lower(name).find("llvmpipe") != std::string::npos;

@@ -84,6 +84,13 @@ struct Dispatch {
     std::uint32_t groups = 1;        // workgroups along x
 };
 
+// The dispatches that cover `invocations` invocations of a 1-D kernel with
+// `local_size` invocations per workgroup, at most `max_groups` workgroups
+// each. Push word 0 of each is its first invocation, then `push_tail`.
+std::vector<Dispatch> split_dispatches(const Kernel& kernel, const std::vector<Buffer*>& buffers,
+                                       std::size_t invocations, std::uint32_t local_size, std::uint32_t max_groups,
+                                       const std::vector<std::uint32_t>& push_tail);
+
 class Device {
 public:
     // Throws Error naming what is missing.

@@ -65,15 +65,8 @@ void FrameRunner::compute_chunk(Method method, const glm::vec3* normals, std::si
     const std::uint32_t local = limits_.local_size;
     std::uint32_t max_groups = device_.info().max_group_count_x;
     if (limits_.max_groups) max_groups = std::min(max_groups, limits_.max_groups);
-    const std::size_t groups_needed = (count + local - 1) / local;
-    std::vector<gpu::Dispatch> dispatches;
-    for (std::size_t g = 0; g < groups_needed; g += max_groups) {
-        const auto groups = std::uint32_t(std::min<std::size_t>(max_groups, groups_needed - g));
-        dispatches.push_back({&kernel(method),
-                              {in.get(), frames.get()},
-                              {std::uint32_t(g * local), std::uint32_t(count), std::uint32_t(guard_words)},
-                              groups});
-    }
+    const auto dispatches = gpu::split_dispatches(kernel(method), {in.get(), frames.get()}, count, local, max_groups,
+                                                  {std::uint32_t(count), std::uint32_t(guard_words)});
     device_.run(dispatches);
     stats_.dispatches += dispatches.size();
     frames->read(host.data(), out_words * 4);
