@@ -25,7 +25,7 @@ ErrorStats error_stats(const Normals& normals, const Frames& frames)
 Agreement compare(Method m, const Normals& normals, const Frames& device, ToleranceMode mode)
 {
     const Frames ref = reference_frames(m, normals);
-    const bool exact = mode == ToleranceMode::bit_exact_where_possible && exact_on_ieee_driver(m);
+    const bool exact = bit_exact_required(mode, m);
     Agreement a;
     for (std::size_t i = 0; i < normals.size(); ++i) {
         const float* d = &device[i].b1.x;

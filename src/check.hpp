@@ -26,6 +26,12 @@ struct Agreement {
 // tolerance.hpp.
 enum class ToleranceMode { bit_exact_where_possible, vulkan_rules };
 
+// Whether `m`'s frames must match the reference bit for bit under `mode`.
+constexpr bool bit_exact_required(ToleranceMode mode, Method m)
+{
+    return mode == ToleranceMode::bit_exact_where_possible && exact_on_ieee_driver(m);
+}
+
 Agreement compare(Method m, const Normals& normals, const Frames& device, ToleranceMode mode);
 
 // The reference frames, on the CPU, in float.

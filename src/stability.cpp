@@ -38,16 +38,6 @@ float from_bits(std::uint32_t u)
     return f;
 }
 
-ToleranceMode mode_of(const gpu::DeviceInfo& info)
-{
-    return tolerance_mode(info);
-}
-
-bool bit_exact_required(const gpu::DeviceInfo& info, Method m)
-{
-    return mode_of(info) == ToleranceMode::bit_exact_where_possible && exact_on_ieee_driver(m);
-}
-
 bool agreement_ok(const Agreement& a, bool exact)
 {
     return a.beyond_tolerance == 0 && (!exact || a.differing == 0);
@@ -122,9 +112,9 @@ DiscReport run_disc(FrameRunner& runner, const gpu::DeviceInfo& info, const std:
         cell[k] = i * side + j;
     }
     for (Method m : methods) {
-        DiscMethod d{m, std::vector<float>(side * side, nan_f), {}, {}, bit_exact_required(info, m), false};
+        DiscMethod d{m, std::vector<float>(side * side, nan_f), {}, {}, bit_exact_required(tolerance_mode(info), m), false};
         const Frames frames = runner.compute(m, normals);
-        d.agreement = compare(m, normals, frames, mode_of(info));
+        d.agreement = compare(m, normals, frames, tolerance_mode(info));
         d.stats = error_stats(normals, frames);
         for (std::size_t k = 0; k < normals.size(); ++k) {
             const auto& f = frames[k];
@@ -294,11 +284,11 @@ SeamReport run_seams(FrameRunner& runner, const gpu::DeviceInfo& info, const std
     for (Method m : methods) {
         SeamMethod s;
         s.method = m;
-        s.must_be_bit_exact = bit_exact_required(info, m);
+        s.must_be_bit_exact = bit_exact_required(tolerance_mode(info), m);
         s.turn.assign(cells, 0.0f);
         s.adjacent_turn.assign(cells, 0.0f);
         const Frames frames = runner.compute(m, normals);
-        s.agreement = compare(m, normals, frames, mode_of(info));
+        s.agreement = compare(m, normals, frames, tolerance_mode(info));
         const Singularity sing = singularity(m);
         for (std::size_t k = 0; k < cells; ++k) {
             double t = 0;
@@ -515,7 +505,7 @@ BadInputReport run_bad_inputs(FrameRunner& runner, gpu::Device& device, const st
             row.max_error = max_error < 0 ? std::numeric_limits<double>::quiet_NaN() : max_error;
             bool finite_inputs = true;
             for (const auto& n : cls.normals) finite_inputs = finite_inputs && all_finite(n);
-            row.agrees = bit_exact_required(device.info(), m) ? row.differing_bits == row.nan_payload_only
+            row.agrees = bit_exact_required(tolerance_mode(device.info()), m) ? row.differing_bits == row.nan_payload_only
                                                               : row.beyond_tolerance == 0 || !finite_inputs;
             if (!row.agrees) report.device_matches_cpu = false;
             report.rows.push_back(row);

@@ -45,7 +45,7 @@ TEST_P(DeviceMethod, AgreesWithReferenceOnEveryBuiltinSet)
         const Frames frames = runner.compute(m, set.normals);
         const Agreement a = compare(m, set.normals, frames, mode);
         EXPECT_EQ(a.beyond_tolerance, 0u) << name(m) << " on " << set.name << ", first at " << a.first_beyond;
-        if (mode == ToleranceMode::bit_exact_where_possible && exact_on_ieee_driver(m)) {
+        if (bit_exact_required(mode, m)) {
             EXPECT_EQ(a.differing, 0u) << name(m) << " on " << set.name << ": max ulp " << a.max_ulp;
         }
     }
