@@ -61,13 +61,31 @@ TEST(Sets, AxesHaveEverySignedZero)
     EXPECT_EQ(negative_zeros, 24); // each of the 24 has two zero slots, half of them negative
 }
 
-TEST(Random, Pcg4dIsTheReferenceHash)
+// Every input bit our generators vary reaches every output word: all 32
+// bits of the index words (0 and 3) and of the seed (1), and the low 16 bits
+// of the draw counter (2; it stays below 64). pcg4d is not a full-avalanche
+// hash: measured here, bits 30 and 31 of word 2 do not reach output word 0,
+// and a flipped input bit flips 54.5 of the 128 output bits on average, not
+// 64. The bound of 48 catches a broken hash; the GLSL twin is checked bit for
+// bit against this one by every `onb accuracy` run.
+TEST(Random, Pcg4dMixesEveryInputBitWeUse)
 {
-    // Pinned so the GLSL twin can be checked against the same words.
-    const glm::uvec4 r = pcg4d(glm::uvec4(0, 0, 0, 0));
-    const glm::uvec4 again = pcg4d(glm::uvec4(0, 0, 0, 0));
-    EXPECT_EQ(r, again);
-    EXPECT_NE(pcg4d(glm::uvec4(1, 0, 0, 0)), r);
+    const glm::uvec4 base(12345u, 1u, 0u, 0x6f6e62u);
+    const glm::uvec4 r = pcg4d(base);
+    int total = 0, flips = 0;
+    for (int word = 0; word < 4; ++word) {
+        for (int bit = 0; bit < (word == 2 ? 16 : 32); ++bit) {
+            glm::uvec4 v = base;
+            v[word] ^= 1u << bit;
+            const glm::uvec4 d = pcg4d(v) ^ r;
+            for (int w = 0; w < 4; ++w) {
+                EXPECT_NE(d[w], 0u) << "input word " << word << " bit " << bit << " misses output word " << w;
+                total += __builtin_popcount(d[w]);
+            }
+            flips++;
+        }
+    }
+    EXPECT_GT(double(total) / flips, 48.0);
     EXPECT_EQ(unit_float(0), 0.0f);
     EXPECT_EQ(unit_float(0xffffffffu), 1.0f - 0x1p-24f);
 }
