@@ -15,6 +15,7 @@
 
 #include <unistd.h>
 
+#include "check.hpp"
 #include "device.hpp"
 #include "onb/method.hpp"
 #include "random.hpp"
@@ -295,42 +296,51 @@ json run(const Options& o, std::ostream& log)
     };
 
     // A fast wrong kernel proves nothing: run one shape, read back the first
-    // buffer and compare with the GLM reference (bit for bit where the driver
-    // must match it, else within 1e-5), or the copy with its input.
+    // buffer and compare with the GLM reference under onb check's rule (bit
+    // for bit where the driver must match it, else the Vulkan bound), or the
+    // copy with its input.
     json verified;
     auto verify = [&](Layout l, int m, std::uint32_t local) {
         // Poisoned first, so a kernel that writes nothing cannot pass on what
         // the one before it left.
-        const std::vector<std::uint32_t> poison(chunk * 8, 0x7fa5a5a5u);
+        const std::vector<std::uint32_t> poison(chunk * 8, poison_word);
         outs[0]->write(poison.data(), poison.size() * 4);
         device->run(stream_all(l, m, local), false);
         std::vector<float> got(chunk * 8);
         outs[0]->read(got.data(), chunk * out_bytes(l));
-        const bool exact = m < 0 || (info.is_lavapipe() && exact_on_ieee_driver(Method(m)));
+        auto component = [&](std::size_t i, std::size_t c) {
+            return l == Layout::vec4  ? got[8 * i + c + (c >= 3)]
+                   : l == Layout::soa ? got[c * chunk + i]
+                                      : got[6 * i + c];
+        };
         std::size_t bad = 0;
-        for (std::size_t i = 0; i < chunk; ++i) {
-            float want[6];
-            if (m < 0) {
-                for (int c = 0; c < 6; ++c) want[c] = normals[i][c % 3];
-            } else {
-                const auto f = compute(Method(m), normals[i]);
-                std::memcpy(want, &f, sizeof want);
-            }
-            for (std::size_t c = 0; c < 6; ++c) {
-                const float g = l == Layout::vec4  ? got[8 * i + c + (c >= 3)]
-                                : l == Layout::soa ? got[c * chunk + i]
-                                                   : got[6 * i + c];
-                if (exact ? std::memcmp(&g, &want[c], 4) != 0 : !(std::abs(g - want[c]) <= 1e-5f)) {
-                    ++bad;
-                    break;
+        bool exact = true;
+        if (m < 0) { // the copy kernel stores n as b1 and b2
+            for (std::size_t i = 0; i < chunk; ++i)
+                for (std::size_t c = 0; c < 6; ++c) {
+                    const float g = component(i, c);
+                    if (std::memcmp(&g, &normals[i][c % 3], 4) != 0) {
+                        ++bad;
+                        break;
+                    }
                 }
-            }
+        } else { // the frames against the reference, with onb check's tolerance
+            Frames frames(chunk);
+            for (std::size_t i = 0; i < chunk; ++i)
+                for (std::size_t c = 0; c < 6; ++c) (&frames[i].b1.x)[c] = component(i, c);
+            const Normals head(normals.begin(), normals.begin() + std::ptrdiff_t(chunk));
+            const ToleranceMode mode = tolerance_mode(info);
+            const Agreement a = compare(Method(m), head, frames, mode);
+            exact = bit_exact_required(mode, Method(m));
+            // Where bit-exactness is required any differing component counts.
+            bad = exact ? a.differing : a.beyond_tolerance;
         }
         const std::string what = m < 0 ? std::string("copy") : std::string(name(Method(m)));
         verified[std::string(name(l)) + "/" + std::to_string(local) + "/" + what] = {
             {"checked", chunk}, {"differing", bad}, {"bit_exact", exact}};
-        if (bad) log << "warning: " << what << " (" << name(l) << ", local size " << local << "): " << bad << " of "
-                     << chunk << " frames differ from the reference\n";
+        if (bad) log << "warning: " << what << " (" << name(l) << ", local size " << local << "): " << bad
+                     << (exact ? " components" : " frames") << " of " << chunk
+                     << " frames differ from the reference\n";
     };
     for (Layout l : all_layouts)
         for (int m : {-1, int(Method::branchless)}) verify(l, m, 32); // 32: the most dispatches
