@@ -101,6 +101,26 @@ TEST(Paper, FrisvadFailsWhereThePaperSays)
     }
 }
 
+// continuous at and next to its singular point: fixed components where
+// x^2 + y^2 < 2^-100 (south), the formula above it, and a finite,
+// right-handed, orthonormal frame for every vector closer to -z than any
+// unit float with z > -1 can be (denormals included).
+TEST(Continuous, NearTheSouthPole)
+{
+    vec3<float> b1, b2;
+    continuous(vec3<float>(0, 0, -1), b1, b2);
+    EXPECT_EQ(b1, vec3<float>(1, 0, -0.0f));
+    EXPECT_EQ(b2, vec3<float>(0, -1, -0.0f));
+    for (float t : {0x1p-20f, 0x1p-40f, 0x1p-49f, 0x1p-50f, 0x1p-51f, 0x1p-52f, 0x1p-63f, 0x1p-70f, 1e-40f, 1e-45f})
+        for (const vec3<float> n : {vec3<float>(t, 0, -1), vec3<float>(0, t, -1), vec3<float>(t, t, -1),
+                                    vec3<float>(-t, t, -1), vec3<float>(t, -0.5f * t, -1)}) {
+            continuous(n, b1, b2);
+            EXPECT_TRUE(all_finite(b1) && all_finite(b2)) << n.x << " " << n.y;
+            EXPECT_LT(frame_error(n, b1, b2), 1e-7) << n.x << " " << n.y;
+            EXPECT_GT(determinant(n, b1, b2), 0.0) << n.x << " " << n.y;
+        }
+}
+
 TEST(Frame, ToWorldAndToLocalAreInverse)
 {
     for (const auto& n : uniform_set(1000, 3)) {
@@ -121,6 +141,20 @@ TEST(Metrics, UlpDistance)
     EXPECT_EQ(ulp_distance(0.0f, -0.0f), 1u);
     EXPECT_EQ(ulp_distance(-1e-45f, 1e-45f), 3u);
     EXPECT_EQ(ulp_distance(std::nanf(""), 1.0f), UINT64_MAX);
+}
+
+// |v| - 1 is computed from |v|^2 - 1 without cancelling its digits:
+// against long double from the same |v|^2, to 1e-15 relative
+// (sqrt(|v|^2) - 1 in double is off by ~1e-9 for these vectors).
+TEST(Metrics, LengthMinusOneDoesNotCancel)
+{
+    for (const auto& n : uniform_set(1000, 5)) {
+        const vec3<double> v{vec3<float>(n)};
+        const long double d = glm::dot(v, v);
+        const long double exact = (d - 1) / (std::sqrt(d) + 1);
+        if (exact == 0) continue;
+        EXPECT_NEAR(double(length_minus_one(v) / exact), 1.0, 1e-15) << n.x << " " << n.y << " " << n.z;
+    }
 }
 
 TEST(Metrics, FootnoteOneOnAnExactFrame)

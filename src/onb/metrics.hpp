@@ -13,11 +13,19 @@ namespace onb {
 // (n, b1, b2) from an orthonormal basis, evaluated in double from the float
 // vectors (or double ones). The per-frame "RMS deviation" is its square root; a set's RMS error
 // is the square root of its mean over the set.
+// |v| - 1 from |v|^2 - 1, which keeps its digits when |v| is near 1 (as for
+// every frame scored here); sqrt(|v|^2) - 1 would cancel them.
+inline double length_minus_one(const vec3<double>& v)
+{
+    const double d = glm::dot(v, v);
+    return (d - 1.0) / (std::sqrt(d) + 1.0);
+}
+
 template <typename T>
 double squared_error(const vec3<T>& n, const vec3<T>& b1, const vec3<T>& b2)
 {
     const vec3<double> N(n), U(b1), V(b2);
-    const double en = glm::length(N) - 1.0, eu = glm::length(U) - 1.0, ev = glm::length(V) - 1.0;
+    const double en = length_minus_one(N), eu = length_minus_one(U), ev = length_minus_one(V);
     const double nu = glm::dot(N, U), nv = glm::dot(N, V), uv = glm::dot(U, V);
     return (en * en + eu * eu + ev * ev + nu * nu + nv * nv + uv * uv) / 6.0;
 }
