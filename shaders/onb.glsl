@@ -179,40 +179,42 @@ void onb_stark(vec3 n, out vec3 b1, out vec3 b2)
 // North of the equator it is Frisvad's formula, bit for bit. South of it,
 // 1 + z is not formed from z (whose rounding is all that is left of 1 + z
 // near the pole) but taken from x and y, which are exact there: with
-// rho2 = x^2 + y^2 = (1 - z)(1 + z) for unit n,
-//     1 - x^2 / (1 + z) = (y^2 + x^2 z) / rho2,   x y / (1 + z) = x y (1 - z) / rho2.
+// rho2 = x^2 + y^2 = (1 - z)(1 + z) for unit n, c = x^2 / rho2, s = y^2 / rho2,
+//     1 - x^2 / (1 + z) = s + c z,   x y / (1 + z) = x y (1 - z) / rho2,
+// where every term is at most 1 (1 - x^2 (1 - z) / rho2 would round a
+// product near 2). Both hemispheres share c, s and the one division.
 // These frames are orthogonal to n for any input (b1.n = b2.n = 0 exactly in
 // real arithmetic); their lengths are off by about | |n| - 1 |.
 // Cost: 1 division, ~20 mul/add/select, no branch.
-// Precision: 2.5e-8 RMS, 1.6e-7 largest error over random unit vectors
-// (1.3x and 1.65x branchless's); largest error 1.0e-7 on exact-coordinate
+// Precision: 2.4e-8 RMS, 1.6e-7 largest error over random unit vectors
+// (1.3x and 1.65x branchless's); largest error 1.2e-7 on exact-coordinate
 // stress sets (pole sweeps, disc grid). Near -z no
 // continuous frame can match branchless, whose components are 1 - tiny there:
 // this frame spins twice per turn around the pole, as every continuous tangent
 // field on the sphere must somewhere (hairy ball theorem).
-// Fails: at n = (0, 0, -1) exactly, or x^2 + y^2 < 2^-100 with z < 0, where
-// it returns the fixed frame b1 = (1, 0, 0), b2 = (0, -1, 0). Bad input:
-// zero gives the frame of +z (z = -0 goes north); z = +inf a finite frame
-// that is not orthonormal; non-unit n stays right-handed.
+// Fails: at n = (0, 0, -1), and wherever x^2 + y^2 < 2^-100 with z < 0
+// (within 2^-50 of that point), it returns b1 = (1, 0, -x), b2 = (0, -1, -y),
+// the limit along +-y. Bad input: zero gives the frame of +z (z = -0 goes
+// north); z = +inf a finite frame that is not orthonormal; non-unit n stays
+// right-handed.
 void onb_continuous(vec3 n, out vec3 b1, out vec3 b2)
 {
     bool south = n.z < 0.0;
     float xx = n.x * n.x;
     float yy = n.y * n.y;
-    float rho2 = xx + yy;
-    // mix(p, q, bool) selects without branching; only the chosen denominator
-    // is divided by.
-    float inv = 1.0 / mix(1.0 + n.z, rho2, south);
-    float num = mix(1.0, 1.0 - n.z, south);
-    float p = mix(1.0 - xx * inv, (yy + xx * n.z) * inv, south);
-    float q = mix(1.0 - yy * inv, (xx + yy * n.z) * inv, south);
-    float b = -(n.x * n.y) * (num * inv);
-    b1 = vec3(p, b, -n.x);
-    b2 = vec3(b, q, -n.y);
-    if (south && rho2 < 7.88860905e-31) { // 2^-100: x^2, y^2 underflow below it
-        b1 = vec3(1.0, 0.0, 0.0);
-        b2 = vec3(0.0, -1.0, 0.0);
-    }
+    // mix(p, q, bool) selects without branching.
+    float d = mix(1.0 + n.z, xx + yy, south);
+    float inv = 1.0 / d;
+    float c = xx * inv;
+    float s = yy * inv;
+    float w = mix(-1.0, n.z, south);
+    float m = mix(-1.0, n.z - 1.0, south);
+    // d < 2^-100 only in the south, where x^2 and y^2 no longer say which
+    // way the frame turns (or underflow): fixed components there.
+    bool pole = d < 7.88860905e-31;
+    float b = mix(n.x * n.y * inv * m, 0.0, pole);
+    b1 = vec3(mix(mix(1.0, s, south) + c * w, 1.0, pole), b, -n.x);
+    b2 = vec3(b, mix(mix(1.0, c, south) + s * w, -1.0, pole), -n.y);
 }
 
 // The default shading frame: mat3(b1, b2, n) from onb_branchless, columns in

@@ -36,6 +36,7 @@ std::array<double, 6> component_magnitude(Method m, const vec3<float>& nf, const
     }
     case Method::continuous: {
         const double rho2 = x * x + y * y;
+        // The pole's fixed components are exact; b1.z = -x, b2.z = -y are too.
         if (z < 0 && float(rho2) < 7.88860905e-31f) return {0, 0, 0, 0, 0, 0};
         return frisvad_shape(x, y, z < 0 ? (1 - z) / rho2 : 1.0 / (1.0 + z));
     }

@@ -32,19 +32,19 @@ Basis<float> sloppy_branchless(const vec3<float>& n, int div_ulps)
     return {{std::fma(sign * n.x * n.x, a, 1.0f), sign * b, -sign * n.x}, {b, std::fma(n.y * n.y, a, sign), -n.y}};
 }
 
-// continuous as a driver may run it: rho2 and the numerators fused.
+// continuous as a driver may run it: rho2 and the sums fused.
 Basis<float> sloppy_continuous(const vec3<float>& n, int div_ulps)
 {
     const bool south = n.z < 0.0f;
     const float xx = n.x * n.x, yy = n.y * n.y;
-    const float rho2 = std::fma(n.x, n.x, yy);
-    const float inv = nudge(1.0f / (south ? rho2 : 1.0f + n.z), div_ulps);
-    const float num = south ? 1.0f - n.z : 1.0f;
-    const float p = south ? std::fma(xx, n.z, yy) * inv : std::fma(-xx, inv, 1.0f);
-    const float q = south ? std::fma(yy, n.z, xx) * inv : std::fma(-yy, inv, 1.0f);
-    const float b = -(n.x * n.y) * (num * inv);
-    if (south && rho2 < 0x1p-100f) return {{1, 0, 0}, {0, -1, 0}};
-    return {{p, b, -n.x}, {b, q, -n.y}};
+    const float d = south ? std::fma(n.x, n.x, yy) : 1.0f + n.z;
+    const float inv = nudge(1.0f / d, div_ulps);
+    const float c = xx * inv, s = yy * inv;
+    const float w = south ? n.z : -1.0f;
+    const float m = south ? n.z - 1.0f : -1.0f;
+    const float b = n.x * n.y * inv * m;
+    if (d < 0x1p-100f) return {{1, 0, -n.x}, {0, -1, -n.y}};
+    return {{std::fma(c, w, south ? s : 1.0f), b, -n.x}, {b, std::fma(s, w, south ? c : 1.0f), -n.y}};
 }
 
 // Hughes-Moller with inversesqrt off by `ulps` and fused cross products.

@@ -126,26 +126,24 @@ void stark(const vec3<T>& n, vec3<T>& b1, vec3<T>& b2)
     b2 = glm::cross(n, b1);
 }
 
-// onb's continuous frame. See onb_continuous. The fallback threshold is
-// 2^-100 in both precisions.
+// onb's continuous frame. See onb_continuous. The pole threshold is 2^-100
+// in both precisions.
 template <typename T>
 void continuous(const vec3<T>& n, vec3<T>& b1, vec3<T>& b2)
 {
     const bool south = n.z < T(0);
     const T xx = n.x * n.x;
     const T yy = n.y * n.y;
-    const T rho2 = xx + yy;
-    const T inv = T(1) / (south ? rho2 : T(1) + n.z);
-    const T num = south ? T(1) - n.z : T(1);
-    const T p = south ? (yy + xx * n.z) * inv : T(1) - xx * inv;
-    const T q = south ? (xx + yy * n.z) * inv : T(1) - yy * inv;
-    const T b = -(n.x * n.y) * (num * inv);
-    b1 = vec3<T>(p, b, -n.x);
-    b2 = vec3<T>(b, q, -n.y);
-    if (south && rho2 < T(7.88860905e-31f)) {
-        b1 = vec3<T>(T(1), T(0), T(0));
-        b2 = vec3<T>(T(0), T(-1), T(0));
-    }
+    const T d = south ? xx + yy : T(1) + n.z;
+    const T inv = T(1) / d;
+    const T c = xx * inv;
+    const T s = yy * inv;
+    const T w = south ? n.z : T(-1);
+    const T m = south ? n.z - T(1) : T(-1);
+    const bool pole = d < T(7.88860905e-31f);
+    const T b = pole ? T(0) : n.x * n.y * inv * m;
+    b1 = vec3<T>(pole ? T(1) : (south ? s : T(1)) + c * w, b, -n.x);
+    b2 = vec3<T>(b, pole ? T(-1) : (south ? c : T(1)) + s * w, -n.y);
 }
 
 // mat3(b1, b2, n) from branchless: frame * (0, 0, 1) = n.
