@@ -1,5 +1,6 @@
 #include "tolerance.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace onb {
@@ -36,9 +37,14 @@ std::array<double, 6> component_magnitude(Method m, const vec3<float>& nf, const
     }
     case Method::continuous: {
         const double rho2 = x * x + y * y;
-        // The pole's fixed components are exact; b1.z = -x, b2.z = -y are too.
-        if (z < 0 && float(rho2) < 7.88860905e-31f) return {0, 0, 0, 0, 0, 0};
-        return frisvad_shape(x, y, z < 0 ? (1 - z) / rho2 : 1.0 / (1.0 + z));
+        if (z < 0 && float(rho2) < 7.88860905e-31f) return {0, 0, 0, 0, 0, 0}; // a = 0: exact
+        const double A = z < 0 ? (1 - z) / rho2 : 1.0 / (1.0 + z);
+        // The component of the smaller square is 1 + t a, the other
+        // (1 + z) - (1 + t a); which is which as the method decides, in float.
+        const bool xbig = nf.x * nf.x > nf.y * nf.y;
+        const double r = 1 + std::min(x * x, y * y) * A, o = std::abs(1 + z) + r;
+        const double b = std::abs(x * y) * A;
+        return {xbig ? o : r, b, 0, b, xbig ? r : o, 0};
     }
     case Method::hughes_moller: {
         // b2 = v * r (normalised: magnitude |b2|), b1 = cross(b2, n).

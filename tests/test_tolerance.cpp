@@ -37,14 +37,15 @@ Basis<float> sloppy_continuous(const vec3<float>& n, int div_ulps)
 {
     const bool south = n.z < 0.0f;
     const float xx = n.x * n.x, yy = n.y * n.y;
-    const float d = south ? std::fma(n.x, n.x, yy) : 1.0f + n.z;
-    const float inv = nudge(1.0f / d, div_ulps);
-    const float c = xx * inv, s = yy * inv;
-    const float w = south ? n.z : -1.0f;
+    const float zp = 1.0f + n.z;
+    const float d = south ? std::fma(n.x, n.x, yy) : zp;
     const float m = south ? n.z - 1.0f : -1.0f;
-    const float b = n.x * n.y * inv * m;
-    if (d < 0x1p-100f) return {{1, 0, -n.x}, {0, -1, -n.y}};
-    return {{std::fma(c, w, south ? s : 1.0f), b, -n.x}, {b, std::fma(s, w, south ? c : 1.0f), -n.y}};
+    const float a = d < 0x1p-100f ? 0.0f : nudge(m / d, div_ulps);
+    const float b = n.x * n.y * a;
+    const bool xbig = xx > yy;
+    const float r = std::fma(xbig ? yy : xx, a, 1.0f);
+    const float o = zp - r;
+    return {{xbig ? o : r, b, -n.x}, {b, xbig ? r : o, -n.y}};
 }
 
 // Hughes-Moller with inversesqrt off by `ulps` and fused cross products.

@@ -134,16 +134,16 @@ void continuous(const vec3<T>& n, vec3<T>& b1, vec3<T>& b2)
     const bool south = n.z < T(0);
     const T xx = n.x * n.x;
     const T yy = n.y * n.y;
-    const T d = south ? xx + yy : T(1) + n.z;
-    const T inv = T(1) / d;
-    const T c = xx * inv;
-    const T s = yy * inv;
-    const T w = south ? n.z : T(-1);
+    const T zp = T(1) + n.z;
+    const T d = south ? xx + yy : zp;
     const T m = south ? n.z - T(1) : T(-1);
-    const bool pole = d < T(7.88860905e-31f);
-    const T b = pole ? T(0) : n.x * n.y * inv * m;
-    b1 = vec3<T>(pole ? T(1) : (south ? s : T(1)) + c * w, b, -n.x);
-    b2 = vec3<T>(b, pole ? T(-1) : (south ? c : T(1)) + s * w, -n.y);
+    const T a = d < T(7.88860905e-31f) ? T(0) : m / d;
+    const T b = n.x * n.y * a;
+    const bool xbig = xx > yy;
+    const T r = T(1) + (xbig ? yy : xx) * a;
+    const T o = zp - r;
+    b1 = vec3<T>(xbig ? o : r, b, -n.x);
+    b2 = vec3<T>(b, xbig ? r : o, -n.y);
 }
 
 // mat3(b1, b2, n) from branchless: frame * (0, 0, 1) = n.
