@@ -449,10 +449,15 @@ json run(const Options& o, std::ostream& log)
             ak.push_back(device->make_kernel(spirv::onb_bench_alu_comp, 1, sizeof(std::uint32_t), c));
             ks.push_back({{ak.back().get(), {sums.get()}, {o.seed}, std::uint32_t(invocations / alu_local)}});
         }
-        const auto ns = time_interleaved(*device, ks, reps);
+        // The nets are a few tenths of a ns over a null kernel that costs
+        // more: 4x the rounds (40 by default) to bring their medians out of
+        // the noise, which costs seconds.
+        const int alu_rounds = quick ? reps : 4 * std::max(reps, 10);
+        const auto ns = time_interleaved(*device, ks, alu_rounds);
         json a;
         a["iters_per_invocation"] = iters;
         a["frames_per_dispatch"] = frames;
+        a["rounds"] = alu_rounds;
         const Stats null_s = stats(ns[0]);
         a["null"] = {{"ns_per_frame", null_s.median / frames}, {"min", null_s.min / frames},
                      {"max", null_s.max / frames}};
@@ -465,6 +470,29 @@ json run(const Options& o, std::ostream& log)
                                                     {"net_max", n.max / frames},
                                                     {"ns_per_frame", g.median / frames}};
         }
+        // How far a ratio of medians moves within this run: the ratio per
+        // block of 10 rounds (one block when there are fewer than 20).
+        const auto net_of = [&](Method m, std::size_t r) {
+            const auto k = std::size_t(std::find(all_methods.begin(), all_methods.end(), m) - all_methods.begin());
+            return ns[k + 1][r] - ns[0][r];
+        };
+        const std::size_t rounds = ns[0].size(), block = rounds < 20 ? rounds : 10;
+        const auto blocks = [&](Method num, Method den) {
+            std::vector<double> ratios;
+            for (std::size_t b0 = 0; b0 + block <= rounds; b0 += block) {
+                std::vector<double> n1, n2;
+                for (std::size_t r = b0; r < b0 + block; ++r) {
+                    n1.push_back(net_of(num, r));
+                    n2.push_back(net_of(den, r));
+                }
+                ratios.push_back(stats(n1).median / stats(n2).median);
+            }
+            const Stats st = stats(ratios);
+            return json{{"median", st.median}, {"min", st.min}, {"max", st.max}, {"blocks", ratios.size()},
+                        {"rounds_per_block", block}};
+        };
+        a["net_ratio_by_block"] = {{"continuous/branchless", blocks(Method::continuous, Method::branchless)},
+                                   {"branchless/frisvad", blocks(Method::branchless, Method::frisvad)}};
         j["alu"] = a;
     }
 
