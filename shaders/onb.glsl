@@ -177,45 +177,44 @@ void onb_stark(vec3 n, out vec3 b1, out vec3 b2)
 // onb's own continuous frame: Frisvad's field (continuous everywhere but
 // n = (0, 0, -1), so no equator seam) computed without its cancellation.
 // Frisvad's b1 = (1 + x^2 a, x y a, -x), b2 = (x y a, 1 + y^2 a, -y) with
-// a = -1 / (1 + z). South of the equator 1 + z is not formed from z (whose
-// rounding is all that is left of 1 + z near the pole) but from x and y,
-// which are exact there: a = (z - 1) / (x^2 + y^2), equal for unit n. Then
-// 1 + x^2 a + 1 + y^2 a = 1 + z, so only the component of the smaller square
-// is computed as 1 + t a (|t a| <= 1); the other is (1 + z) minus it, which
-// avoids rounding a product near 2. In real arithmetic this is Frisvad's
-// frame; the frames are orthogonal to n for any input (b1.n = b2.n = 0 in
-// real arithmetic) and their lengths are off by about | |n| - 1 |.
+// a = -1 / (1 + z). North of the equator this is Frisvad's formula, bit for
+// bit. South of it, 1 + z is not formed from z (whose rounding is all that
+// is left of 1 + z near the pole) but from x and y, which are exact there:
+// a = (z - 1) / (x^2 + y^2), equal for unit n. Then the two diagonal
+// components sum to 1 + z for any input, so only the one of the smaller
+// square is computed as 1 + t a (|t a| <= 1); the other is z - t a, which
+// avoids rounding a product near 2. These frames are orthogonal to n for any
+// input (b1.n = b2.n = 0 in real arithmetic); their lengths are off by about
+// | |n| - 1 |.
 // Cost: 1 division, ~20 mul/add/select, no branch.
-// Precision: 2.2e-8 RMS, 1.3e-7 largest error over random unit vectors
-// (1.2x and 1.4x branchless's; as good as branchless for inputs whose
-// |n| - 1 is larger); largest error 9.3e-8 on exact-coordinate stress sets
-// (pole sweeps, disc grid). Near -z no continuous frame can match branchless,
-// whose components are 1 - tiny there: this frame spins twice per turn
-// around the pole, as every continuous tangent field on the sphere must
-// somewhere (hairy ball theorem). North of the equator the two forms meet
-// where x^2 = y^2 and differ there by (1 - |n|^2) / (1 + z), a rounding-sized
-// step for float unit vectors (none in the south).
+// Precision: 2.1e-8 RMS, 1.4e-7 largest error over random unit vectors
+// (1.1x and 1.5x branchless's; equal to branchless's for inputs with a larger
+// | |n| - 1 |); largest error 9.3e-8 on exact-coordinate stress sets (pole
+// sweeps, disc grid). Near -z no continuous frame can match branchless, whose
+// components are 1 - tiny there: this frame spins twice per turn around the
+// pole, as every continuous tangent field on the sphere must somewhere (hairy
+// ball theorem). For non-unit n the two hemispheres' a differ at z = 0 (by
+// 1 - x^2 - y^2), so such frames step by about | |n|^2 - 1 | there.
 // Fails: where x^2 + y^2 < 2^-100 with z < 0 (within 2^-50 of -z), a = 0:
-// b1 = (1, 0, -x), b2 = (0, -1, -y), or the same with b1 and b2's first two
-// components negated when x^2 > y^2 (both right-handed). Bad input: zero
-// gives the frame of +z (z = -0 goes north); z = +inf a finite frame that is
-// not orthonormal; non-unit n stays right-handed.
+// b1 = (1, 0, -x), b2 = (0, -1, -y), or b1 = (-1, 0, -x), b2 = (0, 1, -y)
+// when x^2 > y^2 (both right-handed). Bad input: zero gives the frame of +z
+// (z = -0 goes north); non-unit n stays right-handed.
 void onb_continuous(vec3 n, out vec3 b1, out vec3 b2)
 {
     bool south = n.z < 0.0;
     float xx = n.x * n.x;
     float yy = n.y * n.y;
-    float zp = 1.0 + n.z;
     // mix(p, q, bool) selects without branching.
-    float d = mix(zp, xx + yy, south);
+    float d = mix(1.0 + n.z, xx + yy, south);
     float m = mix(-1.0, n.z - 1.0, south);
     // d < 2^-100 only in the south, where x^2 and y^2 no longer say which
     // way the frame turns (or underflow).
     float a = mix(m / d, 0.0, d < 7.88860905e-31);
     float b = n.x * n.y * a;
     bool xbig = xx > yy;
-    float r = 1.0 + mix(xx, yy, xbig) * a;
-    float o = zp - r;
+    float v = mix(xx, yy, xbig) * a;
+    float r = 1.0 + v;
+    float o = mix(1.0 + mix(yy, xx, xbig) * a, n.z - v, south);
     b1 = vec3(mix(r, o, xbig), b, -n.x);
     b2 = vec3(b, mix(o, r, xbig), -n.y);
 }

@@ -39,10 +39,12 @@ std::array<double, 6> component_magnitude(Method m, const vec3<float>& nf, const
         const double rho2 = x * x + y * y;
         if (z < 0 && float(rho2) < 7.88860905e-31f) return {0, 0, 0, 0, 0, 0}; // a = 0: exact
         const double A = z < 0 ? (1 - z) / rho2 : 1.0 / (1.0 + z);
-        // The component of the smaller square is 1 + t a, the other
-        // (1 + z) - (1 + t a); which is which as the method decides, in float.
+        // The smaller square's component is 1 + t a; the other 1 + t' a in
+        // the north, z - t a in the south; which is which as the method
+        // decides, in float.
         const bool xbig = nf.x * nf.x > nf.y * nf.y;
-        const double r = 1 + std::min(x * x, y * y) * A, o = std::abs(1 + z) + r;
+        const double v = std::min(x * x, y * y) * A, r = 1 + v;
+        const double o = z < 0 ? std::abs(z) + v : 1 + std::max(x * x, y * y) * A;
         const double b = std::abs(x * y) * A;
         return {xbig ? o : r, b, 0, b, xbig ? r : o, 0};
     }

@@ -35,7 +35,7 @@ const std::map<Generator, std::map<Method, Bound>> measured = {
       {Method::hughes_moller, {2.975e-08, 1.110e-07}},
       {Method::frisvad_max, {4.032e-06, 1.869e-03}},
       {Method::stark, {3.006e-08, 1.110e-07}},
-      {Method::continuous, {2.245e-08, 1.152e-07}}}},
+      {Method::continuous, {2.056e-08, 1.152e-07}}}},
     {Generator::float_angles,
      {{Method::branchless, {2.363e-08, 1.348e-07}},
       {Method::revised, {2.363e-08, 1.348e-07}},
@@ -43,7 +43,7 @@ const std::map<Generator, std::map<Method, Bound>> measured = {
       {Method::hughes_moller, {3.175e-08, 1.123e-07}},
       {Method::frisvad_max, {4.104e-06, 1.953e-03}},
       {Method::stark, {3.212e-08, 1.141e-07}},
-      {Method::continuous, {2.241e-08, 1.289e-07}}}},
+      {Method::continuous, {2.368e-08, 1.215e-07}}}},
     {Generator::gaussian,
      {{Method::branchless, {3.397e-08, 1.781e-07}},
       {Method::revised, {3.397e-08, 1.781e-07}},
@@ -51,7 +51,7 @@ const std::map<Generator, std::map<Method, Bound>> measured = {
       {Method::hughes_moller, {3.792e-08, 1.398e-07}},
       {Method::frisvad_max, {1.080e-05, 4.995e-03}},
       {Method::stark, {3.819e-08, 1.398e-07}},
-      {Method::continuous, {3.394e-08, 1.387e-07}}}},
+      {Method::continuous, {3.358e-08, 1.781e-07}}}},
 };
 
 bool stable(Method m)

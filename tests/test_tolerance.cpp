@@ -37,14 +37,14 @@ Basis<float> sloppy_continuous(const vec3<float>& n, int div_ulps)
 {
     const bool south = n.z < 0.0f;
     const float xx = n.x * n.x, yy = n.y * n.y;
-    const float zp = 1.0f + n.z;
-    const float d = south ? std::fma(n.x, n.x, yy) : zp;
+    const float d = south ? std::fma(n.x, n.x, yy) : 1.0f + n.z;
     const float m = south ? n.z - 1.0f : -1.0f;
     const float a = d < 0x1p-100f ? 0.0f : nudge(m / d, div_ulps);
     const float b = n.x * n.y * a;
     const bool xbig = xx > yy;
-    const float r = std::fma(xbig ? yy : xx, a, 1.0f);
-    const float o = zp - r;
+    const float lo = xbig ? yy : xx, hi = xbig ? xx : yy;
+    const float r = std::fma(lo, a, 1.0f);
+    const float o = south ? std::fma(-lo, a, n.z) : std::fma(hi, a, 1.0f);
     return {{xbig ? o : r, b, -n.x}, {b, xbig ? r : o, -n.y}};
 }
 

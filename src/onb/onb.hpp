@@ -134,14 +134,14 @@ void continuous(const vec3<T>& n, vec3<T>& b1, vec3<T>& b2)
     const bool south = n.z < T(0);
     const T xx = n.x * n.x;
     const T yy = n.y * n.y;
-    const T zp = T(1) + n.z;
-    const T d = south ? xx + yy : zp;
+    const T d = south ? xx + yy : T(1) + n.z;
     const T m = south ? n.z - T(1) : T(-1);
     const T a = d < T(7.88860905e-31f) ? T(0) : m / d;
     const T b = n.x * n.y * a;
     const bool xbig = xx > yy;
-    const T r = T(1) + (xbig ? yy : xx) * a;
-    const T o = zp - r;
+    const T v = (xbig ? yy : xx) * a;
+    const T r = T(1) + v;
+    const T o = south ? n.z - v : T(1) + (xbig ? xx : yy) * a;
     b1 = vec3<T>(xbig ? o : r, b, -n.x);
     b2 = vec3<T>(b, xbig ? r : o, -n.y);
 }
