@@ -194,6 +194,25 @@ if "$onb" --help | grep -q "check" && "$onb" frames --help | grep -q -- "--metho
 if "$onb" devices | grep -q "llvmpipe"; then ok; else bad "devices"; fi
 if "$onb" check --count 5000 >check.txt 2>&1 && grep -q "llvmpipe" check.txt && grep -q "all .* agree" check.txt; then ok; else bad "check: $(tail -3 check.txt)"; fi
 
+# A signal mid-run leaves no output file and no temporary file beside it:
+# Ctrl-C stops `onb accuracy` cleanly (exit 130); SIGTERM ends `onb bench`
+# (killed by the signal, 128 + 15) after its handler removed the temporary.
+class=output
+"$onb" accuracy --samples 1e8 --json sigint.json >/dev/null 2>sigint.err &
+pid=$!
+sleep 1.5
+kill -INT "$pid"
+wait "$pid"
+rc=$?
+if [ "$rc" -eq 130 ] && [ ! -e sigint.json ] && [ ! -e sigint.json.onb-partial ] && grep -q "interrupted" sigint.err; then ok; else bad "accuracy SIGINT: exit $rc, $(ls sigint.json* 2>/dev/null) $(head -c 200 sigint.err)"; fi
+"$onb" bench --no-cpu --json sigterm.json >/dev/null 2>&1 &
+pid=$!
+sleep 1.5
+kill -TERM "$pid"
+wait "$pid"
+rc=$?
+if [ "$rc" -eq 143 ] && [ ! -e sigterm.json ] && [ ! -e sigterm.json.onb-partial ]; then ok; else bad "bench SIGTERM: exit $rc, $(ls sigterm.json* 2>/dev/null)"; fi
+
 summary=""
 for c in good file flag output device stream other; do [ -n "${tried[$c]:-}" ] && summary+=" $c=${tried[$c]}"; done
 echo "cli: inputs by class:$summary"
