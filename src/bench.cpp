@@ -249,6 +249,13 @@ json run(const Options& o, std::ostream& log)
     j["reps"] = reps;
     j["seed"] = o.seed;
     j["quick"] = quick;
+    // The sweep's workgroup sizes this device takes (Vulkan promises 128), and
+    // the default shape's size, lowered to fit where it must.
+    std::vector<std::uint32_t> sizes;
+    for (std::uint32_t l : local_sizes)
+        if (l <= info.max_local_size_x) sizes.push_back(l);
+    const std::uint32_t local_default = default_local_size <= info.max_local_size_x ? default_local_size : sizes.back();
+    j["max_local_size"] = info.max_local_size_x;
 
     log << "onb bench on '" << info.name << "': " << N << " normals, " << reps << " repetitions\n" << std::flush;
     std::vector<glm::vec3> normals(N);
@@ -344,7 +351,7 @@ json run(const Options& o, std::ostream& log)
     };
     for (Layout l : all_layouts)
         for (int m : {-1, int(Method::branchless)}) verify(l, m, 32); // 32: the most dispatches
-    for (int m = -1; m < int(all_methods.size()); ++m) verify(default_layout, m, default_local_size);
+    for (int m = -1; m < int(all_methods.size()); ++m) verify(default_layout, m, local_default);
 
     // --- Layout x workgroup size: copy and branchless, all interleaved in
     // each round, so load that changes over time hits every shape alike.
@@ -353,13 +360,13 @@ json run(const Options& o, std::ostream& log)
     {
         std::vector<std::vector<gpu::Dispatch>> ks;
         for (Layout l : all_layouts)
-            for (std::uint32_t local : local_sizes)
+            for (std::uint32_t local : sizes)
                 for (int m : {-1, int(Method::branchless)}) ks.push_back(stream_all(l, m, local));
         const auto ns = time_interleaved(*device, ks, reps);
         std::size_t k = 0;
         double best = 0;
         for (Layout l : all_layouts)
-            for (std::uint32_t local : local_sizes) {
+            for (std::uint32_t local : sizes) {
                 const std::size_t b = in_bytes(l) + out_bytes(l);
                 json row = {{"layout", name(l)}, {"local_size", local}, {"per_invocation", per_invocation(l)},
                             {"bytes_per_frame", b}};
@@ -378,7 +385,7 @@ json run(const Options& o, std::ostream& log)
 
     // --- Streaming: every method and the copy kernel at the default shape.
     const Layout L = default_layout;
-    const std::uint32_t local = default_local_size;
+    const std::uint32_t local = local_default;
     const std::size_t bpf = in_bytes(L) + out_bytes(L);
     log << "streaming (" << name(L) << ", local size " << local << ")\n" << std::flush;
     {

@@ -25,6 +25,7 @@ Action register_devices(CLI::App& app)
                         d.float64 ? "yes" : "no", d.int64 ? "yes" : "no");
             std::printf("   timestampPeriod: %g ns, timestampValidBits: %u\n", d.timestamp_period_ns,
                         d.timestamp_valid_bits);
+            std::printf("   workgroup size up to %u (x), %u groups (x)\n", d.max_local_size_x, d.max_group_count_x);
         }
         return 0;
     };

@@ -169,6 +169,7 @@ DeviceInfo describe(const vk::raii::PhysicalDevice& pd, std::uint32_t index)
     d.timestamp_period_ns = p.limits.timestampPeriod;
     if (auto q = compute_queue_family(pd)) d.timestamp_valid_bits = pd.getQueueFamilyProperties()[*q].timestampValidBits;
     d.max_group_count_x = p.limits.maxComputeWorkGroupCount[0];
+    d.max_local_size_x = std::min(p.limits.maxComputeWorkGroupSize[0], p.limits.maxComputeWorkGroupInvocations);
     d.max_storage_buffer_range = p.limits.maxStorageBufferRange;
     d.max_allocation_size = pd.getProperties2<vk::PhysicalDeviceProperties2, vk::PhysicalDeviceMaintenance3Properties>()
                                 .get<vk::PhysicalDeviceMaintenance3Properties>()

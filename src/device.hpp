@@ -35,6 +35,7 @@ struct DeviceInfo {
     double timestamp_period_ns = 0;       // ns per timestamp tick
     std::uint32_t timestamp_valid_bits = 0; // of the compute queue; 0: no timestamps
     std::uint32_t max_group_count_x = 0;
+    std::uint32_t max_local_size_x = 0;   // min(maxComputeWorkGroupSize[0], maxComputeWorkGroupInvocations)
     std::uint64_t max_storage_buffer_range = 0;
     std::uint64_t max_allocation_size = 0;
     bool is_lavapipe() const;

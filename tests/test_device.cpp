@@ -30,6 +30,7 @@ TEST_F(Device, IsTheExpectedDriver)
     }
     EXPECT_GT(info.timestamp_period_ns, 0.0);
     EXPECT_GT(info.max_group_count_x, 0u);
+    EXPECT_GE(info.max_local_size_x, 128u); // Vulkan's minimum for both limits
 }
 
 class DeviceMethod : public Device, public ::testing::WithParamInterface<Method> {};
