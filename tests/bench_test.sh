@@ -38,6 +38,19 @@ for m in methods:
     if not isinstance(v, (int, float)) or not math.isfinite(v):  # a net cost may be ~0 or below in noise
         errors.append("alu.%s.net_ns_per_frame = %r" % (m, v))
     positive("alu.%s.ns_per_frame" % m, j.get("alu", {}).get(m, {}).get("ns_per_frame"))
+alu = j.get("alu", {})
+positive("alu.rounds", alu.get("rounds"))
+for pair in ("continuous/branchless", "branchless/frisvad"):
+    b = alu.get("net_ratio_by_block", {}).get(pair, {})
+    if not b.get("blocks", 0) >= 1 or not all(isinstance(b.get(k), (int, float)) for k in ("median", "min", "max")):
+        errors.append("alu.net_ratio_by_block[%s] = %r" % (pair, b))
+    elif not b["min"] <= b["median"] <= b["max"]:
+        errors.append("alu.net_ratio_by_block[%s]: median outside [min, max]" % pair)
+ml = j.get("max_local_size", 0)
+if not (isinstance(ml, int) and ml >= 128):
+    errors.append("max_local_size = %r, Vulkan promises >= 128" % ml)
+elif any(row.get("local_size", 0) > ml for row in j.get("layouts", [])):
+    errors.append("layouts: a local size above max_local_size %d" % ml)
 verified = j.get("verified", {})
 if not any(k.endswith("/branchless") for k in verified):
     errors.append("verified: no branchless check")
