@@ -186,7 +186,8 @@ void onb_stark(vec3 n, out vec3 b1, out vec3 b2)
 // avoids rounding a product near 2. These frames are orthogonal to n for any
 // input (b1.n = b2.n = 0 in real arithmetic); their lengths are off by about
 // | |n| - 1 |.
-// Cost: 1 division, ~20 mul/add/select, no branch.
+// Cost: 1 division, ~25 mul/add/select/compare, no branch: about 1.5x
+// branchless's on lavapipe's ALU-bound kernel, the same when streaming.
 // Precision: 2.1e-8 RMS, 1.5e-7 largest error over random unit vectors
 // (1.1x and 1.5x branchless's; equal to branchless's for inputs with a larger
 // | |n| - 1 |); largest error 9.3e-8 on exact-coordinate stress sets (pole
