@@ -9,10 +9,6 @@
 
 namespace onb {
 
-// Duff et al. 2017, footnote 1: the mean of the six squared deviations of
-// (n, b1, b2) from an orthonormal basis, evaluated in double from the float
-// vectors (or double ones). The per-frame "RMS deviation" is its square root; a set's RMS error
-// is the square root of its mean over the set.
 // |v| - 1 from |v|^2 - 1, which keeps its digits when |v| is near 1 (as for
 // every frame scored here); sqrt(|v|^2) - 1 would cancel them.
 inline double length_minus_one(const vec3<double>& v)
@@ -21,6 +17,10 @@ inline double length_minus_one(const vec3<double>& v)
     return (d - 1.0) / (std::sqrt(d) + 1.0);
 }
 
+// Duff et al. 2017, footnote 1: the mean of the six squared deviations of
+// (n, b1, b2) from an orthonormal basis, evaluated in double from the float
+// vectors (or double ones). The per-frame "RMS deviation" is its square root; a set's RMS error
+// is the square root of its mean over the set.
 template <typename T>
 double squared_error(const vec3<T>& n, const vec3<T>& b1, const vec3<T>& b2)
 {
