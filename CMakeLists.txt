@@ -90,65 +90,82 @@ target_compile_options(onb_flags INTERFACE -ffp-contract=off -Wall -Wextra $<$<B
 # --- Shaders: GLSL -> SPIR-V with onb_add_shaders (glslangValidator, spirv-val).
 set(ONB_SPIRV_ENV vulkan1.2)
 set(ONB_SPIRV_DIR ${CMAKE_CURRENT_BINARY_DIR}/spirv)
+set(ONB_KERNEL_DIR ${CMAKE_CURRENT_SOURCE_DIR}/shaders/kernels)
 
-# Every compute kernel in shaders/ is compiled and embedded in the host.
-file(GLOB ONB_KERNELS CONFIGURE_DEPENDS ${ONB_GLSL_DIR}/*.comp)
+# Every compute kernel in shaders/kernels/ is compiled and embedded in the
+# host; none of them is installed.
+file(GLOB ONB_KERNELS CONFIGURE_DEPENDS ${ONB_KERNEL_DIR}/*.comp)
 add_custom_target(onb_kernels)
 onb_add_shaders(onb_kernels SOURCES ${ONB_KERNELS} OUTPUT_DIR ${ONB_SPIRV_DIR} TARGET_ENV ${ONB_SPIRV_ENV})
 get_target_property(kernel_spv onb_kernels ONB_SPIRV_FILES)
-# Not run: they prove onb.glsl compiles in other stages.
-add_custom_target(onb_stage_shaders ALL)
-onb_add_shaders(onb_stage_shaders
-  SOURCES ${ONB_GLSL_DIR}/stages/onb_shading.vert ${ONB_GLSL_DIR}/stages/onb_shading.frag
-          ${ONB_GLSL_DIR}/stages/onb_shading.rchit
-  OUTPUT_DIR ${ONB_SPIRV_DIR} TARGET_ENV ${ONB_SPIRV_ENV})
 
 set(gen ${CMAKE_CURRENT_BINARY_DIR}/generated)
 add_custom_command(
-  OUTPUT ${gen}/spirv.cpp ${gen}/spirv.hpp
-  COMMAND ${CMAKE_COMMAND} -DOUTPUT=${gen}/spirv.cpp -DHEADER=${gen}/spirv.hpp "-DINPUTS=${kernel_spv}"
+  OUTPUT ${gen}/gpu/spirv.cpp ${gen}/gpu/spirv.hpp
+  COMMAND ${CMAKE_COMMAND} -DOUTPUT=${gen}/gpu/spirv.cpp -DHEADER=${gen}/gpu/spirv.hpp "-DINPUTS=${kernel_spv}"
           -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/embed_spirv.cmake
   DEPENDS ${kernel_spv} ${CMAKE_CURRENT_SOURCE_DIR}/cmake/embed_spirv.cmake
   COMMENT "Embedding SPIR-V kernels"
   VERBATIM)
 
-# --- The host: device layer, vector sets, runner, reports.
-add_library(onb_core STATIC
-  src/device.cpp
-  src/vectors.cpp
-  src/runner.cpp
-  src/tolerance.cpp
-  src/check.cpp
-  src/accuracy.cpp
-  ${gen}/spirv.cpp)
-target_include_directories(onb_core PUBLIC src ${gen})
-target_link_libraries(onb_core PUBLIC onb::onb onb_flags PRIVATE nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS})
+# --- The host, one static library per layer of src/ (README "Source layout");
+# each links only the layers below it, and tests/layering_test.py checks the
+# includes follow the same rule.
+add_library(onb_vectors STATIC src/vectors/sets.cpp)
+target_include_directories(onb_vectors PUBLIC src)
+target_link_libraries(onb_vectors PUBLIC onb::onb onb_flags)
+
+add_library(onb_io STATIC src/io/text.cpp)
+target_link_libraries(onb_io PUBLIC onb_vectors)
+
+add_library(onb_gpu STATIC src/gpu/device.cpp src/gpu/runner.cpp ${gen}/gpu/spirv.cpp)
+target_include_directories(onb_gpu PUBLIC ${gen})
+target_link_libraries(onb_gpu PUBLIC onb_vectors PRIVATE ${CMAKE_DL_LIBS})
 # The kernels are built in their own target first, so no generator runs
 # their commands twice.
-add_dependencies(onb_core onb_kernels)
+add_dependencies(onb_gpu onb_kernels)
 if(TARGET Vulkan::Headers)
-  target_link_libraries(onb_core PRIVATE Vulkan::Headers)
+  target_link_libraries(onb_gpu PRIVATE Vulkan::Headers)
 endif()
 # Vulkan-Hpp loads libvulkan at run time, so a missing loader is an error
 # message, not a failure to start.
-target_compile_definitions(onb_core PRIVATE VULKAN_HPP_DISPATCH_LOADER_DYNAMIC=1)
+target_compile_definitions(onb_gpu PRIVATE VULKAN_HPP_DISPATCH_LOADER_DYNAMIC=1)
 
-add_executable(onb_cli src/main.cpp src/app.cpp src/cmd_basic.cpp src/cmd_accuracy.cpp)
+add_library(onb_study STATIC
+  src/study/tolerance.cpp
+  src/study/check.cpp
+  src/study/accuracy.cpp
+  src/study/arith.cpp
+  src/study/disc.cpp
+  src/study/seams.cpp
+  src/study/bad_inputs.cpp
+  src/study/bench.cpp
+  src/study/bench_stream.cpp
+  src/study/bench_alu.cpp
+  src/study/bench_cpu.cpp)
+target_link_libraries(onb_study PUBLIC onb_gpu onb_io PRIVATE nlohmann_json::nlohmann_json)
+# tools/cpubench's build folder, which the bench's CPU section runs.
+set(ONB_CPUBENCH_DIR ${CMAKE_CURRENT_BINARY_DIR}/cpubench)
+target_compile_definitions(onb_study PRIVATE ONB_CPUBENCH_DIR="${ONB_CPUBENCH_DIR}")
+
+add_executable(onb_cli
+  src/cli/main.cpp
+  src/cli/app.cpp
+  src/cli/cmd_basic.cpp
+  src/cli/cmd_accuracy.cpp
+  src/cli/cmd_stability.cpp
+  src/cli/cmd_bench.cpp)
 set_target_properties(onb_cli PROPERTIES OUTPUT_NAME onb)
-target_link_libraries(onb_cli PRIVATE onb_core CLI11::CLI11)
+target_link_libraries(onb_cli PRIVATE onb_study CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_definitions(onb_cli PRIVATE ONB_VERSION="${PROJECT_VERSION}")
 if(ONB_INSTALL)
   install(TARGETS onb_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 endif()
 
-# ===== onb bench (issue 4): `onb bench` and the CPU benchmark it runs. =====
-find_package(nlohmann_json REQUIRED)
-target_sources(onb_cli PRIVATE src/bench.cpp src/cmd_bench.cpp)
-target_link_libraries(onb_cli PRIVATE nlohmann_json::nlohmann_json)
-# tools/cpubench, built once per compiler as its own project (one CMake build
-# has one compiler). Nothing is downloaded: both use Debian's packages.
+# tools/cpubench, the CPU side of `onb bench`, built once per compiler as its
+# own project (one CMake build has one compiler). Nothing is downloaded: both
+# use Debian's packages.
 include(ExternalProject)
-set(ONB_CPUBENCH_DIR ${CMAKE_CURRENT_BINARY_DIR}/cpubench)
 find_program(ONB_GXX NAMES g++ g++-12)
 find_program(ONB_CLANGXX NAMES clang++ clang++-14)
 foreach(c gcc clang)
@@ -170,19 +187,10 @@ foreach(c gcc clang)
     USES_TERMINAL_BUILD OFF)
   add_dependencies(onb_cli onb_cpubench_${c})
 endforeach()
-target_compile_definitions(onb_cli PRIVATE ONB_CPUBENCH_DIR="${ONB_CPUBENCH_DIR}")
-# ===== end onb bench =====
 
 # Why our Table 1 differs from the paper's (CPU only; see README).
 add_executable(paper_variants tools/paper_variants.cpp)
-target_link_libraries(paper_variants PRIVATE onb_core)
-
-# --- Stability reports (issue 3, parts 3-4): onb disc, onb seams, onb bad-inputs.
-find_package(nlohmann_json 3 REQUIRED)
-target_sources(onb_core PRIVATE src/stability.cpp)
-target_link_libraries(onb_core PRIVATE nlohmann_json::nlohmann_json)
-target_sources(onb_cli PRIVATE src/cmd_stability.cpp)
-# --- end stability
+target_link_libraries(paper_variants PRIVATE onb_vectors)
 
 if(ONB_BUILD_TESTS)
   enable_testing()

@@ -9,7 +9,7 @@ add_executable(onb_tests
   test_tolerance.cpp
   test_faults.cpp
   test_stability.cpp)
-target_link_libraries(onb_tests PRIVATE onb_core GTest::gtest_main)
+target_link_libraries(onb_tests PRIVATE onb_study GTest::gtest_main)
 # Sanitizer builds (the asan preset; issue 6): the gtest processes run under `env` with
 # every library the Vulkan loader opens kept mapped (no_dlclose.cpp, preloaded
 # after the ASan runtime, which must come first) and LeakSanitizer reading
@@ -41,7 +41,8 @@ gtest_discover_tests(onb_tests
 # A kernel with injectable faults (test_faults.cpp), read at run time.
 add_custom_target(onb_test_shaders)
 onb_add_shaders(onb_test_shaders SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/faulty_frames.comp
-                OUTPUT_DIR ${CMAKE_CURRENT_BINARY_DIR}/spirv TARGET_ENV ${ONB_SPIRV_ENV})
+                OUTPUT_DIR ${CMAKE_CURRENT_BINARY_DIR}/spirv TARGET_ENV ${ONB_SPIRV_ENV}
+                INCLUDE_DIRS ${ONB_KERNEL_DIR})
 get_target_property(faulty_spv onb_test_shaders ONB_SPIRV_FILES)
 add_dependencies(onb_tests onb_test_shaders)
 target_compile_definitions(onb_tests PRIVATE ONB_TEST_SPIRV="${faulty_spv}")
@@ -74,6 +75,8 @@ if(NOT ONB_SYSTEM_PYTHON3)
   find_package(Python3 COMPONENTS Interpreter)
   set(ONB_SYSTEM_PYTHON3 ${Python3_EXECUTABLE})
 endif()
+# The source tree's layering: no layer of src/ includes one above it.
+add_test(NAME layering COMMAND ${ONB_SYSTEM_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/layering_test.py ${PROJECT_SOURCE_DIR})
 add_test(NAME stability_cli
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/stability_cli_test.sh $<TARGET_FILE:onb_cli>
                  ${ONB_SYSTEM_PYTHON3} ${PROJECT_SOURCE_DIR}/tools/charts.py)
@@ -110,12 +113,18 @@ foreach(via package subdirectory fetchcontent)
 endforeach()
 set_tests_properties(consumer_package PROPERTIES FIXTURES_REQUIRED onb_installed)
 
+# --- onb.glsl in the other stages: compiled (and validated) by the build.
+set(onb_stage_sources ${CMAKE_CURRENT_SOURCE_DIR}/stages/onb_shading.vert
+    ${CMAKE_CURRENT_SOURCE_DIR}/stages/onb_shading.frag ${CMAKE_CURRENT_SOURCE_DIR}/stages/onb_shading.rchit)
+add_custom_target(onb_stage_shaders ALL)
+onb_add_shaders(onb_stage_shaders SOURCES ${onb_stage_sources}
+                OUTPUT_DIR ${CMAKE_CURRENT_BINARY_DIR}/spirv TARGET_ENV ${ONB_SPIRV_ENV})
+
 # --- onb.glsl under other compilers and include directives.
 find_program(GLSLC glslc)
 add_test(NAME glslc
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/glslc_test.sh "${GLSLC}" ${SPIRV_VAL} ${ONB_SPIRV_ENV} ${ONB_GLSL_DIR}
-                 ${ONB_KERNELS} ${ONB_GLSL_DIR}/stages/onb_shading.vert ${ONB_GLSL_DIR}/stages/onb_shading.frag
-                 ${ONB_GLSL_DIR}/stages/onb_shading.rchit ${CMAKE_CURRENT_SOURCE_DIR}/consumer/shading_frames.comp)
+                 ${ONB_KERNELS} ${onb_stage_sources} ${CMAKE_CURRENT_SOURCE_DIR}/consumer/shading_frames.comp)
 add_test(NAME arb_include
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/arb_include_test.sh ${GLSLANG_VALIDATOR} "${GLSLC}" ${SPIRV_VAL}
                  ${ONB_SPIRV_ENV} ${ONB_GLSL_DIR})

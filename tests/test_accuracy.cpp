@@ -6,12 +6,12 @@
 #include <cstdlib>
 #include <map>
 
-#include "accuracy.hpp"
-#include "check.hpp"
-#include "device.hpp"
+#include "study/accuracy.hpp"
+#include "study/check.hpp"
+#include "gpu/device.hpp"
 #include "test_support.hpp"
-#include "random.hpp"
-#include "vectors.hpp"
+#include "vectors/random.hpp"
+#include "vectors/sets.hpp"
 
 using namespace onb;
 

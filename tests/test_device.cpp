@@ -4,11 +4,11 @@
 
 #include <cstdlib>
 
-#include "check.hpp"
-#include "device.hpp"
+#include "study/check.hpp"
+#include "gpu/device.hpp"
 #include "test_support.hpp"
-#include "runner.hpp"
-#include "vectors.hpp"
+#include "gpu/runner.hpp"
+#include "vectors/sets.hpp"
 
 using namespace onb;
 

@@ -15,10 +15,10 @@
 #include <limits>
 #include <string>
 
-#include "check.hpp"
-#include "device.hpp"
-#include "runner.hpp"
-#include "vectors.hpp"
+#include "study/check.hpp"
+#include "gpu/device.hpp"
+#include "gpu/runner.hpp"
+#include "vectors/sets.hpp"
 
 using namespace onb;
 

@@ -3,11 +3,11 @@
 
 #include <cmath>
 
-#include "check.hpp"
+#include "study/check.hpp"
 #include "test_support.hpp"
 #include "onb/metrics.hpp"
 #include "onb/method.hpp"
-#include "vectors.hpp"
+#include "vectors/sets.hpp"
 
 using namespace onb;
 

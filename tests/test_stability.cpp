@@ -1,4 +1,4 @@
-// Where the methods fail (src/stability.hpp), CI-sized, on lavapipe (or
+// Where the methods fail (src/study/{disc,seams,bad_inputs}.hpp), CI-sized, on lavapipe (or
 // ONB_TEST_DEVICE): device against CPU on the Figure 1 disc and Figure 2,
 // the branchless seam law and the absence of seams for the Frisvad family,
 // the bad-input table identical on device and CPU, finite frames for every
@@ -9,12 +9,16 @@
 #include <cstdlib>
 #include <numbers>
 
-#include "check.hpp"
-#include "device.hpp"
+#include "study/check.hpp"
+#include "gpu/device.hpp"
 #include "test_support.hpp"
-#include "runner.hpp"
-#include "stability.hpp"
-#include "vectors.hpp"
+#include "gpu/runner.hpp"
+#include "io/npy.hpp"
+#include "study/arith.hpp"
+#include "study/bad_inputs.hpp"
+#include "study/disc.hpp"
+#include "study/seams.hpp"
+#include "vectors/sets.hpp"
 
 #if defined(__SSE2__)
 #include <xmmintrin.h>

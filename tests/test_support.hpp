@@ -8,7 +8,7 @@
 #include <string>
 #include <string_view>
 
-#include "device.hpp"
+#include "gpu/device.hpp"
 
 namespace onb::test {
 

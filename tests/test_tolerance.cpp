@@ -6,9 +6,9 @@
 
 #include <cmath>
 
-#include "check.hpp"
-#include "tolerance.hpp"
-#include "vectors.hpp"
+#include "study/check.hpp"
+#include "study/tolerance.hpp"
+#include "vectors/sets.hpp"
 
 using namespace onb;
 

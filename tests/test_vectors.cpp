@@ -12,8 +12,9 @@
 
 #include <glm/geometric.hpp>
 
-#include "random.hpp"
-#include "vectors.hpp"
+#include "vectors/random.hpp"
+#include "vectors/sets.hpp"
+#include "io/text.hpp"
 
 using namespace onb;
 

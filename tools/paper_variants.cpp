@@ -10,7 +10,7 @@
 
 #include "onb/metrics.hpp"
 #include "onb/method.hpp"
-#include "random.hpp"
+#include "vectors/random.hpp"
 
 using namespace onb;
 using V = vec3<float>;

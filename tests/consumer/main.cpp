@@ -155,17 +155,23 @@ void destroy_buffer(VkDevice device, Buffer& b)
     vkFreeMemory(device, b.memory, nullptr);
 }
 
-} // namespace
+// The instance (with the validation layer when the test suite asks for it),
+// lavapipe (the CPU device) and its compute queue.
+struct Gpu {
+    bool validate = false;
+    VkInstance instance = VK_NULL_HANDLE;
+    VkDebugUtilsMessengerEXT messenger = VK_NULL_HANDLE;
+    VkPhysicalDevice physical = VK_NULL_HANDLE;
+    VkPhysicalDeviceProperties props{};
+    std::uint32_t family = 0;
+    VkDevice device = VK_NULL_HANDLE;
+    VkQueue queue = VK_NULL_HANDLE;
+};
 
-int main(int argc, char** argv)
+void create_instance(Gpu& g)
 {
-    const std::vector<std::uint32_t> spirv = read_spirv(argc > 1 ? argv[1] : CONSUMER_SPIRV);
-    const std::vector<Sample> samples = make_samples(4096);
-    const auto count = static_cast<std::uint32_t>(samples.size());
-
-    // Instance, with the validation layer when the test suite asks for it.
     const char* env = std::getenv("ONB_TEST_VALIDATION");
-    const bool validate = env && std::string(env) == "1";
+    g.validate = env && std::string(env) == "1";
     const char* layer = "VK_LAYER_KHRONOS_validation";
     const char* debug_ext = VK_EXT_DEBUG_UTILS_EXTENSION_NAME;
     VkApplicationInfo app{};
@@ -175,75 +181,89 @@ int main(int argc, char** argv)
     VkInstanceCreateInfo instance_info{};
     instance_info.sType = VK_STRUCTURE_TYPE_INSTANCE_CREATE_INFO;
     instance_info.pApplicationInfo = &app;
-    if (validate) {
+    if (g.validate) {
         instance_info.enabledLayerCount = 1;
         instance_info.ppEnabledLayerNames = &layer;
         instance_info.enabledExtensionCount = 1;
         instance_info.ppEnabledExtensionNames = &debug_ext;
     }
-    VkInstance instance;
-    check(vkCreateInstance(&instance_info, nullptr, &instance), "vkCreateInstance");
-    VkDebugUtilsMessengerEXT messenger = VK_NULL_HANDLE;
-    if (validate) {
-        auto create = reinterpret_cast<PFN_vkCreateDebugUtilsMessengerEXT>(
-            vkGetInstanceProcAddr(instance, "vkCreateDebugUtilsMessengerEXT"));
-        if (!create) fail_setup("validation asked for, but vkCreateDebugUtilsMessengerEXT is missing");
-        VkDebugUtilsMessengerCreateInfoEXT info{};
-        info.sType = VK_STRUCTURE_TYPE_DEBUG_UTILS_MESSENGER_CREATE_INFO_EXT;
-        info.messageSeverity =
-            VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT | VK_DEBUG_UTILS_MESSAGE_SEVERITY_WARNING_BIT_EXT;
-        info.messageType = VK_DEBUG_UTILS_MESSAGE_TYPE_GENERAL_BIT_EXT | VK_DEBUG_UTILS_MESSAGE_TYPE_VALIDATION_BIT_EXT;
-        info.pfnUserCallback = on_validation_message;
-        check(create(instance, &info, nullptr, &messenger), "vkCreateDebugUtilsMessengerEXT");
-    }
+    check(vkCreateInstance(&instance_info, nullptr, &g.instance), "vkCreateInstance");
+    if (!g.validate) return;
+    auto create = reinterpret_cast<PFN_vkCreateDebugUtilsMessengerEXT>(
+        vkGetInstanceProcAddr(g.instance, "vkCreateDebugUtilsMessengerEXT"));
+    if (!create) fail_setup("validation asked for, but vkCreateDebugUtilsMessengerEXT is missing");
+    VkDebugUtilsMessengerCreateInfoEXT info{};
+    info.sType = VK_STRUCTURE_TYPE_DEBUG_UTILS_MESSENGER_CREATE_INFO_EXT;
+    info.messageSeverity = VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT | VK_DEBUG_UTILS_MESSAGE_SEVERITY_WARNING_BIT_EXT;
+    info.messageType = VK_DEBUG_UTILS_MESSAGE_TYPE_GENERAL_BIT_EXT | VK_DEBUG_UTILS_MESSAGE_TYPE_VALIDATION_BIT_EXT;
+    info.pfnUserCallback = on_validation_message;
+    check(create(g.instance, &info, nullptr, &g.messenger), "vkCreateDebugUtilsMessengerEXT");
+}
 
-    // lavapipe is the CPU device.
+void open_lavapipe(Gpu& g)
+{
     std::uint32_t n_devices = 0;
-    check(vkEnumeratePhysicalDevices(instance, &n_devices, nullptr), "vkEnumeratePhysicalDevices");
+    check(vkEnumeratePhysicalDevices(g.instance, &n_devices, nullptr), "vkEnumeratePhysicalDevices");
     std::vector<VkPhysicalDevice> devices(n_devices);
-    check(vkEnumeratePhysicalDevices(instance, &n_devices, devices.data()), "vkEnumeratePhysicalDevices");
-    VkPhysicalDevice physical = VK_NULL_HANDLE;
-    VkPhysicalDeviceProperties props{};
+    check(vkEnumeratePhysicalDevices(g.instance, &n_devices, devices.data()), "vkEnumeratePhysicalDevices");
     for (VkPhysicalDevice d : devices) {
-        vkGetPhysicalDeviceProperties(d, &props);
-        if (props.deviceType == VK_PHYSICAL_DEVICE_TYPE_CPU) {
-            physical = d;
+        vkGetPhysicalDeviceProperties(d, &g.props);
+        if (g.props.deviceType == VK_PHYSICAL_DEVICE_TYPE_CPU) {
+            g.physical = d;
             break;
         }
     }
-    if (!physical) fail_setup("no CPU Vulkan device (lavapipe: Debian package mesa-vulkan-drivers)");
+    if (!g.physical) fail_setup("no CPU Vulkan device (lavapipe: Debian package mesa-vulkan-drivers)");
     std::uint32_t n_families = 0;
-    vkGetPhysicalDeviceQueueFamilyProperties(physical, &n_families, nullptr);
+    vkGetPhysicalDeviceQueueFamilyProperties(g.physical, &n_families, nullptr);
     std::vector<VkQueueFamilyProperties> families(n_families);
-    vkGetPhysicalDeviceQueueFamilyProperties(physical, &n_families, families.data());
-    std::uint32_t family = n_families;
+    vkGetPhysicalDeviceQueueFamilyProperties(g.physical, &n_families, families.data());
+    g.family = n_families;
     for (std::uint32_t i = 0; i < n_families; ++i)
         if (families[i].queueFlags & VK_QUEUE_COMPUTE_BIT) {
-            family = i;
+            g.family = i;
             break;
         }
-    if (family == n_families) fail_setup(std::string(props.deviceName) + " has no compute queue");
+    if (g.family == n_families) fail_setup(std::string(g.props.deviceName) + " has no compute queue");
 
     const float priority = 1.0f;
     VkDeviceQueueCreateInfo queue_info{};
     queue_info.sType = VK_STRUCTURE_TYPE_DEVICE_QUEUE_CREATE_INFO;
-    queue_info.queueFamilyIndex = family;
+    queue_info.queueFamilyIndex = g.family;
     queue_info.queueCount = 1;
     queue_info.pQueuePriorities = &priority;
     VkDeviceCreateInfo device_info{};
     device_info.sType = VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO;
     device_info.queueCreateInfoCount = 1;
     device_info.pQueueCreateInfos = &queue_info;
-    VkDevice device;
-    check(vkCreateDevice(physical, &device_info, nullptr, &device), "vkCreateDevice");
-    VkQueue queue;
-    vkGetDeviceQueue(device, family, 0, &queue);
+    check(vkCreateDevice(g.physical, &device_info, nullptr, &g.device), "vkCreateDevice");
+    vkGetDeviceQueue(g.device, g.family, 0, &g.queue);
+}
 
-    Buffer in = make_buffer(physical, device, sizeof(Sample) * count);
-    Buffer out = make_buffer(physical, device, sizeof(Result) * count);
-    std::memcpy(in.mapped, samples.data(), sizeof(Sample) * count);
+void close_gpu(Gpu& g)
+{
+    vkDestroyDevice(g.device, nullptr);
+    if (g.messenger) {
+        auto destroy = reinterpret_cast<PFN_vkDestroyDebugUtilsMessengerEXT>(
+            vkGetInstanceProcAddr(g.instance, "vkDestroyDebugUtilsMessengerEXT"));
+        destroy(g.instance, g.messenger, nullptr);
+    }
+    vkDestroyInstance(g.instance, nullptr);
+}
 
-    // Pipeline: two storage buffers, the element count as a push constant.
+// A compute pipeline with two storage buffers (in, out) and the element count
+// as a push constant, and its descriptor set.
+struct Pipeline {
+    VkDescriptorSetLayout set_layout = VK_NULL_HANDLE;
+    VkPipelineLayout layout = VK_NULL_HANDLE;
+    VkShaderModule module = VK_NULL_HANDLE;
+    VkPipeline pipeline = VK_NULL_HANDLE;
+    VkDescriptorPool pool = VK_NULL_HANDLE;
+    VkDescriptorSet set = VK_NULL_HANDLE;
+};
+
+void create_layouts(VkDevice device, Pipeline& p)
+{
     VkDescriptorSetLayoutBinding bindings[2] = {};
     for (std::uint32_t i = 0; i < 2; ++i) {
         bindings[i].binding = i;
@@ -255,81 +275,95 @@ int main(int argc, char** argv)
     set_layout_info.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO;
     set_layout_info.bindingCount = 2;
     set_layout_info.pBindings = bindings;
-    VkDescriptorSetLayout set_layout;
-    check(vkCreateDescriptorSetLayout(device, &set_layout_info, nullptr, &set_layout), "vkCreateDescriptorSetLayout");
+    check(vkCreateDescriptorSetLayout(device, &set_layout_info, nullptr, &p.set_layout), "vkCreateDescriptorSetLayout");
     const VkPushConstantRange push_range{VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(std::uint32_t)};
     VkPipelineLayoutCreateInfo layout_info{};
     layout_info.sType = VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO;
     layout_info.setLayoutCount = 1;
-    layout_info.pSetLayouts = &set_layout;
+    layout_info.pSetLayouts = &p.set_layout;
     layout_info.pushConstantRangeCount = 1;
     layout_info.pPushConstantRanges = &push_range;
-    VkPipelineLayout pipeline_layout;
-    check(vkCreatePipelineLayout(device, &layout_info, nullptr, &pipeline_layout), "vkCreatePipelineLayout");
+    check(vkCreatePipelineLayout(device, &layout_info, nullptr, &p.layout), "vkCreatePipelineLayout");
+}
+
+void create_pipeline(VkDevice device, const std::vector<std::uint32_t>& spirv, Pipeline& p)
+{
     VkShaderModuleCreateInfo module_info{};
     module_info.sType = VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO;
     module_info.codeSize = spirv.size() * sizeof(std::uint32_t);
     module_info.pCode = spirv.data();
-    VkShaderModule module;
-    check(vkCreateShaderModule(device, &module_info, nullptr, &module), "vkCreateShaderModule");
+    check(vkCreateShaderModule(device, &module_info, nullptr, &p.module), "vkCreateShaderModule");
     VkComputePipelineCreateInfo pipeline_info{};
     pipeline_info.sType = VK_STRUCTURE_TYPE_COMPUTE_PIPELINE_CREATE_INFO;
     pipeline_info.stage.sType = VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO;
     pipeline_info.stage.stage = VK_SHADER_STAGE_COMPUTE_BIT;
-    pipeline_info.stage.module = module;
+    pipeline_info.stage.module = p.module;
     pipeline_info.stage.pName = "main";
-    pipeline_info.layout = pipeline_layout;
-    VkPipeline pipeline;
-    check(vkCreateComputePipelines(device, VK_NULL_HANDLE, 1, &pipeline_info, nullptr, &pipeline),
+    pipeline_info.layout = p.layout;
+    check(vkCreateComputePipelines(device, VK_NULL_HANDLE, 1, &pipeline_info, nullptr, &p.pipeline),
           "vkCreateComputePipelines");
+}
 
+void bind_buffers(VkDevice device, Pipeline& p, const Buffer& in, const Buffer& out)
+{
     const VkDescriptorPoolSize pool_size{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 2};
     VkDescriptorPoolCreateInfo pool_info{};
     pool_info.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO;
     pool_info.maxSets = 1;
     pool_info.poolSizeCount = 1;
     pool_info.pPoolSizes = &pool_size;
-    VkDescriptorPool pool;
-    check(vkCreateDescriptorPool(device, &pool_info, nullptr, &pool), "vkCreateDescriptorPool");
+    check(vkCreateDescriptorPool(device, &pool_info, nullptr, &p.pool), "vkCreateDescriptorPool");
     VkDescriptorSetAllocateInfo set_info{};
     set_info.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO;
-    set_info.descriptorPool = pool;
+    set_info.descriptorPool = p.pool;
     set_info.descriptorSetCount = 1;
-    set_info.pSetLayouts = &set_layout;
-    VkDescriptorSet set;
-    check(vkAllocateDescriptorSets(device, &set_info, &set), "vkAllocateDescriptorSets");
+    set_info.pSetLayouts = &p.set_layout;
+    check(vkAllocateDescriptorSets(device, &set_info, &p.set), "vkAllocateDescriptorSets");
     const VkDescriptorBufferInfo buffer_infos[2] = {{in.buffer, 0, VK_WHOLE_SIZE}, {out.buffer, 0, VK_WHOLE_SIZE}};
     VkWriteDescriptorSet writes[2] = {};
     for (std::uint32_t i = 0; i < 2; ++i) {
         writes[i].sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET;
-        writes[i].dstSet = set;
+        writes[i].dstSet = p.set;
         writes[i].dstBinding = i;
         writes[i].descriptorCount = 1;
         writes[i].descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
         writes[i].pBufferInfo = &buffer_infos[i];
     }
     vkUpdateDescriptorSets(device, 2, writes, 0, nullptr);
+}
 
-    // One dispatch; the barrier makes the shader's writes visible to the host.
+void destroy_pipeline(VkDevice device, Pipeline& p)
+{
+    vkDestroyDescriptorPool(device, p.pool, nullptr);
+    vkDestroyPipeline(device, p.pipeline, nullptr);
+    vkDestroyShaderModule(device, p.module, nullptr);
+    vkDestroyPipelineLayout(device, p.layout, nullptr);
+    vkDestroyDescriptorSetLayout(device, p.set_layout, nullptr);
+}
+
+// One dispatch over `count` elements, waited for; the barrier makes the
+// shader's writes visible to the host.
+void dispatch(const Gpu& g, const Pipeline& p, std::uint32_t count)
+{
     VkCommandPoolCreateInfo command_pool_info{};
     command_pool_info.sType = VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO;
-    command_pool_info.queueFamilyIndex = family;
+    command_pool_info.queueFamilyIndex = g.family;
     VkCommandPool command_pool;
-    check(vkCreateCommandPool(device, &command_pool_info, nullptr, &command_pool), "vkCreateCommandPool");
+    check(vkCreateCommandPool(g.device, &command_pool_info, nullptr, &command_pool), "vkCreateCommandPool");
     VkCommandBufferAllocateInfo command_info{};
     command_info.sType = VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO;
     command_info.commandPool = command_pool;
     command_info.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
     command_info.commandBufferCount = 1;
     VkCommandBuffer commands;
-    check(vkAllocateCommandBuffers(device, &command_info, &commands), "vkAllocateCommandBuffers");
+    check(vkAllocateCommandBuffers(g.device, &command_info, &commands), "vkAllocateCommandBuffers");
     VkCommandBufferBeginInfo begin{};
     begin.sType = VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO;
     begin.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
     check(vkBeginCommandBuffer(commands, &begin), "vkBeginCommandBuffer");
-    vkCmdBindPipeline(commands, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline);
-    vkCmdBindDescriptorSets(commands, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline_layout, 0, 1, &set, 0, nullptr);
-    vkCmdPushConstants(commands, pipeline_layout, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof count, &count);
+    vkCmdBindPipeline(commands, VK_PIPELINE_BIND_POINT_COMPUTE, p.pipeline);
+    vkCmdBindDescriptorSets(commands, VK_PIPELINE_BIND_POINT_COMPUTE, p.layout, 0, 1, &p.set, 0, nullptr);
+    vkCmdPushConstants(commands, p.layout, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof count, &count);
     vkCmdDispatch(commands, (count + local_size - 1) / local_size, 1, 1);
     VkMemoryBarrier barrier{};
     barrier.sType = VK_STRUCTURE_TYPE_MEMORY_BARRIER;
@@ -341,21 +375,28 @@ int main(int argc, char** argv)
     VkFenceCreateInfo fence_info{};
     fence_info.sType = VK_STRUCTURE_TYPE_FENCE_CREATE_INFO;
     VkFence fence;
-    check(vkCreateFence(device, &fence_info, nullptr, &fence), "vkCreateFence");
+    check(vkCreateFence(g.device, &fence_info, nullptr, &fence), "vkCreateFence");
     VkSubmitInfo submit{};
     submit.sType = VK_STRUCTURE_TYPE_SUBMIT_INFO;
     submit.commandBufferCount = 1;
     submit.pCommandBuffers = &commands;
-    check(vkQueueSubmit(queue, 1, &submit, fence), "vkQueueSubmit");
-    check(vkWaitForFences(device, 1, &fence, VK_TRUE, UINT64_MAX), "vkWaitForFences");
-    std::vector<Result> results(count);
-    std::memcpy(results.data(), out.mapped, sizeof(Result) * count);
+    check(vkQueueSubmit(g.queue, 1, &submit, fence), "vkQueueSubmit");
+    check(vkWaitForFences(g.device, 1, &fence, VK_TRUE, UINT64_MAX), "vkWaitForFences");
+    vkDestroyFence(g.device, fence, nullptr);
+    vkDestroyCommandPool(g.device, command_pool, nullptr);
+}
 
-    // Compare with the reference.
+// The device's results against the reference.
+struct Comparison {
     int mismatches = 0;
     std::uint32_t exact_transforms = 0;
     double worst_round_trip = 0;
-    for (std::uint32_t i = 0; i < count; ++i) {
+};
+
+Comparison compare(const std::vector<Sample>& samples, const std::vector<Result>& results)
+{
+    Comparison c;
+    for (std::size_t i = 0; i < samples.size(); ++i) {
         const glm::vec3 n(samples[i].normal), local(samples[i].local_dir);
         const Result& r = results[i];
         const onb::mat3<float> frame = onb::frame(n);
@@ -369,42 +410,54 @@ int main(int argc, char** argv)
                                same_bits(glm::vec3(r.cont_b1), c1) && same_bits(glm::vec3(r.cont_b2), c2);
         const bool transforms_ok = within_product_bound(frame, local, world, cpu_world, false) &&
                                    within_product_bound(frame, world, back, cpu_back, true);
-        if (same_bits(world, cpu_world) && same_bits(back, cpu_back)) ++exact_transforms;
+        if (same_bits(world, cpu_world) && same_bits(back, cpu_back)) ++c.exact_transforms;
         // The example's promise, on the reference: onb_to_local undoes
         // onb_to_world. A float frame is orthonormal to about 1.2e-7 (onb.glsl)
         // and each product adds a few 6e-8 roundings, so 1e-6 has margin.
         const glm::vec3 cpu_round_trip = onb::to_local(frame, cpu_world);
         for (int k = 0; k < 3; ++k)
-            worst_round_trip = std::max(worst_round_trip, std::abs(double(cpu_round_trip[k]) - double(local[k])));
+            c.worst_round_trip = std::max(c.worst_round_trip, std::abs(double(cpu_round_trip[k]) - double(local[k])));
         if (!frames_ok || !transforms_ok) {
-            if (++mismatches <= 5)
-                std::fprintf(stderr, "mismatch at %u, n = (%.9g, %.9g, %.9g): %s\n", i, n.x, n.y, n.z,
+            if (++c.mismatches <= 5)
+                std::fprintf(stderr, "mismatch at %zu, n = (%.9g, %.9g, %.9g): %s\n", i, n.x, n.y, n.z,
                              frames_ok ? "a transform is outside the rounding bound" : "frame bits differ");
         }
     }
+    return c;
+}
 
-    vkDestroyFence(device, fence, nullptr);
-    vkDestroyCommandPool(device, command_pool, nullptr);
-    vkDestroyDescriptorPool(device, pool, nullptr);
-    vkDestroyPipeline(device, pipeline, nullptr);
-    vkDestroyShaderModule(device, module, nullptr);
-    vkDestroyPipelineLayout(device, pipeline_layout, nullptr);
-    vkDestroyDescriptorSetLayout(device, set_layout, nullptr);
-    destroy_buffer(device, in);
-    destroy_buffer(device, out);
-    vkDestroyDevice(device, nullptr);
-    if (messenger) {
-        auto destroy = reinterpret_cast<PFN_vkDestroyDebugUtilsMessengerEXT>(
-            vkGetInstanceProcAddr(instance, "vkDestroyDebugUtilsMessengerEXT"));
-        destroy(instance, messenger, nullptr);
-    }
-    vkDestroyInstance(instance, nullptr);
+} // namespace
+
+int main(int argc, char** argv)
+{
+    const std::vector<std::uint32_t> spirv = read_spirv(argc > 1 ? argv[1] : CONSUMER_SPIRV);
+    const std::vector<Sample> samples = make_samples(4096);
+    const auto count = static_cast<std::uint32_t>(samples.size());
+
+    Gpu g;
+    create_instance(g);
+    open_lavapipe(g);
+    Buffer in = make_buffer(g.physical, g.device, sizeof(Sample) * count);
+    Buffer out = make_buffer(g.physical, g.device, sizeof(Result) * count);
+    std::memcpy(in.mapped, samples.data(), sizeof(Sample) * count);
+    Pipeline p;
+    create_layouts(g.device, p);
+    create_pipeline(g.device, spirv, p);
+    bind_buffers(g.device, p, in, out);
+    dispatch(g, p, count);
+    std::vector<Result> results(count);
+    std::memcpy(results.data(), out.mapped, sizeof(Result) * count);
+    const Comparison c = compare(samples, results);
+    destroy_pipeline(g.device, p);
+    destroy_buffer(g.device, in);
+    destroy_buffer(g.device, out);
+    close_gpu(g);
 
     std::printf("onb_consumer on %s: %u samples, %d mismatches (frames bit for bit, transforms within the "
                 "rounding bound; %u transforms bit-identical), largest round-trip error %.3g%s\n",
-                props.deviceName, count, mismatches, exact_transforms, worst_round_trip,
-                validate ? ", validation on" : "");
+                g.props.deviceName, count, c.mismatches, c.exact_transforms, c.worst_round_trip,
+                g.validate ? ", validation on" : "");
     if (validation_errors) std::fprintf(stderr, "onb_consumer: %d validation errors\n", validation_errors);
-    if (worst_round_trip > 1e-6) std::fprintf(stderr, "onb_consumer: onb_to_local does not undo onb_to_world\n");
-    return mismatches || validation_errors || worst_round_trip > 1e-6 ? 1 : 0;
+    if (c.worst_round_trip > 1e-6) std::fprintf(stderr, "onb_consumer: onb_to_local does not undo onb_to_world\n");
+    return c.mismatches || validation_errors || c.worst_round_trip > 1e-6 ? 1 : 0;
 }

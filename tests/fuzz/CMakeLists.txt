@@ -9,7 +9,7 @@ endif()
 set(onb_fuzz_link -fsanitize=fuzzer,address,undefined)
 
 add_executable(fuzz_vectors fuzz_vectors.cpp)
-target_link_libraries(fuzz_vectors PRIVATE onb_core)
+target_link_libraries(fuzz_vectors PRIVATE onb_io)
 target_link_options(fuzz_vectors PRIVATE ${onb_fuzz_link})
 
 # The command line without main(): every source of onb_cli except main.cpp,

@@ -1,5 +1,5 @@
 // libFuzzer target: the `onb` flag parser. The input is argv, split at NUL
-// bytes; the app is the one main() builds (src/app.cpp, every subcommand), so
+// bytes; the app is the one main() builds (src/cli/app.cpp, every subcommand), so
 // parsing runs exactly as for a user, but no subcommand runs and no device is
 // opened. A parse either succeeds or throws CLI::ParseError (help, version
 // and errors alike); anything else escaping is a crash the fuzzer reports.
@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "app.hpp"
+#include "cli/app.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size)
 {

@@ -1,4 +1,4 @@
-// libFuzzer target: the vector-file reader and line parser (src/vectors.cpp)
+// libFuzzer target: the vector-file reader and line parser (src/io/text.cpp)
 // on arbitrary bytes. Beyond "no crash, no leak, no UB" it checks what a user
 // relies on: an error is an InputError of one line naming the file, chunks
 // never exceed the requested size, and every vector read prints and parses
@@ -10,7 +10,8 @@
 #include <cstring>
 #include <string>
 
-#include "vectors.hpp"
+#include "vectors/sets.hpp"
+#include "io/text.hpp"
 
 namespace {
 

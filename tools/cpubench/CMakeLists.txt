@@ -13,7 +13,7 @@ set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_BUILD_TYPE Release CACHE STRING "" FORCE)
 set(CMAKE_CXX_FLAGS_RELEASE "-DNDEBUG" CACHE STRING "" FORCE)
 
-set(ONB_SRC "" CACHE PATH "the onb src/ folder (onb/*.hpp, random.hpp)")
+set(ONB_SRC "" CACHE PATH "the onb src/ folder (onb/*.hpp, vectors/random.hpp)")
 option(ONB_WERROR "Treat compiler warnings as errors" OFF)
 find_package(glm REQUIRED)
 find_package(benchmark REQUIRED)

@@ -13,7 +13,7 @@
 #include <vector>
 
 #include "onb/method.hpp"
-#include "random.hpp"
+#include "vectors/random.hpp"
 
 namespace {
 

@@ -1,0 +1,56 @@
+// `onb bench`: timings on the device and the CPU, as JSON (see bench.hpp).
+#include <iostream>
+#include <memory>
+
+#include "study/bench.hpp"
+#include "cli/commands.hpp"
+#include "io/output.hpp"
+
+namespace onb::cli {
+
+Action register_bench(CLI::App& app)
+{
+    struct Flags {
+        std::string json, device, cpubench;
+        bool quick = false, no_cpu = false;
+        std::size_t count = 0;
+        int reps = 0;
+        std::uint32_t seed = 1;
+    };
+    auto f = std::make_shared<Flags>();
+    auto* sub = app.add_subcommand("bench", "time every method on the device (streaming, ALU-bound, scene-sized, "
+                                            "layout sweep) and on the CPU (tools/cpubench)");
+    sub->add_option("--json", f->json, "write the results here as JSON (default: standard output)");
+    sub->add_flag("--quick", f->quick, "small sizes and few repetitions, for CI (seconds)");
+    sub->add_option("--count", f->count, "streaming normals (default 2^24, --quick 2^16)")
+        ->check(CLI::Range(std::size_t(4096), std::size_t(1) << 28));
+    sub->add_option("--reps", f->reps, "timed repetitions (default 10, --quick 3)")->check(CLI::Range(1, 1000));
+    sub->add_option("--seed", f->seed, "seed of the normals (device and CPU get the same)")->capture_default_str();
+    sub->add_flag("--no-cpu", f->no_cpu, "skip the CPU benchmark (e.g. to sweep LP_NUM_THREADS)");
+    sub->add_option("--cpubench", f->cpubench, "folder of the cpubench builds (default: this build's)");
+    add_device_option(sub, f->device);
+    return [sub, f] {
+        if (!*sub) return -1;
+        // Open the output first: an unwritable path fails before minutes of work.
+        std::unique_ptr<AtomicOutput> out;
+        if (!f->json.empty()) out = std::make_unique<AtomicOutput>(f->json);
+        bench::Options o;
+        o.device = f->device;
+        o.quick = f->quick;
+        o.count = f->count;
+        o.reps = f->reps;
+        o.seed = f->seed;
+        o.cpu = !f->no_cpu;
+        o.cpubench_dir = f->cpubench;
+        const auto j = bench::run(o, out ? std::cout : std::cerr);
+        if (out) {
+            out->stream() << j.dump(2) << '\n';
+            out->commit();
+        } else {
+            std::cout << j.dump(2) << '\n';
+        }
+        return 0;
+    };
+}
+
+} // namespace onb::cli

@@ -1,0 +1,89 @@
+#include "gpu/runner.hpp"
+
+#include <algorithm>
+#include <cstring>
+#include <string>
+
+#include "gpu/spirv.hpp"
+
+namespace onb {
+
+FrameRunner::FrameRunner(gpu::Device& device, RunnerLimits limits) : device_(device), limits_(limits) {}
+
+const gpu::Kernel& FrameRunner::kernel(Method method)
+{
+    auto& k = kernels_[method];
+    if (!k) {
+        const gpu::SpecConstant constants[] = {{0, limits_.local_size}, {1, std::uint32_t(method)}};
+        k = device_.make_kernel(spirv::onb_frames_comp, 2, 3 * sizeof(std::uint32_t), constants);
+    }
+    return *k;
+}
+
+Frames FrameRunner::compute(Method method, const Normals& normals)
+{
+    stats_ = {};
+    Frames out(normals.size());
+    const auto& info = device_.info();
+    // Elements per buffer: bounded by the storage-buffer range and allocation
+    // size of the output (the larger buffer), and by the caller's limit.
+    // The output holds 6 words a frame plus 2 * guard_words words of guard.
+    const std::uint64_t max_words =
+        std::min<std::uint64_t>(info.max_storage_buffer_range, info.max_allocation_size) / sizeof(float);
+    std::size_t chunk = max_words > 2 * guard_words ? std::size_t((max_words - 2 * guard_words) / 6) : 1;
+    if (limits_.max_chunk) chunk = std::min(chunk, limits_.max_chunk);
+    chunk = std::max<std::size_t>(chunk, 1);
+    std::size_t done = 0;
+    while (done < normals.size()) {
+        const std::size_t count = std::min(chunk, normals.size() - done);
+        try {
+            compute_chunk(method, normals.data() + done, count, out.data() + done);
+        } catch (const gpu::Error& e) {
+            // Out of memory: retry the same range with buffers half the size.
+            if (!e.out_of_memory || chunk == 1) throw;
+            chunk /= 2;
+            stats_.allocation_retries++;
+            continue;
+        }
+        done += count;
+        stats_.chunks++;
+    }
+    return out;
+}
+
+void FrameRunner::compute_chunk(Method method, const glm::vec3* normals, std::size_t count, Basis<float>* out)
+{
+    static_assert(sizeof(glm::vec3) == 3 * sizeof(float));
+    static_assert(sizeof(Basis<float>) == 6 * sizeof(float));
+    const std::size_t out_words = 6 * count + 2 * guard_words;
+    auto in = device_.make_buffer(count * sizeof(glm::vec3));
+    auto frames = device_.make_buffer(out_words * sizeof(float));
+    in->write(normals, count * sizeof(glm::vec3));
+    std::vector<std::uint32_t> host(out_words, poison_word);
+    frames->write(host.data(), out_words * 4);
+
+    const std::uint32_t local = limits_.local_size;
+    std::uint32_t max_groups = device_.info().max_group_count_x;
+    if (limits_.max_groups) max_groups = std::min(max_groups, limits_.max_groups);
+    const auto dispatches = gpu::split_dispatches(kernel(method), {in.get(), frames.get()}, count, local, max_groups,
+                                                  {std::uint32_t(count), std::uint32_t(guard_words)});
+    device_.run(dispatches);
+    stats_.dispatches += dispatches.size();
+    frames->read(host.data(), out_words * 4);
+
+    auto where = [&](std::size_t word) { return std::to_string(word); };
+    // Guard words are counted from the output's edge (0 is the adjacent one)
+    // and the side is named, so a report says which way the write strayed.
+    for (std::size_t w = 0; w < guard_words; ++w)
+        for (const bool after : {false, true})
+            if (host[after ? out_words - guard_words + w : guard_words - 1 - w] != poison_word)
+                throw gpu::Error("device wrote outside its output range (guard word " + where(w) +
+                                 (after ? " after" : " before") + " it changed) on '" + device_.info().name + "'");
+    for (std::size_t w = guard_words; w < out_words - guard_words; ++w)
+        if (host[w] == poison_word)
+            throw gpu::Error("device left output element " + where((w - guard_words) / 6) + " of " +
+                             where(count) + " unwritten on '" + device_.info().name + "'");
+    std::memcpy(out, host.data() + guard_words, count * 6 * sizeof(float));
+}
+
+} // namespace onb

@@ -1,0 +1,60 @@
+// runner.hpp — frames for a list of normals on a Vulkan device: splits the
+// work into buffers and dispatches that fit the device, poisons and guards the
+// output, and reads it back.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <map>
+#include <memory>
+#include <vector>
+
+#include "gpu/device.hpp"
+#include "onb/method.hpp"
+#include "vectors/sets.hpp"
+
+namespace onb {
+
+using Frames = std::vector<Basis<float>>;
+
+struct RunnerLimits {
+    std::uint32_t local_size = 64;
+    // At most this many elements per buffer (0: as many as the device allows).
+    std::size_t max_chunk = std::size_t(1) << 22;
+    // At most this many workgroups per dispatch (0: the device's limit).
+    std::uint32_t max_groups = 0;
+};
+
+// Counts of what the last compute() did, for tests of the splitting.
+struct RunnerStats {
+    std::size_t chunks = 0;
+    std::size_t dispatches = 0;
+    std::size_t allocation_retries = 0;
+};
+
+class FrameRunner {
+public:
+    FrameRunner(gpu::Device& device, RunnerLimits limits = {});
+    // Frames of `normals` by `method`, computed on the device. Throws
+    // gpu::Error if the device wrote outside its range or left an element
+    // unwritten (poison and guard checks).
+    Frames compute(Method method, const Normals& normals);
+    const RunnerStats& stats() const { return stats_; }
+
+private:
+    const gpu::Kernel& kernel(Method method);
+    void compute_chunk(Method method, const glm::vec3* normals, std::size_t count, Basis<float>* out);
+
+    gpu::Device& device_;
+    RunnerLimits limits_;
+    RunnerStats stats_;
+    std::map<Method, std::unique_ptr<gpu::Kernel>> kernels_;
+};
+
+// The 32-bit pattern output buffers are filled with before a dispatch: a
+// signalling NaN that no arithmetic produces.
+inline constexpr std::uint32_t poison_word = 0x7fa5a5a5u;
+// Words of poison before and after each output range.
+inline constexpr std::size_t guard_words = 64;
+
+} // namespace onb

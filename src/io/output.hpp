@@ -1,0 +1,114 @@
+// output.hpp — output files that appear whole or not at all.
+#pragma once
+
+#include <cerrno>
+#include <csignal>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <stdexcept>
+#include <string>
+
+#include <unistd.h>
+
+namespace onb {
+
+// An output that cannot be written (a directory, no permission, a full disk):
+// the message names the file.
+class OutputError : public std::runtime_error {
+public:
+    using std::runtime_error::runtime_error;
+};
+
+namespace detail {
+// Temporary files not yet renamed into place. A signal that ends the process
+// (Ctrl-C in a command without its own handler, kill, a closed terminal)
+// runs no destructors, so its handler removes them, then dies of the signal.
+inline constexpr int max_pending = 8;
+inline char pending_path[max_pending][4096];
+inline volatile std::sig_atomic_t pending_used[max_pending];
+
+inline void remove_pending_and_die(int sig)
+{
+    for (int i = 0; i < max_pending; ++i)
+        if (pending_used[i]) ::unlink(pending_path[i]); // async-signal-safe
+    std::signal(sig, SIG_DFL);
+    std::raise(sig);
+}
+
+// Installed once, and not over a signal the caller chose to ignore (nohup).
+inline void install_cleanup_handlers()
+{
+    static const bool installed = [] {
+        for (int sig : {SIGINT, SIGTERM, SIGHUP})
+            if (std::signal(sig, remove_pending_and_die) == SIG_IGN) std::signal(sig, SIG_IGN);
+        return true;
+    }();
+    (void)installed;
+}
+
+// The slot now holding `path`, or -1 when all are taken or it is too long
+// (then only the destructor cleans up).
+inline int register_pending(const std::string& path)
+{
+    install_cleanup_handlers();
+    if (path.size() >= sizeof pending_path[0]) return -1;
+    for (int i = 0; i < max_pending; ++i)
+        if (!pending_used[i]) {
+            std::memcpy(pending_path[i], path.c_str(), path.size() + 1);
+            pending_used[i] = 1;
+            return i;
+        }
+    return -1;
+}
+
+inline void release_pending(int slot)
+{
+    if (slot >= 0) pending_used[slot] = 0;
+}
+} // namespace detail
+
+// Writes to `path` through a temporary file beside it, renamed over `path`
+// when complete, so a failure leaves no partial output.
+class AtomicOutput {
+public:
+    explicit AtomicOutput(std::string path) : path_(std::move(path)), tmp_(path_ + ".onb-partial")
+    {
+        std::error_code ec;
+        if (std::filesystem::is_directory(path_, ec))
+            throw OutputError(path_ + ": is a directory, cannot write output there");
+        slot_ = detail::register_pending(tmp_);
+        out_.open(tmp_, std::ios::binary | std::ios::trunc);
+        if (!out_) {
+            detail::release_pending(slot_);
+            throw OutputError(path_ + ": cannot write output (" + std::strerror(errno) + ")");
+        }
+    }
+    AtomicOutput(const AtomicOutput&) = delete;
+    AtomicOutput& operator=(const AtomicOutput&) = delete;
+    ~AtomicOutput()
+    {
+        if (!committed_) {
+            out_.close();
+            std::remove(tmp_.c_str());
+        }
+        detail::release_pending(slot_);
+    }
+    std::ostream& stream() { return out_; }
+    void commit()
+    {
+        out_.close();
+        if (!out_ || std::rename(tmp_.c_str(), path_.c_str()) != 0)
+            throw OutputError(path_ + ": cannot write output (" + std::strerror(errno) + ")");
+        committed_ = true;
+    }
+
+private:
+    std::string path_, tmp_;
+    std::ofstream out_;
+    bool committed_ = false;
+    int slot_ = -1;
+};
+
+} // namespace onb

@@ -1,0 +1,74 @@
+// text.hpp — the text format of vector files (`onb frames` input and
+// output): a bounded, streaming reader and the round-trip float format.
+#pragma once
+
+#include <cstddef>
+#include <cstdio>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <glm/vec3.hpp>
+
+#include "vectors/sets.hpp"
+
+namespace onb {
+
+// A malformed input: the message names the file and line.
+class InputError : public std::runtime_error {
+public:
+    using std::runtime_error::runtime_error;
+};
+
+// Reads the text format in chunks, so memory stays bounded whatever the
+// file's size: one vector per line, three numbers separated by white space,
+// '#' starts a comment, blank lines are skipped, nan and inf accepted. A line
+// that is not exactly three numbers, or a number outside float's range, throws
+// InputError("FILE:LINE: ..."). Lines are read through a fixed buffer: a line
+// longer than max_line_bytes is an error, never read into memory whole. A file
+// with no vector at all (empty, or only comments and blank lines) is an error
+// too, raised by the next() that reaches its end.
+class VectorReader {
+public:
+    static constexpr std::size_t max_line_bytes = 4096;
+
+    explicit VectorReader(const std::string& path);
+    // Reads an already open stream (a pipe, fmemopen for the fuzzer); `name`
+    // is the file name in messages. Does not close it.
+    VectorReader(std::FILE* file, std::string name);
+    VectorReader(const VectorReader&) = delete;
+    VectorReader& operator=(const VectorReader&) = delete;
+    ~VectorReader();
+
+    // Appends up to `max_count` vectors to `out` (after clearing it); false at
+    // the end of the file.
+    bool next(Normals& out, std::size_t max_count);
+    std::size_t lines_read() const { return line_; }
+    std::size_t vectors_read() const { return vectors_; }
+
+private:
+    // The next line (without its '\n') into line_buf_; false at the end.
+    bool read_line();
+    std::string where() const;
+
+    std::string path_;
+    std::FILE* file_ = nullptr;
+    bool owned_ = false;
+    std::size_t line_ = 0, vectors_ = 0;
+    std::string line_buf_;
+    std::vector<char> chunk_; // bytes read ahead of the current line
+    std::size_t pos_ = 0, end_ = 0;
+    bool eof_ = false;
+};
+
+// Parses one line into `out`; false for a line with no vector (blank or
+// comment). Throws InputError with `where` ("FILE:LINE") on malformed input.
+bool parse_vector_line(const std::string& line, const std::string& where, glm::vec3& out);
+
+// Reads a whole file (for small sets).
+Normals read_vectors(const std::string& path);
+
+// "%.9g" of each component, space separated: round-trips float32 exactly.
+std::string format_floats(const float* values, std::size_t count);
+
+} // namespace onb

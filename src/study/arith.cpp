@@ -1,0 +1,63 @@
+#include "study/arith.hpp"
+
+#include <algorithm>
+#include <bit>
+#include <cinttypes>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <limits>
+#include <numbers>
+#include <ostream>
+#include <sstream>
+
+#include <glm/geometric.hpp>
+#include <nlohmann/json.hpp>
+
+#include "gpu/spirv.hpp"
+#include "study/stability_common.hpp"
+
+namespace onb::stability {
+
+std::vector<ArithResult> device_arith(gpu::Device& device, const std::vector<std::pair<float, float>>& pairs)
+{
+    if (pairs.empty()) return {};
+    constexpr std::uint32_t local = 64;
+    constexpr std::uint32_t poison = 0x7fa5a5a5u; // a signalling NaN no operation here produces
+    const gpu::SpecConstant constants[] = {{0, local}};
+    auto kernel = device.make_kernel(spirv::onb_stab_arith_comp, 2, sizeof(std::uint32_t), constants);
+    std::vector<float> in;
+    for (const auto& [a, b] : pairs) {
+        in.push_back(a);
+        in.push_back(b);
+    }
+    auto in_buf = device.make_buffer(in.size() * 4);
+    auto out_buf = device.make_buffer(pairs.size() * 5 * 4);
+    in_buf->write(in.data(), in.size() * 4);
+    std::vector<std::uint32_t> out(pairs.size() * 5, poison);
+    out_buf->write(out.data(), out.size() * 4);
+    const auto groups = std::uint32_t((pairs.size() + local - 1) / local);
+    const gpu::Dispatch d{kernel.get(), {in_buf.get(), out_buf.get()}, {std::uint32_t(pairs.size())}, groups};
+    device.run({&d, 1});
+    out_buf->read(out.data(), out.size() * 4);
+    std::vector<ArithResult> r(pairs.size());
+    for (std::size_t i = 0; i < pairs.size(); ++i) {
+        const std::uint32_t* w = &out[5 * i];
+        for (int k = 0; k < 5; ++k)
+            if (w[k] == poison) throw gpu::Error("device left arithmetic result " + std::to_string(i) + " unwritten");
+        r[i] = {from_bits(w[0]), from_bits(w[1]), from_bits(w[2]), from_bits(w[3]), from_bits(w[4])};
+    }
+    return r;
+}
+
+std::vector<ArithResult> cpu_arith(const std::vector<std::pair<float, float>>& pairs)
+{
+    std::vector<ArithResult> r;
+    for (const auto& [a, b] : pairs) {
+        const float s = a + b;
+        r.push_back({a * b, s, a / b, 1.0f / s, a});
+    }
+    return r;
+}
+
+} // namespace onb::stability

@@ -1,0 +1,33 @@
+// arith.hpp — single-precision arithmetic on the device
+// (shaders/kernels/onb_stab_arith.comp) and the same on the CPU: the probes
+// behind Figure 2 and the denormal report.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <cstring>
+#include <iosfwd>
+#include <string>
+#include <vector>
+
+#include <glm/vec3.hpp>
+
+#include "gpu/device.hpp"
+
+namespace onb::stability {
+
+
+struct ArithResult {
+    float product, sum, quotient, reciprocal_of_sum, copy; // a*b, a+b, a/b, 1/(a+b), a
+};
+// One result per (a, b) pair, computed on the device.
+std::vector<ArithResult> device_arith(gpu::Device& device, const std::vector<std::pair<float, float>>& pairs);
+// The same on the CPU (no flush-to-zero: x86-64's default MXCSR).
+std::vector<ArithResult> cpu_arith(const std::vector<std::pair<float, float>>& pairs);
+// Every field bit for bit.
+inline bool same_bits(const ArithResult& a, const ArithResult& b)
+{
+    return std::memcmp(&a, &b, sizeof a) == 0;
+}
+
+} // namespace onb::stability

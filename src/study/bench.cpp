@@ -1,0 +1,119 @@
+// bench.cpp — `onb bench`: runs the sections (bench_stream.cpp, bench_alu.cpp,
+// bench_cpu.cpp) in order and folds them, with the device and the targets'
+// ratios, into one JSON document.
+#include "study/bench.hpp"
+
+#include <algorithm>
+#include <cstdlib>
+#include <thread>
+
+#include "onb/method.hpp"
+#include "study/bench_common.hpp"
+
+namespace onb::bench {
+
+const char* name(Layout l)
+{
+    switch (l) {
+    case Layout::packed: return "packed";
+    case Layout::vec4: return "vec4";
+    case Layout::packed4: return "packed4";
+    case Layout::soa: return "soa";
+    case Layout::packed8: return "packed8";
+    }
+    return "?";
+}
+
+namespace {
+
+constexpr std::uint32_t local_sizes[] = {32, 64, 128, 256, 512, 1024};
+
+json device_header(const gpu::DeviceInfo& info)
+{
+    json j;
+    j["device"] = info.name;
+    j["driver"] = info.driver;
+    j["device_type"] = info.type;
+    j["api_version"] = info.api_version;
+    j["subgroup_size"] = info.subgroup_size;
+    j["timestamp_period_ns"] = info.timestamp_period_ns;
+    if (const char* t = std::getenv("LP_NUM_THREADS")) j["lp_num_threads"] = t;
+    j["host_threads"] = std::thread::hardware_concurrency();
+    j["max_local_size"] = info.max_local_size_x;
+    return j;
+}
+
+// The targets, as ratios from this run.
+json target_ratios(const json& j)
+{
+    json r;
+    const json& s = j["streaming"];
+    const json& alu = j["alu"];
+    const json& cpu = j["cpu"];
+    const auto ns = [](const json& row) { return row["ns_per_frame"].get<double>(); };
+    const auto net = [](const json& row) { return row["net_ns_per_frame"].get<double>(); };
+    r["branchless_vs_copy_throughput"] = ns(s["copy"]) / ns(s["branchless"]);
+    r["branchless_vs_frisvad_alu_net"] = net(alu["branchless"]) / net(alu["frisvad"]);
+    r["continuous_vs_branchless_alu_net"] = net(alu["continuous"]) / net(alu["branchless"]);
+    r["continuous_vs_branchless_streaming"] = ns(s["continuous"]) / ns(s["branchless"]);
+    r["copy_kernel_vs_memcpy_all_threads"] =
+        s["copy"]["gb_per_s"].get<double>() / j["memcpy"]["all_threads"]["gb_per_s"].get<double>();
+    // > 1: the device's streaming loop is faster than one CPU thread.
+    for (const char* key : {"g++ vec", "g++ scalar", "clang vec", "clang scalar"})
+        if (cpu.contains(key) && cpu[key].contains("threads") && cpu[key]["threads"].contains("1") &&
+            cpu[key]["threads"]["1"].contains("branchless"))
+            r[std::string("branchless_streaming_speedup_over_") + key + " 1 thread"] =
+                ns(cpu[key]["threads"]["1"]["branchless"]) / ns(s["branchless"]);
+    return r;
+}
+
+} // namespace
+
+json run(const Options& o, std::ostream& log)
+{
+    const bool quick = o.quick;
+    const int reps = o.reps > 0 ? o.reps : quick ? 3 : 10;
+    const std::size_t asked = o.count ? o.count : quick ? (std::size_t(1) << 16) : (std::size_t(1) << 24);
+
+    auto device = gpu::Device::open({o.device, false});
+    const auto& info = device->info();
+    StreamRig rig(*device, asked, o.seed);
+    Timer timer(*device);
+    const std::size_t N = rig.count();
+    json j = device_header(info);
+    j["n"] = N;
+    j["buffer_elements"] = rig.chunk();
+    j["reps"] = reps;
+    j["seed"] = o.seed;
+    j["quick"] = quick;
+    // The sweep's workgroup sizes this device takes (Vulkan promises 128), and
+    // the default shape's size, lowered to fit where it must.
+    std::vector<std::uint32_t> sizes;
+    for (std::uint32_t l : local_sizes)
+        if (l <= info.max_local_size_x) sizes.push_back(l);
+    const Shape shape{default_layout,
+                      default_local_size <= info.max_local_size_x ? default_local_size : sizes.back()};
+    log << "onb bench on '" << info.name << "': " << N << " normals, " << reps << " repetitions\n" << std::flush;
+
+    json verified;
+    for (Layout l : {Layout::packed, Layout::vec4, Layout::packed4, Layout::packed8, Layout::soa})
+        for (int m : {-1, int(Method::branchless)}) rig.verify(l, m, 32, verified, log); // 32: the most dispatches
+    for (int m = -1; m < int(all_methods.size()); ++m) rig.verify(shape.layout, m, shape.local, verified, log);
+
+    log << "layout sweep\n" << std::flush;
+    j["layouts"] = sweep_section(rig, timer, sizes, reps, j["sweep_fastest"]);
+    j["verified"] = verified;
+    log << "streaming (" << name(shape.layout) << ", local size " << shape.local << ")\n" << std::flush;
+    j["streaming"] = streaming_section(rig, timer, shape, reps);
+    j["memcpy"] = memcpy_section(N, reps);
+    j["scene"] = scene_section(*device, rig, timer, shape, reps);
+    j["scene_ms"] = j["scene"]["ms"];
+    log << "alu\n" << std::flush;
+    j["alu"] = alu_section(*device, timer, o.seed, quick, reps);
+    j["cpu"] = cpu_section(o, N, log);
+    j["timestamp_coverage"] = timer.coverage_json();
+    j["ratios"] = target_ratios(j);
+    return j;
+}
+
+} // namespace onb::bench

@@ -1,0 +1,60 @@
+// check.hpp — `onb check`: every method over every built-in set on the
+// device, compared with the CPU reference and scored with footnote 1.
+#pragma once
+
+#include <cstdint>
+#include <iosfwd>
+#include <string>
+#include <vector>
+
+#include "onb/metrics.hpp"
+#include "gpu/runner.hpp"
+
+namespace onb {
+
+// Device against reference, one method on one set.
+struct Agreement {
+    std::uint64_t components = 0;
+    std::uint64_t differing = 0;        // components not bit-identical
+    std::uint64_t max_ulp = 0;          // largest ULP distance (UINT64_MAX: NaN against a number)
+    std::uint64_t beyond_tolerance = 0; // components outside the allowed bound
+    std::uint64_t first_beyond = 0;     // index of the first frame beyond it
+};
+
+// How close the device must be: bit-exact for the methods that allow it on a
+// driver with IEEE division and no contraction (lavapipe), else the bound of
+// tolerance.hpp.
+enum class ToleranceMode { bit_exact_where_possible, vulkan_rules };
+
+// Whether `m`'s frames must match the reference bit for bit under `mode`.
+constexpr bool bit_exact_required(ToleranceMode mode, Method m)
+{
+    return mode == ToleranceMode::bit_exact_where_possible && exact_on_ieee_driver(m);
+}
+
+Agreement compare(Method m, const Normals& normals, const Frames& device, ToleranceMode mode);
+
+// The reference frames, on the CPU, in float.
+Frames reference_frames(Method m, const Normals& normals);
+
+ErrorStats error_stats(const Normals& normals, const Frames& frames);
+
+struct CheckRow {
+    Method method;
+    std::string set;
+    Agreement agreement;
+    ErrorStats device_errors;
+    bool pass = false;
+};
+
+struct CheckOptions {
+    std::size_t uniform_count = std::size_t(1) << 20;
+    std::uint32_t seed = 1;
+    std::vector<Method> methods{all_methods.begin(), all_methods.end()};
+};
+
+ToleranceMode tolerance_mode(const gpu::DeviceInfo& info);
+std::vector<CheckRow> run_check(FrameRunner& runner, const gpu::DeviceInfo& info, const CheckOptions& options);
+void print_check(std::ostream& out, const gpu::DeviceInfo& info, ToleranceMode mode, const std::vector<CheckRow>& rows);
+
+} // namespace onb
