@@ -77,6 +77,9 @@ if(NOT ONB_SYSTEM_PYTHON3)
 endif()
 # The source tree's layering: no layer of src/ includes one above it.
 add_test(NAME layering COMMAND ${ONB_SYSTEM_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/layering_test.py ${PROJECT_SOURCE_DIR})
+# Functions fit on a screen: no body in src/ over 80 lines.
+add_test(NAME function_length
+         COMMAND ${ONB_SYSTEM_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/layering_test.py ${PROJECT_SOURCE_DIR} --function-lines 80)
 add_test(NAME stability_cli
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/stability_cli_test.sh $<TARGET_FILE:onb_cli>
                  ${ONB_SYSTEM_PYTHON3} ${PROJECT_SOURCE_DIR}/tools/charts.py)

@@ -1,9 +1,14 @@
 #!/usr/bin/env python3
-"""The source tree's layering (README "Source layout"): every quoted include
-in src/ names a layer folder, and no layer includes one above it. Shaders:
-the public includes in shaders/ include nothing of shaders/kernels/.
+"""The source tree's shape (README "Source layout").
 
-Usage: layering_test.py <repository root>. Exit 1 names each offending line.
+Layering: every quoted include in src/ names a layer folder, and no layer
+includes one above it; the public includes in shaders/ include nothing of
+shaders/kernels/. With --function-lines N instead: no function body in src/
+is longer than N lines (a body runs from a '{' alone at column 0 to the next
+'}' at column 0, which is how this tree formats function definitions).
+
+Usage: layering_test.py <repository root> [--function-lines N].
+Exit 1 names each offending line.
 """
 import pathlib
 import re
@@ -53,12 +58,29 @@ def check_shaders(shaders: pathlib.Path) -> list[str]:
     return errors
 
 
+def check_function_lengths(src: pathlib.Path, limit: int) -> list[str]:
+    errors = []
+    for path in sorted(src.rglob("*.[ch]pp")):
+        start = None
+        for number, line in enumerate(path.read_text().splitlines(), 1):
+            if line.startswith("{"):
+                start = number
+            elif line.startswith("}") and start is not None:
+                if number - start - 1 > limit:
+                    errors.append(f"{path}:{start}: a function body of {number - start - 1} lines (limit {limit})")
+                start = None
+    return errors
+
+
 def main() -> int:
     root = pathlib.Path(sys.argv[1])
-    errors = check_sources(root / "src") + check_shaders(root / "shaders")
+    if len(sys.argv) == 4 and sys.argv[2] == "--function-lines":
+        errors, what = check_function_lengths(root / "src", int(sys.argv[3])), "function length"
+    else:
+        errors, what = check_sources(root / "src") + check_shaders(root / "shaders"), "layering"
     for e in errors:
         print(e)
-    print(f"layering: {len(errors)} violations")
+    print(f"{what}: {len(errors)} violations")
     return 1 if errors else 0
 
 
