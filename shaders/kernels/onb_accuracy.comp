@@ -1,9 +1,17 @@
 // onb_accuracy.comp — the paper's protocol fused: make unit vectors from a
-// counter-based generator, build each frame, score it with footnote 1 in
-// double, and reduce per invocation (ITEMS samples each; the host adds the
-// partials up). Method and generator are specialization
-// constants. Every DUMP_STRIDE-th sample is also written out whole so the host
+// counter-based generator, build each frame with every method of
+// METHOD_MASK, score it with footnote 1 in double, and reduce per invocation
+// and method (ITEMS samples each; the host adds the partials up). Every
+// DUMP_STRIDE-th sample is also written out whole, per method, so the host
 // can recompute it on the CPU.
+//
+// Where the time goes on lavapipe (docs/bench.md has the measurements): the
+// hash is a chain of dependent 32-bit multiplies (10 cycles each on x86), so
+// samples are hashed in groups of GROUP, interleaved; the vector is made once
+// for all methods; the common case (first draw inside the disc, | |v|^2 - 1 |
+// < 1e-3) has no branch, no division and no double square root in its
+// scoring, and the rest (4.6% of samples, all non-finite frames) is done
+// again on the exact path, after each block of 32.
 #version 450
 #extension GL_GOOGLE_include_directive : require
 #include "onb.glsl"
@@ -12,8 +20,12 @@
 
 layout(local_size_x_id = 0) in;
 layout(constant_id = 2) const int GENERATOR = ONB_GENERATOR_DOUBLE;
-layout(constant_id = 3) const uint ITEMS = 8u;        // samples per invocation
+layout(constant_id = 3) const uint ITEMS = 128u;      // samples per invocation, a multiple of 32
 layout(constant_id = 4) const uint DUMP_STRIDE = 65536u;
+layout(constant_id = 5) const uint METHOD_MASK = 1u;  // bit i: score method ONB_METHOD id i
+
+const uint MAX_METHODS = 7u;
+const uint GROUP = 4u; // samples hashed together (more spills registers on AVX2/AVX-512)
 
 struct Partial {
     double sum_squared;
@@ -31,84 +43,247 @@ struct Dump {
     vec4 b2; // w: index_hi (bits)
 };
 
+// Slot of (invocation or dump point, method): rank of the method in METHOD_MASK.
 layout(std430, set = 0, binding = 0) writeonly buffer Partials { Partial partials[]; };
 layout(std430, set = 0, binding = 1) writeonly buffer Dumps { Dump dumps[]; };
 
 layout(push_constant) uniform Job {
     uint seed;
-    uint base_lo;      // 64-bit index of this dispatch's first sample
-    uint base_hi;
+    uint base_lo;      // 64-bit index of this dispatch's first sample; the host
+    uint base_hi;      // never lets a dispatch cross a multiple of 2^32
     uint count;        // samples in this dispatch
-    uint partial_base; // first Partial slot of this dispatch
-    uint dump_base;    // first Dump slot of this dispatch
+    uint partial_base; // first invocation slot of this dispatch
+    uint dump_base;    // first dump point of this dispatch
 } job;
 
+struct Acc {
+    double sum;       // six times footnote 1's squared error, summed
+    double worst_err; // largest of those, -1 before the first
+    uint worst;       // its index in the dispatch
+    uint negative;
+    uint nonfinite;
+};
 
-// |v| - 1 without a square root when |v|^2 is close to 1 (three terms of
-// sqrt(1 + e) - 1, error below e^4 / 10 relative), exactly otherwise.
-double length_minus_one(dvec3 v)
+bool has_method(uint id)
 {
-    double e = dot(v, v) - 1.0LF;
-    if (abs(e) < 1.0e-3LF) return e * (0.5LF + e * (-0.125LF + e * 0.0625LF));
-    return sqrt(dot(v, v)) - 1.0LF;
+    return (METHOD_MASK & (1u << id)) != 0u;
 }
 
-bool finite3(vec3 v)
+uint method_rank(uint id)
 {
-    return !any(isnan(v)) && !any(isinf(v));
+    return uint(bitCount(METHOD_MASK & ((1u << id) - 1u)));
+}
+
+uint method_count()
+{
+    return uint(bitCount(METHOD_MASK));
+}
+
+// The generator's first hash, pcg4d(lo, seed, 0, salt ^ hi) of
+// onb_random.glsl, with the terms that do not depend on lo formed once per
+// invocation: the same integer arithmetic mod 2^32, reassociated, so the
+// same bits. Cost: 7 dependent multiplies per sample instead of 9.
+struct FirstHash {
+    uint x;  // 1013904223 + y1 w1: added to lo * 1664525
+    uint y1;
+    uint w1;
+};
+
+FirstHash onb_first_hash(uint seed, uint hi)
+{
+    uint y1 = seed * 1664525u + 1013904223u;
+    uint w1 = (0x6f6e62u ^ hi) * 1664525u + 1013904223u;
+    return FirstHash(1013904223u + y1 * w1, y1, w1);
+}
+
+// onb_uniform_direction's first draw without its loop: false where both
+// candidates fall outside the disc (4.6%), which the exact path redoes.
+bool onb_first_direction(uvec4 r, out vec3 n)
+{
+    dvec4 c = dvec4(ivec4(r >> 1u)) * (1.0LF / 1073741824.0LF) - 1.0LF;
+    double s1 = c.x * c.x + c.y * c.y;
+    double s2 = c.z * c.z + c.w * c.w;
+    bool first = s1 < 1.0LF && s1 > 0.0LF;
+    bool second = s2 < 1.0LF && s2 > 0.0LF;
+    double u = first ? c.x : c.z, v = first ? c.y : c.w, s = first ? s1 : s2;
+    s = (first || second) ? s : 0.5LF; // keeps the rejected lanes finite
+    double f = 2.0LF * sqrt(1.0LF - s);
+    n = vec3(dvec3(u * f, v * f, 1.0LF - 2.0LF * s));
+    return first || second;
+}
+
+// GROUP vectors of the double generator, hashed interleaved so the
+// multiplies of one sample wait for each other while the others' run.
+void onb_first_directions(FirstHash h, uint lo, out vec3 n[GROUP], out bool valid[GROUP])
+{
+    uvec4 r[GROUP];
+    const uint a = 1664525u, b = 1013904223u;
+    for (uint j = 0u; j < GROUP; ++j) r[j].x = (lo + j) * a + h.x;
+    for (uint j = 0u; j < GROUP; ++j) r[j].y = h.y1 + b * r[j].x;
+    for (uint j = 0u; j < GROUP; ++j) r[j].z = b + r[j].x * r[j].y;
+    for (uint j = 0u; j < GROUP; ++j) r[j].w = h.w1 + r[j].y * r[j].z;
+    for (uint j = 0u; j < GROUP; ++j) r[j] ^= r[j] >> 16u;
+    for (uint j = 0u; j < GROUP; ++j) r[j].x += r[j].y * r[j].w;
+    for (uint j = 0u; j < GROUP; ++j) r[j].y += r[j].z * r[j].x;
+    for (uint j = 0u; j < GROUP; ++j) r[j].z += r[j].x * r[j].y;
+    for (uint j = 0u; j < GROUP; ++j) r[j].w += r[j].y * r[j].z;
+    for (uint j = 0u; j < GROUP; ++j) valid[j] = onb_first_direction(r[j], n[j]);
+}
+
+// |v| - 1 from e = |v|^2 - 1 (exact products, two roundings in double):
+// three terms of sqrt(1 + e) - 1, error below e^4 / 10 relative; only used
+// for |e| < 1e-3.
+double onb_series_minus_one(double e)
+{
+    return e * (0.5LF + e * (-0.125LF + e * 0.0625LF));
+}
+
+// |v| - 1 for any v, as the CPU reference computes it (onb/metrics.hpp).
+double onb_exact_minus_one(dvec3 v)
+{
+    double d = dot(v, v);
+    return (d - 1.0LF) / (sqrt(d) + 1.0LF);
+}
+
+// Six times footnote 1's squared error of a frame whose three lengths are
+// within 1e-3 of 1; `small` says whether they are (false for NaN), and
+// `negative` whether det[b1 b2 n] < 0. The determinant is taken in float:
+// with components below 1.001 its rounding error is below 1e-6, so its sign
+// is certain where |det| > 0.5; smaller ones take the exact path.
+double onb_score_fast(vec3 n, vec3 b1, vec3 b2, out bool small, out bool negative)
+{
+    dvec3 N = dvec3(n), U = dvec3(b1), V = dvec3(b2);
+    double qn = dot(N, N) - 1.0LF, qu = dot(U, U) - 1.0LF, qv = dot(V, V) - 1.0LF;
+    small = abs(qn) < 1.0e-3LF && abs(qu) < 1.0e-3LF && abs(qv) < 1.0e-3LF;
+    double en = onb_series_minus_one(qn), eu = onb_series_minus_one(qu), ev = onb_series_minus_one(qv);
+    double nu = dot(N, U), nv = dot(N, V), uv = dot(U, V);
+    double e2 = en * en + eu * eu + ev * ev + nu * nu + nv * nv + uv * uv;
+    float det = dot(cross(b1, b2), n);
+    small = small && abs(det) > 0.5;
+    negative = det < 0.0;
+    return e2;
+}
+
+// The same for any frame, all in double; the worst index breaks ties
+// towards the lower index, as the in-order fast path does.
+void onb_score_exact(vec3 n, vec3 b1, vec3 b2, uint index, inout Acc a)
+{
+    dvec3 N = dvec3(n), U = dvec3(b1), V = dvec3(b2);
+    double en = onb_exact_minus_one(N), eu = onb_exact_minus_one(U), ev = onb_exact_minus_one(V);
+    double nu = dot(N, U), nv = dot(N, V), uv = dot(U, V);
+    double e2 = en * en + eu * eu + ev * ev + nu * nu + nv * nv + uv * uv;
+    if (!(e2 < 1.0e300LF)) { // NaN or infinity: some component is not finite
+        a.nonfinite += 1u;
+        return;
+    }
+    a.sum += e2;
+    if (e2 > a.worst_err || (e2 == a.worst_err && index < a.worst)) {
+        a.worst_err = e2;
+        a.worst = index;
+    }
+    a.negative += dot(cross(U, V), N) < 0.0LF ? 1u : 0u;
+}
+
+// One sample on the fast path for every method; false (and nothing added)
+// where any method needs the exact path.
+bool onb_add_fast(vec3 n, bool valid, uint index, inout Acc acc[MAX_METHODS])
+{
+    double e2[MAX_METHODS];
+    bool negative[MAX_METHODS];
+    bool ok = valid;
+    for (uint m = 0u; m < MAX_METHODS; ++m) {
+        if (!has_method(m)) continue;
+        vec3 b1, b2;
+        onb_method_id(int(m), n, b1, b2);
+        bool small;
+        e2[m] = onb_score_fast(n, b1, b2, small, negative[m]);
+        ok = ok && small;
+    }
+    for (uint m = 0u; m < MAX_METHODS; ++m) {
+        if (!has_method(m)) continue;
+        acc[m].sum += ok ? e2[m] : 0.0LF;
+        bool worse = ok && e2[m] > acc[m].worst_err;
+        acc[m].worst_err = worse ? e2[m] : acc[m].worst_err;
+        acc[m].worst = worse ? index : acc[m].worst;
+        acc[m].negative += (ok && negative[m]) ? 1u : 0u;
+    }
+    return ok;
+}
+
+void onb_add_exact(uint lo, uint index, inout Acc acc[MAX_METHODS])
+{
+    vec3 n = onb_generate(GENERATOR, job.seed, lo, job.base_hi);
+    for (uint m = 0u; m < MAX_METHODS; ++m) {
+        if (!has_method(m)) continue;
+        vec3 b1, b2;
+        onb_method_id(int(m), n, b1, b2);
+        onb_score_exact(n, b1, b2, index, acc[m]);
+    }
+}
+
+// Samples [begin, end) of this invocation (at most 32): the fast path in
+// index order, then the exact path for those it left.
+void onb_block(uint first, uint begin, uint end, FirstHash h, inout Acc acc[MAX_METHODS])
+{
+    uint lo0 = job.base_lo + first;
+    uint redo = 0u;
+    for (uint k = begin; k < end; k += GROUP) {
+        vec3 n[GROUP];
+        bool valid[GROUP];
+        if (GENERATOR == ONB_GENERATOR_DOUBLE) {
+            onb_first_directions(h, lo0 + k, n, valid);
+        } else {
+            for (uint j = 0u; j < GROUP; ++j) {
+                n[j] = onb_generate(GENERATOR, job.seed, lo0 + k + j, job.base_hi);
+                valid[j] = true;
+            }
+        }
+        for (uint j = 0u; j < GROUP; ++j) {
+            bool inside = k + j < end;
+            bool done = onb_add_fast(n[j], valid[j] && inside, first + k + j, acc);
+            redo |= (done || !inside) ? 0u : 1u << (k + j - begin);
+        }
+    }
+    while (redo != 0u) {
+        uint k = begin + uint(findLSB(redo));
+        redo &= redo - 1u;
+        onb_add_exact(lo0 + k, first + k, acc);
+    }
 }
 
 void main()
 {
-    uint lid = gl_LocalInvocationID.x;
     uint first = gl_GlobalInvocationID.x * ITEMS;
-    double sum = 0.0LF, worst_err = -1.0LF;
-    uint worst = 0xffffffffu, negative = 0u, nonfinite = 0u;
-    // The loop bound is the same for every invocation but the last ones, and
-    // the body has no data-dependent branch: lavapipe runs it as plain SIMD.
+    Acc acc[MAX_METHODS];
+    for (uint m = 0u; m < MAX_METHODS; ++m) acc[m] = Acc(0.0LF, -1.0LF, 0xffffffffu, 0u, 0u);
+    FirstHash h = onb_first_hash(job.seed, job.base_hi);
     uint limit = first < job.count ? min(ITEMS, job.count - first) : 0u;
-    for (uint k = 0u; k < limit; ++k) {
-        uint local_index = first + k;
-        uint lo = job.base_lo + local_index;
-        uint hi = job.base_hi + (lo < job.base_lo ? 1u : 0u);
-        vec3 n = onb_generate(GENERATOR, job.seed, lo, hi);
-        vec3 b1, b2;
-        onb_method(n, b1, b2);
-        bool finite = finite3(b1) && finite3(b2);
-        dvec3 N = dvec3(n), U = dvec3(b1), V = dvec3(b2);
-        double en = length_minus_one(N), eu = length_minus_one(U), ev = length_minus_one(V);
-        double nu = dot(N, U), nv = dot(N, V), uv = dot(U, V);
-        // Six times footnote 1's squared error: the division by 6 is done once, at the end.
-        double e2 = finite ? en * en + eu * eu + ev * ev + nu * nu + nv * nv + uv * uv : 0.0LF;
-        sum += e2;
-        bool worse = finite && e2 > worst_err;
-        worst_err = worse ? e2 : worst_err;
-        worst = worse ? local_index : worst;
-        nonfinite += finite ? 0u : 1u;
-        negative += (finite && dot(cross(U, V), N) < 0.0LF) ? 1u : 0u;
+    for (uint begin = 0u; begin < limit; begin += 32u) onb_block(first, begin, min(begin + 32u, limit), h, acc);
+
+    uint slot = (job.partial_base + gl_GlobalInvocationID.x) * method_count();
+    bool dump = first % DUMP_STRIDE == 0u && first < job.count;
+    uint lo = job.base_lo + first;
+    vec3 n = dump ? onb_generate(GENERATOR, job.seed, lo, job.base_hi) : vec3(0.0);
+    for (uint m = 0u; m < MAX_METHODS; ++m) {
+        if (!has_method(m)) continue;
+        if (dump) {
+            vec3 b1, b2;
+            onb_method_id(int(m), n, b1, b2);
+            dumps[(job.dump_base + first / DUMP_STRIDE) * method_count() + method_rank(m)] =
+                Dump(vec4(n, 0.0), vec4(b1, uintBitsToFloat(lo)), vec4(b2, uintBitsToFloat(job.base_hi)));
+        }
+        // One partial per invocation and method: no barrier and no shared
+        // memory, which lavapipe serves by running the workgroup as
+        // coroutines.
+        Acc a = acc[m];
+        vec4 worst_input = vec4(0.0);
+        uint wlo = 0u;
+        if (a.worst != 0xffffffffu) {
+            wlo = job.base_lo + a.worst;
+            worst_input = vec4(onb_generate(GENERATOR, job.seed, wlo, job.base_hi), 0.0);
+        }
+        partials[slot + method_rank(m)] =
+            Partial(a.sum / 6.0LF, a.worst_err < 0.0LF ? 0.0LF : sqrt(a.worst_err / 6.0LF), wlo, job.base_hi,
+                    a.negative, a.nonfinite, worst_input);
     }
-    // The first sample of every DUMP_STRIDE-th run is made again and written
-    // out whole for the host to recompute (once per 65536 samples).
-    if (first % DUMP_STRIDE == 0u && first < job.count) {
-        uint lo = job.base_lo + first;
-        uint hi = job.base_hi + (lo < job.base_lo ? 1u : 0u);
-        vec3 n = onb_generate(GENERATOR, job.seed, lo, hi);
-        vec3 b1, b2;
-        onb_method(n, b1, b2);
-        dumps[job.dump_base + first / DUMP_STRIDE] =
-            Dump(vec4(n, 0.0), vec4(b1, uintBitsToFloat(lo)), vec4(b2, uintBitsToFloat(hi)));
-    }
-    // One partial per invocation: no barrier and no shared memory, which
-    // lavapipe serves by running the workgroup as coroutines (slower here
-    // than adding 64 times more partials on the host).
-    vec4 worst_input = vec4(0.0);
-    uint wlo = 0u, whi = 0u;
-    if (worst != 0xffffffffu) {
-        wlo = job.base_lo + worst;
-        whi = job.base_hi + (wlo < job.base_lo ? 1u : 0u);
-        worst_input = vec4(onb_generate(GENERATOR, job.seed, wlo, whi), 0.0);
-    }
-    partials[job.partial_base + gl_GlobalInvocationID.x] =
-        Partial(sum / 6.0LF, worst_err < 0.0LF ? 0.0LF : sqrt(worst_err / 6.0LF), wlo, whi, negative, nonfinite,
-                worst_input);
 }

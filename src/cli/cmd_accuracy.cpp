@@ -69,10 +69,13 @@ public:
                      width - filled, "", 100 * fraction, elapsed);
         shown_ = true;
     }
-    ~Progress()
+    // Ends the bar's line, so that what is printed next starts on its own.
+    void finish()
     {
-        if (shown_) std::fprintf(stderr, "\r%*s\r", 70, "");
+        if (shown_) std::fputc('\n', stderr);
+        shown_ = false;
     }
+    ~Progress() { finish(); }
 
 private:
     std::chrono::steady_clock::time_point start_;
@@ -87,14 +90,22 @@ void print_table(std::ostream& out, const AccuracyResult& r, const AccuracyOptio
                   r.device.c_str(), o.samples, std::string(name(o.generator)).c_str(), o.seed,
                   r.reduction == Reduction::device ? "on the device in double" : "on the CPU in double");
     out << line;
+    // In one pass every method's time is the pass's: it is printed once, below.
     std::snprintf(line, sizeof line, "%-14s %10s %13s %8s %9s  %-44s %8s\n", "method", "RMS error", "largest error",
-                  "neg det", "nonfinite", "worst input", "time");
+                  "neg det", "nonfinite", "worst input", r.one_pass ? "" : "time");
     out << line;
     for (const auto& m : r.methods) {
         const std::string worst = "(" + format_floats(&m.worst_input.x, 3) + ")";
-        std::snprintf(line, sizeof line, "%-14s %10.3e %13.3e %8" PRIu64 " %9" PRIu64 "  %-44s %7.2fs\n",
+        char time[32] = "";
+        if (!r.one_pass) std::snprintf(time, sizeof time, "%7.2fs", m.seconds);
+        std::snprintf(line, sizeof line, "%-14s %10.3e %13.3e %8" PRIu64 " %9" PRIu64 "  %-44s %8s\n",
                       std::string(name(m.method)).c_str(), m.rms, m.max_error, m.negative_det, m.nonfinite,
-                      worst.c_str(), m.seconds);
+                      worst.c_str(), time);
+        out << line;
+    }
+    if (r.one_pass && !r.methods.empty()) {
+        std::snprintf(line, sizeof line, "time: %.2f s for %zu method%s in one pass (each vector made once)\n",
+                      r.methods.front().seconds, r.methods.size(), r.methods.size() == 1 ? "" : "s");
         out << line;
     }
 }
@@ -153,6 +164,7 @@ Action register_accuracy(CLI::App& app)
             throw;
         }
         std::signal(SIGINT, previous);
+        progress.finish();
         if (r.interrupted) {
             std::fprintf(stderr, "onb: accuracy interrupted; no results written\n");
             return exit_interrupted;

@@ -1,6 +1,7 @@
 #include "study/accuracy.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -38,6 +39,10 @@ constexpr std::uint32_t dump_stride = 1u << 16;
 constexpr std::uint32_t groups_per_dispatch = 512;
 constexpr std::uint32_t dispatches_per_batch = 8;
 constexpr std::uint64_t samples_per_dispatch = std::uint64_t(groups_per_dispatch) * local_size * items;
+// The kernel takes a dispatch's high index word as uniform: no dispatch may
+// cross a multiple of 2^32 samples, so all but the last are this size and
+// this size divides 2^32.
+static_assert((std::uint64_t(1) << 32) % samples_per_dispatch == 0);
 
 // Running totals; merged in index order so results do not depend on timing.
 struct Totals {
@@ -115,19 +120,36 @@ bool stopped(const AccuracyOptions& o)
     return o.stop && o.stop->load();
 }
 
-void run_on_device(gpu::Device& device, const AccuracyOptions& o, MethodAccuracy& out, double done_before,
-                   double total, bool& interrupted)
+// The methods' ids as the kernel's METHOD_MASK, and each method's slot (its
+// rank in the mask) in the kernel's per-invocation partials and dumps.
+std::uint32_t method_mask(const std::vector<Method>& methods)
 {
-    const gpu::SpecConstant constants[] = {
-        {0, local_size}, {1, std::uint32_t(out.method)}, {2, std::uint32_t(o.generator)}, {3, items}, {4, dump_stride}};
+    std::uint32_t mask = 0;
+    for (Method m : methods) mask |= 1u << std::uint32_t(m);
+    return mask;
+}
+
+std::uint32_t method_rank(std::uint32_t mask, Method m)
+{
+    return std::uint32_t(std::popcount(mask & ((1u << std::uint32_t(m)) - 1u)));
+}
+
+// All methods in one pass over the samples: each vector is made once and
+// scored by every method (the generator is half the kernel's time).
+void run_on_device(gpu::Device& device, const AccuracyOptions& o, std::vector<MethodAccuracy>& out, bool& interrupted)
+{
+    const std::uint32_t mask = method_mask(o.methods);
+    const auto methods = std::size_t(std::popcount(mask));
+    const gpu::SpecConstant constants[] = {{0, local_size},  {2, std::uint32_t(o.generator)}, {3, items},
+                                           {4, dump_stride}, {5, mask}};
     auto kernel = device.make_kernel(spirv::onb_accuracy_comp, 2, 6 * sizeof(std::uint32_t), constants);
-    const std::size_t partial_slots = std::size_t(groups_per_dispatch) * local_size * dispatches_per_batch;
-    const std::size_t dump_slots = (samples_per_dispatch / dump_stride + 1) * dispatches_per_batch;
-    auto partials = device.make_buffer(partial_slots * sizeof(Partial));
-    auto dumps = device.make_buffer(dump_slots * sizeof(Dump));
-    std::vector<Partial> host_partials(partial_slots);
-    std::vector<Dump> host_dumps(dump_slots);
-    Totals totals;
+    const std::size_t invocation_slots = std::size_t(groups_per_dispatch) * local_size * dispatches_per_batch;
+    const std::size_t dump_points = (samples_per_dispatch / dump_stride + 1) * dispatches_per_batch;
+    auto partials = device.make_buffer(invocation_slots * methods * sizeof(Partial));
+    auto dumps = device.make_buffer(dump_points * methods * sizeof(Dump));
+    std::vector<Partial> host_partials(invocation_slots * methods);
+    std::vector<Dump> host_dumps(dump_points * methods), method_dumps;
+    std::vector<Totals> totals(out.size());
     std::uint64_t next = 0;
     while (next < o.samples) {
         if (stopped(o)) {
@@ -148,20 +170,27 @@ void run_on_device(gpu::Device& device, const AccuracyOptions& o, MethodAccuracy
             next += count;
         }
         device.run(batch);
-        partials->read(host_partials.data(), partial_slots * sizeof(Partial));
-        dumps->read(host_dumps.data(), dump_used * sizeof(Dump));
-        for (std::size_t d = 0; d < batch.size(); ++d) {
-            for (std::uint32_t g = 0; g < batch[d].groups * local_size; ++g) {
-                const Partial& p = host_partials[std::size_t(d) * groups_per_dispatch * local_size + g];
-                const std::uint64_t worst = (std::uint64_t(p.worst_hi) << 32) | p.worst_lo;
-                totals.add(p.sum_squared, p.max_error, worst, {p.worst_input[0], p.worst_input[1], p.worst_input[2]},
-                           p.negative_det, p.nonfinite);
+        partials->read(host_partials.data(), host_partials.size() * sizeof(Partial));
+        dumps->read(host_dumps.data(), dump_used * methods * sizeof(Dump));
+        for (std::size_t i = 0; i < out.size(); ++i) {
+            const std::uint32_t rank = method_rank(mask, out[i].method);
+            for (std::size_t d = 0; d < batch.size(); ++d) {
+                for (std::uint32_t g = 0; g < batch[d].groups * local_size; ++g) {
+                    const std::size_t invocation = std::size_t(d) * groups_per_dispatch * local_size + g;
+                    const Partial& p = host_partials[invocation * methods + rank];
+                    const std::uint64_t worst = (std::uint64_t(p.worst_hi) << 32) | p.worst_lo;
+                    totals[i].add(p.sum_squared, p.max_error, worst,
+                                  {p.worst_input[0], p.worst_input[1], p.worst_input[2]}, p.negative_det,
+                                  p.nonfinite);
+                }
             }
+            method_dumps.clear();
+            for (std::size_t k = 0; k < dump_used; ++k) method_dumps.push_back(host_dumps[k * methods + rank]);
+            out[i].verified += verify_dumps(method_dumps, dump_used, device.info(), out[i].method, o);
         }
-        out.verified += verify_dumps(host_dumps, dump_used, device.info(), out.method, o);
-        if (o.progress) o.progress((done_before + double(next)) / total);
+        if (o.progress) o.progress(double(next) / double(o.samples));
     }
-    finish(out, totals, o.samples);
+    for (std::size_t i = 0; i < out.size(); ++i) finish(out[i], totals[i], o.samples);
 }
 
 void run_with_cpu_scoring(gpu::Device& device, const AccuracyOptions& o, MethodAccuracy& out, double done_before,
@@ -205,17 +234,29 @@ AccuracyResult run_accuracy(gpu::Device& device, const AccuracyOptions& o)
     if (r.reduction == Reduction::device && !device.info().float64)
         throw gpu::Error("Vulkan device '" + device.info().name +
                          "' has no shaderFloat64, needed to score on the device (use --reduction cpu)");
-    const double total = double(o.samples) * double(o.methods.size());
-    double done = 0;
+    std::vector<MethodAccuracy> methods;
     for (Method m : o.methods) {
-        MethodAccuracy out;
-        out.method = m;
-        const auto start = std::chrono::steady_clock::now();
-        if (r.reduction == Reduction::device)
-            run_on_device(device, o, out, done, total, r.interrupted);
-        else
-            run_with_cpu_scoring(device, o, out, done, total, r.interrupted);
-        out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        if (std::find_if(methods.begin(), methods.end(), [m](const auto& x) { return x.method == m; }) ==
+            methods.end())
+            methods.push_back({.method = m});
+    }
+    const auto start = std::chrono::steady_clock::now();
+    if (r.reduction == Reduction::device) {
+        // One pass for all methods: each method's time is the pass's.
+        run_on_device(device, o, methods, r.interrupted);
+        if (r.interrupted) return r;
+        const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        for (auto& m : methods) m.seconds = seconds;
+        r.methods = methods;
+        r.one_pass = true;
+        return r;
+    }
+    const double total = double(o.samples) * double(methods.size());
+    double done = 0;
+    for (auto& out : methods) {
+        const auto method_start = std::chrono::steady_clock::now();
+        run_with_cpu_scoring(device, o, out, done, total, r.interrupted);
+        out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - method_start).count();
         if (r.interrupted) break;
         r.methods.push_back(out);
         done += double(o.samples);
@@ -231,6 +272,7 @@ std::string to_json(const AccuracyResult& r, const AccuracyOptions& o)
     j["generator"] = std::string(name(o.generator));
     j["seed"] = o.seed;
     j["reduction"] = r.reduction == Reduction::device ? "device-fp64" : "cpu";
+    j["one_pass"] = r.one_pass; // then each method's "seconds" is the whole pass's
     auto& methods = j["methods"];
     methods = nlohmann::ordered_json::object();
     for (const auto& m : r.methods) {

@@ -45,7 +45,7 @@ struct MethodAccuracy {
     std::uint64_t negative_det = 0;
     std::uint64_t nonfinite = 0;
     std::uint64_t verified = 0; // samples recomputed on the CPU (all agreed)
-    double seconds = 0;         // wall time for this method
+    double seconds = 0;         // wall time for this method (for the whole pass when one_pass)
 };
 
 struct AccuracyResult {
@@ -53,6 +53,7 @@ struct AccuracyResult {
     Reduction reduction = Reduction::device; // the one used
     std::vector<MethodAccuracy> methods;
     bool interrupted = false;
+    bool one_pass = false; // all methods scored in one pass over the samples (device reduction)
 };
 
 // Throws gpu::Error when a recomputed sample disagrees with the device.
