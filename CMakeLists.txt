@@ -115,7 +115,7 @@ add_library(onb_vectors STATIC src/vectors/sets.cpp)
 target_include_directories(onb_vectors PUBLIC src)
 target_link_libraries(onb_vectors PUBLIC onb::onb onb_flags)
 
-add_library(onb_io STATIC src/io/text.cpp)
+add_library(onb_io STATIC src/io/text.cpp src/io/npy.cpp)
 target_link_libraries(onb_io PUBLIC onb_vectors)
 
 add_library(onb_gpu STATIC src/gpu/device.cpp src/gpu/runner.cpp ${gen}/gpu/spirv.cpp)

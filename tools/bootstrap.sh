@@ -16,7 +16,7 @@ packages=(
     mesa-vulkan-drivers libvulkan-dev vulkan-validationlayers
     libglm-dev googletest libgtest-dev libbenchmark-dev
     libcli11-dev nlohmann-json3-dev
-    python3 python3-matplotlib time
+    python3 python3-matplotlib python3-numpy time
 )
 missing=()
 for p in "${packages[@]}"; do

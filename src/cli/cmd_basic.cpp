@@ -6,6 +6,7 @@
 #include "study/check.hpp"
 #include "cli/commands.hpp"
 #include "gpu/device.hpp"
+#include "io/npy.hpp"
 #include "io/output.hpp"
 #include "gpu/runner.hpp"
 #include "vectors/sets.hpp"
@@ -32,34 +33,89 @@ Action register_devices(CLI::App& app)
     };
 }
 
+namespace {
+
+enum class FileFormat { text, npy };
+
+// --format, or else the file's extension: ".npy" is NumPy, anything else text.
+FileFormat format_of(const std::string& path, const std::string& forced)
+{
+    if (forced == "npy") return FileFormat::npy;
+    if (forced == "text") return FileFormat::text;
+    if (!forced.empty()) throw UsageError("--format: unknown format '" + forced + "' (text, npy)");
+    return path.size() >= 4 && path.compare(path.size() - 4, 4, ".npy") == 0 ? FileFormat::npy : FileFormat::text;
+}
+
+// Vectors from a text file or a float32 (N, 3) .npy file, in chunks.
+class FrameInput {
+public:
+    FrameInput(const std::string& path, FileFormat format)
+    {
+        if (format == FileFormat::npy)
+            npy_ = std::make_unique<NpyReader>(path, NpyType::float32, std::vector<std::size_t>{3});
+        else
+            text_ = std::make_unique<VectorReader>(path);
+    }
+    // The row count when the file says so up front (.npy).
+    std::size_t rows() const { return npy_ ? npy_->rows() : NpyWriter::unknown; }
+    bool next(Normals& out, std::size_t max_count)
+    {
+        if (text_) return text_->next(out, max_count);
+        out.resize(std::min(max_count, npy_->rows()));
+        out.resize(npy_->read_rows(out.data(), max_count));
+        return !out.empty();
+    }
+
+private:
+    std::unique_ptr<VectorReader> text_;
+    std::unique_ptr<NpyReader> npy_;
+};
+
+static_assert(sizeof(Basis<float>) == 6 * sizeof(float), "frames are written as six floats each");
+
+} // namespace
+
 Action register_frames(CLI::App& app)
 {
     struct Flags {
-        std::string method = "branchless", input, output, device;
+        std::string method = "branchless", input, output, device, format;
     };
     auto f = std::make_shared<Flags>();
     auto* sub = app.add_subcommand("frames", "compute frames on the device for a file of vectors");
     sub->add_option("--method", f->method, "branchless, revised, frisvad, hughes-moller, frisvad-max, stark, continuous")
         ->capture_default_str();
-    sub->add_option("--input", f->input, "text file: one vector per line, three numbers")->required();
-    sub->add_option("--output", f->output, "text file: six numbers per line (b1, b2)")->required();
+    sub->add_option("--input", f->input, "vectors: text, one per line, three numbers; or float32 (N, 3) .npy")
+        ->required();
+    sub->add_option("--output", f->output, "frames: text, six numbers per line (b1, b2); or float32 (N, 2, 3) .npy")
+        ->required();
+    sub->add_option("--format", f->format, "text or npy for both files (default: .npy files are npy, others text)");
     add_device_option(sub, f->device);
     return [sub, f] {
         if (!*sub) return -1;
         const Method method = method_from("--method", f->method);
-        VectorReader reader(f->input); // opens (or fails) before the device starts
+        const FileFormat out_format = format_of(f->output, f->format);
+        FrameInput input(f->input, format_of(f->input, f->format)); // opens (or fails) before the device starts
         auto device = gpu::Device::open({f->device, false});
         FrameRunner runner(*device);
         AtomicOutput out(f->output);
+        std::unique_ptr<NpyWriter> npy;
+        if (out_format == FileFormat::npy)
+            npy = std::make_unique<NpyWriter>(out.stream(), NpyType::float32, std::vector<std::size_t>{2, 3},
+                                              input.rows());
         Normals chunk;
-        std::string line;
-        while (reader.next(chunk, std::size_t(1) << 20)) {
-            for (const auto& frame : runner.compute(method, chunk)) {
-                line = format_floats(&frame.b1.x, 6);
-                line += '\n';
-                out.stream() << line;
+        Frames frames;
+        std::string text;
+        while (input.next(chunk, std::size_t(1) << 20)) {
+            runner.compute(method, chunk, frames);
+            if (npy) {
+                npy->write(frames.data(), frames.size());
+                continue;
             }
+            text.clear();
+            format_rows(&frames.data()->b1.x, frames.size(), 6, text);
+            out.stream().write(text.data(), std::streamsize(text.size()));
         }
+        if (npy) npy->finish();
         out.commit();
         return 0;
     };

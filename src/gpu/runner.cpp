@@ -22,8 +22,15 @@ const gpu::Kernel& FrameRunner::kernel(Method method)
 
 Frames FrameRunner::compute(Method method, const Normals& normals)
 {
+    Frames out;
+    compute(method, normals, out);
+    return out;
+}
+
+void FrameRunner::compute(Method method, const Normals& normals, Frames& out)
+{
     stats_ = {};
-    Frames out(normals.size());
+    out.resize(normals.size());
     const auto& info = device_.info();
     // Elements per buffer: bounded by the storage-buffer range and allocation
     // size of the output (the larger buffer), and by the caller's limit.
@@ -48,7 +55,20 @@ Frames FrameRunner::compute(Method method, const Normals& normals)
         done += count;
         stats_.chunks++;
     }
-    return out;
+}
+
+// Buffers for `count` elements, kept between chunks and calls: allocating
+// (and the kernel zeroing fresh pages) cost more than the frames themselves.
+void FrameRunner::reserve(std::size_t count)
+{
+    if (count <= capacity_) return;
+    in_.reset();
+    frames_.reset();
+    capacity_ = 0;
+    in_ = device_.make_buffer(count * sizeof(glm::vec3));
+    frames_ = device_.make_buffer((6 * count + 2 * guard_words) * sizeof(float));
+    poison_.assign(6 * count + 2 * guard_words, poison_word);
+    capacity_ = count;
 }
 
 void FrameRunner::compute_chunk(Method method, const glm::vec3* normals, std::size_t count, Basis<float>* out)
@@ -56,34 +76,36 @@ void FrameRunner::compute_chunk(Method method, const glm::vec3* normals, std::si
     static_assert(sizeof(glm::vec3) == 3 * sizeof(float));
     static_assert(sizeof(Basis<float>) == 6 * sizeof(float));
     const std::size_t out_words = 6 * count + 2 * guard_words;
-    auto in = device_.make_buffer(count * sizeof(glm::vec3));
-    auto frames = device_.make_buffer(out_words * sizeof(float));
-    in->write(normals, count * sizeof(glm::vec3));
-    std::vector<std::uint32_t> host(out_words, poison_word);
-    frames->write(host.data(), out_words * 4);
+    reserve(count);
+    in_->write(normals, count * sizeof(glm::vec3));
+    frames_->write(poison_.data(), out_words * 4);
 
     const std::uint32_t local = limits_.local_size;
     std::uint32_t max_groups = device_.info().max_group_count_x;
     if (limits_.max_groups) max_groups = std::min(max_groups, limits_.max_groups);
-    const auto dispatches = gpu::split_dispatches(kernel(method), {in.get(), frames.get()}, count, local, max_groups,
-                                                  {std::uint32_t(count), std::uint32_t(guard_words)});
+    const auto dispatches = gpu::split_dispatches(kernel(method), {in_.get(), frames_.get()}, count, local,
+                                                  max_groups, {std::uint32_t(count), std::uint32_t(guard_words)});
     device_.run(dispatches);
     stats_.dispatches += dispatches.size();
-    frames->read(host.data(), out_words * 4);
+    // The frames straight into `out`, the guards beside them.
+    std::uint32_t before[guard_words], after[guard_words];
+    frames_->read(before, sizeof before, 0);
+    frames_->read(out, count * 6 * sizeof(float), guard_words * 4);
+    frames_->read(after, sizeof after, (guard_words + 6 * count) * 4);
 
     auto where = [&](std::size_t word) { return std::to_string(word); };
     // Guard words are counted from the output's edge (0 is the adjacent one)
     // and the side is named, so a report says which way the write strayed.
     for (std::size_t w = 0; w < guard_words; ++w)
-        for (const bool after : {false, true})
-            if (host[after ? out_words - guard_words + w : guard_words - 1 - w] != poison_word)
+        for (const bool is_after : {false, true})
+            if ((is_after ? after[w] : before[guard_words - 1 - w]) != poison_word)
                 throw gpu::Error("device wrote outside its output range (guard word " + where(w) +
-                                 (after ? " after" : " before") + " it changed) on '" + device_.info().name + "'");
-    for (std::size_t w = guard_words; w < out_words - guard_words; ++w)
-        if (host[w] == poison_word)
-            throw gpu::Error("device left output element " + where((w - guard_words) / 6) + " of " +
-                             where(count) + " unwritten on '" + device_.info().name + "'");
-    std::memcpy(out, host.data() + guard_words, count * 6 * sizeof(float));
+                                 (is_after ? " after" : " before") + " it changed) on '" + device_.info().name + "'");
+    const auto* words = reinterpret_cast<const std::uint32_t*>(out);
+    for (std::size_t w = 0; w < 6 * count; ++w)
+        if (words[w] == poison_word)
+            throw gpu::Error("device left output element " + where(w / 6) + " of " + where(count) +
+                             " unwritten on '" + device_.info().name + "'");
 }
 
 } // namespace onb

@@ -39,16 +39,22 @@ public:
     // gpu::Error if the device wrote outside its range or left an element
     // unwritten (poison and guard checks).
     Frames compute(Method method, const Normals& normals);
+    // The same into `out` (resized), so that a caller's loop reuses its memory.
+    void compute(Method method, const Normals& normals, Frames& out);
     const RunnerStats& stats() const { return stats_; }
 
 private:
     const gpu::Kernel& kernel(Method method);
     void compute_chunk(Method method, const glm::vec3* normals, std::size_t count, Basis<float>* out);
+    void reserve(std::size_t count);
 
     gpu::Device& device_;
     RunnerLimits limits_;
     RunnerStats stats_;
     std::map<Method, std::unique_ptr<gpu::Kernel>> kernels_;
+    std::unique_ptr<gpu::Buffer> in_, frames_; // for capacity_ elements
+    std::size_t capacity_ = 0;
+    std::vector<std::uint32_t> poison_;        // what frames_ is filled with first
 };
 
 // The 32-bit pattern output buffers are filled with before a dispatch: a

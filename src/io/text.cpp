@@ -1,14 +1,17 @@
 #include "io/text.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <cerrno>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <exception>
 #include <filesystem>
 #include <limits>
 #include <system_error>
+#include <thread>
 
 namespace onb {
 
@@ -47,11 +50,9 @@ float parse_float(const char* first, const char* last, const Where& where)
 // `where` makes the "FILE:LINE" string only when there is an error to report:
 // the reader calls this for every line of files of any size.
 template <class Where>
-bool parse_line(const std::string& line, const Where& where, glm::vec3& out)
+bool parse_line(const char* p, const char* end, const Where& where, glm::vec3& out)
 {
-    const char* p = line.data();
-    const char* end = p + line.size();
-    if (const auto hash = line.find('#'); hash != std::string::npos) end = p + hash;
+    if (const auto* hash = static_cast<const char*>(std::memchr(p, '#', std::size_t(end - p)))) end = hash;
     auto is_space = [](char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\v' || c == '\f'; };
     int count = 0;
     while (true) {
@@ -70,11 +71,24 @@ bool parse_line(const std::string& line, const Where& where, glm::vec3& out)
 
 bool parse_vector_line(const std::string& line, const std::string& where, glm::vec3& out)
 {
-    return parse_line(line, [&] { return where; }, out);
+    return parse_line(line.data(), line.data() + line.size(), [&] { return where; }, out);
 }
 
 namespace {
-constexpr std::size_t read_chunk_bytes = std::size_t(1) << 16;
+// Read ahead in large blocks: one fread per 4 MiB, lines parsed in place.
+constexpr std::size_t read_chunk_bytes = std::size_t(4) << 20;
+// Below this many bytes a second thread costs more than it saves.
+constexpr std::size_t parallel_bytes = std::size_t(256) << 10;
+
+std::size_t count_lines(const char* p, const char* end)
+{
+    std::size_t n = 0;
+    while ((p = static_cast<const char*>(std::memchr(p, '\n', std::size_t(end - p))))) {
+        ++n;
+        ++p;
+    }
+    return n;
+}
 } // namespace
 
 VectorReader::VectorReader(const std::string& path) : path_(path)
@@ -103,50 +117,129 @@ std::string VectorReader::where() const
     return path_ + ":" + std::to_string(line_);
 }
 
-bool VectorReader::read_line()
+// Moves the unread tail to the front and reads more after it; false when
+// nothing was left to read.
+bool VectorReader::refill()
 {
-    line_buf_.clear();
-    bool any = false; // bytes of this line seen, so a last line without '\n' counts
+    if (eof_) return false;
+    std::memmove(chunk_.data(), chunk_.data() + pos_, end_ - pos_);
+    end_ -= pos_;
+    pos_ = 0;
+    const std::size_t got = std::fread(chunk_.data() + end_, 1, chunk_.size() - end_, file_);
+    if (got == 0) {
+        if (std::ferror(file_))
+            throw InputError(path_ + ": read error after line " + std::to_string(line_) + " (" +
+                             std::strerror(errno) + ")");
+        eof_ = true;
+        return false;
+    }
+    end_ += got;
+    return true;
+}
+
+// Parses the whole lines of [first, last) (each ends in '\n', but a last one
+// at the end of the file may not) into `out`; `first_line` is the number of
+// the line before them. Checks each line as read_line used to.
+void VectorReader::parse_lines(const char* first, const char* last, std::size_t first_line, Normals& out) const
+{
+    std::size_t line = first_line;
+    auto where = [&] { return path_ + ":" + std::to_string(line); };
+    while (first != last) {
+        const auto* nl = static_cast<const char*>(std::memchr(first, '\n', std::size_t(last - first)));
+        const char* end = nl ? nl : last;
+        ++line;
+        if (std::size_t(end - first) > max_line_bytes)
+            throw InputError(where() + ": line longer than " + std::to_string(max_line_bytes) + " bytes");
+        if (std::memchr(first, '\0', std::size_t(end - first))) throw InputError(where() + ": binary data, not text");
+        glm::vec3 v;
+        if (parse_line(first, end, where, v)) out.push_back(v);
+        first = nl ? nl + 1 : last;
+    }
+}
+
+// The complete lines in the buffer: up to the last '\n', or everything at
+// the end of the file. Reads more while there is none; false at the end.
+bool VectorReader::buffered_lines(const char*& first, const char*& last)
+{
     while (true) {
-        if (pos_ == end_) {
-            if (eof_) break;
-            end_ = std::fread(chunk_.data(), 1, chunk_.size(), file_);
-            pos_ = 0;
-            if (end_ == 0) {
-                if (std::ferror(file_))
-                    throw InputError(path_ + ": read error after line " + std::to_string(line_) + " (" +
-                                     std::strerror(errno) + ")");
-                eof_ = true;
-                break;
-            }
+        const char* begin = chunk_.data() + pos_;
+        const char* end = chunk_.data() + end_;
+        const char* nl = end;
+        while (nl != begin && nl[-1] != '\n') --nl; // the last line end (memrchr is not standard)
+        if (nl != begin || (eof_ && begin != end)) {
+            first = begin;
+            last = nl != begin ? nl : end;
+            return true;
         }
-        any = true;
-        const char* start = chunk_.data() + pos_;
-        const auto* nl = static_cast<const char*>(std::memchr(start, '\n', end_ - pos_));
-        const std::size_t n = nl ? std::size_t(nl - start) : end_ - pos_;
-        if (line_buf_.size() + n > max_line_bytes)
+        if (end_ - pos_ > max_line_bytes)
             throw InputError(path_ + ":" + std::to_string(line_ + 1) + ": line longer than " +
                              std::to_string(max_line_bytes) + " bytes");
-        line_buf_.append(start, n);
-        pos_ += n;
-        if (nl) {
-            ++pos_;
-            break;
-        }
+        if (!refill() && pos_ == end_) return false;
     }
-    if (!any) return false;
-    ++line_;
-    return true;
+}
+
+// Up to `max_lines` lines from the buffer into pending_, on both cores when
+// there are many: the second half on a second thread, its line numbers
+// counted first so that its messages name the right line.
+void VectorReader::parse_some(std::size_t max_lines)
+{
+    const char *first, *last;
+    if (!buffered_lines(first, last)) return;
+    // Take at most max_lines lines (each at least one byte).
+    if (std::size_t(last - first) > max_lines) {
+        const char* cut = first;
+        for (std::size_t n = 0; n < max_lines && cut != last; ++n) {
+            const auto* nl = static_cast<const char*>(std::memchr(cut, '\n', std::size_t(last - cut)));
+            cut = nl ? nl + 1 : last;
+        }
+        last = cut;
+    }
+    const std::size_t lines = count_lines(first, last) + (last[-1] == '\n' ? 0 : 1);
+    if (std::size_t(last - first) < parallel_bytes) {
+        parse_lines(first, last, line_, pending_);
+    } else {
+        const char* mid = first + (last - first) / 2;
+        while (mid != last && mid[-1] != '\n') ++mid;
+        const std::size_t mid_line = line_ + count_lines(first, mid);
+        Normals& second = second_; // kept between calls: fresh pages cost more than the parsing
+        second.clear();
+        std::exception_ptr second_error;
+        std::thread worker([&] {
+            try {
+                parse_lines(mid, last, mid_line, second);
+            } catch (...) {
+                second_error = std::current_exception();
+            }
+        });
+        std::exception_ptr first_error;
+        try {
+            parse_lines(first, mid, line_, pending_);
+        } catch (...) {
+            first_error = std::current_exception();
+        }
+        worker.join();
+        if (first_error) std::rethrow_exception(first_error); // the earlier line's error wins
+        if (second_error) std::rethrow_exception(second_error);
+        pending_.insert(pending_.end(), second.begin(), second.end());
+    }
+    line_ += lines;
+    pos_ = std::size_t(last - chunk_.data());
 }
 
 bool VectorReader::next(Normals& out, std::size_t max_count)
 {
     out.clear();
-    while (out.size() < max_count && read_line()) {
-        if (line_buf_.find('\0') != std::string::npos) throw InputError(where() + ": binary data, not text");
-        glm::vec3 v;
-        if (parse_line(line_buf_, [this] { return where(); }, v)) out.push_back(v);
+    while (pending_.size() - taken_ < max_count) {
+        // Compact what was handed out, then parse about as many lines as asked.
+        pending_.erase(pending_.begin(), pending_.begin() + std::ptrdiff_t(taken_));
+        taken_ = 0;
+        const std::size_t before_lines = line_, before_pos = pos_;
+        parse_some(std::max<std::size_t>(max_count - pending_.size(), 1));
+        if (line_ == before_lines && pos_ == before_pos) break; // end of the file
     }
+    const std::size_t n = std::min(max_count, pending_.size() - taken_);
+    out.assign(pending_.begin() + std::ptrdiff_t(taken_), pending_.begin() + std::ptrdiff_t(taken_ + n));
+    taken_ += n;
     vectors_ += out.size();
     if (out.empty() && vectors_ == 0 && max_count > 0) {
         if (line_ == 0) throw InputError(path_ + ": empty file, no vectors");
@@ -163,13 +256,143 @@ Normals read_vectors(const std::string& path)
     return all;
 }
 
+namespace {
+char* format_float_slow(char* out, float v)
+{
+    return out + std::snprintf(out, 32, "%.9g", double(v));
+}
+
+// round(m 2^-s 10^p), ties to even, exactly: m < 2^24, 1 <= s <= 60, p <= 19.
+std::uint64_t scaled_round(std::uint32_t m, int s, int p)
+{
+    static constexpr std::uint64_t pow10[20] = {1ull, 10ull, 100ull, 1000ull, 10000ull, 100000ull, 1000000ull,
+        10000000ull, 100000000ull, 1000000000ull, 10000000000ull, 100000000000ull, 1000000000000ull,
+        10000000000000ull, 100000000000000ull, 1000000000000000ull, 10000000000000000ull,
+        100000000000000000ull, 1000000000000000000ull, 10000000000000000000ull};
+    if (p <= 11 && s < 64) { // m 10^p < 2^61: 64-bit arithmetic is enough
+        const std::uint64_t x = m * pow10[p], q = x >> s, r = x & ((std::uint64_t(1) << s) - 1),
+                            half = std::uint64_t(1) << (s - 1);
+        return q + (r > half || (r == half && (q & 1)) ? 1 : 0);
+    }
+    const unsigned __int128 x = static_cast<unsigned __int128>(m) * pow10[p];
+    const unsigned __int128 q = x >> s, r = x - (q << s), half = static_cast<unsigned __int128>(1) << (s - 1);
+    auto rounded = std::uint64_t(q);
+    if (r > half || (r == half && (rounded & 1))) ++rounded;
+    return rounded;
+}
+
+// The 9 digits of q (10^8 <= q < 10^9).
+void nine_digits(std::uint64_t q, char* digits)
+{
+    static constexpr char pairs[] = "00010203040506070809101112131415161718192021222324252627282930313233343536373839"
+                                    "40414243444546474849505152535455565758596061626364656667686970717273747576777879"
+                                    "8081828384858687888990919293949596979899";
+    const auto low = std::uint32_t(q % 100000000u), a = low / 10000, b = low % 10000;
+    digits[0] = char('0' + q / 100000000u);
+    std::memcpy(digits + 1, pairs + 2 * (a / 100), 2);
+    std::memcpy(digits + 3, pairs + 2 * (a % 100), 2);
+    std::memcpy(digits + 5, pairs + 2 * (b / 100), 2);
+    std::memcpy(digits + 7, pairs + 2 * (b % 100), 2);
+}
+
+// printf's %g layout of the digits (trailing zeros dropped) for decimal exponent d.
+char* layout_g(char* o, const char* digits, int d)
+{
+    int nd = 9;
+    while (nd > 1 && digits[nd - 1] == '0') --nd;
+    if (d >= -4 && d < 9) {
+        if (d < 0) {
+            *o++ = '0';
+            *o++ = '.';
+            for (int i = 0; i < -d - 1; ++i) *o++ = '0';
+            for (int i = 0; i < nd; ++i) *o++ = digits[i];
+            return o;
+        }
+        for (int i = 0; i <= d; ++i) *o++ = i < nd ? digits[i] : '0';
+        if (nd > d + 1) {
+            *o++ = '.';
+            for (int i = d + 1; i < nd; ++i) *o++ = digits[i];
+        }
+        return o;
+    }
+    *o++ = digits[0];
+    if (nd > 1) {
+        *o++ = '.';
+        for (int i = 1; i < nd; ++i) *o++ = digits[i];
+    }
+    *o++ = 'e';
+    *o++ = d < 0 ? '-' : '+';
+    const int e = d < 0 ? -d : d;
+    if (e >= 100) *o++ = char('0' + e / 100);
+    *o++ = char('0' + e / 10 % 10);
+    *o++ = char('0' + e % 10);
+    return o;
+}
+} // namespace
+
+char* format_float(char* out, float v)
+{
+    const auto bits = std::bit_cast<std::uint32_t>(v);
+    const int biased = int((bits >> 23) & 0xff);
+    // The exact path covers 2^-33 <= |v| < 2^24 (v = m 2^-s, 1 <= s <= 57);
+    // zero, denormals, large values, inf and NaN go to snprintf.
+    if (biased < 127 - 33 || biased >= 127 + 23) return format_float_slow(out, v);
+    const std::uint32_t m = (bits & 0x7fffffu) | 0x800000u;
+    const int s = 150 - biased;
+    int d = ((biased - 127) * 78913) >> 18; // floor(log10 2^(biased - 127)): d or d + 1 is |v|'s
+    std::uint64_t q = 0;
+    for (int tries = 0; tries < 3; ++tries) {
+        q = scaled_round(m, s, 8 - d);
+        if (q >= 1000000000u)
+            ++d;
+        else if (q < 100000000u)
+            --d;
+        else
+            break;
+    }
+    if (q >= 1000000000u || q < 100000000u || 8 - d > 19) return format_float_slow(out, v);
+    char digits[9];
+    nine_digits(q, digits);
+    if (bits >> 31) *out++ = '-';
+    return layout_g(out, digits, d);
+}
+
+void format_rows(const float* values, std::size_t rows, std::size_t width, std::string& out)
+{
+    auto format = [&](std::size_t begin, std::size_t end, std::string& to) {
+        const std::size_t start = to.size();
+        to.resize(start + (end - begin) * width * 16); // "-1.23456789e-10 " is 16 bytes
+        char* o = to.data() + start;
+        for (std::size_t r = begin; r < end; ++r) {
+            for (std::size_t c = 0; c < width; ++c) {
+                o = format_float(o, values[r * width + c]);
+                *o++ = c + 1 < width ? ' ' : '\n';
+            }
+        }
+        to.resize(std::size_t(o - to.data()));
+    };
+    if (rows < 8192) {
+        format(0, rows, out);
+        return;
+    }
+    // Kept between calls: fresh pages cost more than the formatting. (By
+    // pointer: in the worker, the name would be the worker's own copy.)
+    thread_local std::string kept;
+    std::string* second = &kept;
+    second->clear();
+    std::thread worker([&format, rows, second] { format(rows / 2, rows, *second); });
+    format(0, rows / 2, out);
+    worker.join();
+    out += *second;
+}
+
 std::string format_floats(const float* values, std::size_t count)
 {
     std::string s;
     char buf[32];
     for (std::size_t i = 0; i < count; ++i) {
-        const int n = std::snprintf(buf, sizeof buf, i ? " %.9g" : "%.9g", double(values[i]));
-        s.append(buf, std::size_t(n));
+        if (i) s += ' ';
+        s.append(buf, std::size_t(format_float(buf, values[i]) - buf));
     }
     return s;
 }

@@ -47,16 +47,20 @@ public:
     std::size_t vectors_read() const { return vectors_; }
 
 private:
-    // The next line (without its '\n') into line_buf_; false at the end.
-    bool read_line();
+    bool refill();
+    bool buffered_lines(const char*& first, const char*& last);
+    void parse_lines(const char* first, const char* last, std::size_t first_line, Normals& out) const;
+    void parse_some(std::size_t max_lines);
     std::string where() const;
 
     std::string path_;
     std::FILE* file_ = nullptr;
     bool owned_ = false;
     std::size_t line_ = 0, vectors_ = 0;
-    std::string line_buf_;
     std::vector<char> chunk_; // bytes read ahead of the current line
+    Normals pending_;         // parsed ahead; [taken_, size) not handed out yet
+    std::size_t taken_ = 0;
+    Normals second_;          // the second thread's vectors
     std::size_t pos_ = 0, end_ = 0;
     bool eof_ = false;
 };
@@ -68,7 +72,16 @@ bool parse_vector_line(const std::string& line, const std::string& where, glm::v
 // Reads a whole file (for small sets).
 Normals read_vectors(const std::string& path);
 
+// "%.9g" of v (printf's bytes, without printf: exact integer rounding for
+// 2^-33 <= |v| < 2^24, snprintf elsewhere); writes at most 16 bytes, returns
+// the end. Round-trips float32 exactly.
+char* format_float(char* out, float v);
+
 // "%.9g" of each component, space separated: round-trips float32 exactly.
 std::string format_floats(const float* values, std::size_t count);
+
+// Appends `rows` lines of `width` floats each (format_float, space
+// separated), formatted on two threads when there are many.
+void format_rows(const float* values, std::size_t rows, std::size_t width, std::string& out);
 
 } // namespace onb
