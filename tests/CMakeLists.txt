@@ -8,7 +8,8 @@ add_executable(onb_tests
   test_accuracy.cpp
   test_tolerance.cpp
   test_faults.cpp
-  test_stability.cpp)
+  test_stability.cpp
+  test_io.cpp)
 target_link_libraries(onb_tests PRIVATE onb_study GTest::gtest_main)
 # Sanitizer builds (the asan preset; issue 6): the gtest processes run under `env` with
 # every library the Vulkan loader opens kept mapped (no_dlclose.cpp, preloaded
@@ -144,3 +145,6 @@ add_test(NAME bench_chart
 set_tests_properties(bench_quick PROPERTIES TIMEOUT 300 FIXTURES_SETUP onb_bench_json)
 set_tests_properties(bench_chart PROPERTIES TIMEOUT 120 FIXTURES_REQUIRED onb_bench_json)
 # ===== end onb bench =====
+
+# --- onb frames with .npy files, read back with numpy (issue 13).
+add_test(NAME frames_npy COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/npy_test.sh $<TARGET_FILE:onb_cli> ${ONB_SYSTEM_PYTHON3})

@@ -47,7 +47,8 @@ public:
         const char quote = *p_++;
         const char* start = p_;
         while (p_ != end_ && *p_ != quote) {
-            if (*p_ == '\\' || std::size_t(p_ - start) > 64) fail("unsupported string");
+            // Printable ASCII only: strings are quoted in one-line messages.
+            if (*p_ == '\\' || *p_ < 0x20 || *p_ > 0x7e || std::size_t(p_ - start) > 64) fail("unsupported string");
             ++p_;
         }
         if (p_ == end_) fail("unterminated string");

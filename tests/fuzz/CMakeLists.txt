@@ -12,6 +12,10 @@ add_executable(fuzz_vectors fuzz_vectors.cpp)
 target_link_libraries(fuzz_vectors PRIVATE onb_io)
 target_link_options(fuzz_vectors PRIVATE ${onb_fuzz_link})
 
+add_executable(fuzz_npy fuzz_npy.cpp)
+target_link_libraries(fuzz_npy PRIVATE onb_io)
+target_link_options(fuzz_npy PRIVATE ${onb_fuzz_link})
+
 # The command line without main(): every source of onb_cli except main.cpp,
 # so subcommands added to onb_cli are fuzzed too.
 get_target_property(onb_cli_sources onb_cli SOURCES)
@@ -32,4 +36,4 @@ target_link_libraries(fuzz_cli PRIVATE ${onb_cli_libraries})
 target_compile_definitions(fuzz_cli PRIVATE ${onb_cli_definitions})
 target_link_options(fuzz_cli PRIVATE ${onb_fuzz_link})
 
-add_custom_target(onb_fuzz DEPENDS fuzz_vectors fuzz_cli)
+add_custom_target(onb_fuzz DEPENDS fuzz_vectors fuzz_npy fuzz_cli)

@@ -1,0 +1,81 @@
+#!/bin/bash
+# onb frames with .npy files, read and written by numpy: the frames equal the
+# text path's bit for bit, the row count is right with text input too, and
+# bad files are exit 2, one line naming the file, no output.
+# Usage: npy_test.sh ONB PYTHON3 (Debian's, with python3-numpy)
+set -u
+onb=$1
+py=$2
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+cd "$work"
+fails=0
+ok() { :; }
+bad() { echo "FAIL: $*"; fails=$((fails + 1)); }
+
+"$py" - <<'PY' || bad "numpy could not write the inputs"
+import numpy as np
+rng = np.random.default_rng(1)
+v = rng.normal(size=(70001, 3))
+v /= np.linalg.norm(v, axis=1, keepdims=True)
+v = v.astype(np.float32)
+v[:4] = [[0, 0, 1], [0, 0, -1], [0, -0.0, -1], [3, 4, 5]]
+np.save("in.npy", v)
+with open("in.txt", "w") as f:
+    f.write("".join("%.9g %.9g %.9g\n" % tuple(float(x) for x in r) for r in v))
+np.save("f8.npy", v.astype(np.float64))
+np.save("shape.npy", v[:, :2].copy())
+np.save("fortran.npy", np.asfortranarray(np.repeat(v[:3], 1, axis=0).T.copy().T))
+np.save("big_endian.npy", v.astype(">f4"))
+np.save("empty.npy", np.zeros((0, 3), np.float32))
+raw = open("in.npy", "rb").read()
+open("truncated.npy", "wb").write(raw[:-5])
+open("nan_header.npy", "wb").write(raw.replace(b"(70001, 3)", b"(nan, 3)  "))
+PY
+
+for m in branchless continuous; do
+    "$onb" frames --method $m --input in.npy --output out-$m.npy || bad "$m: npy to npy failed"
+    "$onb" frames --method $m --input in.txt --output out-$m.txt || bad "$m: text to text failed"
+    "$onb" frames --method $m --input in.txt --output out-txt-$m.npy || bad "$m: text to npy failed"
+    "$onb" frames --method $m --format npy --input in.npy --output out-forced-$m.bin || bad "$m: --format npy failed"
+    "$py" - "$m" <<'PY' || bad "$m: numpy's reading of the output"
+import sys
+import numpy as np
+m = sys.argv[1]
+a = np.load("out-%s.npy" % m)
+assert a.shape == (70001, 2, 3) and a.dtype == np.float32, (a.shape, a.dtype)
+t = np.loadtxt("out-%s.txt" % m, dtype=np.float32).reshape(-1, 2, 3)
+assert np.array_equal(a.view(np.uint32), t.view(np.uint32)), "npy and text frames differ"
+b = np.load("out-txt-%s.npy" % m)
+assert np.array_equal(a.view(np.uint32), b.view(np.uint32)), "text-input npy differs"
+c = np.fromfile("out-forced-%s.bin" % m, dtype=np.uint8)
+assert c.tobytes() == open("out-%s.npy" % m, "rb").read(), "--format npy differs"
+# The frames are frames: b1, b2, n orthonormal to float precision.
+n = np.load("in.npy").astype(np.float64)[4:]  # the unit rows
+b1, b2 = a[4:, 0].astype(np.float64), a[4:, 1].astype(np.float64)
+for x, y in ((b1, b2), (b1, n), (b2, n)):
+    assert np.abs((x * y).sum(axis=1)).max() < 1e-6
+assert np.abs(np.linalg.norm(b1, axis=1) - 1).max() < 1e-6
+PY
+done
+
+expect_error() { # name, file, message fragment
+    out=$("$onb" frames --input "$2" --output out.npy 2>&1)
+    rc=$?
+    if [ $rc -ne 2 ]; then bad "$1: exit $rc, expected 2"; fi
+    if [ "$(printf '%s\n' "$out" | wc -l)" -ne 1 ]; then bad "$1: not one line: $out"; fi
+    case "$out" in *"$2"*"$3"*) ;; *) bad "$1: message '$out' lacks '$2' ... '$3'" ;; esac
+    if [ -e out.npy ] || ls out.npy.* >/dev/null 2>&1; then bad "$1: left output"; rm -f out.npy out.npy.*; fi
+}
+expect_error "float64" f8.npy "dtype '<f8', expected '<f4'"
+expect_error "shape" shape.npy "shape (70001, 2), expected (N, 3)"
+expect_error "big-endian" big_endian.npy "dtype '>f4'"
+expect_error "empty" empty.npy "no vectors"
+expect_error "truncated" truncated.npy "truncated"
+expect_error "nan in header" nan_header.npy "not a whole number"
+
+cp in.txt text.npy
+expect_error "text named .npy" text.npy "not a .npy file"
+
+if [ $fails -ne 0 ]; then echo "$fails failure(s)"; exit 1; fi
+echo "npy: all passed"
