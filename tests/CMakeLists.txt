@@ -148,3 +148,5 @@ set_tests_properties(bench_chart PROPERTIES TIMEOUT 120 FIXTURES_REQUIRED onb_be
 
 # --- onb frames with .npy files, read back with numpy (issue 13).
 add_test(NAME frames_npy COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/npy_test.sh $<TARGET_FILE:onb_cli> ${ONB_SYSTEM_PYTHON3})
+# The speed-against-accuracy chart: size and not blank (issue 13).
+add_test(NAME speed_chart COMMAND ${ONB_SYSTEM_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/speed_chart_test.py ${PROJECT_SOURCE_DIR})

@@ -118,6 +118,64 @@ def _table(benches, accuracies):
     return "\n".join(lines) + "\n"
 
 
+# One colour and marker per method, the same in every panel.
+COLOURS = {"hughes-moller": "#1f77b4", "frisvad": "#d62728", "revised": "#2ca02c", "branchless": "#000000",
+           "frisvad-max": "#ff7f0e", "stark": "#9467bd", "continuous": "#17becf"}
+MARKERS = {"hughes-moller": "s", "frisvad": "v", "revised": "D", "branchless": "o", "frisvad-max": "^",
+           "stark": "P", "continuous": "X"}
+
+
+def _short(label):
+    """Panel titles short enough for a fifth of the README's width."""
+    label = label.replace(" (ALU net)", "\nALU-bound, net of a null kernel")
+    if label.startswith("CPU "):
+        build, _, compiler = label[4:].partition(", 1 thread")
+        label = "CPU " + build + ", 1 thread" + ("\n" + compiler.strip(" ()") if compiler.strip(" ()") else "")
+    return label.replace("llvmpipe (LLVM", "lavapipe (LLVM")
+
+
+def _small_multiples(plt, series):
+    """Two rows (RMS, largest error) by one column per device or CPU build,
+    shared log axes; each method one colour everywhere; each panel's Pareto
+    front a line. No text labels on points: the legend names the colours."""
+    series = [(label, [p for p in pts if p[1] > 0]) for label, pts in series]
+    series = [(label, pts) for label, pts in series if pts]
+    cols = len(series)
+    fig, axes = plt.subplots(2, cols, figsize=(2.6 * cols + 0.9, 6.2), sharex=True, sharey="row", squeeze=False)
+    for row, (key, title) in enumerate(((2, "RMS error"), (3, "largest error"))):
+        for col, (label, pts) in enumerate(series):
+            ax = axes[row][col]
+            for p in pts:
+                ax.scatter([p[1]], [p[key]], color=COLOURS.get(p[0], "grey"), marker=MARKERS.get(p[0], "o"),
+                           s=46, zorder=3, label=p[0])
+            front = [(pts[i][1], pts[i][key]) for i in pareto([(p[1], p[key]) for p in pts])]
+            ax.plot([f[0] for f in front], [f[1] for f in front], color="0.35", lw=1.2, ls="--", zorder=2,
+                    marker="o", markersize=13, markerfacecolor="none", markeredgecolor="0.35",
+                    label="Pareto front")  # rings: a front of one point shows too
+            ax.set_xscale("log")
+            ax.set_yscale("log")
+            ax.grid(True, which="major", alpha=0.35)
+            if row == 0:
+                ax.set_title(_short(label), fontsize=10.5)
+            if col == 0:
+                ax.set_ylabel(title, fontsize=12)
+            if row == 1:
+                ax.set_xlabel("ns per frame", fontsize=11)
+            ax.tick_params(labelsize=10)
+    handles, labels = {}, []
+    for ax in axes.flat:
+        for h, l in zip(*ax.get_legend_handles_labels()):
+            if l not in handles:
+                handles[l] = h
+                labels.append(l)
+    order = [m for m in METHODS if m in handles] + [l for l in labels if l not in METHODS]
+    fig.legend([handles[l] for l in order], order, loc="lower center", ncol=len(order), fontsize=11,
+               frameon=False)
+    fig.suptitle("Speed against accuracy: lower left is better (device: ALU-bound net cost; CPU: the GLM loop)",
+                 fontsize=12.5)
+    fig.tight_layout(rect=(0, 0.07, 1, 0.97))
+
+
 def render(results_dir: str, out_dir: str) -> list[str]:
     """Writes speed_accuracy.png (when accuracy JSON is there) and
     speed_table.md into out_dir; returns their paths."""
@@ -140,40 +198,10 @@ def render(results_dir: str, out_dir: str) -> list[str]:
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    fig, axes = plt.subplots(1, 2, figsize=(13, 5.5), sharex=True)
-    markers = "os^Dvp*hX<>"
-    for col, (ax, key, title) in enumerate(zip(axes, (2, 3), ("RMS error", "largest error"))):
-        every = []
-        for s, (label, pts) in enumerate(series):
-            # Net costs at or below zero are noise; a log axis cannot show them.
-            pts = [p for p in pts if p[1] > 0 and p[key] > 0]
-            if not pts:
-                continue
-            dots = ax.scatter([p[1] for p in pts], [p[key] for p in pts], marker=markers[s % len(markers)],
-                              label=label if col == 0 else None, s=36)
-            # Each series' own front, thin in its colour; the black one is over all.
-            own = [(pts[i][1], pts[i][key]) for i in pareto([(p[1], p[key]) for p in pts])]
-            ax.step([p[0] for p in own], [p[1] for p in own], where="post", lw=0.6, alpha=0.6,
-                    color=dots.get_facecolor()[0])
-            for p in pts:
-                ax.annotate(p[0], (p[1], p[key]), fontsize=6, xytext=(3, 3), textcoords="offset points")
-            every += [(p[1], p[key]) for p in pts]
-        if every:
-            front = [every[i] for i in pareto(every)]
-            ax.step([p[0] for p in front], [p[1] for p in front], where="post", color="k", lw=1, ls="--",
-                    label="Pareto front (all series)" if col == 0 else None)
-            ax.scatter([p[0] for p in front], [p[1] for p in front], s=140, facecolors="none", edgecolors="k")
-        ax.set_xscale("log")
-        ax.set_yscale("log")
-        ax.set_xlabel("net ns per frame (device: ALU-bound over null kernel; CPU: loop, 1 thread)")
-        ax.set_ylabel(title)
-        ax.set_title(title + " against speed")
-        ax.grid(True, which="both", alpha=0.3)
-    fig.legend(loc="lower center", ncol=3, fontsize=7)
-    fig.tight_layout(rect=(0, 0.12, 1, 1))
+    _small_multiples(plt, series)
     chart = os.path.join(out_dir, "speed_accuracy.png")
-    fig.savefig(chart, dpi=120)
-    plt.close(fig)
+    plt.savefig(chart, dpi=100)
+    plt.close("all")
     written.append(chart)
     return written
 
