@@ -150,3 +150,6 @@ set_tests_properties(bench_chart PROPERTIES TIMEOUT 120 FIXTURES_REQUIRED onb_be
 add_test(NAME frames_npy COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/npy_test.sh $<TARGET_FILE:onb_cli> ${ONB_SYSTEM_PYTHON3})
 # The speed-against-accuracy chart: size and not blank (issue 13).
 add_test(NAME speed_chart COMMAND ${ONB_SYSTEM_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/speed_chart_test.py ${PROJECT_SOURCE_DIR})
+# tools/gpu-results.sh --quick on lavapipe (issue 13).
+add_test(NAME gpu_results_quick COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/gpu_results_test.sh ${PROJECT_SOURCE_DIR}
+                                        $<TARGET_FILE:onb_cli> ${ONB_SYSTEM_PYTHON3})
