@@ -1,4 +1,5 @@
 // `onb devices`, `onb frames`, `onb check`.
+#include <algorithm>
 #include <cstdio>
 #include <iostream>
 #include <memory>
@@ -111,9 +112,13 @@ Action register_frames(CLI::App& app)
                 npy->write(frames.data(), frames.size());
                 continue;
             }
-            text.clear();
-            format_rows(&frames.data()->b1.x, frames.size(), 6, text);
-            out.stream().write(text.data(), std::streamsize(text.size()));
+            // In blocks, so the text buffer stays ~10 MB whatever the chunk.
+            constexpr std::size_t block = std::size_t(1) << 17;
+            for (std::size_t first = 0; first < frames.size(); first += block) {
+                text.clear();
+                format_rows(&frames[first].b1.x, std::min(block, frames.size() - first), 6, text);
+                out.stream().write(text.data(), std::streamsize(text.size()));
+            }
         }
         if (npy) npy->finish();
         out.commit();
