@@ -281,45 +281,56 @@ std::uint64_t scaled_round(std::uint32_t m, int s, int p)
     return rounded;
 }
 
-// The 9 digits of q (10^8 <= q < 10^9).
-void nine_digits(std::uint64_t q, char* digits)
+// The 9 digits of q (10^8 <= q < 10^9) at p. Stored straight into the
+// output: a digit buffer written in pairs and read back as one 8-byte word
+// stalled on store forwarding (15% of format_float's time).
+void nine_digits(std::uint64_t q, char* p)
 {
     static constexpr char pairs[] = "00010203040506070809101112131415161718192021222324252627282930313233343536373839"
                                     "40414243444546474849505152535455565758596061626364656667686970717273747576777879"
                                     "8081828384858687888990919293949596979899";
     const auto low = std::uint32_t(q % 100000000u), a = low / 10000, b = low % 10000;
-    digits[0] = char('0' + q / 100000000u);
-    std::memcpy(digits + 1, pairs + 2 * (a / 100), 2);
-    std::memcpy(digits + 3, pairs + 2 * (a % 100), 2);
-    std::memcpy(digits + 5, pairs + 2 * (b / 100), 2);
-    std::memcpy(digits + 7, pairs + 2 * (b % 100), 2);
+    p[0] = char('0' + q / 100000000u);
+    std::memcpy(p + 1, pairs + 2 * (a / 100), 2);
+    std::memcpy(p + 3, pairs + 2 * (a % 100), 2);
+    std::memcpy(p + 5, pairs + 2 * (b / 100), 2);
+    std::memcpy(p + 7, pairs + 2 * (b % 100), 2);
 }
 
-// printf's %g layout of the digits (trailing zeros dropped) for decimal exponent d.
-char* layout_g(char* o, const char* digits, int d)
+// The significant digits of q without trailing zeros (at least 1).
+int significant_digits(std::uint64_t q)
 {
-    int nd = 9;
-    while (nd > 1 && digits[nd - 1] == '0') --nd;
-    if (d >= -4 && d < 9) {
-        if (d < 0) {
-            *o++ = '0';
-            *o++ = '.';
-            for (int i = 0; i < -d - 1; ++i) *o++ = '0';
-            for (int i = 0; i < nd; ++i) *o++ = digits[i];
-            return o;
-        }
-        for (int i = 0; i <= d; ++i) *o++ = i < nd ? digits[i] : '0';
-        if (nd > d + 1) {
-            *o++ = '.';
-            for (int i = d + 1; i < nd; ++i) *o++ = digits[i];
-        }
-        return o;
+    int n = 9;
+    while (n > 1 && q % 10 == 0) {
+        q /= 10;
+        --n;
     }
-    *o++ = digits[0];
-    if (nd > 1) {
+    return n;
+}
+
+// printf's %g layout of q's digits (trailing zeros dropped) for decimal
+// exponent d, at o; returns the end.
+char* layout_g(char* o, std::uint64_t q, int d)
+{
+    const int nd = significant_digits(q);
+    if (d >= -4 && d < 0) { // 0.000ddd
+        *o++ = '0';
         *o++ = '.';
-        for (int i = 1; i < nd; ++i) *o++ = digits[i];
+        for (int i = 0; i < -d - 1; ++i) *o++ = '0';
+        nine_digits(q, o);
+        return o + nd;
     }
+    if (d >= 0 && d < 9) { // ddd.ddd or ddd
+        nine_digits(q, o + 1);
+        for (int i = 0; i <= d; ++i) o[i] = i < nd ? o[i + 1] : '0';
+        if (nd <= d + 1) return o + d + 1;
+        o[d + 1] = '.';
+        return o + nd + 1;
+    }
+    nine_digits(q, o + 1); // d.ddde+XX
+    o[0] = o[1];
+    o[1] = '.';
+    o += nd > 1 ? nd + 1 : 1;
     *o++ = 'e';
     *o++ = d < 0 ? '-' : '+';
     const int e = d < 0 ? -d : d;
@@ -351,10 +362,8 @@ char* format_float(char* out, float v)
             break;
     }
     if (q >= 1000000000u || q < 100000000u || 8 - d > 19) return format_float_slow(out, v);
-    char digits[9];
-    nine_digits(q, digits);
     if (bits >> 31) *out++ = '-';
-    return layout_g(out, digits, d);
+    return layout_g(out, q, d);
 }
 
 void format_rows(const float* values, std::size_t rows, std::size_t width, std::string& out)
