@@ -50,9 +50,10 @@ float parse_float(const char* first, const char* last, const Where& where)
 // `where` makes the "FILE:LINE" string only when there is an error to report:
 // the reader calls this for every line of files of any size.
 template <class Where>
-bool parse_line(const char* p, const char* end, const Where& where, glm::vec3& out)
+bool parse_line(const char* p, const char* end, const Where& where, glm::vec3& out, bool may_have_comment = true)
 {
-    if (const auto* hash = static_cast<const char*>(std::memchr(p, '#', std::size_t(end - p)))) end = hash;
+    if (may_have_comment)
+        if (const auto* hash = static_cast<const char*>(std::memchr(p, '#', std::size_t(end - p)))) end = hash;
     auto is_space = [](char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\v' || c == '\f'; };
     int count = 0;
     while (true) {
@@ -144,15 +145,20 @@ void VectorReader::parse_lines(const char* first, const char* last, std::size_t 
 {
     std::size_t line = first_line;
     auto where = [&] { return path_ + ":" + std::to_string(line); };
+    // One scan of the block for '#' and NUL instead of two per line (files
+    // of vectors rarely have either).
+    const std::size_t bytes = std::size_t(last - first);
+    const bool comments = std::memchr(first, '#', bytes) != nullptr, nul = std::memchr(first, '\0', bytes) != nullptr;
     while (first != last) {
         const auto* nl = static_cast<const char*>(std::memchr(first, '\n', std::size_t(last - first)));
         const char* end = nl ? nl : last;
         ++line;
         if (std::size_t(end - first) > max_line_bytes)
             throw InputError(where() + ": line longer than " + std::to_string(max_line_bytes) + " bytes");
-        if (std::memchr(first, '\0', std::size_t(end - first))) throw InputError(where() + ": binary data, not text");
+        if (nul && std::memchr(first, '\0', std::size_t(end - first)))
+            throw InputError(where() + ": binary data, not text");
         glm::vec3 v;
-        if (parse_line(first, end, where, v)) out.push_back(v);
+        if (parse_line(first, end, where, v, comments)) out.push_back(v);
         first = nl ? nl + 1 : last;
     }
 }
