@@ -153,3 +153,5 @@ add_test(NAME speed_chart COMMAND ${ONB_SYSTEM_PYTHON3} ${CMAKE_CURRENT_SOURCE_D
 # tools/gpu-results.sh --quick on lavapipe (issue 13).
 add_test(NAME gpu_results_quick COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/gpu_results_test.sh ${PROJECT_SOURCE_DIR}
                                         $<TARGET_FILE:onb_cli> ${ONB_SYSTEM_PYTHON3})
+# onb accuracy's progress bar ends its line before the report (issue 13).
+add_test(NAME progress_tty COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/progress_test.sh $<TARGET_FILE:onb_cli>)
