@@ -8,7 +8,8 @@ add_executable(onb_tests
   test_accuracy.cpp
   test_tolerance.cpp
   test_faults.cpp
-  test_stability.cpp)
+  test_stability.cpp
+  test_io.cpp)
 target_link_libraries(onb_tests PRIVATE onb_study GTest::gtest_main)
 # Sanitizer builds (the asan preset; issue 6): the gtest processes run under `env` with
 # every library the Vulkan loader opens kept mapped (no_dlclose.cpp, preloaded
@@ -147,3 +148,13 @@ add_test(NAME bench_chart
 set_tests_properties(bench_quick PROPERTIES TIMEOUT 300 FIXTURES_SETUP onb_bench_json)
 set_tests_properties(bench_chart PROPERTIES TIMEOUT 120 FIXTURES_REQUIRED onb_bench_json)
 # ===== end onb bench =====
+
+# --- onb frames with .npy files, read back with numpy (issue 13).
+add_test(NAME frames_npy COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/npy_test.sh $<TARGET_FILE:onb_cli> ${ONB_SYSTEM_PYTHON3})
+# The speed-against-accuracy chart: size and not blank (issue 13).
+add_test(NAME speed_chart COMMAND ${ONB_SYSTEM_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/speed_chart_test.py ${PROJECT_SOURCE_DIR})
+# tools/gpu-results.sh --quick on lavapipe (issue 13).
+add_test(NAME gpu_results_quick COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/gpu_results_test.sh ${PROJECT_SOURCE_DIR}
+                                        $<TARGET_FILE:onb_cli> ${ONB_SYSTEM_PYTHON3})
+# onb accuracy's progress bar ends its line before the report (issue 13).
+add_test(NAME progress_tty COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/progress_test.sh $<TARGET_FILE:onb_cli>)
