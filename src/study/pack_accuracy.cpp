@@ -1,0 +1,222 @@
+#include "study/pack_accuracy.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include <glm/geometric.hpp>
+
+#include "vectors/random.hpp"
+
+namespace onb::study {
+
+namespace {
+
+using glm::dvec3;
+constexpr double degrees = 180.0 / 3.14159265358979323846;
+
+// Four uniform doubles in [0, 1) from (index, seed, stream).
+glm::dvec4 uniforms(std::uint32_t index, std::uint32_t seed, std::uint32_t stream)
+{
+    const glm::uvec4 h = pcg4d(glm::uvec4(index, seed, stream, 0x7a6e6u));
+    return glm::dvec4(h) * 0x1p-32;
+}
+
+// A unit tangent at angle phi around unit n, from a fixed basis of n.
+dvec3 tangent_at(const dvec3& n, double phi)
+{
+    const dvec3 a = std::abs(n.x) < 0.9 ? dvec3(1, 0, 0) : dvec3(0, 1, 0);
+    const dvec3 e1 = glm::normalize(glm::cross(n, a)), e2 = glm::cross(n, e1);
+    return std::cos(phi) * e1 + std::sin(phi) * e2;
+}
+
+FrameInput frame_from(const dvec3& n, std::uint32_t index, std::uint32_t seed)
+{
+    const glm::dvec4 u = uniforms(index, seed, 2);
+    const dvec3 nu = glm::normalize(n);
+    return {glm::vec3(nu), glm::vec3(tangent_at(nu, 2.0 * 3.14159265358979323846 * u.x)), u.y < 0.5 ? -1.0f : 1.0f};
+}
+
+double angle_between(const dvec3& a, const dvec3& b)
+{
+    return std::atan2(glm::length(glm::cross(a, b)), glm::dot(a, b));
+}
+
+// The input frame made orthonormal, as (t, b, n) in double.
+void ideal_frame(const FrameInput& f, dvec3 (&out)[3])
+{
+    const dvec3 n = glm::normalize(dvec3(f.n));
+    const dvec3 t = glm::normalize(dvec3(f.t) - glm::dot(dvec3(f.t), n) * n);
+    out[0] = t;
+    out[1] = (f.w < 0.0f ? -1.0 : 1.0) * glm::cross(n, t);
+    out[2] = n;
+}
+
+// The encoder that builds the reference from the exact normal (not the
+// decoded one): the mistake the format avoids. Otherwise pack_tangent_frame.
+std::uint64_t naive_pack(Method ref, TangentLayout l, const FrameInput& f)
+{
+    using namespace tangent_detail;
+    const int m = (1 << (l.normal_bits - 1)) - 1;
+    if (usable_scale(f.n) == 0.0f || usable_scale(f.t) == 0.0f) return pack_tangent_frame(ref, l, f.n, f.t, f.w);
+    const vec3f ns = f.n / usable_scale(f.n);
+    Codes c;
+    oct_encode(ns, m, c.kx, c.ky);
+    c.negative_w = f.w < 0.0f;
+    const vec3f nu = ns / std::sqrt(dot3(ns, ns));
+    const vec3f ts = f.t / usable_scale(f.t);
+    const vec3f tp = ts - nu * dot3(ts, nu);
+    const Basis<float> r = compute(ref, nu);
+    c.angle = angle_encode(dot3(tp, r.b1), dot3(tp, r.b2), l.angle_bits);
+    return assemble(c, l);
+}
+
+// True when some sign pattern of a perturbation_ulp change (relative, or
+// absolute in units of 2^-24) of the decoded normal's components moves the decoded tangent by over 1 degree.
+bool flips_when_perturbed(Method ref, TangentLayout l, std::uint64_t word, const TangentFrame& decoded,
+                          bool absolute)
+{
+    using namespace tangent_detail;
+    const Codes c = split(word, l);
+    const vec2f e = angle_decode(c.angle, l.angle_bits);
+    const float eps = float(perturbation_ulp) * 0x1p-24f;
+    for (int pattern = 0; pattern < 27; ++pattern) {
+        if (pattern == 13) continue; // no change
+        const int s[3] = {pattern % 3 - 1, pattern / 3 % 3 - 1, pattern / 9 - 1};
+        vec3f n = decoded.n;
+        for (int i = 0; i < 3; ++i) {
+            if (absolute) n[i] += float(s[i]) * eps;
+            else n[i] *= 1.0f + float(s[i]) * eps;
+        }
+        const Basis<float> r = compute(ref, n);
+        const vec3f t = r.b1 * e.x + r.b2 * e.y;
+        if (angle_between(dvec3(t), dvec3(decoded.t)) * degrees > 1.0) return true;
+    }
+    return false;
+}
+
+FrameSet make_set(std::string name, std::string description, const std::vector<dvec3>& normals, std::uint32_t seed)
+{
+    FrameSet s{std::move(name), std::move(description), {}};
+    s.frames.reserve(normals.size());
+    for (std::size_t i = 0; i < normals.size(); ++i) s.frames.push_back(frame_from(normals[i], std::uint32_t(i), seed));
+    return s;
+}
+
+} // namespace
+
+FrameInputs random_frames(std::size_t count, std::uint32_t seed)
+{
+    FrameInputs out;
+    out.reserve(count);
+    for (std::size_t i = 0; i < count; ++i) {
+        // Marsaglia 1972: uniform in the unit disc, lifted to the sphere.
+        for (std::uint32_t attempt = 0;; ++attempt) {
+            const glm::dvec4 u = uniforms(std::uint32_t(i), seed, 2 * attempt + 1);
+            const double a = 2 * u.x - 1, b = 2 * u.y - 1, s = a * a + b * b;
+            if (s >= 1.0 || s == 0.0) continue;
+            const double r = 2 * std::sqrt(1 - s);
+            out.push_back(frame_from(dvec3(a * r, b * r, 1 - 2 * s), std::uint32_t(i), seed));
+            break;
+        }
+    }
+    return out;
+}
+
+std::vector<FrameSet> stress_frame_sets(std::uint32_t seed)
+{
+    const double pi = 3.14159265358979323846;
+    std::vector<dvec3> poles, band, hm, stark;
+    for (const double z : {1.0, -1.0}) {
+        poles.push_back(dvec3(0, 0, z));
+        for (int e = 0; e <= 56; ++e) {
+            const double r = std::pow(10.0, -8.0 + e / 8.0);
+            for (int k = 0; k < 64; ++k) {
+                const double p = 2 * pi * (k + 0.5 * (e & 1)) / 64;
+                poles.push_back(dvec3(r * std::cos(p), r * std::sin(p), z * std::sqrt(1 - r * r)));
+            }
+        }
+    }
+    for (const double z : {0.0, -0.0, 1e-30, -1e-30, 1e-7, -1e-7, 1e-3, -1e-3})
+        for (int k = 0; k < 256; ++k) {
+            const double p = 2 * pi * k / 256;
+            band.push_back(dvec3(std::cos(p), std::sin(p), z));
+        }
+    // |x| = |z| exactly and nearly, over y, in all sign combinations.
+    for (int k = -128; k <= 128; ++k)
+        for (const double d : {0.0, 1e-7, -1e-7, 1e-4})
+            for (int s = 0; s < 4; ++s) {
+                const double y = k / 128.0 * 0.999, a = std::sqrt((1 - y * y) / 2);
+                hm.push_back(dvec3((s & 1 ? -a : a) * (1 + d), y, s & 2 ? -a : a));
+            }
+    // The two smallest |components| equal (Stark's selection changes).
+    for (int k = 0; k <= 256; ++k)
+        for (int axis = 0; axis < 3; ++axis)
+            for (int s = 0; s < 8; ++s) {
+                const double small = k / 256.0 * 0.577, big = std::sqrt(1 - 2 * small * small);
+                dvec3 v(small, small, small);
+                v[axis] = big;
+                for (int i = 0; i < 3; ++i)
+                    if (s >> i & 1) v[i] = -v[i];
+                stark.push_back(v);
+            }
+    std::vector<FrameSet> sets;
+    sets.push_back(make_set("poles", "within 1e-8 .. 1e-1 of +-z, and +-z", poles, seed));
+    sets.push_back(make_set("equator", "z = +-0, +-1e-30, +-1e-7, +-1e-3 (branchless's seam)", band, seed));
+    sets.push_back(make_set("seam-hughes-moller", "|x| = |z| and within 1e-7, 1e-4", hm, seed));
+    sets.push_back(make_set("seam-stark", "the two smallest |components| equal", stark, seed));
+    return sets;
+}
+
+double rotation_angle(const dvec3 (&a)[3], const dvec3 (&b)[3])
+{
+    // |R - I|_F^2 = 8 sin^2(angle / 2) for R = B A^T; accurate for small
+    // angles, unlike acos((trace R - 1) / 2).
+    double sum = 0;
+    for (int r = 0; r < 3; ++r)
+        for (int c = 0; c < 3; ++c) {
+            double v = 0;
+            for (int k = 0; k < 3; ++k) v += b[k][r] * a[k][c];
+            const double d = v - (r == c ? 1.0 : 0.0);
+            sum += d * d;
+        }
+    return 2.0 * std::asin(std::min(1.0, std::sqrt(sum / 8.0)));
+}
+
+PackStats measure_pack(Method ref, TangentLayout layout, const FrameInputs& frames)
+{
+    PackStats s;
+    double sn = 0, st = 0, sr = 0;
+    for (const FrameInput& f : frames) {
+        const std::uint64_t word = pack_tangent_frame(ref, layout, f.n, f.t, f.w);
+        const TangentFrame d = unpack_tangent_frame(ref, layout, word);
+        dvec3 ideal[3], got[3];
+        ideal_frame(f, ideal);
+        got[0] = dvec3(d.t);
+        got[1] = double(d.w) * glm::cross(dvec3(d.n), dvec3(d.t));
+        got[2] = dvec3(d.n);
+        const double en = angle_between(ideal[2], got[2]) * degrees;
+        const double et = angle_between(ideal[0], got[0]) * degrees;
+        const double er = rotation_angle(ideal, got) * degrees;
+        sn += en * en;
+        st += et * et;
+        sr += er * er;
+        s.normal_max = std::max(s.normal_max, en);
+        s.tangent_max = std::max(s.tangent_max, et);
+        s.rotation_max = std::max(s.rotation_max, er);
+        if (er > 1.0) s.over_one_degree++;
+        if ((d.w < 0.0f) != (f.w < 0.0f)) s.handedness_errors++;
+        const TangentFrame nd = unpack_tangent_frame(ref, layout, naive_pack(ref, layout, f));
+        if (angle_between(ideal[0], dvec3(nd.t)) * degrees > 1.0) s.naive_failures++;
+        if (flips_when_perturbed(ref, layout, word, d, false)) s.perturbed_flips++;
+        if (flips_when_perturbed(ref, layout, word, d, true)) s.perturbed_flips_absolute++;
+        s.frames++;
+    }
+    if (s.frames) {
+        s.normal_rms = std::sqrt(sn / double(s.frames));
+        s.tangent_rms = std::sqrt(st / double(s.frames));
+        s.rotation_rms = std::sqrt(sr / double(s.frames));
+    }
+    return s;
+}
+
+} // namespace onb::study

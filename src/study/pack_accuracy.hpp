@@ -1,0 +1,76 @@
+// pack_accuracy.hpp — how well a packed tangent frame (onb/tangent.hpp)
+// comes back: the errors of `onb pack-accuracy`, the failures of the naive
+// encoder, and the frames that flip when a decoder's normal is rounded
+// differently.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <glm/vec3.hpp>
+
+#include "onb/method.hpp"
+#include "onb/tangent.hpp"
+
+namespace onb::study {
+
+// One input frame of `onb pack`: normal, tangent, handedness.
+struct FrameInput {
+    glm::vec3 n, t;
+    float w;
+};
+using FrameInputs = std::vector<FrameInput>;
+
+struct FrameSet {
+    std::string name;
+    std::string description;
+    FrameInputs frames;
+};
+
+// Uniform normals (Marsaglia in double, rounded), a uniform tangent angle
+// around each and w = +-1 at random, from pcg4d(index, seed): the same set
+// for the same (count, seed).
+FrameInputs random_frames(std::size_t count, std::uint32_t seed);
+
+// The stress sets: poles (within 1e-8 .. 1e-1 of +-z, and +-z exactly), the
+// equator band (z = +-0, +-1e-30, +-1e-7, +-1e-3 at 256 azimuths), and each
+// reference's seam: |x| = |z| (hughes-moller), two smallest |components|
+// equal (stark), near -z (frisvad, continuous), with random tangents.
+std::vector<FrameSet> stress_frame_sets(std::uint32_t seed);
+
+// The round trip's errors over a set, in degrees, computed in double against
+// the input frame made orthonormal (n normalised, t by Gram-Schmidt).
+struct PackStats {
+    std::size_t frames = 0;
+    double normal_rms = 0, normal_max = 0;     // angle between n and its decoding
+    double tangent_rms = 0, tangent_max = 0;   // angle between t and its decoding
+    double rotation_rms = 0, rotation_max = 0; // rotation taking (t, b, n) to the decoded frame
+    std::size_t over_one_degree = 0;           // frames rotated by more than 1 degree
+    std::size_t handedness_errors = 0;         // decoded w of the wrong sign
+    // Frames whose tangent comes back more than 1 degree off when the encoder
+    // builds the reference from the exact normal instead of the decoded one.
+    std::size_t naive_failures = 0;
+    // Frames whose decoded tangent moves by more than 1 degree when the
+    // decoded normal's components are each moved by up to perturbation_ulp
+    // (every sign pattern): what a conforming driver's sqrt and division may
+    // do, whether it contracts multiply-adds or not.
+    std::size_t perturbed_flips = 0;
+    // The same with each component moved by up to perturbation_ulp * 2^-24
+    // (absolute): what a decoder of its own that forms z = 1 - |x| - |y| in
+    // float (Cigolle et al.'s listing) may do, so z = 0 may come out +-tiny.
+    std::size_t perturbed_flips_absolute = 0;
+};
+
+// The relative perturbation of the decoded normal's components: Vulkan's
+// bounds for sqrt (inherited from 1 / inversesqrt: 2 ULP and 2.5 ULP) and for
+// the division by it (2.5 ULP) add to 7 ULP; 8 is used.
+inline constexpr double perturbation_ulp = 8.0;
+
+PackStats measure_pack(Method reference, TangentLayout layout, const FrameInputs& frames);
+
+// The rotation angle (radians) between two frames given as (t, b, n).
+double rotation_angle(const glm::dvec3 (&a)[3], const glm::dvec3 (&b)[3]);
+
+} // namespace onb::study
