@@ -53,7 +53,7 @@ if(ONB_INSTALL)
   install(TARGETS onb EXPORT onbTargets)
   install(DIRECTORY src/onb/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/onb FILES_MATCHING PATTERN "*.hpp")
   # Only the public include: onb_method.glsl belongs to our kernels.
-  install(FILES shaders/onb.glsl DESTINATION ${ONB_INSTALL_GLSLDIR})
+  install(FILES shaders/onb.glsl shaders/onb_tangent.glsl DESTINATION ${ONB_INSTALL_GLSLDIR})
   install(FILES LICENSE README.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
 
   install(EXPORT onbTargets NAMESPACE onb:: DESTINATION ${ONB_INSTALL_CMAKEDIR})
@@ -118,7 +118,7 @@ target_link_libraries(onb_vectors PUBLIC onb::onb onb_flags)
 add_library(onb_io STATIC src/io/text.cpp)
 target_link_libraries(onb_io PUBLIC onb_vectors)
 
-add_library(onb_gpu STATIC src/gpu/device.cpp src/gpu/runner.cpp ${gen}/gpu/spirv.cpp)
+add_library(onb_gpu STATIC src/gpu/device.cpp src/gpu/runner.cpp src/gpu/tangent_runner.cpp ${gen}/gpu/spirv.cpp)
 target_include_directories(onb_gpu PUBLIC ${gen})
 target_link_libraries(onb_gpu PUBLIC onb_vectors PRIVATE ${CMAKE_DL_LIBS})
 # The kernels are built in their own target first, so no generator runs
@@ -142,7 +142,9 @@ add_library(onb_study STATIC
   src/study/bench.cpp
   src/study/bench_stream.cpp
   src/study/bench_alu.cpp
-  src/study/bench_cpu.cpp)
+  src/study/bench_cpu.cpp
+  src/study/pack_accuracy.cpp
+  src/study/pack_peers.cpp)
 target_link_libraries(onb_study PUBLIC onb_gpu onb_io PRIVATE nlohmann_json::nlohmann_json)
 # tools/cpubench's build folder, which the bench's CPU section runs.
 set(ONB_CPUBENCH_DIR ${CMAKE_CURRENT_BINARY_DIR}/cpubench)

@@ -88,6 +88,13 @@ float onb_tangent_dot(vec3 a, vec3 b)
     return a.x * b.x + a.y * b.y + a.z * b.z;
 }
 
+// |a x b|^2, written out.
+float onb_tangent_cross_norm2(vec3 a, vec3 b)
+{
+    float x = a.y * b.z - a.z * b.y, y = a.z * b.x - a.x * b.z, z = a.x * b.y - a.y * b.x;
+    return x * x + y * y + z * z;
+}
+
 // max |component|, or 0 when v has a NaN or Inf or is below 2^-126 (zero).
 float onb_tangent_scale(vec3 v)
 {
@@ -118,7 +125,7 @@ vec3 onb_oct_decode(int kx, int ky, int m)
 }
 
 // The octahedral code of n (largest |component| 1): Cigolle et al.'s map,
-// then the best of the 4 surrounding lattice points by dot(decoded, n).
+// then the nearest of the 4 surrounding lattice points.
 // Cost: 4 decodes (encoding is an import-time job). Precision: 0.16 deg
 // largest error at m = 511, 0.08 deg RMS.
 ivec2 onb_oct_encode(vec3 n, int m)
@@ -131,13 +138,15 @@ ivec2 onb_oct_encode(vec3 n, int m)
     float fm = float(m);
     int lx = min(max(int(floor(p.x * fm)), -m), m - 1);
     int ly = min(max(int(floor(p.y * fm)), -m), m - 1);
-    float best = -4.0;
+    // Nearest by |decoded x n|^2, which keeps its digits where 1 - dot would
+    // not (the 64-bit lattice's cells are 1e-6 rad).
+    float best = 0.0;
     ivec2 k = ivec2(lx, ly);
     for (int i = 0; i < 4; ++i) {
         ivec2 c = ivec2(lx + (i & 1), ly + (i >> 1));
-        float d = onb_tangent_dot(onb_oct_decode(c.x, c.y, m), n);
-        if (d > best) {
-            best = d;
+        float e = onb_tangent_cross_norm2(onb_oct_decode(c.x, c.y, m), n);
+        if (i == 0 || e < best) {
+            best = e;
             k = c;
         }
     }
@@ -192,7 +201,7 @@ uint onb_angle_encode(float u, float v, int bits)
     uint c0 = ((quadrant << uint(bits - 2)) + uint(lo)) & mask;
     uint c1 = (c0 + 1u) & mask;
     vec2 d0 = onb_angle_decode(c0, bits), d1 = onb_angle_decode(c1, bits);
-    return d1.x * u + d1.y * v > d0.x * u + d0.y * v ? c1 : c0;
+    return abs(d1.x * v - d1.y * u) < abs(d0.x * v - d0.y * u) ? c1 : c0;
 }
 
 // The codes of (n, t, w) in a layout of `nbits` per octahedral axis and

@@ -8,7 +8,8 @@ add_executable(onb_tests
   test_accuracy.cpp
   test_tolerance.cpp
   test_faults.cpp
-  test_stability.cpp)
+  test_stability.cpp
+  test_tangent.cpp)
 target_link_libraries(onb_tests PRIVATE onb_study GTest::gtest_main)
 # Sanitizer builds (the asan preset; issue 6): the gtest processes run under `env` with
 # every library the Vulkan loader opens kept mapped (no_dlclose.cpp, preloaded

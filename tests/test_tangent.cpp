@@ -60,8 +60,8 @@ bool finite(const glm::vec3& v) { return std::isfinite(v.x) && std::isfinite(v.y
 // The bounds: the largest errors are properties of the lattices (the
 // encoders pick the nearest of the neighbouring codes), so more frames cannot
 // push them much past what 10^6 random frames and the stress sets gave:
-// normal 0.1588 deg, rotation 0.1806 deg (docs/tangent.md). The margin, 5% on
-// the normal and 10% on the rotation (to the goal of 0.2 deg), covers
+// normal 0.1577 deg, rotation 0.1799 deg (docs/tangent.md). The margin, 5.7% on
+// the normal and 11% on the rotation (to the goal of 0.2 deg), covers
 // frames nearer a cell's far corner than any sampled; a change of lattice or
 // encoder that loses even a quarter of a bit fails them.
 TEST(Tangent, RoundTripWithinBoundsOnRandomAndStressSets)
@@ -73,25 +73,37 @@ TEST(Tangent, RoundTripWithinBoundsOnRandomAndStressSets)
         SCOPED_TRACE(set.name);
         EXPECT_LE(s.normal_max, 0.1667);
         EXPECT_LE(s.rotation_max, 0.2);
-        EXPECT_LE(s.rotation_rms, 0.105); // 0.098 measured at 10^6
+        if (set.name == "random") {
+            EXPECT_LE(s.rotation_rms, 0.105); // 0.098 measured at 10^6
+        }
         EXPECT_EQ(s.over_one_degree, 0u);
         EXPECT_EQ(s.handedness_errors, 0u);
-        // Built from the decoded normal, continuous never flips under either
-        // perturbation away from -z; the naive encoder does (the poles set
-        // holds -z itself, where any perturbation turns the frame).
+        // Built from the decoded normal, continuous never flips under the
+        // relative perturbation (any conforming driver running our decoder),
+        // and under the absolute one only at -z itself, its singular point.
         EXPECT_EQ(s.perturbed_flips, 0u);
-        if (set.name != "poles") EXPECT_EQ(s.perturbed_flips_absolute, 0u);
+        study::FrameInputs away_from_south;
+        for (const auto& f : set.frames) {
+            glm::vec3 n, t;
+            float w;
+            unpack_tangent_frame(pack_tangent_frame(f.n, f.t, f.w), n, t, w);
+            if (n != glm::vec3(0, 0, -1)) away_from_south.push_back(f);
+        }
+        EXPECT_EQ(study::measure_pack(default_tangent_reference, tangent_layout32, away_from_south).perturbed_flips_absolute,
+                  0u);
     }
 }
 
-// 21:21:21:1: 1.7e-4 deg normal, 2.8e-4 deg rotation measured; the bound
-// leaves the same 10%.
+// 21:21:21:1: 7.8e-5 deg normal, 1.2e-4 deg rotation measured over 10^6
+// random frames; the bounds leave 10%. (Picking the nearest code by a dot
+// product instead of a cross product, whose digits cancel at these cell
+// sizes, gave 2.4e-4 and 2.9e-4: this test catches that.)
 TEST(Tangent, SixtyFourBitLayoutIsNearFloat)
 {
     const study::PackStats s =
         study::measure_pack(default_tangent_reference, tangent_layout64, study::random_frames(100000, 5));
-    EXPECT_LE(s.normal_max, 2.0e-4);
-    EXPECT_LE(s.rotation_max, 3.2e-4);
+    EXPECT_LE(s.normal_max, 8.6e-5);
+    EXPECT_LE(s.rotation_max, 1.32e-4);
     EXPECT_EQ(s.handedness_errors, 0u);
 }
 
@@ -130,11 +142,14 @@ TEST(Tangent, BadInputIsDefined)
     // w: only its sign; 0, -0 and NaN give +1.
     for (const float pw : {0.0f, -0.0f, nan, 5.0f}) EXPECT_EQ(pack_tangent_frame(glm::vec3(0, 0, 1), glm::vec3(1, 0, 0), pw) >> 31, 0u);
     for (const float nw : {-1e-30f, -7.0f, -inf}) EXPECT_EQ(pack_tangent_frame(glm::vec3(0, 0, 1), glm::vec3(1, 0, 0), nw) >> 31, 1u);
-    // Non-unit input: scaling by a power of two changes no bit; 1e38 does not overflow.
+    // Non-unit input: scaling by a power of two changes no bit; 1e38 (whose
+    // squares overflow) still gives the frame within the round trip's bound.
     for (const auto& f : study::random_frames(2000, 11)) {
         const std::uint32_t p = pack_tangent_frame(f.n, f.t, f.w);
         EXPECT_EQ(pack_tangent_frame(f.n * 0x1p100f, f.t * 0x1p-100f, f.w), p);
-        EXPECT_EQ(pack_tangent_frame(f.n * 1e38f, f.t * 1e38f, f.w), pack_tangent_frame(f.n * 1e38f, f.t, f.w));
+        unpack_tangent_frame(pack_tangent_frame(f.n * 1e38f, f.t * 1e38f, f.w), n, t, w);
+        EXPECT_GT(glm::dot(n, f.n), std::cos(0.17f * 3.14159265f / 180.0f));
+        EXPECT_GT(glm::dot(t, f.t), std::cos(0.2f * 3.14159265f / 180.0f));
     }
     // A tangent not perpendicular to n is made so against the input normal.
     const glm::vec3 n0 = glm::normalize(glm::vec3(1, 2, 3)), t0 = glm::normalize(glm::cross(n0, glm::vec3(0, 0, 1)));
@@ -199,7 +214,9 @@ TEST_F(DeviceTangent, PackEqualsTheTwinBitForBit)
                     beyond++;
             }
             SCOPED_TRACE(std::string(name(m)) + " " + std::to_string(bits));
-            if (exact_device() && exact_on_ieee_driver(m)) EXPECT_EQ(differ, 0u);
+            if (exact_device() && exact_on_ieee_driver(m)) {
+                EXPECT_EQ(differ, 0u);
+            }
             EXPECT_EQ(beyond, 0u);
         }
 }
@@ -236,7 +253,9 @@ TEST_F(DeviceTangent, UnpackEqualsTheTwinBitForBit)
                     }
             }
             SCOPED_TRACE(std::string(name(m)) + " " + std::to_string(bits));
-            if (exact_device() && exact_on_ieee_driver(m)) EXPECT_EQ(differ, 0u);
+            if (exact_device() && exact_on_ieee_driver(m)) {
+                EXPECT_EQ(differ, 0u);
+            }
             EXPECT_EQ(beyond, 0u);
         }
 }

@@ -73,8 +73,15 @@ inline vec3f oct_decode(int kx, int ky, int m)
 
 inline float dot3(const vec3f& a, const vec3f& b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
 
+// |a x b|^2, written out.
+inline float cross_norm2(const vec3f& a, const vec3f& b)
+{
+    const float x = a.y * b.z - a.z * b.y, y = a.z * b.x - a.x * b.z, z = a.x * b.y - a.y * b.x;
+    return x * x + y * y + z * z;
+}
+
 // Cigolle et al. 2014's octahedral map of n (max |component| = 1), then the
-// best of the four surrounding lattice points ("precise" encoding).
+// nearest of the four surrounding lattice points ("precise" encoding).
 inline void oct_encode(const vec3f& n, int m, int& kx, int& ky)
 {
     const float l1 = std::abs(n.x) + std::abs(n.y) + std::abs(n.z);
@@ -85,14 +92,14 @@ inline void oct_encode(const vec3f& n, int m, int& kx, int& ky)
     const float fm = float(m);
     const int lx = std::min(std::max(int(std::floor(p.x * fm)), -m), m - 1);
     const int ly = std::min(std::max(int(std::floor(p.y * fm)), -m), m - 1);
-    float best = -4.0f;
-    kx = lx;
-    ky = ly;
+    // Nearest by |decoded x n|^2, which keeps its digits where 1 - dot would
+    // not (the 64-bit lattice's cells are 1e-6 rad).
+    float best = 0.0f;
     for (int i = 0; i < 4; ++i) {
         const int cx = lx + (i & 1), cy = ly + (i >> 1);
-        const float d = dot3(oct_decode(cx, cy, m), n);
-        if (d > best) {
-            best = d;
+        const float e = cross_norm2(oct_decode(cx, cy, m), n);
+        if (i == 0 || e < best) {
+            best = e;
             kx = cx;
             ky = cy;
         }
@@ -145,7 +152,8 @@ inline std::uint32_t angle_encode(float u, float v, int bits)
     const std::uint32_t c0 = ((quadrant << (bits - 2)) + std::uint32_t(lo)) & mask;
     const std::uint32_t c1 = (c0 + 1u) & mask;
     const vec2f d0 = angle_decode(c0, bits), d1 = angle_decode(c1, bits);
-    return d1.x * u + d1.y * v > d0.x * u + d0.y * v ? c1 : c0;
+    // Nearer by |d x (u, v)| (sine, not cosine: see oct_encode).
+    return std::abs(d1.x * v - d1.y * u) < std::abs(d0.x * v - d0.y * u) ? c1 : c0;
 }
 
 // Codes in the word: [0, nb) x, [nb, 2nb) y, then the angle, then the

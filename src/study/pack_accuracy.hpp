@@ -17,10 +17,7 @@
 namespace onb::study {
 
 // One input frame of `onb pack`: normal, tangent, handedness.
-struct FrameInput {
-    glm::vec3 n, t;
-    float w;
-};
+using FrameInput = TangentFrame;
 using FrameInputs = std::vector<FrameInput>;
 
 struct FrameSet {
