@@ -119,7 +119,8 @@ set_tests_properties(consumer_package PROPERTIES FIXTURES_REQUIRED onb_installed
 
 # --- onb.glsl in the other stages: compiled (and validated) by the build.
 set(onb_stage_sources ${CMAKE_CURRENT_SOURCE_DIR}/stages/onb_shading.vert
-    ${CMAKE_CURRENT_SOURCE_DIR}/stages/onb_shading.frag ${CMAKE_CURRENT_SOURCE_DIR}/stages/onb_shading.rchit)
+    ${CMAKE_CURRENT_SOURCE_DIR}/stages/onb_shading.frag ${CMAKE_CURRENT_SOURCE_DIR}/stages/onb_shading.rchit
+    ${CMAKE_CURRENT_SOURCE_DIR}/stages/onb_tangent.vert)
 add_custom_target(onb_stage_shaders ALL)
 onb_add_shaders(onb_stage_shaders SOURCES ${onb_stage_sources}
                 OUTPUT_DIR ${CMAKE_CURRENT_BINARY_DIR}/spirv TARGET_ENV ${ONB_SPIRV_ENV})

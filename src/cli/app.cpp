@@ -67,6 +67,9 @@ App build_app()
         register_seams(app),
         register_bad_inputs(app),
         register_bench(app),
+        register_pack(app),
+        register_unpack(app),
+        register_pack_accuracy(app),
     };
     return a;
 }

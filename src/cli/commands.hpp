@@ -44,5 +44,9 @@ Action register_seams(CLI::App& app);
 Action register_bad_inputs(CLI::App& app);
 Action register_accuracy(CLI::App& app);
 Action register_bench(CLI::App& app);
+// cmd_pack.cpp
+Action register_pack(CLI::App& app);
+Action register_unpack(CLI::App& app);
+Action register_pack_accuracy(CLI::App& app);
 
 } // namespace onb::cli

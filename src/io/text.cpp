@@ -44,27 +44,56 @@ float parse_float(const char* first, const char* last, const Where& where)
     return f;
 }
 
-// `where` makes the "FILE:LINE" string only when there is an error to report:
-// the reader calls this for every line of files of any size.
+// A packed word, 0x-prefixed hex or decimal, that fits in `bits` bits.
 template <class Where>
-bool parse_line(const std::string& line, const Where& where, glm::vec3& out)
+std::uint64_t parse_word(const char* first, const char* last, const Where& where, int bits)
+{
+    const bool hex = last - first > 2 && first[0] == '0' && (first[1] == 'x' || first[1] == 'X');
+    std::uint64_t v = 0;
+    auto [end, ec] = std::from_chars(first + (hex ? 2 : 0), last, v, hex ? 16 : 10);
+    if (ec == std::errc() && end == last && (bits >= 64 || v >> bits == 0)) return v;
+    if (ec == std::errc::invalid_argument || end != last)
+        throw InputError(where() + ": " + quoted(first, last) + " is not a word (0x... or decimal)");
+    throw InputError(where() + ": word " + quoted(first, last) + " does not fit in " + std::to_string(bits) + " bits");
+}
+
+const char* count_name(int n)
+{
+    static const char* const names[] = {"zero", "one", "two", "three", "four", "five", "six", "seven"};
+    return n >= 0 && n < 8 ? names[n] : "many";
+}
+
+// The tokens of one line into `out`, `want` of them, each through `parse`
+// (start, end) -> T. `where` makes the "FILE:LINE" string only when there is
+// an error to report: the reader calls this for every line of files of any
+// size.
+template <class T, class Where, class Parse>
+bool parse_line(const std::string& line, const Where& where, T* out, int want, const Parse& parse)
 {
     const char* p = line.data();
     const char* end = p + line.size();
     if (const auto hash = line.find('#'); hash != std::string::npos) end = p + hash;
     auto is_space = [](char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\v' || c == '\f'; };
+    const std::string unit = want == 1 ? " word" : " numbers";
     int count = 0;
     while (true) {
         while (p != end && is_space(*p)) ++p;
         if (p == end) break;
         const char* start = p;
         while (p != end && !is_space(*p)) ++p;
-        if (count == 3) throw InputError(where() + ": more than three numbers");
-        out[count++] = parse_float(start, p, where);
+        if (count == want) throw InputError(where() + ": more than " + count_name(want) + unit);
+        out[count++] = parse(start, p);
     }
     if (count == 0) return false;
-    if (count != 3) throw InputError(where() + ": expected three numbers, found " + std::to_string(count));
+    if (count != want)
+        throw InputError(where() + ": expected " + count_name(want) + unit + ", found " + std::to_string(count));
     return true;
+}
+
+template <class Where>
+bool parse_line(const std::string& line, const Where& where, glm::vec3& out)
+{
+    return parse_line(line, where, &out.x, 3, [&](const char* a, const char* b) { return parse_float(a, b, where); });
 }
 } // namespace
 
@@ -139,20 +168,50 @@ bool VectorReader::read_line()
     return true;
 }
 
-bool VectorReader::next(Normals& out, std::size_t max_count)
+template <class T, class ParseOne>
+bool VectorReader::next_rows(std::vector<T>& out, std::size_t max_count, const char* noun, const ParseOne& parse_one)
 {
     out.clear();
     while (out.size() < max_count && read_line()) {
         if (line_buf_.find('\0') != std::string::npos) throw InputError(where() + ": binary data, not text");
-        glm::vec3 v;
-        if (parse_line(line_buf_, [this] { return where(); }, v)) out.push_back(v);
+        T v;
+        if (parse_one(line_buf_, v)) out.push_back(v);
     }
     vectors_ += out.size();
     if (out.empty() && vectors_ == 0 && max_count > 0) {
-        if (line_ == 0) throw InputError(path_ + ": empty file, no vectors");
-        throw InputError(where() + ": no vectors, only comments and blank lines");
+        if (line_ == 0) throw InputError(path_ + ": empty file, no " + noun);
+        throw InputError(where() + ": no " + noun + ", only comments and blank lines");
     }
     return !out.empty();
+}
+
+bool VectorReader::next(Normals& out, std::size_t max_count)
+{
+    const auto at = [this] { return where(); };
+    return next_rows(out, max_count, "vectors",
+                     [&](const std::string& line, glm::vec3& v) { return parse_line(line, at, v); });
+}
+
+bool VectorReader::next_frames(std::vector<TangentFrame>& out, std::size_t max_count)
+{
+    static_assert(sizeof(TangentFrame) == 7 * sizeof(float));
+    const auto at = [this] { return where(); };
+    const auto number = [&](const char* a, const char* b) { return parse_float(a, b, at); };
+    return next_rows(out, max_count, "frames", [&](const std::string& line, TangentFrame& f) {
+        float v[7];
+        if (!parse_line(line, at, v, 7, number)) return false;
+        f = {{v[0], v[1], v[2]}, {v[3], v[4], v[5]}, v[6]};
+        return true;
+    });
+}
+
+bool VectorReader::next_words(std::vector<std::uint64_t>& out, std::size_t max_count, int bits)
+{
+    const auto at = [this] { return where(); };
+    const auto word = [&](const char* a, const char* b) { return parse_word(a, b, at, bits); };
+    return next_rows(out, max_count, "words", [&](const std::string& line, std::uint64_t& w) {
+        return parse_line(line, at, &w, 1, word);
+    });
 }
 
 Normals read_vectors(const std::string& path)

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <cstdio>
 #include <stdexcept>
 #include <string>
@@ -10,6 +11,7 @@
 
 #include <glm/vec3.hpp>
 
+#include "onb/tangent.hpp"
 #include "vectors/sets.hpp"
 
 namespace onb {
@@ -43,10 +45,17 @@ public:
     // Appends up to `max_count` vectors to `out` (after clearing it); false at
     // the end of the file.
     bool next(Normals& out, std::size_t max_count);
+    // The same for `onb pack`'s input, seven numbers a line (nx ny nz tx ty
+    // tz w), and for `onb unpack`'s, one word a line (0x-prefixed hex or
+    // decimal) that fits in `bits` bits.
+    bool next_frames(std::vector<TangentFrame>& out, std::size_t max_count);
+    bool next_words(std::vector<std::uint64_t>& out, std::size_t max_count, int bits);
     std::size_t lines_read() const { return line_; }
     std::size_t vectors_read() const { return vectors_; }
 
 private:
+    template <class T, class ParseOne>
+    bool next_rows(std::vector<T>& out, std::size_t max_count, const char* noun, const ParseOne& parse_one);
     // The next line (without its '\n') into line_buf_; false at the end.
     bool read_line();
     std::string where() const;
