@@ -22,7 +22,9 @@
 // The 64-bit layout (a uvec2, low word in x) is 21:21:21:1 in the same order.
 // The split was chosen by measurement (docs/tangent.md): over 10^6 random
 // frames 10:10:11:1 gives the smallest largest rotation error, 0.18 deg
-// (normal 0.16 deg); 11:11:9:1 gives 0.38 deg, vierkant's 12:12:7:1 1.48 deg.
+// (normal 0.16 deg); 11:11:9:1 gives 0.38 deg, 9:9:13:1 0.32 deg and
+// vierkant's 12:12:7:1 1.48 deg. The octagon beats the 4-edge diamond by 4%
+// here (0.188 deg with the diamond) and by 17% at 11:11:9:1.
 //
 // No trigonometry: encode and decode use +, -, *, /, sqrt, floor, ldexp and
 // integer operations only, so a driver with correctly rounded division and
@@ -30,8 +32,9 @@
 // elsewhere the result differs by a few ULP, and the octahedral fold is done
 // on integers, so signs, zeros and ties of the decoded normal are the same on
 // every driver. Both encoders choose among the neighbouring codes the one
-// that decodes nearest ("precise" encoding): 1.3x (normal) and 1.4x (angle)
-// smaller largest error than rounding.
+// that decodes nearest ("precise" encoding): 1.5x smaller largest normal
+// error and 1.4x smaller largest rotation than rounding (0.157 against 0.235
+// deg, 0.180 against 0.257 deg).
 //
 // The reference basis is built from the decoded normal, by encoder and
 // decoder alike. It is ONB_TANGENT_REFERENCE, an ONB_METHOD_* id (a constant
@@ -127,7 +130,7 @@ vec3 onb_oct_decode(int kx, int ky, int m)
 // The octahedral code of n (largest |component| 1): Cigolle et al.'s map,
 // then the nearest of the 4 surrounding lattice points.
 // Cost: 4 decodes (encoding is an import-time job). Precision: 0.16 deg
-// largest error at m = 511, 0.08 deg RMS.
+// largest error at m = 511, 0.084 deg RMS.
 ivec2 onb_oct_encode(vec3 n, int m)
 {
     float l1 = abs(n.x) + abs(n.y) + abs(n.z);
@@ -245,8 +248,9 @@ void onb_tangent_decode(ivec2 k, uint angle, bool negative_w, int nbits, int abi
 // Packs a tangent frame into 32 bits (layout above). n: the normal, t: the
 // tangent (need not be unit or perpendicular), w: the handedness, b = w
 // cross(n, t). Cost: see onb_tangent_encode; meant for compute or import.
-// Precision (10^6 random frames, unpacked): normal 0.084 deg RMS, 0.16 deg
-// largest; tangent 0.078 / 0.18 deg; whole frame's rotation 0.098 / 0.18 deg.
+// Precision (10^6 random frames, `onb pack-accuracy`): normal 0.084 deg RMS,
+// 0.158 deg largest; tangent 0.078 / 0.177 deg; whole frame's rotation
+// 0.098 / 0.179 deg (the information bound for 31 bits is 0.12 deg).
 // Fails: never; bad input as in the header.
 uint onb_pack_tangent_frame(vec3 n, vec3 t, float w)
 {
@@ -301,8 +305,9 @@ uvec2 onb_tangent_put64(uvec2 p, uint value, int offset)
 }
 
 // The 64-bit layout, 21:21:21:1, as uvec2(low word, high word); the C++
-// twin's std::uint64_t. Precision (10^6 random frames): normal 2e-4 deg,
-// whole frame 3e-4 deg largest. Otherwise as onb_pack_tangent_frame.
+// twin's std::uint64_t. Precision (10^6 random frames): normal 4.1e-5 deg
+// RMS, 7.8e-5 largest; whole frame 6.5e-5 / 1.2e-4 deg. Otherwise as
+// onb_pack_tangent_frame.
 uvec2 onb_pack_tangent_frame64(vec3 n, vec3 t, float w)
 {
     ivec2 k;

@@ -63,6 +63,8 @@ set_target_properties(onb_vulkan_stub PROPERTIES OUTPUT_NAME vulkan LIBRARY_OUTP
 # The command line as a user runs it.
 add_test(NAME cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_FILE:onb_cli>
                   ${CMAKE_CURRENT_SOURCE_DIR}/data $<TARGET_FILE_DIR:onb_vulkan_stub>)
+# onb pack / unpack / pack-accuracy as a user runs them (issue 11).
+add_test(NAME pack_cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/pack_cli_test.sh $<TARGET_FILE:onb_cli>)
 # Every module the build made passes spirv-val (the build runs it too; this
 # makes it visible as a test).
 add_test(NAME spirv_val COMMAND ${CMAKE_COMMAND} -DSPIRV_VAL=${SPIRV_VAL} -DDIR=${ONB_SPIRV_DIR}

@@ -260,6 +260,34 @@ TEST_F(DeviceTangent, UnpackEqualsTheTwinBitForBit)
         }
 }
 
+// The device's own round trip (pack, then unpack, both on the device) of
+// every stress set and 10^5 random frames, within the CPU bounds above.
+TEST_F(DeviceTangent, RoundTripOfStressSetsWithinBounds)
+{
+    TangentRunner runner(test::device());
+    std::vector<study::FrameSet> sets = study::stress_frame_sets(9);
+    sets.push_back({"random", "", study::random_frames(100000, 9)});
+    for (const auto& set : sets) {
+        const auto back = runner.unpack(default_tangent_reference, 32,
+                                        runner.pack(default_tangent_reference, 32, set.frames));
+        double normal_max = 0, rotation_max = 0;
+        for (std::size_t i = 0; i < set.frames.size(); ++i) {
+            const TangentFrame& f = set.frames[i];
+            const glm::dvec3 n = glm::normalize(glm::dvec3(f.n));
+            const glm::dvec3 t = glm::normalize(glm::dvec3(f.t) - glm::dot(glm::dvec3(f.t), n) * n);
+            const glm::dvec3 ideal[3] = {t, (f.w < 0 ? -1.0 : 1.0) * glm::cross(n, t), n};
+            const glm::dvec3 got[3] = {glm::dvec3(back[i].t),
+                                       double(back[i].w) * glm::cross(glm::dvec3(back[i].n), glm::dvec3(back[i].t)),
+                                       glm::dvec3(back[i].n)};
+            normal_max = std::max(normal_max, std::acos(std::min(1.0, glm::dot(n, got[2]))) * 180 / 3.14159265358979);
+            rotation_max = std::max(rotation_max, study::rotation_angle(ideal, got) * 180 / 3.14159265358979);
+        }
+        SCOPED_TRACE(set.name);
+        EXPECT_LE(normal_max, 0.1667); // acos loses digits near 0, not near this bound
+        EXPECT_LE(rotation_max, 0.2);
+    }
+}
+
 // CI's slice of the exhaustive decode: every 4099th word (odd, so the slice
 // covers every field's values), the same figure as the twin over those words.
 TEST_F(DeviceTangent, StridedDecodeOfAllWordsIsFiniteAndOrthonormal)

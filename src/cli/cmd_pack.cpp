@@ -133,15 +133,15 @@ nlohmann::json to_json(const study::PackStats& s)
 
 void print_header(std::ostream& out)
 {
-    out << "layout      reference      set                   frames  normal rms/max deg  tangent rms/max deg  "
-           "rotation rms/max deg  >1deg  hand  naive  flips  flips-abs\n";
+    out << "layout      reference      set                   frames  normal rms / max deg   tangent rms / max deg  "
+           "rotation rms / max deg  >1deg  hand  naive  flips  flips-abs\n";
 }
 
 void print_row(std::ostream& out, int bits, Method m, const std::string& set, const study::PackStats& s)
 {
     char line[320];
     std::snprintf(line, sizeof line,
-                  "%-11s %-14s %-19s %8zu  %8.4f %8.4f   %8.4f %8.4f    %8.4f %8.4f    %5zu %5zu %6zu %6zu %9zu\n",
+                  "%-11s %-14s %-19s %8zu  %9.3e %9.3e    %9.3e %9.3e    %9.3e %9.3e    %5zu %5zu %6zu %6zu %9zu\n",
                   layout_name(bits).c_str(), std::string(name(m)).c_str(), set.c_str(), s.frames, s.normal_rms,
                   s.normal_max, s.tangent_rms, s.tangent_max, s.rotation_rms, s.rotation_max, s.over_one_degree,
                   s.handedness_errors, s.naive_failures, s.perturbed_flips, s.perturbed_flips_absolute);
@@ -152,10 +152,11 @@ nlohmann::json run_peers(std::size_t samples, std::uint32_t seed)
 {
     const auto peers = study::measure_peers(study::random_frames(samples, seed));
     std::printf("\npeers at their own bits per vertex, %zu random frames (degrees)\n", samples);
-    std::printf("%-22s %4s  %9s %9s  %9s %9s  %s\n", "scheme", "bits", "normal", "max", "rotation", "max", "hand");
+    std::printf("%-22s %4s  %10s %10s  %10s %10s  %s\n", "scheme", "bits", "normal rms", "max", "frame rms", "max",
+                "hand");
     nlohmann::json rows = nlohmann::json::array();
     for (const auto& p : peers) {
-        std::printf("%-22s %4d  %9.4f %9.4f  %9.4f %9.4f  %zu\n", p.name.c_str(), p.bits, p.normal_rms, p.normal_max,
+        std::printf("%-22s %4d  %10.3e %10.3e  %10.3e %10.3e  %zu\n", p.name.c_str(), p.bits, p.normal_rms, p.normal_max,
                     p.rotation_rms, p.rotation_max, p.handedness_errors);
         rows.push_back({{"name", p.name}, {"bits", p.bits}, {"source", p.source}, {"frames", p.frames},
                         {"normal_rms_deg", p.normal_rms}, {"normal_max_deg", p.normal_max},
@@ -175,7 +176,8 @@ bool run_exhaustive(const std::string& selector, const std::vector<Method>& refs
     TangentRunner runner(*device, 256);
     const std::uint64_t count = ((std::uint64_t(1) << 32) + stride - 1) / stride;
     bool ok = true;
-    std::printf("\ndecode of %" PRIu64 " words (every %u-th) on %s\n", count, stride, device->info().name.c_str());
+    const std::string which = stride == 1 ? "every word" : "every " + std::to_string(stride) + "th word";
+    std::printf("\ndecode of %" PRIu64 " words (%s) on %s\n", count, which.c_str(), device->info().name.c_str());
     for (const Method m : refs) {
         const UnpackAllResult r = runner.unpack_all(m, 0, stride, count);
         const bool pass = r.nonfinite == 0 && r.bad_handedness == 0 && r.largest_deviation <= 1e-5f;

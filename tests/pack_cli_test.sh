@@ -1,0 +1,93 @@
+#!/usr/bin/env bash
+# `onb pack` and `onb unpack` as a user runs them: a round trip through both
+# layouts (exact for axis frames, within the measured bound otherwise), the
+# output formats, every kind of malformed input (exit 2, one line on stderr
+# naming file and line, no output file), and a strided exhaustive decode.
+# Usage: pack_cli_test.sh <path to onb>
+set -u
+onb=$1
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+cd "$work" || exit 1
+passed=0
+failed=0
+ok() { passed=$((passed + 1)); }
+bad() { failed=$((failed + 1)); echo "FAIL: $*"; }
+
+expect_error() { # <name> <exit> <stderr pattern> -- <args...>
+    local name=$1 code=$2 pattern=$3
+    shift 4
+    rm -f out.txt
+    "$onb" "$@" >stdout.txt 2>stderr.txt
+    local rc=$?
+    if [ "$rc" -ne "$code" ]; then bad "$name: exit $rc, expected $code ($(head -c 300 stderr.txt))"; return; fi
+    if ! grep -q -- "$pattern" stderr.txt; then bad "$name: stderr '$(head -c 300 stderr.txt)' lacks '$pattern'"; return; fi
+    if [ "$(wc -l <stderr.txt)" -ne 1 ]; then bad "$name: more than one line on stderr"; return; fi
+    if [ -e out.txt ] || ls ./*.onb-partial >/dev/null 2>&1; then bad "$name: left an output file"; return; fi
+    ok
+}
+
+cat >frames.txt <<'IN'
+# nx ny nz tx ty tz w
+0 0 1 1 0 0 1
+0 0 -1 0 1 0 -1
+1 0 0 0 0 1 1
+0.6 0 0.8 0 1 0 -1
+1 2 3 3 2 1 -1
+0 0 0 0 0 0 0
+nan 1 1 inf 0 0 1
+IN
+for layout in 32 64; do
+    digits=$([ $layout = 32 ] && echo 8 || echo 16)
+    if "$onb" pack --layout $layout --input frames.txt --output words.txt 2>stderr.txt &&
+        "$onb" unpack --layout $layout --input words.txt --output back.txt 2>>stderr.txt; then
+        if [ "$(wc -l <words.txt)" -eq 7 ] && ! grep -qvE "^0x[0-9a-f]{$digits}$" words.txt; then ok; else
+            bad "pack $layout: words not 0x%0${digits}x, one per frame: $(head -3 words.txt)"; fi
+        # The axis frames come back exactly; the others within 0.2 degrees;
+        # zero and NaN input come back as +z with the reference's b1.
+        if awk -v layout=$layout 'NR == FNR { if ($0 !~ /^#/) { n++; for (i = 1; i <= 7; i++) f[n, i] = $i } ; next }
+            { m++; if (NF != 7) exit 1
+              if (m <= 3) for (i = 1; i <= 7; i++) if ($i + 0 != f[m, i] + 0) exit 2
+              if (m == 4 || m == 5) {
+                  nl = sqrt(f[m,1]^2 + f[m,2]^2 + f[m,3]^2); d = ($1*f[m,1] + $2*f[m,2] + $3*f[m,3]) / nl
+                  if (d < cos(0.2 * 3.14159265 / 180)) exit 3
+                  if ($7 != f[m, 7]) exit 4 }
+              if (m >= 6 && ($1 != 0 || $2 != 0 || $3 != 1)) exit 5 }
+            END { if (m != 7) exit 6 }' frames.txt back.txt 2>&1; then ok; else bad "unpack $layout: round trip off (awk $?): $(cat back.txt)"; fi
+    else
+        bad "pack/unpack $layout failed: $(cat stderr.txt)"
+    fi
+done
+# The same words from the same input every time, and the 32-bit word of +z with t = +x.
+"$onb" pack --input frames.txt --output words32.txt && "$onb" pack --input frames.txt --output again.txt &&
+    cmp -s words32.txt again.txt && ok || bad "pack is not deterministic"
+
+printf '1 2 3\n' >three.txt
+printf '1 2 3 4 5 6 7 8\n' >eight.txt
+printf '0 0 1 1 0 0 x\n' >nan.txt
+printf '# only a comment\n' >comments.txt
+: >empty.txt
+printf '0x1ffffffff\n' >wide.txt
+printf '0xzz\n' >notword.txt
+printf '12 13\n' >twowords.txt
+expect_error "seven numbers" 2 "three.txt:1: expected seven numbers, found 3" -- pack --input three.txt --output out.txt
+expect_error "more than seven" 2 "eight.txt:1: more than seven numbers" -- pack --input eight.txt --output out.txt
+expect_error "not a number" 2 "nan.txt:1: 'x' is not a number" -- pack --input nan.txt --output out.txt
+expect_error "no frames" 2 "comments.txt:1: no frames" -- pack --input comments.txt --output out.txt
+expect_error "empty" 2 "empty.txt: empty file, no frames" -- pack --input empty.txt --output out.txt
+expect_error "missing file" 2 "missing.txt: cannot open" -- pack --input missing.txt --output out.txt
+expect_error "word too wide" 2 "wide.txt:1: word '0x1ffffffff' does not fit in 32 bits" -- unpack --input wide.txt --output out.txt
+expect_error "not a word" 2 "notword.txt:1: '0xzz' is not a word" -- unpack --input notword.txt --output out.txt
+expect_error "two words" 2 "twowords.txt:1: more than one word" -- unpack --input twowords.txt --output out.txt
+expect_error "no words" 2 "empty.txt: empty file, no words" -- unpack --input empty.txt --output out.txt
+expect_error "bad layout" 2 "--layout: '16' is not a layout" -- pack --layout 16 --input frames.txt --output out.txt
+expect_error "bad reference" 2 "--reference: unknown method 'x'" -- unpack --reference x --input wide.txt --output out.txt
+# 64-bit words are accepted by the 64-bit layout.
+"$onb" unpack --layout 64 --input wide.txt --output wide_out.txt 2>/dev/null && ok || bad "64-bit word rejected"
+
+# CI's slice of the exhaustive decode: every 65537th word (65537 words).
+if "$onb" pack-accuracy --samples 100 --layout 32 --reference continuous --exhaustive --stride 65537 \
+    --json acc.json >acc.txt 2>&1 && grep -q "continuous.*non-finite 0, w not +-1 0.*ok" acc.txt; then ok; else
+    bad "strided exhaustive decode: $(tail -3 acc.txt)"; fi
+echo "pack_cli_test: $passed passed, $failed failed"
+[ "$failed" -eq 0 ]
