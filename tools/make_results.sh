@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Every result the charts need, then the charts: runs `onb disc`, `onb seams`,
-# `onb bad-inputs` and, where this build has it, `onb accuracy` (one run per
+# `onb bad-inputs`, `onb pack-accuracy --peers` and, where this build has it, `onb accuracy` (one run per
 # generator) into RESULTS, then tools/charts.py into CHARTS.
 #
 #   tools/make_results.sh [BUILD_DIR] [RESULTS] [CHARTS]
@@ -29,6 +29,7 @@ run disc --side 512 --json "$results/disc.json" --grid "$results/disc.npy" | tee
 run seams --delta 1e-3 --width 720 --height 361 --json "$results/seams.json" --map "$results/seams.npy" |
     tee "$results/seams.txt"
 run bad-inputs --json "$results/bad-inputs.json" --markdown "$results/bad-inputs.md" | tee "$results/bad-inputs.txt"
+run pack-accuracy --peers --json "$results/pack-accuracy.json" | tee "$results/pack-accuracy.txt"
 
 if "$onb" accuracy --help >/dev/null 2>&1; then
     for g in $generators; do
