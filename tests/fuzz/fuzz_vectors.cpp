@@ -2,13 +2,15 @@
 // on arbitrary bytes. Beyond "no crash, no leak, no UB" it checks what a user
 // relies on: an error is an InputError of one line naming the file, chunks
 // never exceed the requested size, and every vector read prints and parses
-// back to the same floats.
+// back to the same floats. The same bytes go through the frame and word
+// readers of `onb pack` and `onb unpack`.
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <string>
+#include <vector>
 
 #include "vectors/sets.hpp"
 #include "io/text.hpp"
@@ -42,6 +44,25 @@ void check_round_trip(const glm::vec3& v)
     }
 }
 
+// The same bytes as `onb pack` and `onb unpack` input (seven numbers a line,
+// one word a line): errors name the file, chunks keep to their size, 32-bit
+// words fit in 32 bits.
+template <class Row, class Next>
+void read_rows(const std::uint8_t* data, std::size_t size, std::size_t chunk, const Next& next)
+{
+    std::FILE* f = fmemopen(const_cast<std::uint8_t*>(data), size, "r");
+    if (!f) return;
+    try {
+        onb::VectorReader reader(f, "fuzz.txt");
+        std::vector<Row> out;
+        while (next(reader, out, chunk))
+            if (out.size() > chunk) fail("row chunk larger than asked", std::to_string(out.size()));
+    } catch (const onb::InputError& e) {
+        check_error(e, "fuzz.txt");
+    }
+    std::fclose(f);
+}
+
 } // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size)
@@ -65,6 +86,16 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         }
         std::fclose(f);
     }
+    read_rows<onb::TangentFrame>(data, size, chunk, [](onb::VectorReader& r, auto& out, std::size_t n) {
+        return r.next_frames(out, n);
+    });
+    for (const int bits : {32, 64})
+        read_rows<std::uint64_t>(data, size, chunk, [bits](onb::VectorReader& r, auto& out, std::size_t n) {
+            const bool more = r.next_words(out, n, bits);
+            for (const std::uint64_t w : out)
+                if (bits == 32 && w >> 32) fail("32-bit word wider than 32 bits", std::to_string(w));
+            return more;
+        });
     // The first line, straight to the parser, without the reader's length cap
     // (lines never hold '\n': the reader splits there).
     const auto* text = reinterpret_cast<const char*>(data);
