@@ -185,6 +185,7 @@ bool run_exhaustive(const std::string& selector, const std::vector<Method>& refs
         std::printf("%-14s non-finite %" PRIu64 ", w not +-1 %" PRIu64 ", largest deviation from orthonormal %.3e  %s\n",
                     std::string(name(m)).c_str(), r.nonfinite, r.bad_handedness, double(r.largest_deviation),
                     pass ? "ok" : "FAIL");
+        std::fflush(stdout); // minutes per reference: show each as it ends
         out.push_back({{"reference", name(m)}, {"words", r.words}, {"stride", stride}, {"nonfinite", r.nonfinite},
                        {"bad_handedness", r.bad_handedness}, {"largest_deviation", r.largest_deviation},
                        {"device", device->info().name}, {"pass", pass}});
