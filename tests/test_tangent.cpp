@@ -180,6 +180,13 @@ TEST(Tangent, SampledWordsDecodeToOrthonormalFrames)
                               std::abs(glm::dot(f.n, f.t))});
         }
         EXPECT_LT(worst, bound) << name(m);
+        // The 64-bit layout cannot be decoded exhaustively: 2^16 scattered words.
+        for (std::uint64_t k = 0; k < (1u << 16); ++k) {
+            const std::uint64_t p = k * 0x9e3779b97f4a7c15ull;
+            const TangentFrame f = unpack_tangent_frame(m, tangent_layout64, p);
+            ASSERT_TRUE(finite(f.n) && finite(f.t) && (f.w == 1.0f || f.w == -1.0f)) << name(m) << " word " << p;
+            ASSERT_LT(std::abs(glm::dot(f.n, f.t)), bound) << name(m) << " word " << p;
+        }
     }
 }
 
