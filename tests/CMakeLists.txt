@@ -9,7 +9,8 @@ add_executable(onb_tests
   test_tolerance.cpp
   test_faults.cpp
   test_stability.cpp
-  test_io.cpp)
+  test_io.cpp
+  test_tangent.cpp)
 target_link_libraries(onb_tests PRIVATE onb_study GTest::gtest_main)
 # Sanitizer builds (the asan preset; issue 6): the gtest processes run under `env` with
 # every library the Vulkan loader opens kept mapped (no_dlclose.cpp, preloaded
@@ -63,6 +64,8 @@ set_target_properties(onb_vulkan_stub PROPERTIES OUTPUT_NAME vulkan LIBRARY_OUTP
 # The command line as a user runs it.
 add_test(NAME cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_FILE:onb_cli>
                   ${CMAKE_CURRENT_SOURCE_DIR}/data $<TARGET_FILE_DIR:onb_vulkan_stub>)
+# onb pack / unpack / pack-accuracy as a user runs them (issue 11).
+add_test(NAME pack_cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/pack_cli_test.sh $<TARGET_FILE:onb_cli>)
 # Every module the build made passes spirv-val (the build runs it too; this
 # makes it visible as a test).
 add_test(NAME spirv_val COMMAND ${CMAKE_COMMAND} -DSPIRV_VAL=${SPIRV_VAL} -DDIR=${ONB_SPIRV_DIR}
@@ -119,7 +122,8 @@ set_tests_properties(consumer_package PROPERTIES FIXTURES_REQUIRED onb_installed
 
 # --- onb.glsl in the other stages: compiled (and validated) by the build.
 set(onb_stage_sources ${CMAKE_CURRENT_SOURCE_DIR}/stages/onb_shading.vert
-    ${CMAKE_CURRENT_SOURCE_DIR}/stages/onb_shading.frag ${CMAKE_CURRENT_SOURCE_DIR}/stages/onb_shading.rchit)
+    ${CMAKE_CURRENT_SOURCE_DIR}/stages/onb_shading.frag ${CMAKE_CURRENT_SOURCE_DIR}/stages/onb_shading.rchit
+    ${CMAKE_CURRENT_SOURCE_DIR}/stages/onb_tangent.vert)
 add_custom_target(onb_stage_shaders ALL)
 onb_add_shaders(onb_stage_shaders SOURCES ${onb_stage_sources}
                 OUTPUT_DIR ${CMAKE_CURRENT_BINARY_DIR}/spirv TARGET_ENV ${ONB_SPIRV_ENV})

@@ -12,6 +12,7 @@
 #include <limits>
 #include <system_error>
 #include <thread>
+#include <type_traits>
 
 namespace onb {
 
@@ -47,32 +48,87 @@ float parse_float(const char* first, const char* last, const Where& where)
     return f;
 }
 
-// `where` makes the "FILE:LINE" string only when there is an error to report:
-// the reader calls this for every line of files of any size.
+// A packed word, 0x-prefixed hex or decimal, that fits in `bits` bits.
 template <class Where>
-bool parse_line(const char* p, const char* end, const Where& where, glm::vec3& out, bool may_have_comment = true)
+std::uint64_t parse_word(const char* first, const char* last, const Where& where, int bits)
 {
+    const bool hex = last - first > 2 && first[0] == '0' && (first[1] == 'x' || first[1] == 'X');
+    std::uint64_t v = 0;
+    auto [end, ec] = std::from_chars(first + (hex ? 2 : 0), last, v, hex ? 16 : 10);
+    if (ec == std::errc() && end == last && (bits >= 64 || v >> bits == 0)) return v;
+    if (ec == std::errc::invalid_argument || end != last)
+        throw InputError(where() + ": " + quoted(first, last) + " is not a word (0x... or decimal)");
+    throw InputError(where() + ": word " + quoted(first, last) + " does not fit in " + std::to_string(bits) + " bits");
+}
+
+const char* count_name(int n)
+{
+    static const char* const names[] = {"zero", "one", "two", "three", "four", "five", "six", "seven"};
+    return n >= 0 && n < 8 ? names[n] : "many";
+}
+
+// What one row of each kind of file is: how many tokens, of what, and the
+// words for them in messages.
+template <class Row>
+struct RowFormat;
+template <>
+struct RowFormat<glm::vec3> {
+    static constexpr int tokens = 3;
+    static constexpr const char* unit = " numbers";
+    static constexpr const char* noun = "vectors";
+    using Token = float;
+    static glm::vec3 make(const float* v) { return {v[0], v[1], v[2]}; }
+};
+template <>
+struct RowFormat<TangentFrame> {
+    static constexpr int tokens = 7;
+    static constexpr const char* unit = " numbers";
+    static constexpr const char* noun = "frames";
+    using Token = float;
+    static TangentFrame make(const float* v) { return {{v[0], v[1], v[2]}, {v[3], v[4], v[5]}, v[6]}; }
+};
+template <>
+struct RowFormat<std::uint64_t> {
+    static constexpr int tokens = 1;
+    static constexpr const char* unit = " word";
+    static constexpr const char* noun = "words";
+    using Token = std::uint64_t;
+    static std::uint64_t make(const std::uint64_t* v) { return v[0]; }
+};
+
+// One line of [p, end) into `out`; false for a line with no row (blank or
+// comment). `bits` is a word's width (words only). `where` makes the
+// "FILE:LINE" string only when there is an error to report: the reader calls
+// this for every line of files of any size.
+template <class Row, class Where>
+bool parse_row(const char* p, const char* end, const Where& where, int bits, Row& out, bool may_have_comment = true)
+{
+    using F = RowFormat<Row>;
     if (may_have_comment)
         if (const auto* hash = static_cast<const char*>(std::memchr(p, '#', std::size_t(end - p)))) end = hash;
     auto is_space = [](char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\v' || c == '\f'; };
+    typename F::Token v[F::tokens];
     int count = 0;
     while (true) {
         while (p != end && is_space(*p)) ++p;
         if (p == end) break;
         const char* start = p;
         while (p != end && !is_space(*p)) ++p;
-        if (count == 3) throw InputError(where() + ": more than three numbers");
-        out[count++] = parse_float(start, p, where);
+        if (count == F::tokens) throw InputError(where() + ": more than " + count_name(F::tokens) + F::unit);
+        if constexpr (std::is_same_v<typename F::Token, float>) v[count++] = parse_float(start, p, where);
+        else v[count++] = parse_word(start, p, where, bits);
     }
     if (count == 0) return false;
-    if (count != 3) throw InputError(where() + ": expected three numbers, found " + std::to_string(count));
+    if (count != F::tokens)
+        throw InputError(where() + ": expected " + count_name(F::tokens) + F::unit + ", found " + std::to_string(count));
+    out = F::make(v);
     return true;
 }
 } // namespace
 
 bool parse_vector_line(const std::string& line, const std::string& where, glm::vec3& out)
 {
-    return parse_line(line.data(), line.data() + line.size(), [&] { return where; }, out);
+    return parse_row(line.data(), line.data() + line.size(), [&] { return where; }, 0, out);
 }
 
 namespace {
@@ -118,6 +174,14 @@ std::string VectorReader::where() const
     return path_ + ":" + std::to_string(line_);
 }
 
+// Each kind of row has its own pending rows.
+template <>
+VectorReader::Pending<glm::vec3>& VectorReader::pending() { return vectors_pending_; }
+template <>
+VectorReader::Pending<TangentFrame>& VectorReader::pending() { return frames_pending_; }
+template <>
+VectorReader::Pending<std::uint64_t>& VectorReader::pending() { return words_pending_; }
+
 // Moves the unread tail to the front and reads more after it; false when
 // nothing was left to read.
 bool VectorReader::refill()
@@ -141,7 +205,9 @@ bool VectorReader::refill()
 // Parses the whole lines of [first, last) (each ends in '\n', but a last one
 // at the end of the file may not) into `out`; `first_line` is the number of
 // the line before them. Checks each line as read_line used to.
-void VectorReader::parse_lines(const char* first, const char* last, std::size_t first_line, Normals& out) const
+template <class Row>
+void VectorReader::parse_lines(const char* first, const char* last, std::size_t first_line, int bits,
+                               std::vector<Row>& out) const
 {
     std::size_t line = first_line;
     auto where = [&] { return path_ + ":" + std::to_string(line); };
@@ -157,8 +223,8 @@ void VectorReader::parse_lines(const char* first, const char* last, std::size_t 
             throw InputError(where() + ": line longer than " + std::to_string(max_line_bytes) + " bytes");
         if (nul && std::memchr(first, '\0', std::size_t(end - first)))
             throw InputError(where() + ": binary data, not text");
-        glm::vec3 v;
-        if (parse_line(first, end, where, v, comments)) out.push_back(v);
+        Row v;
+        if (parse_row(first, end, where, bits, v, comments)) out.push_back(v);
         first = nl ? nl + 1 : last;
     }
 }
@@ -184,11 +250,13 @@ bool VectorReader::buffered_lines(const char*& first, const char*& last)
     }
 }
 
-// Up to `max_lines` lines from the buffer into pending_, on both cores when
+// Up to `max_lines` lines from the buffer into the pending rows, on both cores when
 // there are many: the second half on a second thread, its line numbers
 // counted first so that its messages name the right line.
-void VectorReader::parse_some(std::size_t max_lines)
+template <class Row>
+void VectorReader::parse_some(std::size_t max_lines, int bits)
 {
+    Pending<Row>& p = pending<Row>();
     const char *first, *last;
     if (!buffered_lines(first, last)) return;
     // Take at most max_lines lines (each at least one byte).
@@ -202,56 +270,74 @@ void VectorReader::parse_some(std::size_t max_lines)
     }
     const std::size_t lines = count_lines(first, last) + (last[-1] == '\n' ? 0 : 1);
     if (std::size_t(last - first) < parallel_bytes) {
-        parse_lines(first, last, line_, pending_);
+        parse_lines(first, last, line_, bits, p.rows);
     } else {
         const char* mid = first + (last - first) / 2;
         while (mid != last && mid[-1] != '\n') ++mid;
         const std::size_t mid_line = line_ + count_lines(first, mid);
-        Normals& second = second_; // kept between calls: fresh pages cost more than the parsing
+        std::vector<Row>& second = p.second; // kept between calls: fresh pages cost more than the parsing
         second.clear();
         std::exception_ptr second_error;
         std::thread worker([&] {
             try {
-                parse_lines(mid, last, mid_line, second);
+                parse_lines(mid, last, mid_line, bits, second);
             } catch (...) {
                 second_error = std::current_exception();
             }
         });
         std::exception_ptr first_error;
         try {
-            parse_lines(first, mid, line_, pending_);
+            parse_lines(first, mid, line_, bits, p.rows);
         } catch (...) {
             first_error = std::current_exception();
         }
         worker.join();
         if (first_error) std::rethrow_exception(first_error); // the earlier line's error wins
         if (second_error) std::rethrow_exception(second_error);
-        pending_.insert(pending_.end(), second.begin(), second.end());
+        p.rows.insert(p.rows.end(), second.begin(), second.end());
     }
     line_ += lines;
     pos_ = std::size_t(last - chunk_.data());
 }
 
-bool VectorReader::next(Normals& out, std::size_t max_count)
+template <class Row>
+bool VectorReader::next_rows(std::vector<Row>& out, std::size_t max_count, int bits)
 {
+    Pending<Row>& p = pending<Row>();
     out.clear();
-    while (pending_.size() - taken_ < max_count) {
+    while (p.rows.size() - p.taken < max_count) {
         // Compact what was handed out, then parse about as many lines as asked.
-        pending_.erase(pending_.begin(), pending_.begin() + std::ptrdiff_t(taken_));
-        taken_ = 0;
+        p.rows.erase(p.rows.begin(), p.rows.begin() + std::ptrdiff_t(p.taken));
+        p.taken = 0;
         const std::size_t before_lines = line_, before_pos = pos_;
-        parse_some(std::max<std::size_t>(max_count - pending_.size(), 1));
+        parse_some<Row>(std::max<std::size_t>(max_count - p.rows.size(), 1), bits);
         if (line_ == before_lines && pos_ == before_pos) break; // end of the file
     }
-    const std::size_t n = std::min(max_count, pending_.size() - taken_);
-    out.assign(pending_.begin() + std::ptrdiff_t(taken_), pending_.begin() + std::ptrdiff_t(taken_ + n));
-    taken_ += n;
+    const std::size_t n = std::min(max_count, p.rows.size() - p.taken);
+    out.assign(p.rows.begin() + std::ptrdiff_t(p.taken), p.rows.begin() + std::ptrdiff_t(p.taken + n));
+    p.taken += n;
     vectors_ += out.size();
     if (out.empty() && vectors_ == 0 && max_count > 0) {
-        if (line_ == 0) throw InputError(path_ + ": empty file, no vectors");
-        throw InputError(where() + ": no vectors, only comments and blank lines");
+        const std::string noun = RowFormat<Row>::noun;
+        if (line_ == 0) throw InputError(path_ + ": empty file, no " + noun);
+        throw InputError(where() + ": no " + noun + ", only comments and blank lines");
     }
     return !out.empty();
+}
+
+bool VectorReader::next(Normals& out, std::size_t max_count)
+{
+    return next_rows(out, max_count, 0);
+}
+
+bool VectorReader::next_frames(std::vector<TangentFrame>& out, std::size_t max_count)
+{
+    return next_rows(out, max_count, 0);
+}
+
+bool VectorReader::next_words(std::vector<std::uint64_t>& out, std::size_t max_count, int bits)
+{
+    return next_rows(out, max_count, bits);
 }
 
 Normals read_vectors(const std::string& path)

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <cstdio>
 #include <stdexcept>
 #include <string>
@@ -10,6 +11,7 @@
 
 #include <glm/vec3.hpp>
 
+#include "onb/tangent.hpp"
 #include "vectors/sets.hpp"
 
 namespace onb {
@@ -43,14 +45,33 @@ public:
     // Appends up to `max_count` vectors to `out` (after clearing it); false at
     // the end of the file.
     bool next(Normals& out, std::size_t max_count);
+    // The same for `onb pack`'s input, seven numbers a line (nx ny nz tx ty
+    // tz w), and for `onb unpack`'s, one word a line (0x-prefixed hex or
+    // decimal) that fits in `bits` bits. One reader reads one kind of row.
+    bool next_frames(std::vector<TangentFrame>& out, std::size_t max_count);
+    bool next_words(std::vector<std::uint64_t>& out, std::size_t max_count, int bits);
     std::size_t lines_read() const { return line_; }
-    std::size_t vectors_read() const { return vectors_; }
+    std::size_t vectors_read() const { return vectors_; } // rows of any kind
 
 private:
+    // Rows parsed ahead; [taken, size) not handed out yet; `second` holds the
+    // second thread's rows.
+    template <class Row>
+    struct Pending {
+        std::vector<Row> rows, second;
+        std::size_t taken = 0;
+    };
+    template <class Row>
+    Pending<Row>& pending();
+    template <class Row>
+    bool next_rows(std::vector<Row>& out, std::size_t max_count, int bits);
     bool refill();
     bool buffered_lines(const char*& first, const char*& last);
-    void parse_lines(const char* first, const char* last, std::size_t first_line, Normals& out) const;
-    void parse_some(std::size_t max_lines);
+    template <class Row>
+    void parse_lines(const char* first, const char* last, std::size_t first_line, int bits,
+                     std::vector<Row>& out) const;
+    template <class Row>
+    void parse_some(std::size_t max_lines, int bits);
     std::string where() const;
 
     std::string path_;
@@ -58,9 +79,9 @@ private:
     bool owned_ = false;
     std::size_t line_ = 0, vectors_ = 0;
     std::vector<char> chunk_; // bytes read ahead of the current line
-    Normals pending_;         // parsed ahead; [taken_, size) not handed out yet
-    std::size_t taken_ = 0;
-    Normals second_;          // the second thread's vectors
+    Pending<glm::vec3> vectors_pending_;
+    Pending<TangentFrame> frames_pending_;
+    Pending<std::uint64_t> words_pending_;
     std::size_t pos_ = 0, end_ = 0;
     bool eof_ = false;
 };
