@@ -1,0 +1,186 @@
+// onb.hlsl — orthonormal bases (tangent frames) from one unit vector: the HLSL
+// twin of onb.glsl.
+//
+// Include it from any shader stage:
+//     #include "onb.hlsl"
+// and compile with glslang (`glslangValidator -D -V -S <stage> -e <entry>
+// -I<folder of this file> ...`) or DXC (`dxc -spirv -T cs_6_0 -E main
+// -I<folder of this file> ...`).
+//
+// Every function here has the name, arguments, contract and operation order of
+// its namesake in onb.glsl, whose header comments hold the per-method notes
+// (source, cost, measured precision, where it fails, bad input); they are not
+// repeated here, so the two files cannot drift apart in what they claim. In
+// short, as in onb.glsl:
+//   * For a unit input n the result (b1, b2, n) is a right-handed orthonormal
+//     frame: cross(b1, b2) = n, cross(b2, n) = b1, cross(n, b1) = b2.
+//   * The formulas follow their sources operation for operation, so a driver
+//     with correctly rounded division that does not fuse multiply-adds
+//     (lavapipe) gives the same bits as onb.glsl and as the C++ reference
+//     (src/onb/onb.hpp) built with -ffp-contract=off. `onb check --language
+//     hlsl` measures exactly that for every method.
+//   * Signed zero: onb_branchless takes its hemisphere from the sign bit of
+//     n.z (asuint/asfloat, a true copysign): n.z = -0.0 is the southern
+//     hemisphere. onb_revised keeps Listing 2's `n.z < 0.0`, which sends -0.0
+//     north.
+//   * Non-unit input is not normalised; see onb.glsl for NaN and infinities.
+//
+// What differs from onb.glsl is HLSL spelling only: float3 for vec3, rsqrt for
+// inversesqrt, `c ? q : p` on already computed operands for GLSL's
+// mix(p, q, c) (a select, not lerp: lerp is arithmetic and would round), and
+// float3x3, whose constructor takes rows (see onb_frame). Literals carry the f
+// suffix so that no compiler evaluates anything in double.
+
+#ifndef ONB_HLSL
+#define ONB_HLSL
+
+// Method ids shared with the host (src/onb/method.hpp) and with onb.glsl.
+#define ONB_METHOD_BRANCHLESS    0
+#define ONB_METHOD_REVISED       1
+#define ONB_METHOD_FRISVAD       2
+#define ONB_METHOD_HUGHES_MOLLER 3
+#define ONB_METHOD_FRISVAD_MAX   4
+#define ONB_METHOD_STARK         5
+#define ONB_METHOD_CONTINUOUS    6
+
+// copysign(1.0, x): +1.0 or -1.0 with the sign bit of x, so -0.0 gives -1.0
+// (sign(0.0) is 0 in HLSL too). Cost: one AND and one OR.
+float onb_copysign_one(float x)
+{
+    return asfloat((asuint(x) & 0x80000000u) | 0x3f800000u);
+}
+
+// Duff et al. 2017, Listing 3. The default. See onb.glsl.
+void onb_branchless(float3 n, out float3 b1, out float3 b2)
+{
+    float sgn = onb_copysign_one(n.z);
+    float a = -1.0f / (sgn + n.z);
+    float b = n.x * n.y * a;
+    b1 = float3(1.0f + sgn * n.x * n.x * a, sgn * b, -sgn * n.x);
+    b2 = float3(b, sgn + n.y * n.y * a, -n.y);
+}
+
+// Duff et al. 2017, Listing 2 (a branch on n.z < 0). See onb.glsl.
+void onb_revised(float3 n, out float3 b1, out float3 b2)
+{
+    if (n.z < 0.0f) {
+        float a = 1.0f / (1.0f - n.z);
+        float b = n.x * n.y * a;
+        b1 = float3(1.0f - n.x * n.x * a, -b, n.x);
+        b2 = float3(b, n.y * n.y * a - 1.0f, -n.y);
+    } else {
+        float a = 1.0f / (1.0f + n.z);
+        float b = -n.x * n.y * a;
+        b1 = float3(1.0f - n.x * n.x * a, b, -n.x);
+        b2 = float3(b, 1.0f - n.y * n.y * a, -n.y);
+    }
+}
+
+// Frisvad's formula with its special case for n.z < threshold; the two
+// Frisvad variants below differ only in the threshold.
+void onb_frisvad_threshold(float3 n, float threshold, out float3 b1, out float3 b2)
+{
+    if (n.z < threshold) {
+        b1 = float3(0.0f, -1.0f, 0.0f);
+        b2 = float3(-1.0f, 0.0f, 0.0f);
+        return;
+    }
+    float a = 1.0f / (1.0f + n.z);
+    float b = -n.x * n.y * a;
+    b1 = float3(1.0f - n.x * n.x * a, b, -n.x);
+    b2 = float3(b, 1.0f - n.y * n.y * a, -n.y);
+}
+
+// Frisvad 2012 (Duff et al. 2017, Listing 1). See onb.glsl.
+void onb_frisvad(float3 n, out float3 b1, out float3 b2)
+{
+    onb_frisvad_threshold(n, -0.9999999f, b1, b2);
+}
+
+// Frisvad's formula with Nelson Max's threshold (JCGT 6(1) 2017). See onb.glsl.
+void onb_frisvad_max(float3 n, out float3 b1, out float3 b2)
+{
+    onb_frisvad_threshold(n, -0.99998796f, b1, b2);
+}
+
+// Hughes & Moller 1999. See onb.glsl. rsqrt, like GLSL's inversesqrt, is not
+// correctly rounded on most drivers (Vulkan allows 2 ULP).
+void onb_hughes_moller(float3 n, out float3 b1, out float3 b2)
+{
+    if (abs(n.x) > abs(n.z)) {
+        b2 = float3(-n.y, n.x, 0.0f);
+    } else {
+        b2 = float3(0.0f, -n.z, n.y);
+    }
+    b2 *= rsqrt(dot(b2, b2));
+    b1 = cross(b2, n);
+}
+
+// Stark 2009 with Falcor's selection (ties go to the later axis). See onb.glsl.
+void onb_stark(float3 n, out float3 b1, out float3 b2)
+{
+    float3 m = abs(n);
+    bool x_smallest = m.x < m.y && m.x < m.z;
+    bool y_smallest = !x_smallest && m.y < m.z;
+    float3 e = float3(x_smallest ? 1.0f : 0.0f, y_smallest ? 1.0f : 0.0f,
+                      (x_smallest || y_smallest) ? 0.0f : 1.0f);
+    float3 v = cross(n, e);
+    b1 = v * rsqrt(dot(v, v));
+    b2 = cross(n, b1);
+}
+
+// onb's own continuous frame: Frisvad's field without its cancellation in the
+// south. See onb.glsl for the derivation, cost and precision. Each select's
+// operands are computed first, as GLSL's mix(p, q, c) evaluates both.
+void onb_continuous(float3 n, out float3 b1, out float3 b2)
+{
+    bool south = n.z < 0.0f;
+    float xx = n.x * n.x;
+    float yy = n.y * n.y;
+    float d_north = 1.0f + n.z;
+    float d_south = xx + yy;
+    float d = south ? d_south : d_north;
+    float m = south ? n.z - 1.0f : -1.0f;
+    // d < 2^-100 only in the south, where x^2 and y^2 no longer say which
+    // way the frame turns (or underflow).
+    float q = m / d;
+    float a = (d < 7.88860905e-31f) ? 0.0f : q;
+    float b = n.x * n.y * a;
+    bool xbig = xx > yy;
+    float v = (xbig ? yy : xx) * a;
+    float r = 1.0f + v;
+    float o_north = 1.0f + (xbig ? xx : yy) * a;
+    float o_south = n.z - v;
+    float o = south ? o_south : o_north;
+    b1 = float3(xbig ? o : r, b, -n.x);
+    b2 = float3(b, xbig ? r : o, -n.y);
+}
+
+// The default shading frame from onb_branchless. HLSL's float3x3 constructor
+// takes rows, so the rows are b1, b2, n: mul(frame, v) takes world to local
+// and mul(v, frame) local to world, and mul(float3(0, 0, 1), frame) = n.
+// (In SPIR-V this is onb.glsl's mat3(b1, b2, n): glslang and DXC both store
+// HLSL rows as SPIR-V columns.)
+float3x3 onb_frame(float3 n)
+{
+    float3 b1, b2;
+    onb_branchless(n, b1, b2);
+    return float3x3(b1, b2, n);
+}
+
+// Local (tangent space, z along n) to world: v.x b1 + v.y b2 + v.z n, the
+// same OpMatrixTimesVector as onb.glsl's frame * v.
+float3 onb_to_world(float3x3 frame, float3 v)
+{
+    return mul(v, frame);
+}
+
+// World to local: one dot per axis (b1.v, b2.v, n.v), the same
+// OpVectorTimesMatrix as onb.glsl's v * frame; the exact inverse of
+// onb_to_world for an orthonormal frame.
+float3 onb_to_local(float3x3 frame, float3 v)
+{
+    return mul(frame, v);
+}
+
+#endif // ONB_HLSL
