@@ -11,7 +11,7 @@ if(PROJECT_IS_TOP_LEVEL AND NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYP
 endif()
 
 # Through add_subdirectory() or FetchContent, onb gives its parent onb::onb,
-# ONB_GLSL_DIR and onb_add_shaders() and builds nothing else, so a renderer
+# ONB_GLSL_DIR, ONB_HLSL_DIR and onb_add_shaders() and builds nothing else, so a renderer
 # needs neither CLI11 nor the Vulkan headers for it.
 option(ONB_BUILD_CLI "Build the onb command (Vulkan host and kernels)" ${PROJECT_IS_TOP_LEVEL})
 option(ONB_BUILD_TESTS "Build the test suite (needs ONB_BUILD_CLI)" ${PROJECT_IS_TOP_LEVEL})
@@ -34,12 +34,14 @@ target_link_libraries(onb INTERFACE glm::glm)
 # What the headers need; our own code builds as C++20.
 target_compile_features(onb INTERFACE cxx_std_17)
 
-# onb.glsl's folder and onb_add_shaders(), the same function the installed
-# package gives.
+# onb.glsl's and onb.hlsl's folder (the same one here) and onb_add_shaders(),
+# the same function the installed package gives.
 set(ONB_GLSL_DIR ${CMAKE_CURRENT_SOURCE_DIR}/shaders)
+set(ONB_HLSL_DIR ${CMAKE_CURRENT_SOURCE_DIR}/shaders)
 include(cmake/onbShaders.cmake)
 if(NOT PROJECT_IS_TOP_LEVEL)
   set(ONB_GLSL_DIR ${ONB_GLSL_DIR} PARENT_SCOPE)
+  set(ONB_HLSL_DIR ${ONB_HLSL_DIR} PARENT_SCOPE)
 endif()
 
 # --- Install: the headers, onb.glsl, the CMake package (the onb command below).
@@ -49,17 +51,19 @@ if(ONB_INSTALL)
   set(ONB_INSTALL_CMAKEDIR ${CMAKE_INSTALL_DATADIR}/cmake/onb CACHE STRING
       "Where onbConfig.cmake is installed, relative to the prefix")
   set(ONB_INSTALL_GLSLDIR ${CMAKE_INSTALL_DATADIR}/onb/glsl)
+  set(ONB_INSTALL_HLSLDIR ${CMAKE_INSTALL_DATADIR}/onb/hlsl)
 
   install(TARGETS onb EXPORT onbTargets)
   install(DIRECTORY src/onb/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/onb FILES_MATCHING PATTERN "*.hpp")
   # Only the public include: onb_method.glsl belongs to our kernels.
   install(FILES shaders/onb.glsl shaders/onb_tangent.glsl DESTINATION ${ONB_INSTALL_GLSLDIR})
+  install(FILES shaders/onb.hlsl DESTINATION ${ONB_INSTALL_HLSLDIR})
   install(FILES LICENSE README.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
 
   install(EXPORT onbTargets NAMESPACE onb:: DESTINATION ${ONB_INSTALL_CMAKEDIR})
   configure_package_config_file(cmake/onbConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/onbConfig.cmake
     INSTALL_DESTINATION ${ONB_INSTALL_CMAKEDIR}
-    PATH_VARS ONB_INSTALL_GLSLDIR)
+    PATH_VARS ONB_INSTALL_GLSLDIR ONB_INSTALL_HLSLDIR)
   write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/onbConfigVersion.cmake
     COMPATIBILITY SameMajorVersion ARCH_INDEPENDENT)
   install(FILES ${CMAKE_CURRENT_BINARY_DIR}/onbConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/onbConfigVersion.cmake
@@ -97,6 +101,12 @@ set(ONB_KERNEL_DIR ${CMAKE_CURRENT_SOURCE_DIR}/shaders/kernels)
 file(GLOB ONB_KERNELS CONFIGURE_DEPENDS ${ONB_KERNEL_DIR}/*.comp)
 add_custom_target(onb_kernels)
 onb_add_shaders(onb_kernels SOURCES ${ONB_KERNELS} OUTPUT_DIR ${ONB_SPIRV_DIR} TARGET_ENV ${ONB_SPIRV_ENV})
+# Their HLSL twins (*.comp.hlsl), for `--language hlsl`, at vulkan1.1: glslang
+# 12 decorates HLSL storage buffers BufferBlock, which SPIR-V 1.4+ forbids
+# (README, "Use it in your shader").
+set(ONB_HLSL_SPIRV_ENV vulkan1.1)
+file(GLOB ONB_HLSL_KERNELS CONFIGURE_DEPENDS ${ONB_KERNEL_DIR}/*.comp.hlsl)
+onb_add_shaders(onb_kernels SOURCES ${ONB_HLSL_KERNELS} OUTPUT_DIR ${ONB_SPIRV_DIR} TARGET_ENV ${ONB_HLSL_SPIRV_ENV})
 get_target_property(kernel_spv onb_kernels ONB_SPIRV_FILES)
 
 set(gen ${CMAKE_CURRENT_BINARY_DIR}/generated)

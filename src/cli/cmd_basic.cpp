@@ -3,6 +3,8 @@
 #include <cstdio>
 #include <iostream>
 #include <memory>
+#include <string>
+#include <vector>
 
 #include "study/check.hpp"
 #include "cli/commands.hpp"
@@ -14,6 +16,16 @@
 #include "io/text.hpp"
 
 namespace onb::cli {
+
+namespace {
+// `--language glsl|hlsl`, and `all` (both, GLSL first) where `all_allowed`.
+std::vector<Language> languages_from(const std::string& flag, const std::string& s, bool all_allowed)
+{
+    if (all_allowed && s == "all") return {all_languages.begin(), all_languages.end()};
+    if (auto l = parse_language(s)) return {*l};
+    throw UsageError(flag + ": unknown language '" + s + "' (known: glsl, hlsl" + (all_allowed ? ", all)" : ")"));
+}
+} // namespace
 
 Action register_devices(CLI::App& app)
 {
@@ -79,12 +91,13 @@ static_assert(sizeof(Basis<float>) == 6 * sizeof(float), "frames are written as 
 Action register_frames(CLI::App& app)
 {
     struct Flags {
-        std::string method = "branchless", input, output, device, format;
+        std::string method = "branchless", language = "glsl", input, output, device, format;
     };
     auto f = std::make_shared<Flags>();
     auto* sub = app.add_subcommand("frames", "compute frames on the device for a file of vectors");
     sub->add_option("--method", f->method, "branchless, revised, frisvad, hughes-moller, frisvad-max, stark, continuous")
         ->capture_default_str();
+    sub->add_option("--language", f->language, "kernel: glsl (onb.glsl) or hlsl (onb.hlsl)")->capture_default_str();
     sub->add_option("--input", f->input, "vectors: text, one per line, three numbers; or float32 (N, 3) .npy")
         ->required();
     sub->add_option("--output", f->output, "frames: text, six numbers per line (b1, b2); or float32 (N, 2, 3) .npy")
@@ -94,10 +107,11 @@ Action register_frames(CLI::App& app)
     return [sub, f] {
         if (!*sub) return -1;
         const Method method = method_from("--method", f->method);
+        const Language language = languages_from("--language", f->language, false).front();
         const FileFormat out_format = format_of(f->output, f->format);
         FrameInput input(f->input, format_of(f->input, f->format)); // opens (or fails) before the device starts
         auto device = gpu::Device::open({f->device, false});
-        FrameRunner runner(*device);
+        FrameRunner runner(*device, {}, language);
         AtomicOutput out(f->output);
         std::unique_ptr<NpyWriter> npy;
         if (out_format == FileFormat::npy)
@@ -129,7 +143,7 @@ Action register_frames(CLI::App& app)
 Action register_check(CLI::App& app)
 {
     struct Flags {
-        std::string device;
+        std::string device, language = "all";
         std::size_t count = std::size_t(1) << 20;
         std::uint32_t seed = 1;
         bool validation = false;
@@ -140,16 +154,23 @@ Action register_check(CLI::App& app)
         ->capture_default_str()
         ->check(CLI::Range(std::size_t(1), std::size_t(1) << 30));
     sub->add_option("--seed", f->seed, "seed of the random set")->capture_default_str();
+    sub->add_option("--language", f->language, "kernels to check: glsl (onb.glsl), hlsl (onb.hlsl) or all")
+        ->capture_default_str();
     sub->add_flag("--validation", f->validation, "run with the Vulkan validation layer; any message fails");
     add_device_option(sub, f->device);
     return [sub, f] {
         if (!*sub) return -1;
+        const auto languages = languages_from("--language", f->language, true);
         auto device = gpu::Device::open({f->device, f->validation});
-        FrameRunner runner(*device);
         CheckOptions options;
         options.uniform_count = f->count;
         options.seed = f->seed;
-        const auto rows = run_check(runner, device->info(), options);
+        std::vector<CheckRow> rows;
+        for (Language language : languages) {
+            FrameRunner runner(*device, {}, language);
+            const auto some = run_check(runner, device->info(), options);
+            rows.insert(rows.end(), some.begin(), some.end());
+        }
         print_check(std::cout, device->info(), tolerance_mode(device->info()), rows);
         std::size_t failed = 0;
         for (const auto& r : rows) failed += !r.pass;
@@ -158,9 +179,9 @@ Action register_check(CLI::App& app)
             return exit_mismatch;
         }
         std::cout << (failed ? std::to_string(failed) + " of " + std::to_string(rows.size()) +
-                                   " method/set pairs disagree with the reference beyond tolerance\n"
+                                   " language/method/set rows disagree with the reference beyond tolerance\n"
                              : "all " + std::to_string(rows.size()) +
-                                   " method/set pairs agree with the reference within tolerance\n");
+                                   " language/method/set rows agree with the reference within tolerance\n");
         return failed ? exit_mismatch : 0;
     };
 }

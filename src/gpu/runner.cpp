@@ -8,14 +8,39 @@
 
 namespace onb {
 
-FrameRunner::FrameRunner(gpu::Device& device, RunnerLimits limits) : device_(device), limits_(limits) {}
+std::uint32_t spirv_local_size_x(std::span<const std::uint32_t> spirv)
+{
+    constexpr std::uint32_t magic = 0x07230203u, op_execution_mode = 16, mode_local_size = 17;
+    if (spirv.size() < 5 || spirv[0] != magic) return 0;
+    // Instructions follow the 5-word header: word 0 is (word count << 16) | opcode.
+    for (std::size_t i = 5; i < spirv.size();) {
+        const std::uint32_t words = spirv[i] >> 16, opcode = spirv[i] & 0xffffu;
+        if (words == 0 || words > spirv.size() - i) break;
+        // OpExecutionMode <entry> LocalSize <x> <y> <z>
+        if (opcode == op_execution_mode && words >= 4 && spirv[i + 2] == mode_local_size) return spirv[i + 3];
+        i += words;
+    }
+    return 0;
+}
+
+FrameRunner::FrameRunner(gpu::Device& device, RunnerLimits limits, Language language)
+    : device_(device), limits_(limits), language_(language),
+      spirv_(language == Language::glsl ? spirv::onb_frames_comp : spirv::onb_frames_comp_hlsl),
+      // HLSL cannot make [numthreads] a specialization constant: take the
+      // module's own size, so the dispatches cover exactly the elements.
+      local_size_(language == Language::glsl ? limits.local_size : spirv_local_size_x(spirv_))
+{
+    if (local_size_ == 0) throw gpu::Error("the " + std::string(name(language)) + " frames kernel has no workgroup size");
+}
 
 const gpu::Kernel& FrameRunner::kernel(Method method)
 {
     auto& k = kernels_[method];
     if (!k) {
-        const gpu::SpecConstant constants[] = {{0, limits_.local_size}, {1, std::uint32_t(method)}};
-        k = device_.make_kernel(spirv::onb_frames_comp, 2, 3 * sizeof(std::uint32_t), constants);
+        // Constant 0 (the workgroup size) is not in the HLSL module; Vulkan
+        // ignores a map entry for an id a module does not have.
+        const gpu::SpecConstant constants[] = {{0, local_size_}, {1, std::uint32_t(method)}};
+        k = device_.make_kernel(spirv_, 2, 3 * sizeof(std::uint32_t), constants);
     }
     return *k;
 }
@@ -80,7 +105,7 @@ void FrameRunner::compute_chunk(Method method, const glm::vec3* normals, std::si
     in_->write(normals, count * sizeof(glm::vec3));
     frames_->write(poison_.data(), out_words * 4);
 
-    const std::uint32_t local = limits_.local_size;
+    const std::uint32_t local = local_size_;
     std::uint32_t max_groups = device_.info().max_group_count_x;
     if (limits_.max_groups) max_groups = std::min(max_groups, limits_.max_groups);
     const auto dispatches = gpu::split_dispatches(kernel(method), {in_.get(), frames_.get()}, count, local,

@@ -3,10 +3,14 @@
 // output, and reads it back.
 #pragma once
 
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <map>
 #include <memory>
+#include <optional>
+#include <span>
+#include <string_view>
 #include <vector>
 
 #include "gpu/device.hpp"
@@ -17,7 +21,27 @@ namespace onb {
 
 using Frames = std::vector<Basis<float>>;
 
+// The language of the frames kernel a runner dispatches: onb_frames.comp
+// (onb.glsl) or onb_frames.comp.hlsl (onb.hlsl), with the same bindings, push
+// constants and method constant.
+enum class Language { glsl, hlsl };
+inline constexpr std::array<Language, 2> all_languages = {Language::glsl, Language::hlsl};
+
+constexpr std::string_view name(Language l)
+{
+    return l == Language::glsl ? "glsl" : "hlsl";
+}
+
+inline std::optional<Language> parse_language(std::string_view s)
+{
+    for (Language l : all_languages)
+        if (name(l) == s) return l;
+    return std::nullopt;
+}
+
 struct RunnerLimits {
+    // Workgroup size of the GLSL kernel (specialization constant 0). The HLSL
+    // kernel's is fixed by its [numthreads], which HLSL cannot specialize.
     std::uint32_t local_size = 64;
     // At most this many elements per buffer (0: as many as the device allows).
     std::size_t max_chunk = std::size_t(1) << 22;
@@ -34,7 +58,7 @@ struct RunnerStats {
 
 class FrameRunner {
 public:
-    FrameRunner(gpu::Device& device, RunnerLimits limits = {});
+    FrameRunner(gpu::Device& device, RunnerLimits limits = {}, Language language = Language::glsl);
     // Frames of `normals` by `method`, computed on the device. Throws
     // gpu::Error if the device wrote outside its range or left an element
     // unwritten (poison and guard checks).
@@ -42,6 +66,9 @@ public:
     // The same into `out` (resized), so that a caller's loop reuses its memory.
     void compute(Method method, const Normals& normals, Frames& out);
     const RunnerStats& stats() const { return stats_; }
+    Language language() const { return language_; }
+    // The workgroup size the dispatches use.
+    std::uint32_t local_size() const { return local_size_; }
 
 private:
     const gpu::Kernel& kernel(Method method);
@@ -50,12 +77,21 @@ private:
 
     gpu::Device& device_;
     RunnerLimits limits_;
+    Language language_;
+    std::span<const std::uint32_t> spirv_;
+    std::uint32_t local_size_;
     RunnerStats stats_;
     std::map<Method, std::unique_ptr<gpu::Kernel>> kernels_;
     std::unique_ptr<gpu::Buffer> in_, frames_; // for capacity_ elements
     std::size_t capacity_ = 0;
     std::vector<std::uint32_t> poison_;        // what frames_ is filled with first
 };
+
+// The x workgroup size a compute module fixes with OpExecutionMode LocalSize
+// (HLSL's [numthreads]); 0 if it has none or is not SPIR-V. A GLSL module with
+// local_size_x_id has LocalSize 1 there and takes its real size from a
+// specialization constant instead.
+std::uint32_t spirv_local_size_x(std::span<const std::uint32_t> spirv);
 
 // The 32-bit pattern output buffers are filled with before a dispatch: a
 // signalling NaN that no arithmetic produces.

@@ -59,7 +59,7 @@ std::vector<CheckRow> run_check(FrameRunner& runner, const gpu::DeviceInfo& info
     std::vector<CheckRow> rows;
     for (const auto& set : builtin_sets(options.uniform_count, options.seed)) {
         for (Method m : options.methods) {
-            CheckRow row{m, set.name, {}, {}, false};
+            CheckRow row{runner.language(), m, set.name, {}, {}, false};
             const Frames device = runner.compute(m, set.normals);
             row.agreement = compare(m, set.normals, device, mode);
             row.device_errors = error_stats(set.normals, device);
@@ -79,8 +79,8 @@ void print_check(std::ostream& out, const gpu::DeviceInfo& info, ToleranceMode m
                 ? "tolerance: 0 ULP (IEEE division, no contraction); hughes-moller and stark within the Vulkan "
                   "inversesqrt bound\n"
                 : "tolerance: Vulkan precision rules, 16u x component magnitude (docs/tolerance.md)\n");
-    std::snprintf(line, sizeof line, "%-14s %-11s %8s %8s %8s %9s %10s %10s %7s %9s  %s\n", "method", "set", "frames",
-                  "differ", "max ulp", "beyond", "rms", "max err", "neg det", "nonfinite", "result");
+    std::snprintf(line, sizeof line, "%-4s %-14s %-11s %8s %8s %8s %9s %10s %10s %7s %9s  %s\n", "lang", "method", "set",
+                  "frames", "differ", "max ulp", "beyond", "rms", "max err", "neg det", "nonfinite", "result");
     out << line;
     for (const auto& r : rows) {
         const auto& a = r.agreement;
@@ -89,9 +89,9 @@ void print_check(std::ostream& out, const gpu::DeviceInfo& info, ToleranceMode m
             std::snprintf(ulp, sizeof ulp, "nan");
         else
             std::snprintf(ulp, sizeof ulp, "%" PRIu64, a.max_ulp);
-        std::snprintf(line, sizeof line, "%-14s %-11s %8" PRIu64 " %8" PRIu64 " %8s %9" PRIu64 " %10.3e %10.3e %7" PRIu64
+        std::snprintf(line, sizeof line, "%-4s %-14s %-11s %8" PRIu64 " %8" PRIu64 " %8s %9" PRIu64 " %10.3e %10.3e %7" PRIu64
                       " %9" PRIu64 "  %s\n",
-                      std::string(name(r.method)).c_str(), r.set.c_str(), r.device_errors.count, a.differing, ulp,
+                      std::string(name(r.language)).c_str(), std::string(name(r.method)).c_str(), r.set.c_str(), r.device_errors.count, a.differing, ulp,
                       a.beyond_tolerance, r.device_errors.rms(), r.device_errors.max_error, r.device_errors.negative_det,
                       r.device_errors.nonfinite, r.pass ? "ok" : "FAIL");
         out << line;

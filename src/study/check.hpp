@@ -40,6 +40,7 @@ Frames reference_frames(Method m, const Normals& normals);
 ErrorStats error_stats(const Normals& normals, const Frames& frames);
 
 struct CheckRow {
+    Language language; // of the kernel that computed the frames
     Method method;
     std::string set;
     Agreement agreement;
