@@ -10,7 +10,8 @@ add_executable(onb_tests
   test_faults.cpp
   test_stability.cpp
   test_io.cpp
-  test_tangent.cpp)
+  test_tangent.cpp
+  test_hlsl.cpp)
 target_link_libraries(onb_tests PRIVATE onb_study GTest::gtest_main)
 # Sanitizer builds (the asan preset; issue 6): the gtest processes run under `env` with
 # every library the Vulkan loader opens kept mapped (no_dlclose.cpp, preloaded
@@ -53,7 +54,7 @@ target_compile_definitions(onb_tests PRIVATE ONB_TEST_SPIRV="${faulty_spv}")
 # (One variable per property: gtest_discover_tests splits lists.)
 gtest_discover_tests(onb_tests
   TEST_PREFIX "poison:"
-  TEST_FILTER "Device*:Methods/DeviceMethod*:Faults*:Kernel/FaultyKernel*"
+  TEST_FILTER "Device*:Methods/DeviceMethod*:Faults*:Kernel/FaultyKernel*:Hlsl.WorkgroupSizeComesFromTheModule"
   DISCOVERY_TIMEOUT 60
   PROPERTIES ENVIRONMENT "ONB_TEST_VALIDATION=1" ENVIRONMENT_MODIFICATION "LVP_POISON_MEMORY=set:1")
 # libvulkan.so without entry points, for cli_test.sh's broken-loader case.
@@ -127,6 +128,28 @@ set(onb_stage_sources ${CMAKE_CURRENT_SOURCE_DIR}/stages/onb_shading.vert
 add_custom_target(onb_stage_shaders ALL)
 onb_add_shaders(onb_stage_shaders SOURCES ${onb_stage_sources}
                 OUTPUT_DIR ${CMAKE_CURRENT_BINARY_DIR}/spirv TARGET_ENV ${ONB_SPIRV_ENV})
+
+# --- onb.hlsl in every stage glslang's HLSL front end supports (vs, hs, ds,
+# gs, ps here; cs is the frames kernel). glslang 12 has no HLSL ray tracing:
+# it lacks WorldRayDirection() and friends, and a closest-hit shader's payload
+# comes out as an Output variable, which spirv-val rejects.
+set(onb_hlsl_stages vert=Vertex tesc=TessellationControl tese=TessellationEvaluation geom=Geometry frag=Fragment)
+set(onb_hlsl_stage_sources "")
+set(onb_hlsl_modules "${ONB_SPIRV_DIR}/onb_frames.comp.hlsl.spv|${ONB_HLSL_SPIRV_ENV}|GLCompute")
+foreach(pair IN LISTS onb_hlsl_stages)
+  string(REPLACE "=" ";" pair "${pair}")
+  list(GET pair 0 stage)
+  list(GET pair 1 model)
+  list(APPEND onb_hlsl_stage_sources ${CMAKE_CURRENT_SOURCE_DIR}/stages/onb_shading.${stage}.hlsl)
+  list(APPEND onb_hlsl_modules "${CMAKE_CURRENT_BINARY_DIR}/spirv/onb_shading.${stage}.hlsl.spv|${ONB_SPIRV_ENV}|${model}")
+endforeach()
+# No storage buffers in these, so the project's vulkan1.2 holds.
+onb_add_shaders(onb_stage_shaders SOURCES ${onb_hlsl_stage_sources}
+                OUTPUT_DIR ${CMAKE_CURRENT_BINARY_DIR}/spirv TARGET_ENV ${ONB_SPIRV_ENV})
+find_program(SPIRV_DIS spirv-dis HINTS "$ENV{VULKAN_SDK}/bin" REQUIRED)
+add_test(NAME hlsl_stages
+         COMMAND ${CMAKE_COMMAND} -DSPIRV_VAL=${SPIRV_VAL} -DSPIRV_DIS=${SPIRV_DIS} "-DMODULES=${onb_hlsl_modules}"
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/hlsl_stages_test.cmake)
 
 # --- onb.glsl under other compilers and include directives.
 find_program(GLSLC glslc)

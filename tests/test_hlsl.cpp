@@ -1,0 +1,203 @@
+// onb.hlsl against onb.glsl and the reference, on lavapipe (or
+// ONB_TEST_DEVICE): the HLSL frames kernel (shaders/kernels/onb_frames.comp.hlsl,
+// compiled by glslang's HLSL front end) is held to the same checks as the
+// GLSL one, and on lavapipe to the GLSL kernel's own bits.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstdint>
+#include <cstdlib>
+#include <cstring>
+#include <string>
+#include <vector>
+
+#include "gpu/device.hpp"
+#include "gpu/runner.hpp"
+#include "gpu/spirv.hpp"
+#include "study/bad_inputs.hpp"
+#include "study/check.hpp"
+#include "test_support.hpp"
+#include "vectors/sets.hpp"
+
+using namespace onb;
+
+namespace {
+
+using test::device;
+
+class Hlsl : public ::testing::Test {
+protected:
+    void TearDown() override { EXPECT_EQ(device().validation_messages(), 0u) << "validation layer messages"; }
+};
+
+class HlslMethod : public Hlsl, public ::testing::WithParamInterface<Method> {};
+
+std::uint32_t bits(float f)
+{
+    std::uint32_t u;
+    std::memcpy(&u, &f, sizeof u);
+    return u;
+}
+
+// Components of `a` and `b` whose bits differ; with `ignore_nan_sign`, a NaN
+// against a NaN that differs only in its sign bit counts as equal.
+std::size_t differing_components(const Frames& a, const Frames& b, bool ignore_nan_sign)
+{
+    std::size_t n = 0;
+    for (std::size_t i = 0; i < a.size(); ++i) {
+        const float* x = &a[i].b1.x;
+        const float* y = &b[i].b1.x;
+        for (int k = 0; k < 6; ++k) {
+            std::uint32_t u = bits(x[k]), v = bits(y[k]);
+            if (ignore_nan_sign && x[k] != x[k] && y[k] != y[k]) {
+                u &= 0x7fffffffu;
+                v &= 0x7fffffffu;
+            }
+            n += u != v;
+        }
+    }
+    return n;
+}
+
+// The same bound as onb_frames.comp's check (test_device.cpp), and on
+// lavapipe 0 ULP for every method: the two kernels make the same SPIR-V
+// arithmetic (GLSL.std.450 InverseSqrt for both rsqrt and inversesqrt), so
+// even the inversesqrt methods give the GLSL kernel's bits.
+TEST_P(HlslMethod, AgreesWithReferenceAndGlslOnEveryBuiltinSet)
+{
+    const Method m = GetParam();
+    FrameRunner glsl(device(), {}, Language::glsl);
+    FrameRunner hlsl(device(), {}, Language::hlsl);
+    const ToleranceMode mode = tolerance_mode(device().info());
+    for (const auto& set : builtin_sets(1 << 16, 11)) {
+        const Frames h = hlsl.compute(m, set.normals);
+        const Agreement a = compare(m, set.normals, h, mode);
+        EXPECT_EQ(a.beyond_tolerance, 0u) << name(m) << " on " << set.name << ", first at " << a.first_beyond;
+        if (bit_exact_required(mode, m)) {
+            EXPECT_EQ(a.differing, 0u) << name(m) << " on " << set.name << ": max ulp " << a.max_ulp;
+        }
+        if (device().info().is_lavapipe()) {
+            EXPECT_EQ(differing_components(h, glsl.compute(m, set.normals), false), 0u)
+                << name(m) << " on " << set.name << ": HLSL and GLSL kernels differ";
+        }
+    }
+}
+
+INSTANTIATE_TEST_SUITE_P(Methods, HlslMethod, ::testing::ValuesIn(all_methods), test::NameParam());
+
+// +-0 through the HLSL kernel: onb_branchless reads the sign bit of n.z
+// (asuint), so z = -0 is south; onb_revised's `n.z < 0` sends it north.
+// Expected frames from the README's table.
+TEST_F(Hlsl, SignedZeroPicksTheHemisphereLikeGlsl)
+{
+    FrameRunner hlsl(device(), {}, Language::hlsl);
+    const Normals n = {{1, 0, 0.0f}, {1, 0, -0.0f}};
+    const Frames b = hlsl.compute(Method::branchless, n);
+    const Frames r = hlsl.compute(Method::revised, n);
+    EXPECT_EQ(b[0].b1, glm::vec3(0, 0, -1));
+    EXPECT_EQ(b[0].b2, glm::vec3(0, 1, 0));
+    EXPECT_EQ(b[1].b1, glm::vec3(0, 0, 1)); // -0: the southern frame
+    EXPECT_EQ(b[1].b2, glm::vec3(0, -1, 0));
+    EXPECT_EQ(r[1].b1, glm::vec3(0, 0, -1)); // -0: north, as +0
+    EXPECT_EQ(r[1].b2, glm::vec3(0, 1, 0));
+    // The signs of the zero components too (== above does not see them).
+    EXPECT_EQ(bits(b[0].b1.y), 0x80000000u);
+    EXPECT_EQ(bits(b[1].b1.y), 0x80000000u);
+    EXPECT_EQ(differing_components(b, reference_frames(Method::branchless, n), false), 0u);
+    EXPECT_EQ(differing_components(r, reference_frames(Method::revised, n), false), 0u);
+}
+
+// The bad-input table (docs/bad-inputs.md) is the same whichever language
+// computed it: every count, error and first frame, NaN sign bits aside.
+TEST_F(Hlsl, BadInputTableIsTheSameForBothLanguages)
+{
+    using namespace stability;
+    const std::vector<Method> every_method(all_methods.begin(), all_methods.end());
+    FrameRunner glsl_runner(device(), {}, Language::glsl);
+    FrameRunner hlsl_runner(device(), {}, Language::hlsl);
+    const BadInputReport g = run_bad_inputs(glsl_runner, device(), every_method, std::size_t(1) << 14);
+    const BadInputReport h = run_bad_inputs(hlsl_runner, device(), every_method, std::size_t(1) << 14);
+    ASSERT_EQ(g.rows.size(), h.rows.size());
+    ASSERT_GT(g.rows.size(), 0u);
+    for (std::size_t i = 0; i < g.rows.size(); ++i) {
+        const BadInputRow& a = g.rows[i];
+        const BadInputRow& b = h.rows[i];
+        const std::string where = a.input_class + " / " + std::string(name(a.method));
+        EXPECT_EQ(a.input_class, b.input_class);
+        EXPECT_EQ(a.method, b.method);
+        EXPECT_EQ(a.finite_frames, b.finite_frames) << where;
+        EXPECT_EQ(a.right_handed, b.right_handed) << where;
+        EXPECT_EQ(a.left_handed, b.left_handed) << where;
+        EXPECT_EQ(a.degenerate, b.degenerate) << where;
+        EXPECT_EQ(a.undefined_handedness, b.undefined_handedness) << where;
+        EXPECT_EQ(a.differing_bits, b.differing_bits) << where;
+        EXPECT_EQ(a.nan_payload_only, b.nan_payload_only) << where;
+        EXPECT_EQ(a.beyond_tolerance, b.beyond_tolerance) << where;
+        EXPECT_EQ(a.agrees, b.agrees) << where;
+        EXPECT_TRUE(bits(float(a.max_error)) == bits(float(b.max_error)) || (a.max_error != a.max_error && b.max_error != b.max_error))
+            << where << ": " << a.max_error << " against " << b.max_error;
+        EXPECT_EQ(differing_components({a.first_frame}, {b.first_frame}, true), 0u) << where;
+    }
+    EXPECT_EQ(g.unit_nonfinite_frames, h.unit_nonfinite_frames);
+    EXPECT_EQ(g.pass, h.pass);
+    EXPECT_TRUE(h.pass);
+    // The table as docs/bad-inputs.md prints it, with NaN's sign dropped.
+    auto unsigned_nan = [](std::string s) {
+        for (std::size_t p; (p = s.find("-nan")) != std::string::npos;) s.erase(p, 1);
+        return s;
+    };
+    EXPECT_EQ(unsigned_nan(bad_inputs_markdown(device().info(), g)),
+              unsigned_nan(bad_inputs_markdown(device().info(), h)));
+}
+
+// Every bad input, frame by frame: the HLSL kernel gives the GLSL kernel's
+// bits on lavapipe, NaN sign bits aside.
+TEST_F(Hlsl, BadInputFramesMatchGlslBitForBit)
+{
+    if (!device().info().is_lavapipe()) GTEST_SKIP() << "bit-for-bit between kernels is a lavapipe fact";
+    FrameRunner glsl(device(), {}, Language::glsl);
+    FrameRunner hlsl(device(), {}, Language::hlsl);
+    for (const auto& cls : stability::bad_input_classes())
+        for (Method m : all_methods)
+            EXPECT_EQ(differing_components(hlsl.compute(m, cls.normals), glsl.compute(m, cls.normals), true), 0u)
+                << cls.name << " / " << name(m);
+}
+
+// HLSL cannot specialize [numthreads]: the runner reads the HLSL kernel's
+// workgroup size from the module and ignores RunnerLimits::local_size, and
+// still covers any count over several buffers and dispatches.
+TEST_F(Hlsl, WorkgroupSizeComesFromTheModule)
+{
+    EXPECT_EQ(spirv_local_size_x(spirv::onb_frames_comp_hlsl), 64u); // [numthreads(64, 1, 1)]
+    const std::uint32_t not_spirv[] = {1, 2, 3, 4, 5, 6};
+    EXPECT_EQ(spirv_local_size_x(not_spirv), 0u);
+    EXPECT_EQ(spirv_local_size_x({}), 0u);
+    RunnerLimits limits;
+    limits.local_size = 32;
+    limits.max_chunk = 1000;
+    limits.max_groups = 3;
+    FrameRunner glsl(device(), limits, Language::glsl);
+    FrameRunner hlsl(device(), limits, Language::hlsl);
+    EXPECT_EQ(glsl.local_size(), 32u);
+    EXPECT_EQ(hlsl.local_size(), 64u);
+    EXPECT_EQ(hlsl.language(), Language::hlsl);
+    for (std::size_t count : {0u, 1u, 63u, 65u, 997u, 1000u, 4099u}) {
+        const Normals n = uniform_set(count, 5);
+        const Frames f = hlsl.compute(Method::continuous, n); // poison and guard checked inside
+        ASSERT_EQ(f.size(), count);
+        EXPECT_EQ(compare(Method::continuous, n, f, ToleranceMode::bit_exact_where_possible).differing, 0u);
+        // 1000 elements = 16 groups of 64 = 6 dispatches of at most 3 groups.
+        if (count == 4099) {
+            EXPECT_EQ(hlsl.stats().dispatches, 4u * 6u + 1u);
+        }
+    }
+}
+
+TEST(Language, NamesRoundTrip)
+{
+    for (Language l : all_languages) EXPECT_EQ(parse_language(name(l)), l);
+    EXPECT_EQ(parse_language("HLSL"), std::nullopt);
+    EXPECT_EQ(parse_language("all"), std::nullopt);
+}
+
+} // namespace
