@@ -68,6 +68,12 @@ for m in branchless revised frisvad hughes-moller frisvad-max stark continuous; 
     if "$onb" frames --method "$m" --input "$data/good.txt" --output "out-$m.txt" 2>/dev/null && [ "$(wc -l <"out-$m.txt")" -eq 5 ]; then ok; else bad "method $m"; fi
 done
 
+# The HLSL kernel gives the GLSL kernel's output, byte for byte, for every method.
+for m in branchless revised frisvad hughes-moller frisvad-max stark continuous; do
+    if "$onb" frames --language hlsl --method "$m" --input "$data/good.txt" --output "hlsl-$m.txt" 2>/dev/null &&
+        cmp -s "hlsl-$m.txt" "out-$m.txt"; then ok; else bad "frames --language hlsl --method $m differs from glsl"; fi
+done
+
 # Malformed inputs.
 class=file
 printf '1 0 0\n1 2\n' >two.txt
@@ -125,6 +131,9 @@ expect_error "empty output name" 2 "cannot write output" -- frames --input "$dat
 
 class=flag
 expect_error "unknown method" 2 "--method: unknown method 'fast'" -- frames --method fast --input "$data/good.txt" --output out.txt
+expect_error "unknown language" 2 "--language: unknown language 'cg' (known: glsl, hlsl)" -- frames --language cg --input "$data/good.txt" --output out.txt
+expect_error "frames language all" 2 "--language: unknown language 'all' (known: glsl, hlsl)" -- frames --language all --input "$data/good.txt" --output out.txt
+expect_error "check language" 2 "--language: unknown language 'HLSL' (known: glsl, hlsl, all)" -- check --language HLSL --count 10
 expect_error "empty method" 2 "--method: unknown method ''" -- frames --method '' --input "$data/good.txt" --output out.txt
 expect_error "bad flag" 2 "--bogus" -- frames --bogus --input "$data/good.txt" --output out.txt
 expect_error "missing --input" 2 "--input is required" -- frames --output out.txt
@@ -193,6 +202,14 @@ if "$onb" --help | grep -q "check" && "$onb" frames --help | grep -q -- "--metho
 # devices lists lavapipe; check names it and agrees.
 if "$onb" devices | grep -q "llvmpipe"; then ok; else bad "devices"; fi
 if "$onb" check --count 5000 >check.txt 2>&1 && grep -q "llvmpipe" check.txt && grep -q "all .* agree" check.txt; then ok; else bad "check: $(tail -3 check.txt)"; fi
+# Both languages by default, each row naming its language, the same rows
+# for each (every method on every set), and the same figures: on lavapipe
+# the two kernels give the same bits.
+rows_glsl=$(grep -c '^glsl .* ok$' check.txt)
+if [ "$rows_glsl" -gt 0 ] && [ "$(grep -c '^hlsl .* ok$' check.txt)" -eq "$rows_glsl" ] &&
+    [ "$(grep '^glsl ' check.txt | cut -c6-)" = "$(grep '^hlsl ' check.txt | cut -c6-)" ]; then ok; else bad "check rows per language differ"; fi
+if "$onb" check --language hlsl --count 5000 >check-hlsl.txt 2>&1 && ! grep -q '^glsl ' check-hlsl.txt &&
+    [ "$(grep -c '^hlsl .* ok$' check-hlsl.txt)" -eq "$rows_glsl" ] && grep -q "all $rows_glsl .* agree" check-hlsl.txt; then ok; else bad "check --language hlsl: $(tail -2 check-hlsl.txt)"; fi
 
 # A signal mid-run leaves no output file and no temporary file beside it:
 # Ctrl-C stops `onb accuracy` cleanly (exit 130); SIGTERM ends `onb bench`
