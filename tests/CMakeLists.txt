@@ -105,6 +105,12 @@ add_test(NAME shader_step
                  -DSPIRV_VAL=${SPIRV_VAL} -DENV=${ONB_SPIRV_ENV} -DGLSL_DIR=${ONB_GLSL_DIR}
                  -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/consumer/shading_frames.comp
                  -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/shader-step -P ${CMAKE_CURRENT_SOURCE_DIR}/shader_step_test.cmake)
+# The same for HLSL sources: the vulkan1.1 default and why, stage rules.
+add_test(NAME hlsl_step
+         COMMAND ${CMAKE_COMMAND} -DSTEP=${PROJECT_SOURCE_DIR}/cmake/onbShaders.cmake -DGLSLANG=${GLSLANG_VALIDATOR}
+                 -DSPIRV_VAL=${SPIRV_VAL} -DSHADERS_DIR=${ONB_HLSL_DIR}
+                 -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/consumer/shading_frames.comp.hlsl
+                 -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/hlsl-step -P ${CMAKE_CURRENT_SOURCE_DIR}/hlsl_step_test.cmake)
 
 # tests/consumer, built against the installed package and as a subproject,
 # then run on lavapipe with the validation layer on.

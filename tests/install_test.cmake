@@ -1,11 +1,12 @@
 # Installs the build into a fresh prefix, as a user would, and checks what
-# came out: the headers, onb.glsl, the onb command and the CMake package.
+# came out: the headers, onb.glsl, onb.hlsl, the onb command and the CMake package.
 # cmake -DBUILD_DIR=<build> -DPREFIX=<prefix> -DCONFIG=<cfg> -DVERSION=<project version> -P install_test.cmake
 file(REMOVE_RECURSE "${PREFIX}")
 execute_process(COMMAND "${CMAKE_COMMAND}" --install "${BUILD_DIR}" --prefix "${PREFIX}" --config "${CONFIG}"
                 OUTPUT_QUIET COMMAND_ERROR_IS_FATAL ANY)
 
-foreach(f include/onb/onb.hpp include/onb/method.hpp include/onb/metrics.hpp share/onb/glsl/onb.glsl bin/onb
+foreach(f include/onb/onb.hpp include/onb/method.hpp include/onb/metrics.hpp share/onb/glsl/onb.glsl
+          share/onb/hlsl/onb.hlsl bin/onb
           share/cmake/onb/onbConfig.cmake share/cmake/onb/onbConfigVersion.cmake share/cmake/onb/onbTargets.cmake
           share/cmake/onb/onbShaders.cmake)
   if(NOT EXISTS "${PREFIX}/${f}")
@@ -13,9 +14,11 @@ foreach(f include/onb/onb.hpp include/onb/method.hpp include/onb/metrics.hpp sha
   endif()
 endforeach()
 # The kernels' method switch is not part of the public include.
-if(EXISTS "${PREFIX}/share/onb/glsl/onb_method.glsl")
-  message(FATAL_ERROR "onb_method.glsl was installed")
-endif()
+foreach(f share/onb/glsl/onb_method.glsl share/onb/hlsl/onb_method.hlsl share/onb/glsl/onb.hlsl)
+  if(EXISTS "${PREFIX}/${f}")
+    message(FATAL_ERROR "${f} was installed")
+  endif()
+endforeach()
 # Nothing of the build tree may leak into the package.
 file(GLOB package_files "${PREFIX}/share/cmake/onb/*.cmake")
 foreach(f IN LISTS package_files)

@@ -1,6 +1,7 @@
 # A small project outside onb that uses it as a renderer would: its own
-# compute shader includes onb.glsl (compiled by onb_add_shaders), its own
-# Vulkan host runs it, and onb's GLM headers (onb::onb) check the results.
+# compute shader includes onb.glsl, its HLSL twin onb.hlsl (both compiled by
+# onb_add_shaders), its own Vulkan host runs both, and onb's GLM headers
+# (onb::onb) check the results. An HLSL pixel shader is compiled too.
 # onb's test suite builds it each way a user can take onb in:
 #   -DONB_CONSUMER_VIA=package       find_package(onb) from an installed prefix (CMAKE_PREFIX_PATH)
 #   -DONB_CONSUMER_VIA=subdirectory  add_subdirectory(<ONB_SOURCE_DIR>)
@@ -27,6 +28,9 @@ endif()
 if(NOT EXISTS "${ONB_GLSL_DIR}/onb.glsl")
   message(FATAL_ERROR "onb gave ONB_GLSL_DIR '${ONB_GLSL_DIR}', which has no onb.glsl")
 endif()
+if(NOT EXISTS "${ONB_HLSL_DIR}/onb.hlsl")
+  message(FATAL_ERROR "onb gave ONB_HLSL_DIR '${ONB_HLSL_DIR}', which has no onb.hlsl")
+endif()
 
 find_package(Vulkan REQUIRED)
 
@@ -38,3 +42,11 @@ target_compile_options(onb_consumer PRIVATE -ffp-contract=off -Wall -Wextra)
 onb_add_shaders(onb_consumer SOURCES shading_frames.comp OUTPUT_DIR ${CMAKE_CURRENT_BINARY_DIR}/spirv)
 get_target_property(consumer_spirv onb_consumer ONB_SPIRV_FILES)
 target_compile_definitions(onb_consumer PRIVATE CONSUMER_SPIRV="${consumer_spirv}")
+# HLSL: the compute kernel's stage and entry (comp, main) from its compound
+# suffix, at the HLSL default target (vulkan1.1); the pixel shader's from
+# STAGE and ENTRY.
+onb_add_shaders(onb_consumer SOURCES shading_frames.comp.hlsl OUTPUT_DIR ${CMAKE_CURRENT_BINARY_DIR}/spirv)
+onb_add_shaders(onb_consumer SOURCES shade_ps.hlsl STAGE frag ENTRY shade TARGET_ENV vulkan1.2
+                OUTPUT_DIR ${CMAKE_CURRENT_BINARY_DIR}/spirv)
+target_compile_definitions(onb_consumer PRIVATE
+  CONSUMER_HLSL_SPIRV="${CMAKE_CURRENT_BINARY_DIR}/spirv/shading_frames.comp.hlsl.spv")

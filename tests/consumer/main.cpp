@@ -1,13 +1,16 @@
 // main.cpp — a consumer of onb, as a renderer would be: runs its own kernel
-// (shading_frames.comp, which includes onb.glsl) on lavapipe with a minimal
-// Vulkan host, and compares every result with onb's GLM reference headers.
+// (shading_frames.comp, which includes onb.glsl, and its HLSL twin
+// shading_frames.comp.hlsl, which includes onb.hlsl) on lavapipe with a
+// minimal Vulkan host, and compares every result with onb's GLM reference
+// headers.
 //
 // Frames must match bit for bit: lavapipe divides correctly rounded and does
 // not fuse multiply-adds, and this file is built with -ffp-contract=off.
 // The two matrix products may sum their three terms in another order (or
 // fused; Vulkan allows both), so they are held to that rounding bound instead.
 //
-// Usage: onb_consumer [file.spv]   exit 0: all agree, 1: a mismatch, 2: setup failed
+// Usage: onb_consumer [file.spv]...   (default: both built kernels)
+// exit 0: all agree, 1: a mismatch, 2: setup failed
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -31,7 +34,7 @@ struct Sample {
 struct Result {
     glm::vec4 b1, b2, world, back, cont_b1, cont_b2;
 };
-constexpr std::uint32_t local_size = 64; // shading_frames.comp's local_size_x
+constexpr std::uint32_t local_size = 64; // shading_frames.comp's local_size_x, the HLSL one's [numthreads]
 
 [[noreturn]] void fail_setup(const std::string& why)
 {
@@ -428,9 +431,10 @@ Comparison compare(const std::vector<Sample>& samples, const std::vector<Result>
 
 } // namespace
 
-int main(int argc, char** argv)
+// Runs one module over the samples; 0 when all agree, 1 on a mismatch.
+int run_module(const char* path)
 {
-    const std::vector<std::uint32_t> spirv = read_spirv(argc > 1 ? argv[1] : CONSUMER_SPIRV);
+    const std::vector<std::uint32_t> spirv = read_spirv(path);
     const std::vector<Sample> samples = make_samples(4096);
     const auto count = static_cast<std::uint32_t>(samples.size());
 
@@ -453,11 +457,20 @@ int main(int argc, char** argv)
     destroy_buffer(g.device, out);
     close_gpu(g);
 
-    std::printf("onb_consumer on %s: %u samples, %d mismatches (frames bit for bit, transforms within the "
+    std::printf("onb_consumer on %s, %s: %u samples, %d mismatches (frames bit for bit, transforms within the "
                 "rounding bound; %u transforms bit-identical), largest round-trip error %.3g%s\n",
-                g.props.deviceName, count, c.mismatches, c.exact_transforms, c.worst_round_trip,
+                g.props.deviceName, path, count, c.mismatches, c.exact_transforms, c.worst_round_trip,
                 g.validate ? ", validation on" : "");
     if (validation_errors) std::fprintf(stderr, "onb_consumer: %d validation errors\n", validation_errors);
     if (c.worst_round_trip > 1e-6) std::fprintf(stderr, "onb_consumer: onb_to_local does not undo onb_to_world\n");
     return c.mismatches || validation_errors || c.worst_round_trip > 1e-6 ? 1 : 0;
+}
+
+int main(int argc, char** argv)
+{
+    std::vector<const char*> modules(argv + 1, argv + argc);
+    if (modules.empty()) modules = {CONSUMER_SPIRV, CONSUMER_HLSL_SPIRV};
+    int rc = 0;
+    for (const char* m : modules) rc = std::max(rc, run_module(m));
+    return rc;
 }
