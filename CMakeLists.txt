@@ -57,7 +57,7 @@ if(ONB_INSTALL)
   install(DIRECTORY src/onb/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/onb FILES_MATCHING PATTERN "*.hpp")
   # Only the public include: onb_method.glsl belongs to our kernels.
   install(FILES shaders/onb.glsl shaders/onb_tangent.glsl DESTINATION ${ONB_INSTALL_GLSLDIR})
-  install(FILES shaders/onb.hlsl DESTINATION ${ONB_INSTALL_HLSLDIR})
+  install(FILES shaders/onb.hlsl shaders/onb_tangent.hlsl DESTINATION ${ONB_INSTALL_HLSLDIR})
   install(FILES LICENSE README.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
 
   install(EXPORT onbTargets NAMESPACE onb:: DESTINATION ${ONB_INSTALL_CMAKEDIR})

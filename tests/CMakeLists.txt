@@ -49,6 +49,16 @@ onb_add_shaders(onb_test_shaders SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/faulty_fram
 get_target_property(faulty_spv onb_test_shaders ONB_SPIRV_FILES)
 add_dependencies(onb_tests onb_test_shaders)
 target_compile_definitions(onb_tests PRIVATE ONB_TEST_SPIRV="${faulty_spv}")
+# onb_tangent.glsl and its HLSL twin through every entry point (test_hlsl.cpp).
+add_custom_target(onb_tangent_twin_shaders)
+onb_add_shaders(onb_tangent_twin_shaders SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/tangent_twin.comp
+                OUTPUT_DIR ${CMAKE_CURRENT_BINARY_DIR}/spirv TARGET_ENV ${ONB_SPIRV_ENV})
+onb_add_shaders(onb_tangent_twin_shaders SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/tangent_twin.comp.hlsl
+                OUTPUT_DIR ${CMAKE_CURRENT_BINARY_DIR}/spirv TARGET_ENV ${ONB_HLSL_SPIRV_ENV})
+add_dependencies(onb_tests onb_tangent_twin_shaders)
+target_compile_definitions(onb_tests PRIVATE
+  ONB_TANGENT_TWIN_GLSL="${CMAKE_CURRENT_BINARY_DIR}/spirv/tangent_twin.comp.spv"
+  ONB_TANGENT_TWIN_HLSL="${CMAKE_CURRENT_BINARY_DIR}/spirv/tangent_twin.comp.hlsl.spv")
 # The device tests again with lavapipe poisoning every allocation, so a read
 # of memory nobody wrote shows up as garbage rather than as lucky zeros.
 # (One variable per property: gtest_discover_tests splits lists.)
@@ -149,6 +159,11 @@ foreach(pair IN LISTS onb_hlsl_stages)
   list(APPEND onb_hlsl_stage_sources ${CMAKE_CURRENT_SOURCE_DIR}/stages/onb_shading.${stage}.hlsl)
   list(APPEND onb_hlsl_modules "${CMAKE_CURRENT_BINARY_DIR}/spirv/onb_shading.${stage}.hlsl.spv|${ONB_SPIRV_ENV}|${model}")
 endforeach()
+# onb_tangent.hlsl in a vertex shader, and through every entry point in a
+# compute one (test_hlsl.cpp runs that).
+list(APPEND onb_hlsl_stage_sources ${CMAKE_CURRENT_SOURCE_DIR}/stages/onb_tangent.vert.hlsl)
+list(APPEND onb_hlsl_modules "${CMAKE_CURRENT_BINARY_DIR}/spirv/onb_tangent.vert.hlsl.spv|${ONB_SPIRV_ENV}|Vertex"
+     "${CMAKE_CURRENT_BINARY_DIR}/spirv/tangent_twin.comp.hlsl.spv|${ONB_HLSL_SPIRV_ENV}|GLCompute")
 # No storage buffers in these, so the project's vulkan1.2 holds.
 onb_add_shaders(onb_stage_shaders SOURCES ${onb_hlsl_stage_sources}
                 OUTPUT_DIR ${CMAKE_CURRENT_BINARY_DIR}/spirv TARGET_ENV ${ONB_SPIRV_ENV})

@@ -6,7 +6,7 @@ execute_process(COMMAND "${CMAKE_COMMAND}" --install "${BUILD_DIR}" --prefix "${
                 OUTPUT_QUIET COMMAND_ERROR_IS_FATAL ANY)
 
 foreach(f include/onb/onb.hpp include/onb/method.hpp include/onb/metrics.hpp share/onb/glsl/onb.glsl
-          share/onb/hlsl/onb.hlsl bin/onb
+          share/onb/hlsl/onb.hlsl share/onb/hlsl/onb_tangent.hlsl bin/onb
           share/cmake/onb/onbConfig.cmake share/cmake/onb/onbConfigVersion.cmake share/cmake/onb/onbTargets.cmake
           share/cmake/onb/onbShaders.cmake)
   if(NOT EXISTS "${PREFIX}/${f}")

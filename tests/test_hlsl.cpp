@@ -11,9 +11,13 @@
 #include <string>
 #include <vector>
 
+#include <fstream>
+#include <iterator>
+
 #include "gpu/device.hpp"
 #include "gpu/runner.hpp"
 #include "gpu/spirv.hpp"
+#include "onb/tangent.hpp"
 #include "study/bad_inputs.hpp"
 #include "study/check.hpp"
 #include "test_support.hpp"
@@ -191,6 +195,84 @@ TEST_F(Hlsl, WorkgroupSizeComesFromTheModule)
             EXPECT_EQ(hlsl.stats().dispatches, 4u * 6u + 1u);
         }
     }
+}
+
+std::vector<std::uint32_t> read_spirv(const char* path)
+{
+    std::ifstream f(path, std::ios::binary);
+    const std::vector<char> bytes((std::istreambuf_iterator<char>(f)), {});
+    if (bytes.empty() || bytes.size() % 4) throw std::runtime_error(std::string(path) + ": missing or not SPIR-V");
+    std::vector<std::uint32_t> words(bytes.size() / 4);
+    std::memcpy(words.data(), bytes.data(), bytes.size());
+    return words;
+}
+
+// tests/tangent_twin.comp(.hlsl) over `words`: 17 output words per input.
+std::vector<std::uint32_t> run_tangent_twin(const char* spirv_path, const std::vector<std::uint32_t>& words)
+{
+    auto kernel = device().make_kernel(read_spirv(spirv_path), 2, sizeof(std::uint32_t), {});
+    auto in = device().make_buffer(words.size() * 4);
+    auto out = device().make_buffer(words.size() * 17 * 4);
+    in->write(words.data(), words.size() * 4);
+    std::vector<std::uint32_t> host(words.size() * 17, poison_word);
+    out->write(host.data(), host.size() * 4);
+    gpu::Dispatch d{kernel.get(), {in.get(), out.get()}, {std::uint32_t(words.size())},
+                    std::uint32_t((words.size() + 63) / 64)};
+    device().run({&d, 1});
+    out->read(host.data(), host.size() * 4);
+    return host;
+}
+
+float as_float(std::uint32_t u)
+{
+    float f;
+    std::memcpy(&f, &u, sizeof f);
+    return f;
+}
+
+// onb_tangent.hlsl, the twin of onb_tangent.glsl: on lavapipe the same bits
+// as the GLSL include for every entry point (pack, unpack, 64-bit pack and
+// unpack, unpack_tbn), and the C++ twin's (onb/tangent.hpp) for the packed
+// words and unpacked frames, over 2^16 scattered words and the edge words.
+TEST_F(Hlsl, TangentTwinGivesTheGlslBits)
+{
+    if (!device().info().is_lavapipe()) GTEST_SKIP() << "bit for bit is a lavapipe fact";
+    std::vector<std::uint32_t> words = {0u, 0xffffffffu, 0x3ffu, 0x80000000u, 0x7fffffffu, 0x000ffc00u};
+    std::uint32_t x = 12345;
+    while (words.size() < (1u << 16)) {
+        x ^= x << 13, x ^= x >> 17, x ^= x << 5;
+        words.push_back(x);
+    }
+    const auto g = run_tangent_twin(ONB_TANGENT_TWIN_GLSL, words);
+    const auto h = run_tangent_twin(ONB_TANGENT_TWIN_HLSL, words);
+    std::size_t differ = 0, unwritten = 0, cpu_differ = 0;
+    for (std::size_t i = 0; i < g.size(); ++i) {
+        differ += g[i] != h[i];
+        unwritten += h[i] == poison_word;
+    }
+    for (std::size_t i = 0; i < words.size(); ++i) {
+        const std::uint32_t* o = &h[17 * i];
+        glm::vec3 n, t;
+        float w;
+        unpack_tangent_frame(words[i], n, t, w);
+        const float unpacked[7] = {n.x, n.y, n.z, t.x, t.y, t.z, w};
+        for (int k = 0; k < 7; ++k) cpu_differ += bits(unpacked[k]) != o[k];
+        // The kernel packs this perturbed frame of the device's own unpacked one.
+        const glm::vec3 dn(as_float(o[0]), as_float(o[1]), as_float(o[2]));
+        const glm::vec3 dt(as_float(o[3]), as_float(o[4]), as_float(o[5]));
+        const float dw = as_float(o[6]);
+        const glm::vec3 n2 = dn * 1.5f + glm::vec3(1e-3f, 0.0f, -2e-3f), t2 = dt + dn * 0.25f;
+        cpu_differ += pack_tangent_frame(n2, t2, -dw) != o[7];
+        const std::uint64_t p64 = pack_tangent_frame64(n2, t2, dw);
+        cpu_differ += std::uint32_t(p64) != o[8];
+        cpu_differ += std::uint32_t(p64 >> 32) != o[9];
+        unpack_tangent_frame64((std::uint64_t(words[i]) << 32) | std::uint32_t(words[i] * 2654435761u), n, t, w);
+        const float unpacked64[6] = {n.x, n.y, n.z, t.x, t.y, t.z};
+        for (int k = 0; k < 6; ++k) cpu_differ += bits(unpacked64[k]) != o[10 + k];
+    }
+    EXPECT_EQ(unwritten, 0u);
+    EXPECT_EQ(differ, 0u) << "of " << g.size() << " words, HLSL against GLSL";
+    EXPECT_EQ(cpu_differ, 0u) << "HLSL against the C++ twin";
 }
 
 TEST(Language, NamesRoundTrip)
