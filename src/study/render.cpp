@@ -1,0 +1,165 @@
+// render.cpp — `onb render`'s scene (render.hpp): one sphere per method and
+// view, its frames checked against the C++ twin, its tangent field measured.
+#include "study/render.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstring>
+
+#include <glm/glm.hpp>
+
+#include "gpu/spirv.hpp"
+
+namespace onb::render {
+namespace {
+
+constexpr std::uint32_t record_floats = 9;      // n, b1, b2 per pixel (onb_render.frag)
+constexpr std::uint32_t segments = 512, rings = 256; // the sphere's grid (onb_render.vert)
+constexpr std::uint32_t vertex_count = segments * rings * 6;
+constexpr std::array<std::uint8_t, 3> background = {38, 40, 46};
+
+struct Camera {
+    glm::vec3 right, up, forward;
+};
+
+Camera camera(View v)
+{
+    // right = forward x up, so the image is not mirrored.
+    if (v == View::side) return {{1, 0, 0}, {0, 0, 1}, {0, 1, 0}};
+    return {{-1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+}
+
+// The push constants of onb_render_view.glsl. The light sits up and to the
+// right of the camera, so the highlight lies right of centre and its streak
+// (along b1) crosses the centre row.
+std::vector<std::uint32_t> push_words(View v, std::uint32_t width)
+{
+    const Camera c = camera(v);
+    const glm::vec3 light = glm::normalize(0.62f * c.right + 0.30f * c.up - 0.72f * c.forward);
+    const float words[16] = {c.right.x,   c.right.y,   c.right.z,   float(sphere_fraction),
+                             c.up.x,      c.up.y,      c.up.z,      0.0f,
+                             c.forward.x, c.forward.y, c.forward.z, 0.0f,
+                             light.x,     light.y,     light.z,     6.0f};
+    std::vector<std::uint32_t> push(17);
+    std::memcpy(push.data(), words, sizeof words);
+    push[16] = width;
+    return push;
+}
+
+io::RgbImage composite(const std::vector<std::uint8_t>& rgba, std::uint32_t size)
+{
+    io::RgbImage img{size, size, std::vector<std::uint8_t>(std::size_t(size) * size * 3)};
+    for (std::size_t p = 0; p < std::size_t(size) * size; ++p)
+        for (int c = 0; c < 3; ++c) img.rgb[3 * p + c] = rgba[4 * p + 3] ? rgba[4 * p + c] : background[c];
+    return img;
+}
+
+} // namespace
+
+Seam seam_measure(const std::vector<std::uint8_t>& rgba, std::uint32_t width, std::uint32_t height)
+{
+    Seam s;
+    const double cx = width / 2.0, cy = height / 2.0;
+    const double r = seam_interior * sphere_fraction * std::min(cx, cy);
+    const auto inside = [&](std::uint32_t x, std::uint32_t y) {
+        const double dx = x + 0.5 - cx, dy = y + 0.5 - cy;
+        return rgba[4 * (std::size_t(y) * width + x) + 3] != 0 && dx * dx + dy * dy <= r * r;
+    };
+    const std::uint32_t centre_row = height / 2 - 1; // the pair (h/2 - 1, h/2) straddles the centre line
+    for (std::uint32_t y = 0; y + 1 < height; ++y)
+        for (std::uint32_t x = 0; x < width; ++x) {
+            if (!inside(x, y) || !inside(x, y + 1)) continue;
+            const std::uint8_t* a = &rgba[4 * (std::size_t(y) * width + x)];
+            const std::uint8_t* b = a + 4 * std::size_t(width);
+            int jump = 0;
+            for (int c = 0; c < 3; ++c) jump = std::max(jump, std::abs(int(a[c]) - int(b[c])));
+            const double j = jump / 255.0;
+            if (y == centre_row) {
+                if (j > s.centre) s.centre = j, s.centre_x = x;
+            } else if (j > s.elsewhere) {
+                s.elsewhere = j, s.elsewhere_x = x, s.elsewhere_y = y;
+            }
+        }
+    return s;
+}
+
+Renderer::Renderer(gpu::Device& device, std::uint32_t size)
+    : device_(device), size_(size), target_(gpu::Offscreen::create(device, size, size, 2)),
+      pipelines_(all_methods.size())
+{
+    const std::size_t pixels = std::size_t(size) * size;
+    records_ = device.make_buffer(pixels * record_floats * 4);
+    counts_ = device.make_buffer(pixels * 4);
+}
+
+Renderer::~Renderer() = default;
+
+const gpu::GraphicsPipeline& Renderer::pipeline(Method method)
+{
+    auto& p = pipelines_[std::size_t(method)];
+    if (!p) {
+        const gpu::SpecConstant constants[] = {{1, std::uint32_t(method)}, {2, segments}, {3, rings}};
+        gpu::GraphicsPipelineSpec spec;
+        spec.vertex = spirv::onb_render_vert;
+        spec.fragment = spirv::onb_render_frag;
+        spec.buffer_count = 2;
+        spec.push_bytes = 17 * 4;
+        spec.constants = constants;
+        p = target_->make_pipeline(spec);
+    }
+    return *p;
+}
+
+// Compares each covered pixel's stored frame with the C++ twin's from its
+// stored normal, and checks that covered pixels were shaded exactly once and
+// uncovered ones never.
+static FrameCheck check_frames(Method method, const gpu::DeviceInfo& info, const std::vector<std::uint8_t>& rgba,
+                               const std::vector<float>& records, const std::vector<std::uint32_t>& counts)
+{
+    FrameCheck fc;
+    Normals normals;
+    Frames frames;
+    for (std::size_t p = 0; p < counts.size(); ++p) {
+        const bool covered = rgba[4 * p + 3] == 255;
+        fc.covered += covered;
+        if (counts[p] != (covered ? 1u : 0u)) ++fc.miscounted;
+        if (!covered || counts[p] == 0) continue;
+        const float* r = &records[record_floats * p];
+        normals.emplace_back(r[0], r[1], r[2]);
+        frames.push_back({{r[3], r[4], r[5]}, {r[6], r[7], r[8]}});
+    }
+    const ToleranceMode mode = tolerance_mode(info);
+    fc.exact_required = bit_exact_required(mode, method);
+    fc.agreement = compare(method, normals, frames, mode);
+    fc.pass = fc.covered > 0 && fc.miscounted == 0 && fc.agreement.beyond_tolerance == 0 &&
+              (!fc.exact_required || fc.agreement.differing == 0);
+    return fc;
+}
+
+Result Renderer::render(Method method, View view)
+{
+    const std::size_t pixels = std::size_t(size_) * size_;
+    // Poison the records (a NaN no arithmetic makes) and zero the counts, so
+    // a pixel the shader missed or hit twice shows.
+    std::vector<std::uint32_t> fill(pixels * record_floats, 0x7fa5a5a5u);
+    records_->write(fill.data(), fill.size() * 4);
+    fill.assign(pixels, 0);
+    counts_->write(fill.data(), fill.size() * 4);
+
+    const gpu::Draw draw{&pipeline(method), {records_.get(), counts_.get()}, push_words(view, size_), vertex_count};
+    target_->run({&draw, 1});
+    const auto shaded = target_->read_colour(0);
+    const auto tangent = target_->read_colour(1);
+    std::vector<float> records(pixels * record_floats);
+    records_->read(records.data(), records.size() * 4);
+    std::vector<std::uint32_t> counts(pixels);
+    counts_->read(counts.data(), counts.size() * 4);
+
+    Result r{method, view, composite(shaded, size_), composite(tangent, size_), {}, {}};
+    r.check = check_frames(method, device_.info(), tangent, records, counts);
+    r.seam = seam_measure(tangent, size_, size_);
+    return r;
+}
+
+} // namespace onb::render

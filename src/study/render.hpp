@@ -1,0 +1,85 @@
+// render.hpp — `onb render`: one lit sphere per method through a real vertex +
+// fragment pipeline, offscreen (gpu/graphics.hpp). The fragment stage builds
+// the frame from the interpolated, renormalised normal and stores normal and
+// frame per pixel; the host recomputes each frame with the C++ twin and
+// compares (bit for bit where check.hpp requires it). Images: the shaded
+// sphere (anisotropic GGX, stretched along b1) and the tangent field
+// 0.5 + 0.5 b1; the seam measure reads the latter.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <string_view>
+#include <vector>
+
+#include "gpu/device.hpp"
+#include "gpu/graphics.hpp"
+#include "io/png.hpp"
+#include "onb/method.hpp"
+#include "study/check.hpp"
+
+namespace onb::render {
+
+// `side` looks along +y with z up: the equator z = 0 is the horizontal line
+// through the image centre. `below` looks up from -z with y up: -z is at the
+// centre.
+enum class View { side, below };
+constexpr std::string_view name(View v) { return v == View::side ? "side" : "below"; }
+
+// The sphere's radius as a fraction of half the image.
+inline constexpr double sphere_fraction = 0.9;
+// The seam measure only looks at pixels within this fraction of the sphere's
+// radius, where the normal faces the camera by more than cos 72 deg: at the
+// silhouette neighbouring pixels are far apart on the sphere.
+inline constexpr double seam_interior = 0.95;
+
+// The largest colour jump (largest |channel difference| / 255, so 0..1)
+// between vertically adjacent tangent-field pixels: across the centre pair
+// of rows (side: the equator; below: through -z) against every other pair.
+struct Seam {
+    double centre = 0, elsewhere = 0;
+    std::uint32_t centre_x = 0;                // column of the centre's largest jump
+    std::uint32_t elsewhere_x = 0, elsewhere_y = 0; // upper pixel of the other largest
+};
+
+// The seam measure of an RGBA8 tangent-field image (alpha 0: not sphere).
+Seam seam_measure(const std::vector<std::uint8_t>& rgba, std::uint32_t width, std::uint32_t height);
+
+struct FrameCheck {
+    std::uint64_t covered = 0;     // pixels the sphere covers (alpha 255)
+    std::uint64_t miscounted = 0;  // pixels shaded other than exactly once (or covered but unshaded)
+    Agreement agreement;           // the stored frames against the C++ twin from the stored normals
+    bool exact_required = false;   // bit for bit (check.hpp's rule for this method and device)
+    bool pass = false;
+};
+
+struct Result {
+    Method method;
+    View view;
+    io::RgbImage shaded, tangent; // composited over the background
+    FrameCheck check;
+    Seam seam;
+};
+
+// The pipelines and images for one size, reused across methods and views.
+class Renderer {
+public:
+    Renderer(gpu::Device& device, std::uint32_t size);
+    ~Renderer();
+    Result render(Method method, View view);
+
+private:
+    const gpu::GraphicsPipeline& pipeline(Method method);
+
+    gpu::Device& device_;
+    std::uint32_t size_;
+    std::unique_ptr<gpu::Offscreen> target_;
+    std::vector<std::unique_ptr<gpu::GraphicsPipeline>> pipelines_; // by method id
+    std::unique_ptr<gpu::Buffer> records_, counts_;
+};
+
+// One image of all results: a column per method; per view a row of shaded
+// spheres and a row of tangent fields, at half size, labelled.
+io::RgbImage contact_sheet(const std::vector<Result>& results);
+
+} // namespace onb::render
