@@ -1,8 +1,6 @@
-// device.cpp — the one translation unit that includes Vulkan-Hpp.
-#define VULKAN_HPP_NO_TO_STRING 0
-#include <vulkan/vulkan_raii.hpp>
-
-#include "gpu/device.hpp"
+// device.cpp — instance, device, buffers and compute kernels (Vulkan-Hpp;
+// graphics.cpp shares the handles through vk_internal.hpp).
+#include "gpu/vk_internal.hpp"
 
 #include <algorithm>
 #include <atomic>
@@ -12,6 +10,15 @@
 #include <optional>
 
 namespace onb::gpu {
+
+void detail::fail(const std::string& what, const vk::SystemError& e)
+{
+    Error err(what + ": " + e.what());
+    err.out_of_memory = e.code() == vk::Result::eErrorOutOfDeviceMemory ||
+                        e.code() == vk::Result::eErrorOutOfHostMemory;
+    throw err;
+}
+
 namespace {
 
 constexpr std::uint32_t api_version = VK_API_VERSION_1_2;
@@ -28,13 +35,7 @@ std::string lower(std::string s)
     return s;
 }
 
-[[noreturn]] void fail(const std::string& what, const vk::SystemError& e)
-{
-    Error err(what + ": " + e.what());
-    err.out_of_memory = e.code() == vk::Result::eErrorOutOfDeviceMemory ||
-                        e.code() == vk::Result::eErrorOutOfHostMemory;
-    throw err;
-}
+using detail::fail;
 
 // Loader and instance, shared by list_devices() and Device::open().
 struct Instance {
@@ -149,6 +150,15 @@ std::optional<std::uint32_t> compute_queue_family(const vk::raii::PhysicalDevice
     return std::nullopt;
 }
 
+// The first family with graphics, for graphics.cpp's draws.
+std::optional<std::uint32_t> graphics_queue_family(const vk::raii::PhysicalDevice& pd)
+{
+    const auto families = pd.getQueueFamilyProperties();
+    for (std::uint32_t i = 0; i < families.size(); ++i)
+        if (families[i].queueFlags & vk::QueueFlagBits::eGraphics) return i;
+    return std::nullopt;
+}
+
 DeviceInfo describe(const vk::raii::PhysicalDevice& pd, std::uint32_t index)
 {
     const auto chain = pd.getProperties2<vk::PhysicalDeviceProperties2, vk::PhysicalDeviceVulkan11Properties,
@@ -239,12 +249,19 @@ public:
         if (!family) throw Error("Vulkan device '" + info_.name + "' has no compute queue");
         family_ = *family;
 
+        graphics_family_ = graphics_queue_family(physical_);
+
         const float priority = 1.0f;
-        vk::DeviceQueueCreateInfo queue({}, family_, 1, &priority);
+        std::vector<vk::DeviceQueueCreateInfo> queues{{{}, family_, 1, &priority}};
+        if (graphics_family_ && *graphics_family_ != family_) queues.push_back({{}, *graphics_family_, 1, &priority});
+        const auto supported = physical_.getFeatures();
         vk::PhysicalDeviceFeatures features;
         features.shaderFloat64 = info_.float64;
         features.shaderInt64 = info_.int64;
-        vk::DeviceCreateInfo create({}, queue, {}, {}, &features);
+        // For graphics.cpp: vertex and fragment shaders that write storage buffers.
+        features.fragmentStoresAndAtomics = supported.fragmentStoresAndAtomics;
+        features.vertexPipelineStoresAndAtomics = supported.vertexPipelineStoresAndAtomics;
+        vk::DeviceCreateInfo create({}, queues, {}, {}, &features);
         try {
             device_ = vk::raii::Device(physical_, create);
         } catch (const vk::SystemError& e) {
@@ -256,6 +273,7 @@ public:
     }
 
     const DeviceInfo& info() const override { return info_; }
+    detail::Handles handles() const { return {physical_, device_, graphics_family_}; }
     std::uint64_t validation_messages() const override { return instance_.messages.load(); }
 
     std::unique_ptr<Buffer> make_buffer(std::size_t bytes) override
@@ -420,7 +438,12 @@ public:
             throw Error("buffer of " + std::to_string(bytes) + " bytes exceeds maxMemoryAllocationSize of '" +
                         info_.name + "'");
         try {
-            buffer = vk::raii::Buffer(device_, {{}, bytes, usage, vk::SharingMode::eExclusive});
+            // Shared with the graphics queue when that is another family.
+            const std::uint32_t families[] = {family_, graphics_family_.value_or(family_)};
+            vk::BufferCreateInfo create({}, bytes, usage, vk::SharingMode::eExclusive);
+            if (families[1] != families[0])
+                create.setSharingMode(vk::SharingMode::eConcurrent).setQueueFamilyIndices(families);
+            buffer = vk::raii::Buffer(device_, create);
             const auto req = buffer.getMemoryRequirements();
             const auto [type, host] = memory_type(req.memoryTypeBits, want_host);
             memory = vk::raii::DeviceMemory(device_, {req.size, type});
@@ -460,6 +483,7 @@ private:
     DeviceInfo info_;
     vk::raii::PhysicalDevice physical_{nullptr};
     std::uint32_t family_ = 0;
+    std::optional<std::uint32_t> graphics_family_;
     vk::raii::Device device_{nullptr};
     vk::raii::Queue queue_{nullptr};
     vk::raii::CommandPool pool_{nullptr};
@@ -508,6 +532,16 @@ std::vector<Dispatch> split_dispatches(const Kernel& kernel, const std::vector<B
         out.push_back({&kernel, buffers, std::move(push), std::uint32_t(std::min(step, groups - g))});
     }
     return out;
+}
+
+detail::Handles detail::handles(Device& device)
+{
+    return static_cast<VulkanDevice&>(device).handles();
+}
+
+vk::Buffer detail::buffer_handle(Buffer& buffer)
+{
+    return static_cast<VulkanBuffer&>(buffer).handle();
 }
 
 bool DeviceInfo::is_lavapipe() const
