@@ -95,6 +95,9 @@ set(ONB_KERNEL_DIR ${CMAKE_CURRENT_SOURCE_DIR}/shaders/kernels)
 # Every compute kernel in shaders/kernels/ is compiled and embedded in the
 # host; none of them is installed.
 file(GLOB ONB_KERNELS CONFIGURE_DEPENDS ${ONB_KERNEL_DIR}/*.comp)
+# The vertex and fragment shaders of `onb render` and the bench's scene pass.
+file(GLOB ONB_GRAPHICS_KERNELS CONFIGURE_DEPENDS ${ONB_KERNEL_DIR}/*.vert ${ONB_KERNEL_DIR}/*.frag)
+list(APPEND ONB_KERNELS ${ONB_GRAPHICS_KERNELS})
 add_custom_target(onb_kernels)
 onb_add_shaders(onb_kernels SOURCES ${ONB_KERNELS} OUTPUT_DIR ${ONB_SPIRV_DIR} TARGET_ENV ${ONB_SPIRV_ENV})
 get_target_property(kernel_spv onb_kernels ONB_SPIRV_FILES)
@@ -117,8 +120,13 @@ target_link_libraries(onb_vectors PUBLIC onb::onb onb_flags)
 
 add_library(onb_io STATIC src/io/text.cpp src/io/npy.cpp)
 target_link_libraries(onb_io PUBLIC onb_vectors)
+# PNG images for `onb render` (Debian's libpng-dev).
+find_package(PNG REQUIRED)
+target_sources(onb_io PRIVATE src/io/png.cpp)
+target_link_libraries(onb_io PRIVATE PNG::PNG)
 
 add_library(onb_gpu STATIC src/gpu/device.cpp src/gpu/runner.cpp src/gpu/tangent_runner.cpp ${gen}/gpu/spirv.cpp)
+target_sources(onb_gpu PRIVATE src/gpu/graphics.cpp)
 target_include_directories(onb_gpu PUBLIC ${gen})
 target_link_libraries(onb_gpu PUBLIC onb_vectors PRIVATE ${CMAKE_DL_LIBS})
 # The kernels are built in their own target first, so no generator runs
@@ -145,6 +153,7 @@ add_library(onb_study STATIC
   src/study/bench_cpu.cpp
   src/study/pack_accuracy.cpp
   src/study/pack_peers.cpp)
+target_sources(onb_study PRIVATE src/study/render.cpp src/study/render_sheet.cpp src/study/bench_fragment.cpp)
 target_link_libraries(onb_study PUBLIC onb_gpu onb_io PRIVATE nlohmann_json::nlohmann_json)
 # tools/cpubench's build folder, which the bench's CPU section runs.
 set(ONB_CPUBENCH_DIR ${CMAKE_CURRENT_BINARY_DIR}/cpubench)
@@ -158,6 +167,7 @@ add_executable(onb_cli
   src/cli/cmd_stability.cpp
   src/cli/cmd_bench.cpp
   src/cli/cmd_pack.cpp)
+target_sources(onb_cli PRIVATE src/cli/cmd_render.cpp)
 set_target_properties(onb_cli PROPERTIES OUTPUT_NAME onb)
 target_link_libraries(onb_cli PRIVATE onb_study CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_definitions(onb_cli PRIVATE ONB_VERSION="${PROJECT_VERSION}")

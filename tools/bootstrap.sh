@@ -15,7 +15,7 @@ packages=(
     glslang-tools spirv-tools glslc
     mesa-vulkan-drivers libvulkan-dev vulkan-validationlayers
     libglm-dev googletest libgtest-dev libbenchmark-dev
-    libcli11-dev nlohmann-json3-dev
+    libcli11-dev nlohmann-json3-dev libpng-dev
     python3 python3-matplotlib python3-numpy time
 )
 missing=()

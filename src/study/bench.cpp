@@ -9,6 +9,7 @@
 
 #include "onb/method.hpp"
 #include "study/bench_common.hpp"
+#include "study/bench_fragment.hpp"
 
 namespace onb::bench {
 
@@ -108,6 +109,8 @@ json run(const Options& o, std::ostream& log)
     j["memcpy"] = memcpy_section(N, reps);
     j["scene"] = scene_section(*device, rig, timer, shape, reps);
     j["scene_ms"] = j["scene"]["ms"];
+    log << "scene fragment pass\n" << std::flush;
+    j["scene"]["fragment_pass"] = fragment_section(*device, std::max(reps, 10));
     log << "alu\n" << std::flush;
     j["alu"] = alu_section(*device, timer, o.seed, quick, reps);
     j["cpu"] = cpu_section(o, N, log);
