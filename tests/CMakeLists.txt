@@ -12,6 +12,9 @@ add_executable(onb_tests
   test_io.cpp
   test_tangent.cpp)
 target_link_libraries(onb_tests PRIVATE onb_study GTest::gtest_main)
+# onb render's scene and the bench's fragment pass (issue 12).
+target_sources(onb_tests PRIVATE test_render.cpp)
+target_link_libraries(onb_tests PRIVATE nlohmann_json::nlohmann_json)
 # Sanitizer builds (the asan preset; issue 6): the gtest processes run under `env` with
 # every library the Vulkan loader opens kept mapped (no_dlclose.cpp, preloaded
 # after the ASan runtime, which must come first) and LeakSanitizer reading
@@ -162,3 +165,7 @@ add_test(NAME gpu_results_quick COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/gpu_res
                                         $<TARGET_FILE:onb_cli> ${ONB_SYSTEM_PYTHON3})
 # onb accuracy's progress bar ends its line before the report (issue 13).
 add_test(NAME progress_tty COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/progress_test.sh $<TARGET_FILE:onb_cli>)
+# ===== onb render (issue 12): files, JSON, usage errors of the command. =====
+add_test(NAME render_cli
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/render_cli_test.sh $<TARGET_FILE:onb_cli> ${ONB_SYSTEM_PYTHON3})
+# ===== end onb render =====

@@ -70,6 +70,7 @@ App build_app()
         register_pack(app),
         register_unpack(app),
         register_pack_accuracy(app),
+        register_render(app),
     };
     return a;
 }

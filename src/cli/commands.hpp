@@ -48,5 +48,6 @@ Action register_bench(CLI::App& app);
 Action register_pack(CLI::App& app);
 Action register_unpack(CLI::App& app);
 Action register_pack_accuracy(CLI::App& app);
+Action register_render(CLI::App& app);
 
 } // namespace onb::cli

@@ -1,0 +1,88 @@
+// `onb render`: one lit sphere per method through a vertex + fragment
+// pipeline, offscreen; images, frame checks and seam figures (study/render.hpp).
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <system_error>
+
+#include "cli/commands.hpp"
+#include "io/output.hpp"
+#include "study/render.hpp"
+
+namespace onb::cli {
+namespace {
+
+std::vector<render::View> views_from(const std::string& s)
+{
+    if (s == "side") return {render::View::side};
+    if (s == "below") return {render::View::below};
+    if (s == "both") return {render::View::side, render::View::below};
+    throw UsageError("--view: unknown view '" + s + "' (known: side, below, both)");
+}
+
+// Makes --out (and its parents) before any work, so a bad path fails first.
+void make_output_dir(const std::string& dir)
+{
+    std::error_code ec;
+    std::filesystem::create_directories(dir, ec);
+    if (ec || !std::filesystem::is_directory(dir))
+        throw UsageError("--out " + dir + ": cannot make this folder (" +
+                         (ec ? ec.message() : std::string("a file of that name exists")) + ")");
+}
+
+} // namespace
+
+Action register_render(CLI::App& app)
+{
+    struct Flags {
+        std::string method = "all", view = "both", device, out, json;
+        std::uint32_t size = 512;
+        bool validation = false;
+    };
+    auto f = std::make_shared<Flags>();
+    auto* sub = app.add_subcommand("render", "one lit sphere per method through a vertex + fragment pipeline "
+                                             "(offscreen): shaded and tangent-field PNGs, a contact sheet, "
+                                             "frames checked against the reference, seam figures");
+    sub->add_option("--method", f->method, "a method, or all")->capture_default_str();
+    sub->add_option("--view", f->view, "side (along y, z up), below (from -z), or both")->capture_default_str();
+    sub->add_option("--size", f->size, "image width and height in pixels (even)")
+        ->capture_default_str()
+        ->check(CLI::Range(16u, 4096u));
+    sub->add_option("--out", f->out, "folder for the PNGs (made if missing)")->required();
+    sub->add_option("--json", f->json, "also write the checks and seam figures here as JSON");
+    sub->add_flag("--validation", f->validation, "run with the Vulkan validation layer; any message fails");
+    add_device_option(sub, f->device);
+    return [sub, f] {
+        if (!*sub) return -1;
+        render::Options o;
+        if (f->method != "all") o.methods = {method_from("--method", f->method)};
+        o.views = views_from(f->view);
+        if (f->size % 2) throw UsageError("--size " + std::to_string(f->size) + ": must be even");
+        o.size = f->size;
+        std::unique_ptr<AtomicOutput> json;
+        if (!f->json.empty()) json = std::make_unique<AtomicOutput>(f->json);
+        make_output_dir(f->out);
+
+        auto device = gpu::Device::open({f->device, f->validation});
+        const auto results = render::render_all(*device, o);
+        const auto files = render::write_images(results, f->out);
+        render::print(std::cout, device->info(), results);
+        std::size_t failed = 0;
+        for (const auto& r : results) failed += !r.check.pass;
+        if (json) {
+            auto j = render::to_json(device->info(), o, results, files);
+            j["validation_messages"] = device->validation_messages();
+            json->stream() << j.dump(2) << '\n';
+            json->commit();
+        }
+        std::cout << files.size() << " images in " << f->out << "\n";
+        if (f->validation && device->validation_messages()) {
+            std::cout << "validation layer: " << device->validation_messages() << " messages\n";
+            return exit_mismatch;
+        }
+        if (failed) std::cout << failed << " of " << results.size() << " renders disagree with the reference\n";
+        return failed ? exit_mismatch : 0;
+    };
+}
+
+} // namespace onb::cli

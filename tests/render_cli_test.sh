@@ -1,0 +1,54 @@
+#!/usr/bin/env bash
+# `onb render` as a user runs it: the files it writes, its JSON, and one line
+# with exit code 2 and nothing written for each user error.
+# Usage: render_cli_test.sh <onb binary> <python3>
+set -u
+onb=$1
+python=$2
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+fail() { echo "FAIL: $*"; exit 1; }
+
+"$onb" render --size 64 --method branchless --view side --out "$work/out" --json "$work/r.json" --validation \
+    >"$work/stdout" 2>"$work/stderr" || fail "render exited $? ($(cat "$work/stderr"))"
+[ -s "$work/stderr" ] && fail "render wrote to stderr: $(cat "$work/stderr")"
+for f in branchless_side.png branchless_side_b1.png sheet.png; do
+    [ -s "$work/out/$f" ] || fail "no $f"
+done
+[ "$(ls "$work/out" | wc -l)" -eq 3 ] || fail "unexpected files: $(ls "$work/out")"
+"$python" - "$work/r.json" <<'PY' || fail "JSON"
+import json, sys
+j = json.load(open(sys.argv[1]))
+assert j["size"] == 64 and j["frames"] == "per-pixel", j
+(r,) = j["results"]
+assert r["method"] == "branchless" and r["view"] == "side", r
+assert r["frames"]["pass"] and r["frames"]["pixels"] > 2000, r
+assert r["seam"]["centre"] > 0.5 > r["seam"]["elsewhere"], r
+assert r["files"] == ["branchless_side.png", "branchless_side_b1.png"] and j["sheet"] == "sheet.png", j
+assert j["validation_messages"] == 0, j
+PY
+# PNG header: IHDR width and height (big-endian at bytes 16..23).
+size=$(od -An -tx1 -j16 -N8 "$work/out/branchless_side.png" | tr -d ' \n')
+[ "$size" = "0000004000000040" ] || fail "PNG size field $size, not 64x64"
+
+usage() { # <what> <args...>: exit 2, one line on stderr, no --out folder, no JSON
+    local what=$1; shift
+    "$onb" render "$@" >"$work/stdout" 2>"$work/stderr"
+    local rc=$?
+    [ $rc -eq 2 ] || fail "$what: exit $rc, not 2"
+    [ "$(wc -l <"$work/stderr")" -eq 1 ] || fail "$what: stderr not one line: $(cat "$work/stderr")"
+    [ -e "$work/bad" ] && fail "$what: made the --out folder"
+    ls "$work" | grep -q '^bad.json' && fail "$what: left a JSON file"
+    return 0
+}
+usage "bad view" --view up --out "$work/bad" --json "$work/bad.json"
+usage "bad method" --method nope --out "$work/bad" --json "$work/bad.json"
+usage "odd size" --size 63 --out "$work/bad" --json "$work/bad.json"
+usage "tiny size" --size 8 --out "$work/bad"
+usage "no --out" --size 64
+usage "json in a missing folder" --out "$work/bad" --json "$work/none/bad.json"
+touch "$work/file"
+"$onb" render --size 64 --out "$work/file/sub" >"$work/stdout" 2>"$work/stderr"
+[ $? -eq 2 ] || fail "--out under a file: not exit 2"
+grep -q -- "--out" "$work/stderr" || fail "--out under a file: message does not name the flag"
+echo "render cli: ok"

@@ -1,0 +1,166 @@
+// test_render.cpp — `onb render`'s scene at CI size (64 x 64) on the test
+// device: the fragment stage's frames against the C++ twin, each pixel
+// shaded once, the seam measure's ordering, the PNGs (size, not blank), the
+// validation layer silent, and the fragment pass of `onb bench`.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <set>
+
+#include "io/png.hpp"
+#include "study/bench_fragment.hpp"
+#include "study/render.hpp"
+#include "test_support.hpp"
+
+namespace onb {
+namespace {
+
+constexpr std::uint32_t ci_size = 64;
+
+// One render of every method and view, shared by the tests below.
+const std::vector<render::Result>& results()
+{
+    static const std::vector<render::Result> r = render::render_all(test::device(), {.size = ci_size});
+    return r;
+}
+
+const render::Result& find(Method m, render::View v)
+{
+    for (const auto& r : results())
+        if (r.method == m && r.view == v) return r;
+    throw std::logic_error("no such result");
+}
+
+TEST(Render, FragmentFramesMatchTheReference)
+{
+    const bool lavapipe = test::device().info().is_lavapipe();
+    for (const auto& r : results()) {
+        SCOPED_TRACE(std::string(name(r.method)) + " " + std::string(render::name(r.view)));
+        // The sphere covers about pi (0.9 * 32)^2 pixels.
+        EXPECT_GT(r.check.covered, 2400u);
+        EXPECT_LT(r.check.covered, 2800u);
+        EXPECT_EQ(r.check.miscounted, 0u) << "pixels shaded other than exactly once";
+        EXPECT_EQ(r.check.agreement.components, 6 * r.check.covered);
+        EXPECT_EQ(r.check.agreement.beyond_tolerance, 0u);
+        if (lavapipe && exact_on_ieee_driver(r.method)) {
+            EXPECT_TRUE(r.check.exact_required);
+            EXPECT_EQ(r.check.agreement.differing, 0u) << "not bit for bit on lavapipe";
+        }
+        EXPECT_TRUE(r.check.pass);
+    }
+}
+
+TEST(Render, SeamOrderingSideView)
+{
+    using render::View;
+    const auto& b = find(Method::branchless, View::side).seam;
+    const auto& c = find(Method::continuous, View::side).seam;
+    const auto& f = find(Method::frisvad, View::side).seam;
+    // Branchless turns b1 by 180 deg - 2 phi across the equator: a jump of
+    // most of the colour range there, and nothing like it elsewhere.
+    EXPECT_GT(b.centre, 10 * c.centre);
+    EXPECT_GT(b.centre, 10 * f.centre);
+    EXPECT_GT(b.centre, 10 * b.elsewhere);
+    EXPECT_GT(find(Method::revised, View::side).seam.centre, 10 * c.centre);
+    // Below, the centre row runs through -z: Frisvad's and continuous's
+    // singular point, where branchless is smooth.
+    EXPECT_GT(find(Method::continuous, View::below).seam.centre,
+              10 * find(Method::branchless, View::below).seam.centre);
+}
+
+TEST(Render, SeamMeasureFindsAPlantedJump)
+{
+    // A uniform disc with one colour step across the centre rows at x = 40,
+    // and a smaller one between rows 20 and 21 at x = 30.
+    const std::uint32_t n = 64;
+    std::vector<std::uint8_t> rgba(4 * n * n, 0);
+    for (std::uint32_t y = 0; y < n; ++y)
+        for (std::uint32_t x = 0; x < n; ++x) {
+            std::uint8_t* p = &rgba[4 * (y * n + x)];
+            p[0] = p[1] = p[2] = 100;
+            p[3] = 255;
+            if (x == 40 && y >= n / 2) p[1] = 200;
+            if (x == 30 && y <= 20) p[2] = 151;
+        }
+    const auto s = render::seam_measure(rgba, n, n);
+    EXPECT_DOUBLE_EQ(s.centre, 100 / 255.0);
+    EXPECT_EQ(s.centre_x, 40u);
+    EXPECT_DOUBLE_EQ(s.elsewhere, 51 / 255.0);
+    EXPECT_EQ(s.elsewhere_x, 30u);
+    EXPECT_EQ(s.elsewhere_y, 20u);
+    // Pixels off the sphere (alpha 0) do not count.
+    for (std::uint32_t x = 0; x < n; ++x) rgba[4 * ((n / 2) * n + x) + 3] = 0;
+    EXPECT_EQ(render::seam_measure(rgba, n, n).centre, 0.0);
+}
+
+std::size_t colours(const io::RgbImage& img)
+{
+    std::set<std::uint32_t> c;
+    for (std::size_t p = 0; p < std::size_t(img.width) * img.height; ++p)
+        c.insert(img.rgb[3 * p] << 16 | img.rgb[3 * p + 1] << 8 | img.rgb[3 * p + 2]);
+    return c.size();
+}
+
+TEST(Render, PngsHaveTheAskedSizeAndAreNotBlank)
+{
+    const auto dir = std::filesystem::path(::testing::TempDir()) / "onb_render_test";
+    std::filesystem::remove_all(dir);
+    std::filesystem::create_directories(dir);
+    const auto files = render::write_images(results(), dir.string());
+    ASSERT_EQ(files.size(), 2 * results().size() + 1);
+    for (std::size_t i = 0; i < files.size(); ++i) {
+        SCOPED_TRACE(files[i]);
+        std::ifstream in(dir / files[i], std::ios::binary);
+        const std::vector<std::uint8_t> bytes{std::istreambuf_iterator<char>(in), {}};
+        const auto img = io::decode_png(bytes);
+        if (i + 1 < files.size()) {
+            EXPECT_EQ(img.width, ci_size);
+            EXPECT_EQ(img.height, ci_size);
+        } else { // the sheet: a column per method, half-size cells
+            EXPECT_GT(img.width, 7 * ci_size / 2);
+            EXPECT_GT(img.height, 4 * ci_size / 2);
+        }
+        EXPECT_GT(colours(img), 2u);
+        const auto& r = results()[std::min(i / 2, results().size() - 1)];
+        if (i + 1 < files.size()) {
+            EXPECT_EQ(img.rgb, i % 2 ? r.tangent.rgb : r.shaded.rgb);
+        }
+    }
+    std::filesystem::remove_all(dir);
+}
+
+TEST(Render, PngRoundTripAndDamage)
+{
+    io::RgbImage img{3, 2, {1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16, 17, 18}};
+    auto bytes = io::encode_png(img);
+    EXPECT_EQ(io::decode_png(bytes).rgb, img.rgb);
+    bytes.resize(bytes.size() / 2);
+    EXPECT_THROW(io::decode_png(bytes), io::PngError);
+    EXPECT_THROW(io::decode_png(std::vector<std::uint8_t>(20, 7)), io::PngError);
+}
+
+TEST(Render, ValidationLayerSilent)
+{
+    if (!std::getenv("ONB_TEST_VALIDATION")) GTEST_SKIP() << "validation layer off (ONB_TEST_VALIDATION unset)";
+    (void)results();
+    (void)bench::fragment_section(test::device(), 1, 64, 32);
+    EXPECT_EQ(test::device().validation_messages(), 0u);
+}
+
+TEST(Render, FragmentPassTimesEveryMethod)
+{
+    const auto j = bench::fragment_section(test::device(), 2, 64, 32);
+    EXPECT_GT(j["without_frame"]["ms"].get<double>(), 0.0);
+    for (Method m : all_methods) {
+        const auto& e = j[std::string(name(m))];
+        EXPECT_GT(e["ms"].get<double>(), 0.0);
+        EXPECT_LE(e["min"].get<double>(), e["ms"].get<double>());
+        EXPECT_LE(e["ms"].get<double>(), e["max"].get<double>());
+        EXPECT_TRUE(e.contains("net_ns_per_pixel"));
+    }
+}
+
+} // namespace
+} // namespace onb
