@@ -6,10 +6,14 @@
 #include <array>
 #include <cmath>
 #include <cstring>
+#include <filesystem>
+#include <iomanip>
+#include <ostream>
 
 #include <glm/glm.hpp>
 
 #include "gpu/spirv.hpp"
+#include "io/output.hpp"
 
 namespace onb::render {
 namespace {
@@ -160,6 +164,90 @@ Result Renderer::render(Method method, View view)
     r.check = check_frames(method, device_.info(), tangent, records, counts);
     r.seam = seam_measure(tangent, size_, size_);
     return r;
+}
+
+std::vector<Result> render_all(gpu::Device& device, const Options& options)
+{
+    Renderer renderer(device, options.size);
+    std::vector<Result> results;
+    for (View v : options.views)
+        for (Method m : options.methods) results.push_back(renderer.render(m, v));
+    return results;
+}
+
+std::vector<std::string> write_images(const std::vector<Result>& results, const std::string& dir)
+{
+    std::vector<std::string> files;
+    const auto write = [&](const std::string& file, const io::RgbImage& image) {
+        const auto bytes = io::encode_png(image);
+        AtomicOutput out((std::filesystem::path(dir) / file).string());
+        out.stream().write(reinterpret_cast<const char*>(bytes.data()), std::streamsize(bytes.size()));
+        out.commit();
+        files.push_back(file);
+    };
+    for (const auto& r : results) {
+        const std::string stem = std::string(name(r.method)) + "_" + std::string(name(r.view));
+        write(stem + ".png", r.shaded);
+        write(stem + "_b1.png", r.tangent);
+    }
+    write("sheet.png", contact_sheet(results));
+    return files;
+}
+
+void print(std::ostream& out, const gpu::DeviceInfo& info, const std::vector<Result>& results)
+{
+    out << "onb render on device " << info.index << ": " << info.name << "\n"
+        << "frames per pixel in the fragment shader, from the interpolated normal; compared with the C++ twin "
+        << (tolerance_mode(info) == ToleranceMode::bit_exact_where_possible ? "bit for bit where exact"
+                                                                            : "within the Vulkan bound")
+        << "\nseam: largest colour jump of 0.5 + 0.5 b1 between vertically adjacent pixels, across the centre row "
+           "(side: the equator; below: through -z) and anywhere else\n";
+    out << std::left << std::setw(15) << "method" << std::setw(7) << "view" << std::right << std::setw(8)
+        << "pixels" << std::setw(8) << "differ" << std::setw(8) << "max ulp" << std::setw(8) << "beyond"
+        << std::setw(10) << "miscount" << std::setw(8) << "frames" << std::setw(9) << "centre" << std::setw(11)
+        << "elsewhere" << "\n";
+    for (const auto& r : results) {
+        const auto& a = r.check.agreement;
+        out << std::left << std::setw(15) << name(r.method) << std::setw(7) << name(r.view) << std::right
+            << std::setw(8) << r.check.covered << std::setw(8) << a.differing << std::setw(8) << a.max_ulp
+            << std::setw(8) << a.beyond_tolerance << std::setw(10) << r.check.miscounted << std::setw(8)
+            << (r.check.pass ? "ok" : "FAIL") << std::fixed << std::setprecision(3) << std::setw(9)
+            << r.seam.centre << std::setw(11) << r.seam.elsewhere << "\n";
+        out.unsetf(std::ios::floatfield);
+    }
+}
+
+nlohmann::json to_json(const gpu::DeviceInfo& info, const Options& options, const std::vector<Result>& results,
+                       const std::vector<std::string>& files)
+{
+    nlohmann::json j;
+    j["device"] = {{"index", info.index}, {"name", info.name}, {"driver", info.driver}};
+    j["size"] = options.size;
+    j["frames"] = "per-pixel";
+    j["tolerance"] = tolerance_mode(info) == ToleranceMode::bit_exact_where_possible ? "bit-exact where possible"
+                                                                                      : "vulkan rules";
+    j["seam_what"] = "largest |channel difference|/255 of the tangent-field image (0.5 + 0.5 b1) between "
+                     "vertically adjacent pixels within 0.95 of the sphere's radius: centre = the pair of rows "
+                     "straddling the image centre (side: the equator z = 0; below: through -z), elsewhere = all "
+                     "other pairs";
+    nlohmann::json rows = nlohmann::json::array();
+    for (std::size_t i = 0; i < results.size(); ++i) {
+        const auto& r = results[i];
+        const auto& a = r.check.agreement;
+        nlohmann::json row = {
+            {"method", name(r.method)},
+            {"view", name(r.view)},
+            {"frames", {{"pixels", r.check.covered}, {"differing_components", a.differing}, {"max_ulp", a.max_ulp},
+                        {"beyond_tolerance", a.beyond_tolerance}, {"miscounted_pixels", r.check.miscounted},
+                        {"bit_exact_required", r.check.exact_required}, {"pass", r.check.pass}}},
+            {"seam", {{"centre", r.seam.centre}, {"centre_x", r.seam.centre_x}, {"elsewhere", r.seam.elsewhere},
+                      {"elsewhere_x", r.seam.elsewhere_x}, {"elsewhere_y", r.seam.elsewhere_y}}}};
+        if (2 * i + 1 < files.size()) row["files"] = {files[2 * i], files[2 * i + 1]};
+        rows.push_back(row);
+    }
+    j["results"] = rows;
+    if (!files.empty()) j["sheet"] = files.back();
+    return j;
 }
 
 } // namespace onb::render

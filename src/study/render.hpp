@@ -8,9 +8,13 @@
 #pragma once
 
 #include <cstdint>
+#include <iosfwd>
 #include <memory>
+#include <string>
 #include <string_view>
 #include <vector>
+
+#include <nlohmann/json.hpp>
 
 #include "gpu/device.hpp"
 #include "gpu/graphics.hpp"
@@ -77,6 +81,26 @@ private:
     std::vector<std::unique_ptr<gpu::GraphicsPipeline>> pipelines_; // by method id
     std::unique_ptr<gpu::Buffer> records_, counts_;
 };
+
+struct Options {
+    std::vector<Method> methods{all_methods.begin(), all_methods.end()};
+    std::vector<View> views{View::side, View::below};
+    std::uint32_t size = 512; // even, so a pair of rows straddles the centre line
+};
+
+// Every method in every view, on one Renderer.
+std::vector<Result> render_all(gpu::Device& device, const Options& options);
+
+// Writes <method>_<view>.png (shaded), <method>_<view>_b1.png (tangent field)
+// and sheet.png (contact_sheet) into `dir`, each whole or not at all
+// (io/output.hpp). Returns the file names, in that order per result, then
+// the sheet. Throws OutputError naming the file.
+std::vector<std::string> write_images(const std::vector<Result>& results, const std::string& dir);
+
+// The table `onb render` prints, and its JSON (with the files written).
+void print(std::ostream& out, const gpu::DeviceInfo& info, const std::vector<Result>& results);
+nlohmann::json to_json(const gpu::DeviceInfo& info, const Options& options, const std::vector<Result>& results,
+                       const std::vector<std::string>& files);
 
 // One image of all results: a column per method; per view a row of shaded
 // spheres and a row of tangent fields, at half size, labelled.
