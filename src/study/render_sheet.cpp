@@ -39,16 +39,20 @@ const std::map<char, std::array<std::uint8_t, 7>>& glyphs()
         {'/', {0x01, 0x01, 0x02, 0x04, 0x08, 0x10, 0x10}}, {':', {0x00, 0x0c, 0x0c, 0x00, 0x0c, 0x0c, 0x00}},
         {'(', {0x02, 0x04, 0x08, 0x08, 0x08, 0x04, 0x02}}, {')', {0x08, 0x04, 0x02, 0x02, 0x02, 0x04, 0x08}},
         {',', {0x00, 0x00, 0x00, 0x00, 0x0c, 0x04, 0x08}}, {'+', {0x00, 0x04, 0x04, 0x1f, 0x04, 0x04, 0x00}},
+        {'=', {0x00, 0x00, 0x1f, 0x00, 0x1f, 0x00, 0x00}}, {';', {0x00, 0x0c, 0x0c, 0x00, 0x0c, 0x04, 0x08}},
         {' ', {0, 0, 0, 0, 0, 0, 0}},
     };
     return g;
 }
 
-constexpr int glyph_scale = 2;
-constexpr std::uint32_t line = 7 * glyph_scale + 8; // one line of text with its spacing
-constexpr std::uint32_t margin = 8 * 6 * glyph_scale; // the row labels' column
+// Labels at 3x (legible when a README shows the sheet at half size), the
+// legend at 2x.
+constexpr int glyph_scale = 3, legend_scale = 2;
+constexpr std::uint32_t line = 7 * glyph_scale + 10;  // one line of labels with its spacing
+constexpr std::uint32_t margin = 7 * 6 * glyph_scale; // the row labels' column
 
-void put_text(io::RgbImage& img, std::uint32_t x0, std::uint32_t y0, const std::string& text)
+void put_text(io::RgbImage& img, std::uint32_t x0, std::uint32_t y0, const std::string& text,
+              int scale = glyph_scale)
 {
     const auto& g = glyphs();
     std::uint32_t x = x0;
@@ -58,13 +62,13 @@ void put_text(io::RgbImage& img, std::uint32_t x0, std::uint32_t y0, const std::
             for (int r = 0; r < 7; ++r)
                 for (int c = 0; c < 5; ++c)
                     if (it->second[r] & (0x10 >> c))
-                        for (int dy = 0; dy < glyph_scale; ++dy)
-                            for (int dx = 0; dx < glyph_scale; ++dx) {
-                                const std::uint32_t px = x + c * glyph_scale + dx, py = y0 + r * glyph_scale + dy;
+                        for (int dy = 0; dy < scale; ++dy)
+                            for (int dx = 0; dx < scale; ++dx) {
+                                const std::uint32_t px = x + c * scale + dx, py = y0 + r * scale + dy;
                                 if (px < img.width && py < img.height)
                                     std::fill_n(&img.rgb[3 * (std::size_t(py) * img.width + px)], 3, 235);
                             }
-        x += 6 * glyph_scale;
+        x += 6 * scale;
     }
 }
 
@@ -103,7 +107,7 @@ io::RgbImage contact_sheet(const std::vector<Result>& results)
     const std::uint32_t cell = results.front().shaded.width / 2, band = 2 * cell + 2 * line;
     io::RgbImage sheet;
     sheet.width = margin + cell * std::uint32_t(methods.size());
-    sheet.height = line + band * std::uint32_t(views.size()) + line;
+    sheet.height = line + band * std::uint32_t(views.size()) + 2 * line;
     sheet.rgb.assign(std::size_t(sheet.width) * sheet.height * 3, 20);
     for (std::size_t m = 0; m < methods.size(); ++m)
         put_text(sheet, margin + std::uint32_t(m) * cell + 4, 4, std::string(name(methods[m])));
@@ -113,16 +117,20 @@ io::RgbImage contact_sheet(const std::vector<Result>& results)
         const std::uint32_t x = margin + m * cell, y = line + v * band;
         put_half(sheet, x, y, r.shaded);
         put_half(sheet, x, y + cell, r.tangent);
-        put_text(sheet, x + 4, y + 2 * cell + 4, "seam " + fixed3(r.seam.centre) + "/" + fixed3(r.seam.elsewhere));
+        put_text(sheet, x + 4, y + 2 * cell + 4, fixed3(r.seam.centre) + " / " + fixed3(r.seam.elsewhere));
         if (m == 0) {
             put_text(sheet, 4, y + cell / 2 - 10, std::string(name(r.view)));
-            put_text(sheet, 4, y + cell + cell / 2 - 10, std::string(name(r.view)));
-            put_text(sheet, 4, y + cell + cell / 2 + 8, "b1");
+            put_text(sheet, 4, y + cell + cell / 2 - 14, std::string(name(r.view)));
+            put_text(sheet, 4, y + cell + cell / 2 + 14, "b1");
+            put_text(sheet, 4, y + 2 * cell + 4, "seam");
         }
     }
+    put_text(sheet, 4, sheet.height - 2 * line + 6,
+             "b1 rows: colour = 0.5 + 0.5 b1. seam: largest colour jump between vertically adjacent pixels, "
+             "across the centre row / anywhere else",
+             legend_scale);
     put_text(sheet, 4, sheet.height - line + 4,
-             "b1 rows: colour = 0.5 + 0.5 b1. seam a/b: largest colour jump across the centre row (side: the equator, "
-             "below: through -z) / anywhere else");
+             "(centre row - side: the equator z = 0; below: through -z)", legend_scale);
     return sheet;
 }
 
