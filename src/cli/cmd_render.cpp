@@ -47,7 +47,7 @@ Action register_render(CLI::App& app)
     sub->add_option("--view", f->view, "side (along y, z up), below (from -z), or both")->capture_default_str();
     sub->add_option("--size", f->size, "image width and height in pixels (even)")
         ->capture_default_str()
-        ->check(CLI::Range(16u, 4096u));
+        ->check(CLI::Range(16u, 2048u));
     sub->add_option("--out", f->out, "folder for the PNGs (made if missing)")->required();
     sub->add_option("--json", f->json, "also write the checks and seam figures here as JSON");
     sub->add_flag("--validation", f->validation, "run with the Vulkan validation layer; any message fails");
