@@ -1,6 +1,7 @@
 // device.hpp — the Vulkan compute layer: pick a device, make storage buffers
 // and compute kernels, run dispatches (optionally timed). Vulkan types stay in
-// device.cpp; everything else talks through these few types.
+// device.cpp (and graphics.cpp, through vk_internal.hpp); everything else
+// talks through these few types and gpu/graphics.hpp.
 #pragma once
 
 #include <cstddef>
