@@ -5,7 +5,7 @@
 # charts redrawn: `onb devices`, `onb check`, `onb accuracy --samples 1e9
 # --method all`, `onb bench` (and `onb render`, where this build has it).
 # Writes DIR (default docs/results/<device-slug>/): devices.txt, check.txt,
-# accuracy-double.json/.txt, bench.json, render.txt, charts/, and
+# accuracy-double.json/.txt, bench.json, render.txt (+ render.json, render/), charts/, and
 # commands.txt (what ran, how long each took). Under 8 minutes on a discrete
 # GPU; --quick (small sizes, seconds on lavapipe) is what CI runs.
 set -euo pipefail
@@ -65,7 +65,7 @@ step bench - "$onb" bench "${bench_args[@]}" "${dev[@]}" --json "$out/bench.json
 # `onb render` only where this build lists it (an unknown word before --help
 # still prints the main help and exits 0).
 if "$onb" --help | grep -qE '^  render ' && "$onb" render --help >/dev/null 2>&1; then
-    step render "$out/render.txt" "$onb" render "${dev[@]}"
+    step render "$out/render.txt" "$onb" render "${dev[@]}" --out "$out/render" --json "$out/render.json"
 fi
 step charts - "$python" "$here/tools/charts.py" --results "$out" --out "$out/charts"
 echo "gpu-results: $name -> $out" >&2
