@@ -153,7 +153,8 @@ add_library(onb_study STATIC
   src/study/bench_cpu.cpp
   src/study/pack_accuracy.cpp
   src/study/pack_peers.cpp)
-target_sources(onb_study PRIVATE src/study/render.cpp src/study/render_sheet.cpp src/study/bench_fragment.cpp)
+target_sources(onb_study PRIVATE src/study/render.cpp src/study/render_sheet.cpp src/study/render_packed.cpp
+                                 src/study/bench_fragment.cpp)
 target_link_libraries(onb_study PUBLIC onb_gpu onb_io PRIVATE nlohmann_json::nlohmann_json)
 # tools/cpubench's build folder, which the bench's CPU section runs.
 set(ONB_CPUBENCH_DIR ${CMAKE_CURRENT_BINARY_DIR}/cpubench)

@@ -31,6 +31,19 @@ PY
 size=$(od -An -tx1 -j16 -N8 "$work/out/branchless_side.png" | tr -d ' \n')
 [ "$size" = "0000004000000040" ] || fail "PNG size field $size, not 64x64"
 
+# --frames packed: the vertex stage's decoded frames in the JSON.
+"$onb" render --size 64 --frames packed --method continuous --view below --out "$work/packed" \
+    --json "$work/p.json" --validation >"$work/stdout" 2>"$work/stderr" || fail "packed render exited $?"
+"$python" - "$work/p.json" <<'PY' || fail "packed JSON"
+import json, sys
+j = json.load(open(sys.argv[1]))
+assert j["frames"] == "packed", j
+(r,) = j["results"]
+v = r["vertex_frames"]
+assert v["pass"] and v["unwritten"] == 0 and v["points"] == 257 * 512, v
+assert j["validation_messages"] == 0, j
+PY
+
 usage() { # <what> <args...>: exit 2, one line on stderr, no --out folder, no JSON
     local what=$1; shift
     "$onb" render "$@" >"$work/stdout" 2>"$work/stderr"
@@ -45,6 +58,7 @@ usage "bad view" --view up --out "$work/bad" --json "$work/bad.json"
 usage "bad method" --method nope --out "$work/bad" --json "$work/bad.json"
 usage "odd size" --size 63 --out "$work/bad" --json "$work/bad.json"
 usage "tiny size" --size 8 --out "$work/bad"
+usage "bad frames" --frames float --out "$work/bad"
 usage "no --out" --size 64
 usage "json in a missing folder" --out "$work/bad" --json "$work/none/bad.json"
 touch "$work/file"

@@ -9,7 +9,11 @@
 #include <iterator>
 #include <set>
 
+#include <cmath>
+#include <cstring>
+
 #include "io/png.hpp"
+#include "onb/tangent.hpp"
 #include "study/bench_fragment.hpp"
 #include "study/render.hpp"
 #include "test_support.hpp"
@@ -160,6 +164,58 @@ TEST(Render, FragmentPassTimesEveryMethod)
         EXPECT_LE(e["ms"].get<double>(), e["max"].get<double>());
         EXPECT_TRUE(e.contains("net_ns_per_pixel"));
     }
+}
+
+} // namespace
+} // namespace onb
+
+namespace onb {
+namespace {
+
+// --frames packed: one word per grid point, decoded in the vertex stage.
+TEST(RenderPacked, VertexFramesMatchTheDecoder)
+{
+    render::Options o;
+    o.size = ci_size;
+    o.frames = render::FrameSource::packed;
+    o.methods = {Method::branchless, Method::continuous};
+    const auto packed = render::render_all(test::device(), o);
+    const bool lavapipe = test::device().info().is_lavapipe();
+    for (const auto& r : packed) {
+        SCOPED_TRACE(std::string(name(r.method)) + " " + std::string(render::name(r.view)));
+        EXPECT_EQ(r.vertex.points, std::size_t(render::sphere_rings + 1) * render::sphere_segments);
+        EXPECT_EQ(r.vertex.unwritten, 0u);
+        EXPECT_EQ(r.check.miscounted, 0u);
+        if (lavapipe) {
+            EXPECT_EQ(r.vertex.differing, 0u) << "not bit for bit on lavapipe";
+        }
+        EXPECT_TRUE(r.vertex.pass);
+    }
+    // The stored tangent is d/dphi whatever the reference basis: no
+    // equator seam, even with branchless as the reference.
+    EXPECT_LT(10 * packed[0].seam.centre, find(Method::branchless, render::View::side).seam.centre);
+    if (std::getenv("ONB_TEST_VALIDATION")) {
+        EXPECT_EQ(test::device().validation_messages(), 0u);
+    }
+}
+
+TEST(RenderPacked, DecodedCheckSeesADifferenceAndAGap)
+{
+    const auto words = render::pack_sphere_frames(Method::continuous);
+    std::vector<float> decoded;
+    for (auto w : words) {
+        const auto f = unpack_tangent_frame(Method::continuous, tangent_layout32, w);
+        decoded.insert(decoded.end(), {f.n.x, f.n.y, f.n.z, f.t.x, f.t.y, f.t.z, f.w});
+    }
+    EXPECT_TRUE(render::check_decoded(Method::continuous, words, decoded, true).pass);
+    decoded[7 * 5 + 3] = std::nextafter(decoded[7 * 5 + 3], 2.0f);
+    const auto one = render::check_decoded(Method::continuous, words, decoded, true);
+    EXPECT_EQ(one.differing, 1u);
+    EXPECT_FALSE(one.pass);
+    EXPECT_TRUE(render::check_decoded(Method::continuous, words, decoded, false).pass); // within the bound
+    const std::uint32_t poison = 0x7fa5a5a5u;
+    std::memcpy(&decoded[7 * 9], &poison, 4);
+    EXPECT_EQ(render::check_decoded(Method::continuous, words, decoded, false).unwritten, 1u);
 }
 
 } // namespace

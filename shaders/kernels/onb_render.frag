@@ -8,13 +8,19 @@
 // the tangent field 0.5 + 0.5 b1. Each pixel also stores its normal and frame
 // (9 floats) and counts its fragments, so the host can recompute the frame
 // from the same normal and check that each pixel was shaded exactly once.
+// With PACKED the frame is the interpolated vertex tangent instead (see
+// onb_render.vert), orthonormalised against n.
 #version 450
 #extension GL_GOOGLE_include_directive : require
 #include "onb.glsl"
 #include "onb_method.glsl"
 #include "onb_render_view.glsl"
 
+layout(constant_id = 4) const bool PACKED = false;
+
 layout(location = 0) in vec3 v_normal;
+layout(location = 1) in vec3 v_tangent; // PACKED: the decoded vertex tangent, interpolated
+layout(location = 2) flat in float v_w;
 layout(location = 0) out vec4 out_shaded;
 layout(location = 1) out vec4 out_tangent;
 
@@ -65,7 +71,13 @@ void main()
 {
     vec3 n = normalize(v_normal);
     vec3 b1, b2;
-    onb_method(n, b1, b2);
+    if (PACKED) {
+        // The stored tangent, made perpendicular to n again (Gram-Schmidt).
+        b1 = normalize(v_tangent - n * dot(n, v_tangent));
+        b2 = v_w * cross(n, b1);
+    } else {
+        onb_method(n, b1, b2);
+    }
     uint pixel = uint(gl_FragCoord.y) * view.width + uint(gl_FragCoord.x);
     uint o = 9u * pixel;
     records[o + 0u] = n.x;

@@ -4,15 +4,31 @@
 // triangles seen from outside). RINGS is even, so one ring of vertices lies
 // exactly on the equator z = 0 (its z is sin(0) = 0). Position and normal are
 // the same unit vector; the fragment stage renormalises the interpolated one.
+// With PACKED (`--frames packed`) each grid point instead has a 32-bit
+// tangent frame (onb_tangent.glsl, the angle around the method's reference
+// basis, ONB_TANGENT_REFERENCE = METHOD) packed on the host from the sphere's
+// normal and d/dphi. The vertex decodes it, takes the decoded normal as its
+// position, passes the tangent on, and stores the decoded frame (7 floats:
+// n, t, w) for the host to compare with the C++ decoder.
 #version 450
 #extension GL_GOOGLE_include_directive : require
 #include "onb.glsl"
+#include "onb_method.glsl"
+#define ONB_TANGENT_REFERENCE METHOD
+#include "onb_tangent.glsl"
 #include "onb_render_view.glsl"
 
 layout(constant_id = 2) const uint SEGMENTS = 512; // around z
 layout(constant_id = 3) const uint RINGS = 256;    // pole to pole
+layout(constant_id = 4) const bool PACKED = false;
+
+// Grid point g = i * SEGMENTS + j, i in 0..RINGS, j in 0..SEGMENTS-1.
+layout(std430, set = 0, binding = 2) readonly buffer Words { uint words[]; };
+layout(std430, set = 0, binding = 3) writeonly buffer Decoded { float decoded[]; };
 
 layout(location = 0) out vec3 v_normal;
+layout(location = 1) out vec3 v_tangent;
+layout(location = 2) flat out float v_w;
 
 const float ONB_PI = 3.14159265358979;
 
@@ -33,7 +49,26 @@ void main()
     const uint corner_j[6] = uint[6](0u, 0u, 1u, 0u, 1u, 1u);
     uint quad = uint(gl_VertexIndex) / 6u;
     uint c = uint(gl_VertexIndex) % 6u;
-    vec3 p = sphere_point(quad / SEGMENTS + corner_i[c], quad % SEGMENTS + corner_j[c]);
+    uint i = quad / SEGMENTS + corner_i[c], j = (quad % SEGMENTS + corner_j[c]) % SEGMENTS;
+    vec3 p;
+    if (PACKED) {
+        uint g = i * SEGMENTS + j;
+        float w;
+        onb_unpack_tangent_frame(words[g], p, v_tangent, w);
+        v_w = w;
+        // Every vertex of the grid point writes the same values.
+        decoded[7u * g + 0u] = p.x;
+        decoded[7u * g + 1u] = p.y;
+        decoded[7u * g + 2u] = p.z;
+        decoded[7u * g + 3u] = v_tangent.x;
+        decoded[7u * g + 4u] = v_tangent.y;
+        decoded[7u * g + 5u] = v_tangent.z;
+        decoded[7u * g + 6u] = w;
+    } else {
+        p = sphere_point(i, j);
+        v_tangent = vec3(0.0);
+        v_w = 1.0;
+    }
     v_normal = p;
     float s = view.right.w;
     // Orthographic: image x along `right`, image up along `up` (negated for

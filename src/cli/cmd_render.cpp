@@ -35,7 +35,7 @@ void make_output_dir(const std::string& dir)
 Action register_render(CLI::App& app)
 {
     struct Flags {
-        std::string method = "all", view = "both", device, out, json;
+        std::string method = "all", view = "both", frames = "per-pixel", device, out, json;
         std::uint32_t size = 512;
         bool validation = false;
     };
@@ -45,6 +45,11 @@ Action register_render(CLI::App& app)
                                              "frames checked against the reference, seam figures");
     sub->add_option("--method", f->method, "a method, or all")->capture_default_str();
     sub->add_option("--view", f->view, "side (along y, z up), below (from -z), or both")->capture_default_str();
+    sub->add_option("--frames", f->frames,
+                    "per-pixel (built in the fragment shader from the interpolated normal) or packed (32 bits per "
+                    "vertex, onb_tangent.glsl, decoded in the vertex shader; the method is the reference basis)")
+        ->capture_default_str()
+        ->check(CLI::IsMember({"per-pixel", "packed"}));
     sub->add_option("--size", f->size, "image width and height in pixels (even)")
         ->capture_default_str()
         ->check(CLI::Range(16u, 2048u));
@@ -57,6 +62,7 @@ Action register_render(CLI::App& app)
         render::Options o;
         if (f->method != "all") o.methods = {method_from("--method", f->method)};
         o.views = views_from(f->view);
+        o.frames = f->frames == "packed" ? render::FrameSource::packed : render::FrameSource::per_pixel;
         if (f->size % 2) throw UsageError("--size " + std::to_string(f->size) + ": must be even");
         o.size = f->size;
         std::unique_ptr<AtomicOutput> json;

@@ -19,8 +19,10 @@ namespace onb::render {
 namespace {
 
 constexpr std::uint32_t record_floats = 9;      // n, b1, b2 per pixel (onb_render.frag)
-constexpr std::uint32_t segments = 512, rings = 256; // the sphere's grid (onb_render.vert)
+constexpr std::uint32_t segments = sphere_segments, rings = sphere_rings;
 constexpr std::uint32_t vertex_count = segments * rings * 6;
+constexpr std::size_t grid_points = std::size_t(rings + 1) * segments;
+constexpr std::uint32_t decoded_floats = 7; // n, t, w per grid point (onb_render.vert)
 constexpr std::array<std::uint8_t, 3> background = {38, 40, 46};
 
 struct Camera {
@@ -88,13 +90,18 @@ Seam seam_measure(const std::vector<std::uint8_t>& rgba, std::uint32_t width, st
     return s;
 }
 
-Renderer::Renderer(gpu::Device& device, std::uint32_t size)
-    : device_(device), size_(size), target_(gpu::Offscreen::create(device, size, size, 2)),
+Renderer::Renderer(gpu::Device& device, std::uint32_t size, FrameSource frames)
+    : device_(device), size_(size), frames_(frames), target_(gpu::Offscreen::create(device, size, size, 2)),
       pipelines_(all_methods.size())
 {
     const std::size_t pixels = std::size_t(size) * size;
     records_ = device.make_buffer(pixels * record_floats * 4);
     counts_ = device.make_buffer(pixels * 4);
+    // Per pixel, the vertex stage reads and writes neither: small stand-ins
+    // keep every binding valid.
+    const bool packed = frames == FrameSource::packed;
+    words_ = device.make_buffer(packed ? grid_points * 4 : 16);
+    decoded_ = device.make_buffer(packed ? grid_points * decoded_floats * 4 : 16);
 }
 
 Renderer::~Renderer() = default;
@@ -103,11 +110,12 @@ const gpu::GraphicsPipeline& Renderer::pipeline(Method method)
 {
     auto& p = pipelines_[std::size_t(method)];
     if (!p) {
-        const gpu::SpecConstant constants[] = {{1, std::uint32_t(method)}, {2, segments}, {3, rings}};
+        const gpu::SpecConstant constants[] = {
+            {1, std::uint32_t(method)}, {2, segments}, {3, rings}, {4, std::uint32_t(frames_ == FrameSource::packed)}};
         gpu::GraphicsPipelineSpec spec;
         spec.vertex = spirv::onb_render_vert;
         spec.fragment = spirv::onb_render_frag;
-        spec.buffer_count = 2;
+        spec.buffer_count = 4;
         spec.push_bytes = 17 * 4;
         spec.constants = constants;
         p = target_->make_pipeline(spec);
@@ -151,7 +159,17 @@ Result Renderer::render(Method method, View view)
     fill.assign(pixels, 0);
     counts_->write(fill.data(), fill.size() * 4);
 
-    const gpu::Draw draw{&pipeline(method), {records_.get(), counts_.get()}, push_words(view, size_), vertex_count};
+    std::vector<std::uint32_t> words;
+    if (frames_ == FrameSource::packed) {
+        words = pack_sphere_frames(method);
+        words_->write(words.data(), words.size() * 4);
+        fill.assign(grid_points * decoded_floats, 0x7fa5a5a5u);
+        decoded_->write(fill.data(), fill.size() * 4);
+    }
+    const gpu::Draw draw{&pipeline(method),
+                         {records_.get(), counts_.get(), words_.get(), decoded_.get()},
+                         push_words(view, size_),
+                         vertex_count};
     target_->run({&draw, 1});
     const auto shaded = target_->read_colour(0);
     const auto tangent = target_->read_colour(1);
@@ -160,15 +178,25 @@ Result Renderer::render(Method method, View view)
     std::vector<std::uint32_t> counts(pixels);
     counts_->read(counts.data(), counts.size() * 4);
 
-    Result r{method, view, composite(shaded, size_), composite(tangent, size_), {}, {}};
+    Result r{method, view, composite(shaded, size_), composite(tangent, size_), {}, {}, {}};
     r.check = check_frames(method, device_.info(), tangent, records, counts);
+    if (frames_ == FrameSource::packed) {
+        // The pixels' frames are the interpolated tangents, not a method's:
+        // what is checked is the vertex stage's decoding, and the coverage.
+        std::vector<float> decoded(grid_points * decoded_floats);
+        decoded_->read(decoded.data(), decoded.size() * 4);
+        r.vertex = check_decoded(method, words, decoded, device_.info().is_lavapipe());
+        r.check.agreement = {};
+        r.check.exact_required = false;
+        r.check.pass = r.check.covered > 0 && r.check.miscounted == 0 && r.vertex.pass;
+    }
     r.seam = seam_measure(tangent, size_, size_);
     return r;
 }
 
 std::vector<Result> render_all(gpu::Device& device, const Options& options)
 {
-    Renderer renderer(device, options.size);
+    Renderer renderer(device, options.size, options.frames);
     std::vector<Result> results;
     for (View v : options.views)
         for (Method m : options.methods) results.push_back(renderer.render(m, v));
@@ -196,11 +224,18 @@ std::vector<std::string> write_images(const std::vector<Result>& results, const 
 
 void print(std::ostream& out, const gpu::DeviceInfo& info, const std::vector<Result>& results)
 {
-    out << "onb render on device " << info.index << ": " << info.name << "\n"
-        << "frames per pixel in the fragment shader, from the interpolated normal; compared with the C++ twin "
-        << (tolerance_mode(info) == ToleranceMode::bit_exact_where_possible ? "bit for bit where exact"
-                                                                            : "within the Vulkan bound")
-        << "\nseam: largest colour jump of 0.5 + 0.5 b1 between vertically adjacent pixels, across the centre row "
+    const bool packed = !results.empty() && results.front().vertex.points > 0;
+    out << "onb render on device " << info.index << ": " << info.name << "\n";
+    if (packed)
+        out << "frames packed per vertex (32 bits, onb_tangent.glsl, the method as reference basis), decoded in the "
+               "vertex shader and compared with the C++ decoder "
+            << (info.is_lavapipe() ? "bit for bit" : "within 16 ULP of 1") << "\n";
+    else
+        out << "frames per pixel in the fragment shader, from the interpolated normal; compared with the C++ twin "
+            << (tolerance_mode(info) == ToleranceMode::bit_exact_where_possible ? "bit for bit where exact"
+                                                                                : "within the Vulkan bound")
+            << "\n";
+    out << "seam: largest colour jump of 0.5 + 0.5 b1 between vertically adjacent pixels, across the centre row "
            "(side: the equator; below: through -z) and anywhere else\n";
     out << std::left << std::setw(15) << "method" << std::setw(7) << "view" << std::right << std::setw(8)
         << "pixels" << std::setw(8) << "differ" << std::setw(8) << "max ulp" << std::setw(8) << "beyond"
@@ -209,10 +244,19 @@ void print(std::ostream& out, const gpu::DeviceInfo& info, const std::vector<Res
     for (const auto& r : results) {
         const auto& a = r.check.agreement;
         out << std::left << std::setw(15) << name(r.method) << std::setw(7) << name(r.view) << std::right
-            << std::setw(8) << r.check.covered << std::setw(8) << a.differing << std::setw(8) << a.max_ulp
-            << std::setw(8) << a.beyond_tolerance << std::setw(10) << r.check.miscounted << std::setw(8)
+            << std::setw(8) << r.check.covered;
+        // Packed: the pixels' frames are not a method's, so not compared.
+        if (packed)
+            out << std::setw(8) << "-" << std::setw(8) << "-" << std::setw(8) << "-";
+        else
+            out << std::setw(8) << a.differing << std::setw(8) << a.max_ulp << std::setw(8) << a.beyond_tolerance;
+        out << std::setw(10) << r.check.miscounted << std::setw(8)
             << (r.check.pass ? "ok" : "FAIL") << std::fixed << std::setprecision(3) << std::setw(9)
             << r.seam.centre << std::setw(11) << r.seam.elsewhere << "\n";
+        if (packed)
+            out << "    vertex stage: " << r.vertex.points << " grid points, " << r.vertex.unwritten << " unwritten, "
+                << r.vertex.differing << " components differ (largest " << std::scientific << std::setprecision(2)
+                << r.vertex.max_abs << ")\n";
         out.unsetf(std::ios::floatfield);
     }
 }
@@ -223,7 +267,7 @@ nlohmann::json to_json(const gpu::DeviceInfo& info, const Options& options, cons
     nlohmann::json j;
     j["device"] = {{"index", info.index}, {"name", info.name}, {"driver", info.driver}};
     j["size"] = options.size;
-    j["frames"] = "per-pixel";
+    j["frames"] = name(options.frames);
     j["tolerance"] = tolerance_mode(info) == ToleranceMode::bit_exact_where_possible ? "bit-exact where possible"
                                                                                       : "vulkan rules";
     j["seam_what"] = "largest |channel difference|/255 of the tangent-field image (0.5 + 0.5 b1) between "
@@ -242,6 +286,10 @@ nlohmann::json to_json(const gpu::DeviceInfo& info, const Options& options, cons
                         {"bit_exact_required", r.check.exact_required}, {"pass", r.check.pass}}},
             {"seam", {{"centre", r.seam.centre}, {"centre_x", r.seam.centre_x}, {"elsewhere", r.seam.elsewhere},
                       {"elsewhere_x", r.seam.elsewhere_x}, {"elsewhere_y", r.seam.elsewhere_y}}}};
+        if (options.frames == FrameSource::packed)
+            row["vertex_frames"] = {{"points", r.vertex.points}, {"unwritten", r.vertex.unwritten},
+                                    {"differing_components", r.vertex.differing}, {"max_abs", r.vertex.max_abs},
+                                    {"bit_exact_required", r.vertex.exact_required}, {"pass", r.vertex.pass}};
         if (2 * i + 1 < files.size()) row["files"] = {files[2 * i], files[2 * i + 1]};
         rows.push_back(row);
     }

@@ -30,6 +30,10 @@ namespace onb::render {
 enum class View { side, below };
 constexpr std::string_view name(View v) { return v == View::side ? "side" : "below"; }
 
+// The sphere's latitude-longitude grid (onb_render.vert): quads around z and
+// from pole to pole; grid points (rings + 1) x segments.
+inline constexpr std::uint32_t sphere_segments = 512, sphere_rings = 256;
+
 // The sphere's radius as a fraction of half the image.
 inline constexpr double sphere_fraction = 0.9;
 // The seam measure only looks at pixels within this fraction of the sphere's
@@ -49,6 +53,24 @@ struct Seam {
 // The seam measure of an RGBA8 tangent-field image (alpha 0: not sphere).
 Seam seam_measure(const std::vector<std::uint8_t>& rgba, std::uint32_t width, std::uint32_t height);
 
+// Where the frame comes from: built per pixel in the fragment shader from
+// the interpolated normal, or packed per vertex in 32 bits
+// (onb_tangent.glsl, tangent d/dphi, the method as its reference basis) and
+// decoded in the vertex shader.
+enum class FrameSource { per_pixel, packed };
+constexpr std::string_view name(FrameSource f) { return f == FrameSource::per_pixel ? "per-pixel" : "packed"; }
+
+// With packed frames: the vertex stage's decoded frames (n, t, w) against
+// the C++ decoder (onb/tangent.hpp) on the same words.
+struct VertexCheck {
+    std::uint64_t points = 0;     // grid points
+    std::uint64_t unwritten = 0;  // points no vertex invocation stored
+    std::uint64_t differing = 0;  // components not bit-identical
+    double max_abs = 0;           // largest |device - reference| component
+    bool exact_required = false;  // bit for bit (lavapipe)
+    bool pass = false;
+};
+
 struct FrameCheck {
     std::uint64_t covered = 0;     // pixels the sphere covers (alpha 255)
     std::uint64_t miscounted = 0;  // pixels shaded other than exactly once (or covered but unshaded)
@@ -61,14 +83,15 @@ struct Result {
     Method method;
     View view;
     io::RgbImage shaded, tangent; // composited over the background
-    FrameCheck check;
+    FrameCheck check;   // per-pixel frames (not compared with packed ones)
+    VertexCheck vertex; // packed frames only
     Seam seam;
 };
 
 // The pipelines and images for one size, reused across methods and views.
 class Renderer {
 public:
-    Renderer(gpu::Device& device, std::uint32_t size);
+    Renderer(gpu::Device& device, std::uint32_t size, FrameSource frames = FrameSource::per_pixel);
     ~Renderer();
     Result render(Method method, View view);
 
@@ -77,15 +100,17 @@ private:
 
     gpu::Device& device_;
     std::uint32_t size_;
+    FrameSource frames_;
     std::unique_ptr<gpu::Offscreen> target_;
     std::vector<std::unique_ptr<gpu::GraphicsPipeline>> pipelines_; // by method id
-    std::unique_ptr<gpu::Buffer> records_, counts_;
+    std::unique_ptr<gpu::Buffer> records_, counts_, words_, decoded_;
 };
 
 struct Options {
     std::vector<Method> methods{all_methods.begin(), all_methods.end()};
     std::vector<View> views{View::side, View::below};
     std::uint32_t size = 512; // even, so a pair of rows straddles the centre line
+    FrameSource frames = FrameSource::per_pixel;
 };
 
 // Every method in every view, on one Renderer.
@@ -101,6 +126,16 @@ std::vector<std::string> write_images(const std::vector<Result>& results, const 
 void print(std::ostream& out, const gpu::DeviceInfo& info, const std::vector<Result>& results);
 nlohmann::json to_json(const gpu::DeviceInfo& info, const Options& options, const std::vector<Result>& results,
                        const std::vector<std::string>& files);
+
+// Packed frames: one word per grid point (i from +z, j around z, index
+// i * segments + j) from the normal and the tangent d/dphi in double
+// rounded to float, w = +1, packed with `reference` as the reference basis.
+std::vector<std::uint32_t> pack_sphere_frames(Method reference);
+
+// The decoded frames the vertex stage stored (7 floats per grid point,
+// poison where none was stored) against onb::unpack_tangent_frame.
+VertexCheck check_decoded(Method reference, const std::vector<std::uint32_t>& words,
+                          const std::vector<float>& decoded, bool exact_required);
 
 // One image of all results: a column per method; per view a row of shaded
 // spheres and a row of tangent fields, at half size, labelled.
