@@ -1,0 +1,89 @@
+#!/usr/bin/env bash
+# A signal mid-run leaves no output file and no temporary file beside it
+# (docs/reliability.md): SIGINT, SIGTERM and SIGHUP to `onb accuracy`, SIGINT
+# to `onb frames` (as Ctrl-C reaches a terminal's foreground job), SIGTERM to
+# `onb bench`.
+#
+# No fixed sleep: each signal is sent as soon as the output's temporary file
+# exists. Every command installs its handlers before it creates that file
+# (accuracy its own SIGINT handler too), so the signal cannot land before the
+# handler, however slow the start; and each run is far longer than the time
+# the signal takes to arrive (1e10 samples, 5e7 vectors, a full benchmark),
+# so it cannot finish first, however fast the machine.
+# Usage: signal_test.sh <path to onb>
+set -u
+onb=$1
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+cd "$work" || exit 1
+passed=0
+failed=0
+ok() { passed=$((passed + 1)); }
+bad() { failed=$((failed + 1)); echo "FAIL: $*"; }
+
+# Waits (up to 60 s) until file $1 exists; fails early if process $2 is gone.
+wait_for_file() {
+    for _ in $(seq 6000); do
+        [ -e "$1" ] && return 0
+        [ -d "/proc/$2" ] && [ "$(cut -d' ' -f3 "/proc/$2/stat" 2>/dev/null)" != Z ] || return 1
+        sleep 0.01
+    done
+    return 1
+}
+
+# Waits for process $1 to end, killing it after 60 s; its exit status.
+wait_bounded() {
+    local pid=$1
+    (sleep 60 && kill -KILL "$pid") >/dev/null 2>&1 &
+    local watchdog=$!
+    wait "$pid" 2>/dev/null
+    local rc=$?
+    kill "$watchdog" 2>/dev/null
+    return $rc
+}
+
+# signal_run <name> <signal> <expected exit> <output> <stderr pattern or ''> -- <command...>
+# With $feed set, its output is the command's stdin.
+feed=""
+signal_run() {
+    local name=$1 sig=$2 code=$3 out=$4 pattern=$5
+    shift 6
+    rm -f "$out" "$out.onb-partial" err.txt
+    if [ -n "$feed" ]; then
+        "$@" < <(bash -c "$feed") >/dev/null 2>err.txt &
+    else
+        "$@" </dev/null >/dev/null 2>err.txt &
+    fi
+    local pid=$!
+    if ! wait_for_file "$out.onb-partial" "$pid"; then
+        kill -KILL "$pid" 2>/dev/null
+        wait "$pid"
+        bad "$name: no $out.onb-partial appeared ($(head -c 200 err.txt))"
+        return
+    fi
+    kill "-$sig" "$pid"
+    wait_bounded "$pid"
+    local rc=$?
+    if [ "$rc" -ne "$code" ]; then bad "$name: exit $rc, expected $code ($(head -c 200 err.txt))"; return; fi
+    if [ -e "$out" ] || [ -e "$out.onb-partial" ]; then bad "$name: left $(ls "$out"*)"; return; fi
+    if [ -n "$pattern" ] && ! grep -q -- "$pattern" err.txt; then bad "$name: stderr '$(head -c 200 err.txt)' lacks '$pattern'"; return; fi
+    ok
+}
+
+# A shell runs a background job with SIGINT ignored; `env --default-signal`
+# gives it the default disposition a terminal's foreground job has.
+fg=(env --default-signal=INT)
+
+signal_run "accuracy SIGINT" INT 130 a.json "accuracy interrupted; no results written" -- \
+    "${fg[@]}" "$onb" accuracy --samples 1e10 --method branchless --json a.json
+signal_run "accuracy SIGTERM" TERM 143 a.json "" -- "$onb" accuracy --samples 1e10 --method branchless --json a.json
+signal_run "accuracy SIGHUP" HUP 129 a.json "" -- "$onb" accuracy --samples 1e10 --method branchless --json a.json
+# From a pipe, as a user streams a large file: the output's temporary file
+# appears once the device is open, with the first chunk on its way.
+feed="yes '0.6 0.8 0' | head -n 50000000"
+signal_run "frames SIGINT" INT 130 f.txt "" -- "${fg[@]}" "$onb" frames --input /dev/stdin --output f.txt
+feed=""
+signal_run "bench SIGTERM" TERM 143 b.json "" -- "$onb" bench --no-cpu --json b.json
+
+echo "signals: $passed passed, $failed failed"
+[ "$failed" -eq 0 ]
