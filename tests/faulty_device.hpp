@@ -131,18 +131,27 @@ public:
             --oom_next_runs, ++injected;
             throw oom("dispatch out of memory");
         }
-        if (runs++ < fault_from_run || faulty_.empty()) return real_.run(dispatches, timed);
-        std::vector<gpu::Dispatch> swapped(dispatches.begin(), dispatches.end());
-        for (auto& d : swapped)
-            if (auto it = faulty_.find(d.kernel); it != faulty_.end()) d.kernel = it->second.get();
-        return real_.run(swapped, timed);
+        // The real device takes only its own kernels and buffers: unwrap the
+        // flipping buffers, and put in the faulty kernels once it is time.
+        const bool swap_kernels = runs++ >= fault_from_run;
+        std::vector<gpu::Dispatch> real(dispatches.begin(), dispatches.end());
+        for (auto& d : real) {
+            if (auto it = faulty_.find(d.kernel); swap_kernels && it != faulty_.end()) d.kernel = it->second.get();
+            for (auto*& b : d.buffers)
+                if (auto it = flipping_.find(b); it != flipping_.end()) b = it->second;
+        }
+        return real_.run(real, timed);
     }
     std::uint64_t validation_messages() const override { return real_.validation_messages(); }
 
 private:
     class FlippingBuffer final : public gpu::Buffer {
     public:
-        FlippingBuffer(std::unique_ptr<gpu::Buffer> real, const FaultyDevice& dev) : real_(std::move(real)), dev_(dev) {}
+        FlippingBuffer(std::unique_ptr<gpu::Buffer> real, FaultyDevice& dev) : real_(std::move(real)), dev_(dev)
+        {
+            dev_.flipping_[this] = real_.get();
+        }
+        ~FlippingBuffer() override { dev_.flipping_.erase(this); }
         std::size_t size() const override { return real_->size(); }
         void write(const void* src, std::size_t bytes, std::size_t offset) override { real_->write(src, bytes, offset); }
         void read(void* dst, std::size_t bytes, std::size_t offset) override
@@ -160,13 +169,14 @@ private:
 
     private:
         std::unique_ptr<gpu::Buffer> real_;
-        const FaultyDevice& dev_;
+        FaultyDevice& dev_;
     };
 
     gpu::Device& real_;
     gpu::DeviceInfo info_;
-    // Real kernel -> its faulty substitute.
+    // Real kernel -> its faulty substitute; flipping buffer -> the real one.
     std::map<const gpu::Kernel*, std::unique_ptr<gpu::Kernel>> faulty_;
+    std::map<gpu::Buffer*, gpu::Buffer*> flipping_;
 };
 
 } // namespace onb::test

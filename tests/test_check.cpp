@@ -152,7 +152,7 @@ TEST_F(CheckFails, OneUlpOffFailsTheRowAndExitsOne)
         EXPECT_EQ(line.substr(line.size() - 4), "FAIL") << line;
     }
     EXPECT_EQ(failing, 10u);
-    EXPECT_EQ(r.verdict, "10 of 12 method/set pairs disagree with the reference beyond tolerance\n");
+    EXPECT_EQ(r.verdict, "10 of 12 language/method/set rows disagree with the reference beyond tolerance\n");
     EXPECT_EQ(r.status, 1);
 }
 
@@ -185,7 +185,7 @@ TEST_F(CheckFails, NoFaultPassesAndExitsZero)
     dev.substitute_kernel = true;
     const Run r = check({Method::branchless, Method::hughes_moller});
     for (const auto& row : r.rows) EXPECT_TRUE(row.pass) << name(row.method) << " on " << row.set;
-    EXPECT_EQ(r.verdict, "all 12 method/set pairs agree with the reference within tolerance\n");
+    EXPECT_EQ(r.verdict, "all 12 language/method/set rows agree with the reference within tolerance\n");
     EXPECT_EQ(r.status, 0);
 }
 

@@ -172,17 +172,9 @@ Action register_check(CLI::App& app)
             rows.insert(rows.end(), some.begin(), some.end());
         }
         print_check(std::cout, device->info(), tolerance_mode(device->info()), rows);
-        std::size_t failed = 0;
-        for (const auto& r : rows) failed += !r.pass;
-        if (f->validation && device->validation_messages()) {
-            std::cout << "validation layer: " << device->validation_messages() << " messages\n";
-            return exit_mismatch;
-        }
-        std::cout << (failed ? std::to_string(failed) + " of " + std::to_string(rows.size()) +
-                                   " language/method/set rows disagree with the reference beyond tolerance\n"
-                             : "all " + std::to_string(rows.size()) +
-                                   " language/method/set rows agree with the reference within tolerance\n");
-        return failed ? exit_mismatch : 0;
+        // tests/test_check.cpp runs this verdict on a device that disagrees.
+        static_assert(exit_mismatch == 1);
+        return print_verdict(std::cout, rows, f->validation ? device->validation_messages() : 0);
     };
 }
 

@@ -38,10 +38,13 @@ Agreement compare(Method m, const Normals& normals, const Frames& device, Tolera
             if (ulp == 0) continue;
             a.differing++;
             a.max_ulp = std::max(a.max_ulp, ulp);
-            // NaN against NaN (any payload) agrees; otherwise the bound decides.
+            // NaN against NaN (any sign or payload) agrees: the one exception.
+            // Otherwise bit-exact means every bit, the sign of zero too (a
+            // difference of 0 would pass a bound of 0); elsewhere the bound
+            // decides.
             const bool both_nan = std::isnan(d[c]) && std::isnan(r[c]);
             const double diff = std::abs(double(d[c]) - double(r[c]));
-            if (!both_nan && !(diff <= tol[c])) beyond = true;
+            if (!both_nan && (exact || !(diff <= tol[c]))) beyond = true;
         }
         if (beyond && a.beyond_tolerance++ == 0) a.first_beyond = i;
     }
@@ -68,6 +71,21 @@ std::vector<CheckRow> run_check(FrameRunner& runner, const gpu::DeviceInfo& info
         }
     }
     return rows;
+}
+
+int print_verdict(std::ostream& out, const std::vector<CheckRow>& rows, std::uint64_t validation_messages)
+{
+    if (validation_messages) {
+        out << "validation layer: " << validation_messages << " messages\n";
+        return 1;
+    }
+    std::size_t failed = 0;
+    for (const auto& r : rows) failed += !r.pass;
+    if (failed)
+        out << failed << " of " << rows.size() << " language/method/set rows disagree with the reference beyond tolerance\n";
+    else
+        out << "all " << rows.size() << " language/method/set rows agree with the reference within tolerance\n";
+    return failed ? 1 : 0;
 }
 
 void print_check(std::ostream& out, const gpu::DeviceInfo& info, ToleranceMode mode, const std::vector<CheckRow>& rows)

@@ -57,5 +57,9 @@ struct CheckOptions {
 ToleranceMode tolerance_mode(const gpu::DeviceInfo& info);
 std::vector<CheckRow> run_check(FrameRunner& runner, const gpu::DeviceInfo& info, const CheckOptions& options);
 void print_check(std::ostream& out, const gpu::DeviceInfo& info, ToleranceMode mode, const std::vector<CheckRow>& rows);
+// onb check's last line and exit status: 1 (README: "the device disagreed
+// with the reference") when a row failed or the validation layer sent
+// messages (then their count is the line), else 0.
+int print_verdict(std::ostream& out, const std::vector<CheckRow>& rows, std::uint64_t validation_messages);
 
 } // namespace onb
