@@ -211,28 +211,7 @@ if [ "$rows_glsl" -gt 0 ] && [ "$(grep -c '^hlsl .* ok$' check.txt)" -eq "$rows_
 if "$onb" check --language hlsl --count 5000 >check-hlsl.txt 2>&1 && ! grep -q '^glsl ' check-hlsl.txt &&
     [ "$(grep -c '^hlsl .* ok$' check-hlsl.txt)" -eq "$rows_glsl" ] && grep -q "all $rows_glsl .* agree" check-hlsl.txt; then ok; else bad "check --language hlsl: $(tail -2 check-hlsl.txt)"; fi
 
-# A signal mid-run leaves no output file and no temporary file beside it:
-# Ctrl-C stops `onb accuracy` cleanly (exit 130); SIGTERM ends `onb bench`
-# (killed by the signal, 128 + 15) after its handler removed the temporary.
-class=output
-# Each signal is sent only once the temporary file exists and the run is
-# under way, so the test cannot pass by killing it before it wrote anything.
-wait_for() { for _ in $(seq 100); do [ -e "$1" ] && return 0; sleep 0.1; done; return 1; }
-"$onb" accuracy --samples 1e8 --json sigint.json >/dev/null 2>sigint.err &
-pid=$!
-wait_for sigint.json.onb-partial || bad "accuracy: no sigint.json.onb-partial after 10 s"
-sleep 2 # past device set-up, inside the run, where accuracy's own handler is
-kill -INT "$pid"
-wait "$pid"
-rc=$?
-if [ "$rc" -eq 130 ] && [ ! -e sigint.json ] && [ ! -e sigint.json.onb-partial ] && grep -q "interrupted" sigint.err; then ok; else bad "accuracy SIGINT: exit $rc, $(ls sigint.json* 2>/dev/null) $(head -c 200 sigint.err)"; fi
-"$onb" bench --no-cpu --json sigterm.json >/dev/null 2>&1 &
-pid=$!
-wait_for sigterm.json.onb-partial || bad "bench: no sigterm.json.onb-partial after 10 s"
-kill -TERM "$pid"
-wait "$pid"
-rc=$?
-if [ "$rc" -eq 143 ] && [ ! -e sigterm.json ] && [ ! -e sigterm.json.onb-partial ]; then ok; else bad "bench SIGTERM: exit $rc, $(ls sigterm.json* 2>/dev/null)"; fi
+# Signals mid-run: tests/signal_test.sh.
 
 summary=""
 for c in good file flag output device stream other; do [ -n "${tried[$c]:-}" ] && summary+=" $c=${tried[$c]}"; done

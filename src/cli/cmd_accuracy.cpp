@@ -148,22 +148,24 @@ Action register_accuracy(CLI::App& app)
             o.reduction = Reduction::cpu;
         else
             throw UsageError("--reduction: unknown '" + f->reduction + "' (auto, device, cpu)");
+        // Ctrl-C from here on stops the run between batches. Its handler is
+        // in place before the output's temporary file exists (the cleanup
+        // handlers first, which would otherwise replace it), so no signal can
+        // land between the two: tests/signal_test.sh signals as soon as the
+        // file appears.
+        detail::install_cleanup_handlers();
+        o.stop = &interrupted;
+        struct RestoreSigint {
+            void (*previous)(int);
+            ~RestoreSigint() { std::signal(SIGINT, previous); }
+        } restore{std::signal(SIGINT, on_sigint)};
         std::unique_ptr<AtomicOutput> json;
         if (!f->json.empty()) json = std::make_unique<AtomicOutput>(f->json); // fail before the run
         auto device = gpu::Device::open({f->device, false});
 
         Progress progress;
         o.progress = [&progress](double x) { progress.update(x); };
-        o.stop = &interrupted;
-        auto previous = std::signal(SIGINT, on_sigint);
-        AccuracyResult r;
-        try {
-            r = run_accuracy(*device, o);
-        } catch (...) {
-            std::signal(SIGINT, previous);
-            throw;
-        }
-        std::signal(SIGINT, previous);
+        const AccuracyResult r = run_accuracy(*device, o);
         progress.finish();
         if (r.interrupted) {
             std::fprintf(stderr, "onb: accuracy interrupted; no results written\n");
