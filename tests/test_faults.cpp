@@ -8,114 +8,20 @@
 
 #include <algorithm>
 #include <cstdio>
-#include <cstdlib>
-#include <cstring>
-#include <iterator>
-#include <fstream>
-#include <limits>
 #include <string>
 
-#include "study/check.hpp"
-#include "gpu/device.hpp"
+#include "faulty_device.hpp"
 #include "gpu/runner.hpp"
+#include "study/accuracy.hpp"
+#include "study/check.hpp"
 #include "vectors/sets.hpp"
 
 using namespace onb;
 
 namespace {
 
-gpu::Device& real_device()
-{
-    static std::unique_ptr<gpu::Device> d = [] {
-        const char* sel = std::getenv("ONB_TEST_DEVICE");
-        const char* val = std::getenv("ONB_TEST_VALIDATION");
-        return gpu::Device::open({sel ? sel : "", val && *val == '1'});
-    }();
-    return *d;
-}
-
-// tests/faulty_frames.comp, compiled by the build (ONB_TEST_SPIRV names it).
-std::vector<std::uint32_t> faulty_kernel_spirv()
-{
-    std::ifstream f(ONB_TEST_SPIRV, std::ios::binary);
-    std::vector<char> bytes((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
-    if (bytes.empty() || bytes.size() % 4) throw std::runtime_error(ONB_TEST_SPIRV ": missing or not SPIR-V");
-    std::vector<std::uint32_t> words(bytes.size() / 4);
-    std::memcpy(words.data(), bytes.data(), bytes.size());
-    return words;
-}
-
-gpu::Error oom(const std::string& what)
-{
-    gpu::Error e("injected: " + what);
-    e.out_of_memory = true;
-    return e;
-}
-
-// A decorator over the real device that injects faults.
-class FaultyDevice final : public gpu::Device {
-public:
-    explicit FaultyDevice(gpu::Device& real) : real_(real), info_(real.info()) {}
-
-    // Every make_buffer() of more bytes than this fails as out of memory.
-    std::size_t oom_above = std::numeric_limits<std::size_t>::max();
-    // The next this many make_buffer() / run() calls fail as out of memory.
-    std::size_t oom_next_buffers = 0, oom_next_runs = 0;
-    // make_buffer() fails with an error that is not out of memory.
-    bool fail_buffers_hard = false;
-    // The kernel is replaced by faulty_frames.comp with this FAULT and FAULT_INDEX.
-    std::uint32_t fault = 0, fault_index = 0;
-    bool substitute_kernel = false;
-    // Faults injected so far (each failed call counts one).
-    std::size_t injected = 0;
-    // The largest buffer made.
-    std::size_t largest_buffer = 0;
-    // Limits reported instead of the real device's.
-    gpu::DeviceInfo& limits() { return info_; }
-
-    const gpu::DeviceInfo& info() const override { return info_; }
-    std::unique_ptr<gpu::Buffer> make_buffer(std::size_t bytes) override
-    {
-        if (fail_buffers_hard) {
-            ++injected;
-            throw gpu::Error("injected: device lost");
-        }
-        if (oom_next_buffers) {
-            --oom_next_buffers, ++injected;
-            throw oom("transient allocation failure");
-        }
-        if (bytes > oom_above) {
-            ++injected;
-            throw oom("allocation of " + std::to_string(bytes) + " bytes");
-        }
-        largest_buffer = std::max(largest_buffer, bytes);
-        return real_.make_buffer(bytes);
-    }
-    std::unique_ptr<gpu::Kernel> make_kernel(std::span<const std::uint32_t> spirv, std::uint32_t buffer_count,
-                                             std::uint32_t push_bytes,
-                                             std::span<const gpu::SpecConstant> constants) override
-    {
-        if (!substitute_kernel) return real_.make_kernel(spirv, buffer_count, push_bytes, constants);
-        static const std::vector<std::uint32_t> faulty = faulty_kernel_spirv();
-        std::vector<gpu::SpecConstant> c(constants.begin(), constants.end());
-        c.push_back({2, fault});
-        c.push_back({3, fault_index});
-        return real_.make_kernel(faulty, buffer_count, push_bytes, c);
-    }
-    std::vector<double> run(std::span<const gpu::Dispatch> dispatches, bool timed) override
-    {
-        if (oom_next_runs) {
-            --oom_next_runs, ++injected;
-            throw oom("dispatch out of memory");
-        }
-        return real_.run(dispatches, timed);
-    }
-    std::uint64_t validation_messages() const override { return real_.validation_messages(); }
-
-private:
-    gpu::Device& real_;
-    gpu::DeviceInfo info_;
-};
+using test::FaultyDevice;
+using test::real_device;
 
 // Every test ends with the validation layer silent, and prints what it injected.
 class Faults : public ::testing::Test {
@@ -233,6 +139,7 @@ TEST_F(Faults, SubstituteKernelWithoutFaultIsExact)
 struct KernelFault {
     std::uint32_t fault;
     const char* message;
+    bool names_the_count; // the message ends "of <elements in the buffer> unwritten"
 };
 
 std::string fault_name(std::uint32_t fault)
@@ -243,36 +150,84 @@ std::string fault_name(std::uint32_t fault)
 
 class FaultyKernel : public Faults, public ::testing::WithParamInterface<KernelFault> {};
 
-// Each fault, in one chunk and in the second of several chunks (limits
-// lowered), throws gpu::Error naming it; no frames come back.
+// Each fault, in a single buffer, and in the second of three buffers of 600
+// elements (limits lowered) after the first was computed with the real
+// kernel and passed: gpu::Error naming the fault, from the run of the buffer
+// that has it; no frames come back.
 TEST_P(FaultyKernel, FailsLoudly)
 {
     dev.substitute_kernel = true;
     dev.fault = GetParam().fault;
-    dev.fault_index = 517;
+    dev.fault_index = 517; // within a buffer: element 600 + 517 of the input when chunked
     for (std::size_t max_chunk : {std::size_t(0), std::size_t(600)}) {
         RunnerLimits limits;
         limits.max_chunk = max_chunk;
         FrameRunner runner(dev, limits);
-        // FAULT_INDEX counts within a buffer, so with chunks of 600 every
-        // chunk has the fault and the first one already fails.
+        dev.runs = 0;
+        dev.fault_from_run = max_chunk ? 1 : 0; // each buffer is one run() call
         const Normals n = uniform_set(1500, 27);
         try {
             const Frames f = runner.compute(Method::branchless, n);
-            ADD_FAILURE() << "fault " << GetParam().fault << " not detected, " << f.size() << " frames returned";
+            ADD_FAILURE() << "fault " << GetParam().fault << " not detected with chunks of " << max_chunk << ", "
+                          << f.size() << " frames returned";
         } catch (const gpu::Error& e) {
             EXPECT_FALSE(e.out_of_memory);
-            EXPECT_NE(std::string(e.what()).find(GetParam().message), std::string::npos) << e.what();
+            std::string expected = GetParam().message;
+            if (GetParam().names_the_count) expected += max_chunk ? "of 600 unwritten" : "of 1500 unwritten";
+            EXPECT_NE(std::string(e.what()).find(expected), std::string::npos) << e.what();
+            EXPECT_EQ(dev.runs, max_chunk ? 2u : 1u) << "thrown after run " << dev.runs;
         }
         dev.injected++;
     }
 }
 
 INSTANTIATE_TEST_SUITE_P(Kernel, FaultyKernel,
-                         ::testing::Values(KernelFault{1, "left output element 517 of "},
-                                           KernelFault{2, "wrote outside its output range (guard word 0 after it"},
-                                           KernelFault{3, "wrote outside its output range (guard word 0 before it"},
-                                           KernelFault{4, "left output element 517 of "}),
+                         ::testing::Values(KernelFault{1, "left output element 517 ", true},
+                                           KernelFault{2, "wrote outside its output range (guard word 0 after it", false},
+                                           KernelFault{3, "wrote outside its output range (guard word 0 before it", false},
+                                           KernelFault{4, "left output element 517 ", true}),
                          [](const auto& info) { return fault_name(info.param.fault); });
+
+// The accuracy run's recheck (every 65536th sample recomputed on the CPU):
+// one bit flipped in what the host reads back of a rechecked sample fails the
+// whole run, on the device-scoring path (the dump of sample 65536: its frame;
+// the dump of sample 0: its generated vector) and on the CPU-scoring path (frame 0 of the first
+// chunk). The buffers are counted in the order run_accuracy makes them; if
+// that order changes, the flip lands elsewhere and these fail, not pass.
+TEST_F(Faults, AccuracyRecheckFailsTheRunOnAWrongSample)
+{
+    AccuracyOptions o;
+    o.samples = 200000;
+    o.methods = {Method::continuous};
+    struct Plant {
+        Reduction reduction;
+        std::size_t buffer, word; // device: 0 partials, 1 dumps (n[4], b1[4], b2[4]); cpu: 0 in, 1 frames
+        const char* message;
+    };
+    const Plant plants[] = {
+        // Dump 1 holds sample 65536; word 4 is its b1.x.
+        {Reduction::device, 1, 12 + 4, "accuracy: device frame of sample 65536 (continuous) disagrees with the CPU reference"},
+        {Reduction::device, 1, 0, "accuracy: the device generated ("},
+        {Reduction::cpu, 1, guard_words, "accuracy: device frame disagrees with the CPU reference"},
+    };
+    for (const Plant& p : plants) {
+        if (p.reduction == Reduction::device && !real_device().info().float64) continue;
+        o.reduction = p.reduction;
+        FaultyDevice d(real_device());
+        // Unplanted, the run passes and rechecks samples.
+        EXPECT_GT(run_accuracy(d, o).methods.at(0).verified, 0u);
+        FaultyDevice planted(real_device());
+        planted.flip_buffer = p.buffer;
+        planted.flip_word = p.word;
+        planted.flip_bit = 0;
+        try {
+            const AccuracyResult r = run_accuracy(planted, o);
+            ADD_FAILURE() << "a wrong sample passed: rms " << r.methods.at(0).rms;
+        } catch (const gpu::Error& e) {
+            EXPECT_NE(std::string(e.what()).find(p.message), std::string::npos) << e.what();
+        }
+        dev.injected++;
+    }
+}
 
 } // namespace

@@ -92,6 +92,7 @@ std::uint64_t verify_dumps(const std::vector<Dump>& dumps, std::size_t used, con
     const ToleranceMode mode = tolerance_mode(info);
     Normals normals;
     Frames frames;
+    std::vector<std::uint64_t> indices; // the sample each dump holds
     for (std::size_t i = 0; i < used; ++i) {
         const Dump& d = dumps[i];
         std::uint32_t lo, hi;
@@ -106,11 +107,12 @@ std::uint64_t verify_dumps(const std::vector<Dump>& dumps, std::size_t used, con
             throw gpu::Error("accuracy: the device generated (" + format_floats(d.n, 3) + ") for sample " +
                              std::to_string(index) + ", the CPU (" + format_floats(&cpu.x, 3) + ")");
         normals.push_back(dev);
+        indices.push_back(index);
         frames.push_back({{d.b1[0], d.b1[1], d.b1[2]}, {d.b2[0], d.b2[1], d.b2[2]}});
     }
     const Agreement a = compare(method, normals, frames, mode);
     if (a.beyond_tolerance)
-        throw gpu::Error("accuracy: device frame of sample " + std::to_string(a.first_beyond) + " (" +
+        throw gpu::Error("accuracy: device frame of sample " + std::to_string(indices[a.first_beyond]) + " (" +
                          std::string(name(method)) + ") disagrees with the CPU reference");
     return used;
 }
