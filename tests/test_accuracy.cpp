@@ -24,9 +24,10 @@ struct Bound {
 };
 
 // Measured with `onb accuracy --samples 1e6 --method all --generator G` on
-// lavapipe (seed 1). The runs are deterministic; the margins (RMS +10%,
-// largest +25%) leave room for drivers that round differently, not for a
-// method that got worse: a real regression moves these by far more.
+// lavapipe (seed 1). The runs are deterministic, so on lavapipe both figures
+// must come back within 1% on either side: a scoring bug that under-reports
+// fails as surely as a method that got worse. Other drivers round
+// differently and get the old one-sided margins (RMS +10%, largest +25%).
 const std::map<Generator, std::map<Method, Bound>> measured = {
     {Generator::double_rounded,
      {{Method::branchless, {1.906e-08, 8.338e-08}},
@@ -76,8 +77,15 @@ TEST_P(Accuracy, EveryMethodWithinItsMeasuredBounds)
     for (const auto& m : r.methods) {
         by[m.method] = m;
         const Bound b = measured.at(o.generator).at(m.method);
-        EXPECT_LE(m.rms, 1.10 * b.rms) << name(m.method);
-        EXPECT_LE(m.max_error, 1.25 * b.max) << name(m.method);
+        // --- issue 15: two-sided where the run is deterministic.
+        if (device().info().is_lavapipe()) {
+            EXPECT_NEAR(m.rms, b.rms, 0.01 * b.rms) << name(m.method);
+            EXPECT_NEAR(m.max_error, b.max, 0.01 * b.max) << name(m.method);
+        } else {
+            EXPECT_LE(m.rms, 1.10 * b.rms) << name(m.method);
+            EXPECT_LE(m.max_error, 1.25 * b.max) << name(m.method);
+        }
+        // --- end issue 15
         EXPECT_GT(m.rms, 0.0);
         EXPECT_EQ(m.nonfinite, 0u) << name(m.method);
         if (stable(m.method)) {

@@ -1,7 +1,10 @@
 // The CPU reference: frames, conventions and the paper's failures.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
+#include <cstring>
+#include <map>
 
 #include "study/check.hpp"
 #include "test_support.hpp"
@@ -15,33 +18,52 @@ namespace {
 
 class EveryMethod : public ::testing::TestWithParam<Method> {};
 
-// Right-handed and orthonormal to float precision on random unit vectors, in
-// float and in double. The bound is 4e-7 (about 7 float ulps of 1) for every
-// method except Frisvad's, whose pole failure the uniform set does not reach
-// at this size; the double bound is the same idea at double precision.
+// What each method reaches on uniform_set(20000, 7), measured on this
+// reference (deterministic: built with -ffp-contract=off, every operation
+// correctly rounded), and the bound asserted, about 10% above it: the
+// largest footnote-1 error in float, the largest |b1 x b2 - n| over all
+// three components, the largest error of the same formulas in double.
+struct UniformBound {
+    double error, cross, error_double;
+};
+const std::map<Method, UniformBound> uniform_bounds = {
+    // measured 6.49e-8, 1.55e-7 (z), 2.87e-16
+    {Method::branchless, {7.2e-8, 1.7e-7, 3.2e-16}},
+    {Method::revised, {7.2e-8, 1.7e-7, 3.2e-16}},
+    // measured 8.41e-4, 2.01e-3 (z), 3.18e-12: the samples nearest -z
+    // (1 + z ~ 1e-4) already lose digits to the cancellation.
+    {Method::frisvad, {9.3e-4, 2.2e-3, 3.5e-12}},
+    {Method::frisvad_max, {9.3e-4, 2.2e-3, 3.5e-12}},
+    // measured 9.11e-8, 2.63e-7 (z), 2.33e-16
+    {Method::hughes_moller, {1.0e-7, 2.9e-7, 2.6e-16}},
+    {Method::stark, {1.0e-7, 2.9e-7, 2.6e-16}},
+    // measured 9.38e-8, 3.23e-7 (z), 2.87e-16
+    {Method::continuous, {1.03e-7, 3.6e-7, 3.2e-16}},
+};
+
+// Right-handed and orthonormal on random unit vectors, in float and in
+// double, each method within its own measured figure.
 TEST_P(EveryMethod, RightHandedOrthonormalOnUniformSet)
 {
     const Method m = GetParam();
+    const UniformBound b = uniform_bounds.at(m);
+    double largest = 0;
     for (const auto& n : uniform_set(20000, 7)) {
         const auto f = compute(m, vec3<float>(n));
         const double err = frame_error(n, f.b1, f.b2);
-        if (m == Method::frisvad || m == Method::frisvad_max) {
-            ASSERT_LT(err, 0.3) << n.x << " " << n.y << " " << n.z; // loose: fails near -z by design
-        } else {
-            ASSERT_LT(err, 4e-7) << n.x << " " << n.y << " " << n.z;
-        }
+        largest = std::max(largest, err);
+        ASSERT_LT(err, b.error) << n.x << " " << n.y << " " << n.z;
         ASSERT_GT(determinant(n, f.b1, f.b2), 0.0);
-        // b1 x b2 = n
+        // b1 x b2 = n, every component.
         const vec3<double> c = glm::cross(vec3<double>(f.b1), vec3<double>(f.b2));
-        ASSERT_NEAR(c.x, n.x, m == Method::frisvad || m == Method::frisvad_max ? 0.5 : 1e-6);
-        ASSERT_NEAR(c.z, n.z, m == Method::frisvad || m == Method::frisvad_max ? 0.5 : 1e-6);
+        for (int k = 0; k < 3; ++k) ASSERT_NEAR(c[k], n[k], b.cross) << "component " << k << " of " << n.x << " " << n.y << " " << n.z;
 
         const vec3<double> nd = glm::normalize(vec3<double>(n));
         const auto g = compute(m, nd);
-        // Frisvad's cancellation reaches double too, only later.
-        const bool frisvad_like = m == Method::frisvad || m == Method::frisvad_max;
-        ASSERT_LT(frame_error(nd, g.b1, g.b2), frisvad_like ? 1e-9 : 1e-15);
+        ASSERT_LT(frame_error(nd, g.b1, g.b2), b.error_double) << n.x << " " << n.y << " " << n.z;
     }
+    // The bound is the measured figure, not a loose cap far above it.
+    EXPECT_GT(largest, b.error / 1.2);
 }
 
 // A unit axis gives exact zeros in that axis's component of b1 and b2, and
@@ -64,24 +86,44 @@ TEST_P(EveryMethod, AxesGiveExactSignedPermutations)
 
 INSTANTIATE_TEST_SUITE_P(Reference, EveryMethod, ::testing::ValuesIn(all_methods), test::NameParam());
 
-// The documented signed-zero rule: branchless takes the hemisphere from the
-// sign bit (copysign), so z = -0 gives the southern frame; revised compares
-// z < 0, so -0 goes north. Both are valid right-handed frames.
+std::uint32_t bits(float f)
+{
+    std::uint32_t u;
+    std::memcpy(&u, &f, 4);
+    return u;
+}
+
+// The six components bit for bit (glm's == takes -0 for +0).
+void expect_bits(const vec3<float>& b1, const vec3<float>& b2, const std::array<float, 6>& want, const char* what)
+{
+    const float got[6] = {b1.x, b1.y, b1.z, b2.x, b2.y, b2.z};
+    for (int c = 0; c < 6; ++c)
+        EXPECT_EQ(bits(got[c]), bits(want[c])) << what << ", component " << c << ": " << got[c] << ", expected " << want[c];
+}
+
+// The documented signed-zero rule (README, Conventions): branchless takes the
+// hemisphere from the sign bit (copysign), so z = -0 gives the southern
+// frame; revised compares z < 0, so -0 goes north, to the frame of +0. Every
+// component of README's table, sign of zero included.
 TEST(SignedZero, BranchlessUsesTheSignBitRevisedTheComparison)
 {
     vec3<float> b1, b2;
-    branchless(vec3<float>(1, 0, -0.0f), b1, b2);
-    // South: s = -1, a = -1/(-1 - 0) = 1, b1 = (1 - 1, -0, 1) = (0, -0, 1).
-    EXPECT_EQ(b1, vec3<float>(0, 0, 1));
-    EXPECT_TRUE(std::signbit(b1.y));
-    EXPECT_EQ(b2, vec3<float>(0, -1, 0));
+    // North: s = 1, a = -1, b = 1 * 0 * -1 = -0.
     branchless(vec3<float>(1, 0, 0.0f), b1, b2);
-    EXPECT_EQ(b1, vec3<float>(0, 0, -1));
-    EXPECT_EQ(b2, vec3<float>(0, 1, 0));
+    expect_bits(b1, b2, {0.0f, -0.0f, -1.0f, -0.0f, 1.0f, -0.0f}, "branchless (1, 0, +0)");
+    // South: s = -1, a = -1/(-1 - 0) = 1, b = +0.
+    branchless(vec3<float>(1, 0, -0.0f), b1, b2);
+    expect_bits(b1, b2, {0.0f, -0.0f, 1.0f, 0.0f, -1.0f, -0.0f}, "branchless (1, 0, -0)");
+    // onb_frame is mat3(b1, b2, n) from branchless.
+    const mat3<float> f = frame(vec3<float>(1, 0, -0.0f));
+    expect_bits(f[0], f[1], {0.0f, -0.0f, 1.0f, 0.0f, -1.0f, -0.0f}, "frame (1, 0, -0)");
+    EXPECT_EQ(bits(f[2].z), bits(-0.0f));
     revised(vec3<float>(1, 0, -0.0f), b1, b2);
-    EXPECT_EQ(b1, vec3<float>(0, 0, -1)); // north, like +0
-    EXPECT_EQ(copysign_one(-0.0f), -1.0f);
-    EXPECT_EQ(copysign_one(0.0f), 1.0f);
+    expect_bits(b1, b2, {0.0f, -0.0f, -1.0f, -0.0f, 1.0f, -0.0f}, "revised (1, 0, -0), north like +0");
+    revised(vec3<float>(1, 0, 0.0f), b1, b2);
+    expect_bits(b1, b2, {0.0f, -0.0f, -1.0f, -0.0f, 1.0f, -0.0f}, "revised (1, 0, +0)");
+    EXPECT_EQ(bits(copysign_one(-0.0f)), bits(-1.0f));
+    EXPECT_EQ(bits(copysign_one(0.0f)), bits(1.0f));
 }
 
 // Duff et al. 2017, Section 2, on the CPU.

@@ -122,6 +122,29 @@ TEST_F(Stability, BranchlessEquatorTurnIs180MinusTwoPhi)
     }
 }
 
+// The seam tests' bounds, here rather than taken from the code under test
+// (src/study/seams.cpp reports its own tolerances; these are tighter).
+//
+// Across the equator branchless and revised turn by the seam law 180 deg -
+// 2 phi plus what the southern field turns over the step of delta south,
+// along a meridian. That remainder is second order in delta: on this
+// 120 x 61 grid measured 9.5e-6 rad at delta = 1e-3 and 9.5e-4 at 1e-2 (9.5
+// delta^2 both times; the 720-column grid of docs/stability.md, with phi
+// closer to +-x, gives 57 delta^2 at 1e-3 and 45 delta^2 at 1e-2), so the
+// field does not turn along the meridian to first order. The bound is about
+// twice the measured figure at each delta: a seam off the law by 0.01 deg
+// (1.7e-4 rad) fails at 1e-3, where the code's own check allows sqrt(2) delta.
+double equator_law_bound(double delta)
+{
+    return 20 * delta * delta;
+}
+// Off the seams each field turns at most smooth_rate(n) per radian (the
+// minimal-rotation bound of docs/stability.md, attained by east-west steps
+// of the Frisvad family: measured ratio 1 - 1e-7 at delta = 1e-3, 1 - 1.2e-5
+// at 1e-2; branchless 0.952, hughes-moller 0.910, stark 0.916). The slack
+// allows float noise in the turn angles a thousand times what was seen.
+constexpr double smooth_slack = 1e-4;
+
 SeamReport small_seams(double delta = 1e-3)
 {
     static FrameRunner runner(device());
@@ -141,17 +164,19 @@ const SeamMethod& row(const SeamReport& r, Method m)
 
 TEST_F(Stability, SeamPresentForBranchlessAndRevised)
 {
-    const SeamReport r = small_seams();
-    for (Method m : {Method::branchless, Method::revised}) {
-        const SeamMethod& s = row(r, m);
-        EXPECT_TRUE(s.pass) << name(m);
-        // The law across the equator, within sqrt(2) delta (derivation in
-        // docs/stability.md; measured 2.9e-5 rad).
-        EXPECT_LE(s.equator_law_error, r.equator_law_tolerance) << name(m);
-        // Next to +-x the seam is nearly a half turn (grid's nearest phi: 1.5 deg).
-        EXPECT_GT(s.equator_max_turn, std::numbers::pi - 2 * (3.1 * std::numbers::pi / 180)) << name(m);
-        // And off the equator the field is smooth: at most sqrt 2 delta.
-        EXPECT_LE(s.max_off_seams, std::numbers::sqrt2 * r.options.delta * (1 + r.smooth_law_tolerance)) << name(m);
+    for (double delta : {1e-3, 1e-2}) {
+        const SeamReport r = small_seams(delta);
+        for (Method m : {Method::branchless, Method::revised}) {
+            const SeamMethod& s = row(r, m);
+            EXPECT_TRUE(s.pass) << name(m);
+            // The law across the equator, to second order in delta.
+            EXPECT_LE(s.equator_law_error, equator_law_bound(delta)) << name(m) << ", delta " << delta;
+            // Next to +-x the seam is nearly a half turn (grid's nearest phi: 1.5 deg).
+            EXPECT_GT(s.equator_max_turn, std::numbers::pi - 2 * (3.1 * std::numbers::pi / 180)) << name(m);
+            // And off the equator the field is smooth: at most sqrt 2 delta
+            // (the rate there, docs/stability.md).
+            EXPECT_LE(s.max_off_seams, std::numbers::sqrt2 * delta * (1 + smooth_slack)) << name(m);
+        }
     }
 }
 
@@ -166,9 +191,8 @@ TEST_F(Stability, NoSeamForTheFrisvadFamily)
             // Outside the cap around -z, never more than the minimal-rotation
             // field's own rate allows (measured ratio 1 - 1e-7: the bound is
             // sharp for east-west steps).
-            EXPECT_LE(s.smooth_law_ratio, 1 + r.smooth_law_tolerance) << name(m);
-            EXPECT_LE(s.max_outside_cap, delta / std::sin((cap - delta) / 2) * (1 + r.smooth_law_tolerance))
-                << name(m);
+            EXPECT_LE(s.smooth_law_ratio, 1 + smooth_slack) << name(m);
+            EXPECT_LE(s.max_outside_cap, delta / std::sin((cap - delta) / 2) * (1 + smooth_slack)) << name(m);
             // Nothing seam-like: with a 5 deg cap that bound is 23 delta, a
             // seam on the equator would be a turn of order 1 rad.
             EXPECT_LT(s.max_outside_cap, 25 * delta) << name(m);
@@ -183,7 +207,7 @@ TEST_F(Stability, SeamsPresentForHughesMollerAndStark)
         const SeamMethod& s = row(r, m);
         EXPECT_TRUE(s.pass) << name(m);
         EXPECT_GT(s.max_turn, 1.0) << name(m) << ": its seams should show";
-        EXPECT_LE(s.smooth_law_ratio, 1 + r.smooth_law_tolerance) << name(m);
+        EXPECT_LE(s.smooth_law_ratio, 1 + smooth_slack) << name(m);
     }
 }
 
