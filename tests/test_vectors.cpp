@@ -1,14 +1,19 @@
 // The test-vector sets and the text format.
 #include <gtest/gtest.h>
 
-#include <sys/resource.h>
+#include <spawn.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <stdexcept>
+#include <string>
 #include <thread>
+#include <vector>
 
 #include <glm/geometric.hpp>
 
@@ -149,13 +154,28 @@ TEST_F(Parse, UnderflowRoundsOverflowFails)
     EXPECT_EQ(error("0 0 1e39x"), "f:1: '1e39x' is not a number");
 }
 
+// A temporary file with a name no other process uses (mkstemps: the ci and
+// asan trees run these tests at the same time), removed at the end of the
+// test.
+struct TempFile {
+    std::filesystem::path path;
+    explicit TempFile(const std::string& contents)
+    {
+        std::string name = (std::filesystem::temp_directory_path() / "onb_test_XXXXXX.txt").string();
+        const int fd = ::mkstemps(name.data(), 4);
+        if (fd < 0) throw std::runtime_error("mkstemps failed for " + name);
+        ::close(fd);
+        path = name;
+        std::ofstream(path, std::ios::binary) << contents;
+    }
+    ~TempFile() { std::filesystem::remove(path); }
+    std::string name() const { return path.string(); }
+};
+
 TEST(Reader, NamesFileAndLine)
 {
-    const auto path = std::filesystem::temp_directory_path() / "onb_reader_test.txt";
-    {
-        std::ofstream f(path);
-        f << "# header\n\n1 0 0\n0 1 0\n0 1\n";
-    }
+    const TempFile file("# header\n\n1 0 0\n0 1 0\n0 1\n");
+    const auto& path = file.path;
     VectorReader r(path.string());
     Normals chunk;
     EXPECT_TRUE(r.next(chunk, 1));
@@ -166,22 +186,9 @@ TEST(Reader, NamesFileAndLine)
     } catch (const InputError& e) {
         EXPECT_EQ(std::string(e.what()), path.string() + ":5: expected three numbers, found 2");
     }
-    std::filesystem::remove(path);
     EXPECT_THROW(VectorReader("/nonexistent/onb.txt"), InputError);
     EXPECT_THROW(VectorReader(std::filesystem::temp_directory_path().string()), InputError);
 }
-
-// A temporary file, removed at the end of the test.
-struct TempFile {
-    std::filesystem::path path;
-    explicit TempFile(const std::string& contents)
-        : path(std::filesystem::temp_directory_path() / ("onb_test_" + std::to_string(::getpid()) + ".txt"))
-    {
-        std::ofstream(path, std::ios::binary) << contents;
-    }
-    ~TempFile() { std::filesystem::remove(path); }
-    std::string name() const { return path.string(); }
-};
 
 std::string reader_error(const std::string& contents, std::size_t chunk = 1000)
 {
@@ -235,19 +242,26 @@ TEST(Reader, ErrorsNameEveryKindOfLine)
     EXPECT_THROW(VectorReader(""), InputError);
 }
 
-// Peak resident set of this process, in KiB (Linux reports ru_maxrss in KiB).
+// The high-water mark of this process's resident set (VmHWM), in KiB.
+// (Not getrusage's ru_maxrss: on Linux that also takes the peak of the
+// process image exec replaced, here the parent test's.)
 long peak_rss_kib()
 {
-    rusage u{};
-    getrusage(RUSAGE_SELF, &u);
-    return u.ru_maxrss;
+    std::ifstream status("/proc/self/status");
+    std::string key;
+    long kib = -1;
+    while (status >> key) {
+        if (key == "VmHWM:") {
+            status >> kib;
+            break;
+        }
+        status.ignore(1 << 20, '\n');
+    }
+    return kib;
 }
 
-// Memory stays bounded whatever the input's size: 256 MiB through a pipe
-// (4 KiB comment lines and a vector after each, then 2 million short vector
-// lines), read in chunks of 2^16, raise the peak RSS by far less than the
-// input. Reading it whole would need 256 MiB.
-TEST(Reader, StreamsAPipeInBoundedMemory)
+// The measurement itself, in a process that has done nothing else.
+void stream_a_pipe_and_measure()
 {
     int fds[2];
     ASSERT_EQ(::pipe(fds), 0);
@@ -275,6 +289,7 @@ TEST(Reader, StreamsAPipeInBoundedMemory)
     std::FILE* in = ::fdopen(fds[0], "rb");
     ASSERT_NE(in, nullptr);
     const long before = peak_rss_kib();
+    ASSERT_GT(before, 0) << "no VmHWM in /proc/self/status";
     std::size_t vectors = 0;
     {
         VectorReader r(in, "pipe");
@@ -286,10 +301,42 @@ TEST(Reader, StreamsAPipeInBoundedMemory)
     std::fclose(in);
     writer.join();
     EXPECT_EQ(vectors, comment_lines + short_lines);
-    // 245 MiB + 12 MiB went through; the reader holds 64 KiB + 4 KiB + a chunk of 768 KiB.
+    // 245 MiB + 12 MiB went through; the reader holds 64 KiB + 4 KiB + a chunk
+    // of 768 KiB, the writer thread its stack and a 60 KB string.
     EXPECT_LT(after - before, 8 * 1024) << "peak RSS grew from " << before << " to " << after << " KiB";
     std::printf("streamed %zu vectors in %.0f MiB: peak RSS %ld -> %ld KiB\n", vectors,
                 double(comment_lines * 4106 + short_lines * 6) / (1 << 20), before, after);
+}
+
+// Memory stays bounded whatever the input's size: 256 MiB through a pipe
+// (4 KiB comment lines and a vector after each, then 2 million short vector
+// lines), read in chunks of 2^16, raise the peak RSS by far less than the
+// input. Reading it whole would need 256 MiB.
+//
+// A peak is a process-wide high-water mark: in a process that ran other
+// tests first it would already hold their memory and hide the reader's. So
+// the test runs this binary again in a process of its own, filtered to this
+// test, and measures there (ONB_READER_RSS_CHILD set); the parent only checks
+// that the child passed.
+TEST(Reader, StreamsAPipeInBoundedMemory)
+{
+    if (std::getenv("ONB_READER_RSS_CHILD")) {
+        stream_a_pipe_and_measure();
+        return;
+    }
+    std::vector<std::string> env_strings{"ONB_READER_RSS_CHILD=1"};
+    for (char** e = environ; *e; ++e) env_strings.emplace_back(*e);
+    std::vector<char*> envp;
+    for (auto& e : env_strings) envp.push_back(e.data());
+    envp.push_back(nullptr);
+    std::string exe = "/proc/self/exe", filter = "--gtest_filter=Reader.StreamsAPipeInBoundedMemory";
+    char* argv[] = {exe.data(), filter.data(), nullptr};
+    std::fflush(stdout);
+    pid_t pid = 0;
+    ASSERT_EQ(::posix_spawn(&pid, exe.c_str(), nullptr, nullptr, argv, envp.data()), 0);
+    int status = 0;
+    ASSERT_EQ(::waitpid(pid, &status, 0), pid);
+    EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << "the measuring process failed (above), status " << status;
 }
 
 TEST(Format, NineDigitsRoundTrip)
