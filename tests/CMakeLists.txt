@@ -11,7 +11,8 @@ add_executable(onb_tests
   test_stability.cpp
   test_io.cpp
   test_tangent.cpp
-  test_hlsl.cpp)
+  test_hlsl.cpp
+  test_check.cpp)
 target_link_libraries(onb_tests PRIVATE onb_study GTest::gtest_main)
 # onb render's scene and the bench's fragment pass (issue 12).
 target_sources(onb_tests PRIVATE test_render.cpp)
@@ -63,11 +64,16 @@ target_compile_definitions(onb_tests PRIVATE
   ONB_TANGENT_TWIN_GLSL="${CMAKE_CURRENT_BINARY_DIR}/spirv/tangent_twin.comp.spv"
   ONB_TANGENT_TWIN_HLSL="${CMAKE_CURRENT_BINARY_DIR}/spirv/tangent_twin.comp.hlsl.spv")
 # The device tests again with lavapipe poisoning every allocation, so a read
-# of memory nobody wrote shows up as garbage rather than as lucky zeros.
+# of memory nobody wrote shows up as garbage rather than as lucky zeros. Every
+# test but the suites listed here, which never open a device (CPU only), so a
+# new device test is poisoned without being named.
 # (One variable per property: gtest_discover_tests splits lists.)
+set(onb_cpu_only_tests "SignedZero.*:Paper.*:Continuous.NearTheSouthPole:Frame.*:Metrics.*:Sets.*:Random.*")
+string(APPEND onb_cpu_only_tests ":Parse.*:Reader.*:Format.*:Generators.AreUnitAndDistinct:Tolerance.*:Compare.*")
+string(APPEND onb_cpu_only_tests ":FlushToZero.*:TurnAngle.*:Npy.*:Reference/EveryMethod.*")
 gtest_discover_tests(onb_tests
   TEST_PREFIX "poison:"
-  TEST_FILTER "Device*:Methods/DeviceMethod*:Faults*:Kernel/FaultyKernel*:Hlsl.WorkgroupSizeComesFromTheModule"
+  TEST_FILTER "-${onb_cpu_only_tests}"
   DISCOVERY_TIMEOUT 60
   PROPERTIES ENVIRONMENT "ONB_TEST_VALIDATION=1" ENVIRONMENT_MODIFICATION "LVP_POISON_MEMORY=set:1")
 # libvulkan.so without entry points, for cli_test.sh's broken-loader case.
@@ -80,10 +86,10 @@ add_test(NAME cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_
                   ${CMAKE_CURRENT_SOURCE_DIR}/data $<TARGET_FILE_DIR:onb_vulkan_stub>)
 # onb pack / unpack / pack-accuracy as a user runs them (issue 11).
 add_test(NAME pack_cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/pack_cli_test.sh $<TARGET_FILE:onb_cli>)
-# Every module the build made passes spirv-val (the build runs it too; this
-# makes it visible as a test).
-add_test(NAME spirv_val COMMAND ${CMAKE_COMMAND} -DSPIRV_VAL=${SPIRV_VAL} -DDIR=${ONB_SPIRV_DIR}
-                        -DENV=${ONB_SPIRV_ENV} -P ${CMAKE_CURRENT_SOURCE_DIR}/spirv_val.cmake)
+# A signal mid-run leaves no file (SIGINT, SIGTERM, SIGHUP), sent on an
+# observable event rather than after a fixed sleep.
+add_test(NAME signals COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/signal_test.sh $<TARGET_FILE:onb_cli>)
+set_tests_properties(signals PROPERTIES TIMEOUT 300)
 
 # --- Stability reports (issue 3): onb disc, seams, bad-inputs, and the charts.
 # (test_stability.cpp is part of onb_tests.)

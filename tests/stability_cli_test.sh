@@ -62,12 +62,23 @@ cat >results/accuracy-double.json <<'JSON'
  "frisvad": {"rms": 3.9e-5, "max": 0.29, "negative_det": 1, "nonfinite": 0, "worst_input": [0.0004, 0.0004, -0.9999999]}}}
 JSON
 if "$python" "$charts" --results results --out charts >charts.txt 2>&1; then ok; else bad "charts.py: $(cat charts.txt)"; fi
+# Every chart is a picture with its data drawn (tests/png_check.py): the
+# maps (a colour per cell) mostly in colour, the plots at least partly (the
+# 48x48 disc maps measured 36% chromatic pixels, the seam maps 59%, table1
+# 5.2%, figure2 0.8%; an empty set of axes 0%).
+png_check=$(dirname "$0")/png_check.py
 for m in branchless revised frisvad hughes-moller frisvad-max stark continuous; do
     for f in "disc_$m.png" "seams_$m.png"; do
-        if [ -s "charts/$f" ] && head -c 8 "charts/$f" | grep -q PNG; then ok; else bad "charts/$f missing or not a PNG"; fi
+        if why=$("$python" "$png_check" --min-size 400x300 --min-chromatic 0.2 "charts/$f"); then ok; else bad "$why"; fi
     done
 done
-for f in disc_all.png figure2.png seams_all.png seams.md bad-inputs.md table1.md table1.png; do
+for f in disc_all.png seams_all.png; do
+    if why=$("$python" "$png_check" --min-size 800x500 --min-chromatic 0.2 "charts/$f"); then ok; else bad "$why"; fi
+done
+for f in figure2.png table1.png; do
+    if why=$("$python" "$png_check" --min-size 800x400 --min-chromatic 0.004 "charts/$f"); then ok; else bad "$why"; fi
+done
+for f in seams.md bad-inputs.md table1.md; do
     if [ -s "charts/$f" ]; then ok; else bad "charts/$f missing or empty"; fi
 done
 if grep -q "2.91e-01" charts/table1.md && grep -q "3.90e-05" charts/table1.md; then ok; else bad "table1.md lacks the paper's or the measured figures"; fi
