@@ -21,25 +21,34 @@ failed=0
 ok() { passed=$((passed + 1)); }
 bad() { failed=$((failed + 1)); echo "FAIL: $*"; }
 
+# Whether process $1 is still running (not ended, nor ended and unreaped).
+running() {
+    local state
+    state=$(cut -d' ' -f3 "/proc/$1/stat" 2>/dev/null)
+    [ -n "$state" ] && [ "$state" != Z ]
+}
+
 # Waits (up to 60 s) until file $1 exists; fails early if process $2 is gone.
 wait_for_file() {
     for _ in $(seq 6000); do
         [ -e "$1" ] && return 0
-        [ -d "/proc/$2" ] && [ "$(cut -d' ' -f3 "/proc/$2/stat" 2>/dev/null)" != Z ] || return 1
+        running "$2" || return 1
         sleep 0.01
     done
     return 1
 }
 
-# Waits for process $1 to end, killing it after 60 s; its exit status.
+# Waits for process $1 to end, killing it after 60 s; its exit status. (A
+# polling loop, not a watchdog subshell: a subshell killed right after its
+# fork may still run this script's EXIT trap and remove the work folder.)
 wait_bounded() {
     local pid=$1
-    (sleep 60 && kill -KILL "$pid") >/dev/null 2>&1 &
-    local watchdog=$!
+    for _ in $(seq 6000); do
+        running "$pid" || break
+        sleep 0.01
+    done
+    running "$pid" && kill -KILL "$pid"
     wait "$pid" 2>/dev/null
-    local rc=$?
-    kill "$watchdog" 2>/dev/null
-    return $rc
 }
 
 # signal_run <name> <signal> <expected exit> <output> <stderr pattern or ''> -- <command...>
