@@ -67,17 +67,25 @@ if "$python" "$charts" --results results --out charts >charts.txt 2>&1; then ok;
 # 48x48 disc maps measured 36% chromatic pixels, the seam maps 59%, table1
 # 5.2%, figure2 0.8%; an empty set of axes 0%).
 png_check=$(dirname "$0")/png_check.py
-for m in branchless revised frisvad hughes-moller frisvad-max stark continuous; do
-    for f in "disc_$m.png" "seams_$m.png"; do
-        if why=$("$python" "$png_check" --min-size 400x300 --min-chromatic 0.2 "charts/$f"); then ok; else bad "$why"; fi
+# check_pngs <min size> <min share in colour> <file...>: one interpreter for
+# all (matplotlib takes a second to import); one check per file.
+check_pngs() {
+    local size=$1 share=$2
+    shift 2
+    local out rc
+    out=$("$python" "$png_check" --min-size "$size" --min-chromatic "$share" "$@" 2>&1)
+    rc=$?
+    local named=0
+    for f in "$@"; do
+        if grep -q "^$f: " <<<"$out"; then bad "$(grep "^$f: " <<<"$out")"; named=1; else ok; fi
     done
-done
-for f in disc_all.png seams_all.png; do
-    if why=$("$python" "$png_check" --min-size 800x500 --min-chromatic 0.2 "charts/$f"); then ok; else bad "$why"; fi
-done
-for f in figure2.png table1.png; do
-    if why=$("$python" "$png_check" --min-size 800x400 --min-chromatic 0.004 "charts/$f"); then ok; else bad "$why"; fi
-done
+    if [ "$rc" -ne 0 ] && [ "$named" -eq 0 ]; then bad "png_check.py failed (exit $rc): $out"; fi
+}
+maps=()
+for m in branchless revised frisvad hughes-moller frisvad-max stark continuous; do maps+=("charts/disc_$m.png" "charts/seams_$m.png"); done
+check_pngs 400x300 0.2 "${maps[@]}"
+check_pngs 800x500 0.2 charts/disc_all.png charts/seams_all.png
+check_pngs 800x400 0.004 charts/figure2.png charts/table1.png
 for f in seams.md bad-inputs.md table1.md; do
     if [ -s "charts/$f" ]; then ok; else bad "charts/$f missing or empty"; fi
 done
