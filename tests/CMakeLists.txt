@@ -45,7 +45,7 @@ gtest_discover_tests(onb_tests
 
 # --- Reliability (issue 6): fault injection, poisoned driver memory, a stub
 # loader, fuzzing.
-# A kernel with injectable faults (test_faults.cpp), read at run time.
+# A kernel with injectable faults (test_faults.cpp, test_check.cpp), read at run time.
 add_custom_target(onb_test_shaders)
 onb_add_shaders(onb_test_shaders SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/faulty_frames.comp
                 OUTPUT_DIR ${CMAKE_CURRENT_BINARY_DIR}/spirv TARGET_ENV ${ONB_SPIRV_ENV}
