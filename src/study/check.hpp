@@ -32,6 +32,10 @@ constexpr bool bit_exact_required(ToleranceMode mode, Method m)
     return mode == ToleranceMode::bit_exact_where_possible && exact_on_ieee_driver(m);
 }
 
+// Device frames against the reference's. Where bit_exact_required(), a
+// component agrees only with the same bits (a -0 for +0 is beyond); else
+// within vulkan_tolerance(). NaN agrees with NaN whatever its sign and
+// payload, in both modes.
 Agreement compare(Method m, const Normals& normals, const Frames& device, ToleranceMode mode);
 
 // The reference frames, on the CPU, in float.
