@@ -70,7 +70,7 @@ target_compile_definitions(onb_tests PRIVATE
 # (One variable per property: gtest_discover_tests splits lists.)
 set(onb_cpu_only_tests "SignedZero.*:Paper.*:Continuous.NearTheSouthPole:Frame.*:Metrics.*:Sets.*:Random.*")
 string(APPEND onb_cpu_only_tests ":Parse.*:Reader.*:Format.*:Generators.AreUnitAndDistinct:Tolerance.*:Compare.*")
-string(APPEND onb_cpu_only_tests ":FlushToZero.*:TurnAngle.*:Npy.*:Reference/EveryMethod.*")
+string(APPEND onb_cpu_only_tests ":FlushToZero.*:TurnAngle.*:Npy.*:Reference/EveryMethod.*:FormatFloat.*:FormatRows.*")
 gtest_discover_tests(onb_tests
   TEST_PREFIX "poison:"
   TEST_FILTER "-${onb_cpu_only_tests}"

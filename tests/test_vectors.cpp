@@ -301,8 +301,10 @@ void stream_a_pipe_and_measure()
     std::fclose(in);
     writer.join();
     EXPECT_EQ(vectors, comment_lines + short_lines);
-    // 245 MiB + 12 MiB went through; the reader holds 64 KiB + 4 KiB + a chunk
-    // of 768 KiB, the writer thread its stack and a 60 KB string.
+    // 245 MiB + 12 MiB went through; the reader holds a 4 MiB block, the
+    // vectors it parsed ahead from it (12 bytes for each 6-byte line) and a
+    // chunk of 768 KiB, the writer thread its stack and a 60 KB string:
+    // measured +6.7 MiB, whatever the input's size.
     EXPECT_LT(after - before, 8 * 1024) << "peak RSS grew from " << before << " to " << after << " KiB";
     std::printf("streamed %zu vectors in %.0f MiB: peak RSS %ld -> %ld KiB\n", vectors,
                 double(comment_lines * 4106 + short_lines * 6) / (1 << 20), before, after);
