@@ -12,6 +12,7 @@
 #include <fstream>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 #include <thread>
 #include <vector>
 
@@ -326,8 +327,15 @@ TEST(Reader, StreamsAPipeInBoundedMemory)
         stream_a_pipe_and_measure();
         return;
     }
-    std::vector<std::string> env_strings{"ONB_READER_RSS_CHILD=1"};
-    for (char** e = environ; *e; ++e) env_strings.emplace_back(*e);
+    // Under ASan the quarantine keeps freed memory resident on purpose and
+    // would count as growth: the child runs without it (as cli_test.sh's
+    // memory checks do).
+    const char* asan = std::getenv("ASAN_OPTIONS");
+    std::vector<std::string> env_strings{"ONB_READER_RSS_CHILD=1",
+                                         std::string("ASAN_OPTIONS=") + (asan ? std::string(asan) + ":" : "") +
+                                             "quarantine_size_mb=0"};
+    for (char** e = environ; *e; ++e)
+        if (std::string_view(*e).substr(0, 13) != "ASAN_OPTIONS=") env_strings.emplace_back(*e);
     std::vector<char*> envp;
     for (auto& e : env_strings) envp.push_back(e.data());
     envp.push_back(nullptr);
