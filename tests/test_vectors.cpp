@@ -302,11 +302,14 @@ void stream_a_pipe_and_measure()
     std::fclose(in);
     writer.join();
     EXPECT_EQ(vectors, comment_lines + short_lines);
-    // 245 MiB + 12 MiB went through; the reader holds a 4 MiB block, the
-    // vectors it parsed ahead from it (12 bytes for each 6-byte line) and a
-    // chunk of 768 KiB, the writer thread its stack and a 60 KB string:
-    // measured +6.7 MiB, whatever the input's size.
-    EXPECT_LT(after - before, 8 * 1024) << "peak RSS grew from " << before << " to " << after << " KiB";
+    // 245 MiB + 12 MiB went through. The reader holds a 4 MiB block, the
+    // vectors it parsed ahead from it (at most 12 bytes for each 6-byte line:
+    // 8 MiB) and a chunk of 768 KiB; the writer thread its stack and a 60 KB
+    // string. Measured +6.7 MiB (+8.0 MiB under ASan, without quarantine);
+    // reading the input whole would need 256 MiB. (The bound was 8 MiB for
+    // the reader of 64 KiB reads before the speed work; it is now the
+    // reader's own buffers.)
+    EXPECT_LT(after - before, 16 * 1024) << "peak RSS grew from " << before << " to " << after << " KiB";
     std::printf("streamed %zu vectors in %.0f MiB: peak RSS %ld -> %ld KiB\n", vectors,
                 double(comment_lines * 4106 + short_lines * 6) / (1 << 20), before, after);
 }
