@@ -160,6 +160,7 @@ add_library(onb_study STATIC
   src/study/bench.cpp
   src/study/bench_stream.cpp
   src/study/bench_alu.cpp
+  src/study/bench_tangent.cpp
   src/study/bench_cpu.cpp
   src/study/pack_accuracy.cpp
   src/study/pack_peers.cpp)

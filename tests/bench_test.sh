@@ -68,6 +68,23 @@ if not builds:
 for b in builds:
     for m in methods:
         positive("cpu[%s].threads.1.%s" % (b, m), cpu[b]["threads"].get("1", {}).get(m, {}).get("ns_per_frame"))
+tan = j.get("tangent", {})
+positive("tangent.vertices", tan.get("vertices"))
+for k in ("null", "float"):
+    for f in ("ns_per_frame", "min", "max", "gb_per_s"):
+        positive("tangent.%s.%s" % (k, f), tan.get(k, {}).get(f))
+for m in methods:
+    row = tan.get("packed", {}).get(m, {})
+    for f in ("ns_per_frame", "min", "max", "gb_per_s", "float_over_packed"):
+        positive("tangent.packed.%s.%s" % (m, f), row.get(f))
+    v = row.get("net_ns_per_vertex")  # a net cost may be ~0 or below in noise
+    if not isinstance(v, (int, float)) or not math.isfinite(v):
+        errors.append("tangent.packed.%s.net_ns_per_vertex = %r" % (m, v))
+tv = tan.get("verified", {})
+for k in ["float"] + methods:
+    v = tv.get(k, {})
+    if v.get("checked", 0) <= 0 or v.get("differing") != 0:
+        errors.append("tangent.verified[%s] = %r: the TBNs differ from the C++ twin" % (k, v))
 for e in errors:
     print(e)
 sys.exit(1 if errors else 0)

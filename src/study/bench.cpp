@@ -113,6 +113,8 @@ json run(const Options& o, std::ostream& log)
     j["scene"]["fragment_pass"] = fragment_section(*device, std::max(reps, 10));
     log << "alu\n" << std::flush;
     j["alu"] = alu_section(*device, timer, o.seed, quick, reps);
+    log << "tangent frames (packed 4 B vs float 28 B)\n" << std::flush;
+    j["tangent"] = tangent_section(*device, timer, o.seed, quick, reps, log);
     j["cpu"] = cpu_section(o, N, log);
     j["timestamp_coverage"] = timer.coverage_json();
     j["ratios"] = target_ratios(j);

@@ -97,5 +97,7 @@ json scene_section(gpu::Device& device, StreamRig& rig, Timer& timer, Shape shap
 json memcpy_section(std::size_t n, int reps);
 json alu_section(gpu::Device& device, Timer& timer, std::uint32_t seed, bool quick, int reps);
 json cpu_section(const Options& o, std::size_t n, std::ostream& log);
+// Vertex-shaped: packed tangent frames (4 B) against float ones (28 B).
+json tangent_section(gpu::Device& device, Timer& timer, std::uint32_t seed, bool quick, int reps, std::ostream& log);
 
 } // namespace onb::bench
