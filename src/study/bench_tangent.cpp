@@ -106,7 +106,7 @@ json verify(gpu::Device& device, TangentRig& r, std::size_t k, Method m, std::os
 
 } // namespace
 
-json tangent_section(gpu::Device& device, Timer& timer, std::uint32_t seed, bool quick, int reps, std::ostream& log)
+json tangent_section(gpu::Device& device, Timer&, std::uint32_t seed, bool quick, int reps, std::ostream& log)
 {
     TangentRig r;
     // 2^18 even when quick: at 2^16 a kernel is ~40 us, near the dispatch's
@@ -123,8 +123,13 @@ json tangent_section(gpu::Device& device, Timer& timer, std::uint32_t seed, bool
     std::vector<std::vector<gpu::Dispatch>> ks;
     for (std::size_t k = 0; k < r.kernels.size(); ++k) ks.push_back(dispatches(device, r, k));
     const int rounds = quick ? std::max(reps, 10) : 4 * std::max(reps, 10);
-    const auto ns = timer.interleaved(ks, rounds);
+    // Its own Timer, so this section's timestamp coverage is reported apart:
+    // on lavapipe it was ~0.001 here (the work falls outside the timestamps),
+    // against 0.97-1.00 for the streaming kernels.
+    Timer own(device);
+    const auto ns = own.interleaved(ks, rounds);
     t["rounds"] = rounds;
+    t["timestamp_coverage"] = own.coverage_json();
     const std::size_t packed_bytes = 4 + out_floats * 4, float_bytes = 28 + out_floats * 4;
     t["null"] = frame_json(ns[0], r.n, packed_bytes);
     t["float"] = frame_json(ns[1], r.n, float_bytes);
