@@ -3,11 +3,13 @@
 #include <gtest/gtest.h>
 
 #include <cstdlib>
+#include <cstring>
 
 #include "study/check.hpp"
 #include "gpu/device.hpp"
 #include "test_support.hpp"
 #include "gpu/runner.hpp"
+#include "gpu/spirv.hpp"
 #include "vectors/sets.hpp"
 
 using namespace onb;
@@ -91,6 +93,57 @@ TEST_F(Device, AnyCountSplitsIntoBuffersAndDispatches)
             EXPECT_EQ(runner.stats().dispatches, 4u * 5u + 1u);
         }
     }
+}
+
+// bufferDeviceAddress (lavapipe has it): every buffer then has its own
+// non-zero address, aligned for the vec4 buffer references of
+// onb_bench_bda.comp; without it, asking is an error, not a zero.
+TEST_F(Device, BuffersHaveDeviceAddressesWhereSupported)
+{
+    const bool lavapipe = !std::getenv("ONB_TEST_DEVICE");
+    if (lavapipe) {
+        EXPECT_TRUE(device().info().buffer_device_address);
+    }
+    auto a = device().make_buffer(4096), b = device().make_buffer(4096);
+    if (!device().info().buffer_device_address) {
+        EXPECT_THROW(a->device_address(), gpu::Error);
+        return;
+    }
+    EXPECT_NE(a->device_address(), 0u);
+    EXPECT_NE(a->device_address(), b->device_address());
+    EXPECT_EQ(a->device_address() % 16, 0u);
+}
+
+// onb_bench_bda.comp's copy kernel through addresses in push constants
+// (under the validation layer when ONB_TEST_VALIDATION=1): every frame is its
+// normal twice, bit for bit, and the poisoned word past the end is untouched.
+TEST_F(Device, AddressedCopyKernelStoresItsInput)
+{
+    if (!device().info().buffer_device_address) GTEST_SKIP() << "no bufferDeviceAddress";
+    const std::size_t n = 1024; // 256 invocations of 4 elements
+    const Normals normals = uniform_set(n, 5);
+    std::vector<float> in(3 * n);
+    for (std::size_t i = 0; i < n; ++i)
+        for (int c = 0; c < 3; ++c) in[3 * i + c] = normals[i][c];
+    auto src = device().make_buffer(in.size() * 4), dst = device().make_buffer(6 * n * 4 + 16);
+    src->write(in.data(), in.size() * 4);
+    const std::vector<std::uint32_t> poison(6 * n + 4, poison_word);
+    dst->write(poison.data(), poison.size() * 4);
+    const gpu::SpecConstant c[] = {{0, 64}, {1, 0}, {3, 1}};
+    auto k = device().make_kernel(spirv::onb_bench_bda_comp, 0, 24, c);
+    const std::uint64_t s = src->device_address(), d = dst->device_address();
+    const gpu::Dispatch dispatch{k.get(), {}, {0, std::uint32_t(n), std::uint32_t(s), std::uint32_t(s >> 32),
+                                               std::uint32_t(d), std::uint32_t(d >> 32)}, 4};
+    device().run({&dispatch, 1});
+    std::vector<float> out(6 * n + 4);
+    dst->read(out.data(), out.size() * 4);
+    std::size_t bad = 0;
+    for (std::size_t i = 0; i < n; ++i)
+        for (int j = 0; j < 6; ++j) bad += std::memcmp(&out[6 * i + j], &in[3 * i + j % 3], 4) != 0;
+    EXPECT_EQ(bad, 0u);
+    std::uint32_t past;
+    std::memcpy(&past, &out[6 * n], 4);
+    EXPECT_EQ(past, poison_word);
 }
 
 } // namespace

@@ -181,6 +181,9 @@ DeviceInfo describe(const vk::raii::PhysicalDevice& pd, std::uint32_t index)
     d.max_group_count_x = p.limits.maxComputeWorkGroupCount[0];
     d.max_local_size_x = std::min(p.limits.maxComputeWorkGroupSize[0], p.limits.maxComputeWorkGroupInvocations);
     d.max_storage_buffer_range = p.limits.maxStorageBufferRange;
+    d.buffer_device_address = pd.getFeatures2<vk::PhysicalDeviceFeatures2, vk::PhysicalDeviceVulkan12Features>()
+                                  .get<vk::PhysicalDeviceVulkan12Features>()
+                                  .bufferDeviceAddress;
     d.max_allocation_size = pd.getProperties2<vk::PhysicalDeviceProperties2, vk::PhysicalDeviceMaintenance3Properties>()
                                 .get<vk::PhysicalDeviceMaintenance3Properties>()
                                 .maxMemoryAllocationSize;
@@ -215,6 +218,7 @@ public:
     std::size_t size() const override { return size_; }
     void write(const void* src, std::size_t bytes, std::size_t offset) override;
     void read(void* dst, std::size_t bytes, std::size_t offset) override;
+    std::uint64_t device_address() const override;
     vk::Buffer handle() const { return *buffer_; }
 
 private:
@@ -261,7 +265,11 @@ public:
         // For graphics.cpp: vertex and fragment shaders that write storage buffers.
         features.fragmentStoresAndAtomics = supported.fragmentStoresAndAtomics;
         features.vertexPipelineStoresAndAtomics = supported.vertexPipelineStoresAndAtomics;
+        // Only when supported: the features struct then goes in the chain.
+        vk::PhysicalDeviceVulkan12Features features12;
+        features12.bufferDeviceAddress = info_.buffer_device_address;
         vk::DeviceCreateInfo create({}, queues, {}, {}, &features);
+        if (info_.buffer_device_address) create.setPNext(&features12);
         try {
             device_ = vk::raii::Device(physical_, create);
         } catch (const vk::SystemError& e) {
@@ -273,6 +281,7 @@ public:
     }
 
     const DeviceInfo& info() const override { return info_; }
+    const vk::raii::Device& device() const { return device_; }
     detail::Handles handles() const { return {physical_, device_, graphics_family_}; }
     std::uint64_t validation_messages() const override { return instance_.messages.load(); }
 
@@ -446,7 +455,12 @@ public:
             buffer = vk::raii::Buffer(device_, create);
             const auto req = buffer.getMemoryRequirements();
             const auto [type, host] = memory_type(req.memoryTypeBits, want_host);
-            memory = vk::raii::DeviceMemory(device_, {req.size, type});
+            // Storage buffers get addresses (usage eShaderDeviceAddress) where
+            // the device has them; their memory must be allocated for it.
+            vk::MemoryAllocateFlagsInfo flags(vk::MemoryAllocateFlagBits::eDeviceAddress);
+            vk::MemoryAllocateInfo alloc(req.size, type);
+            if (usage & vk::BufferUsageFlagBits::eShaderDeviceAddress) alloc.setPNext(&flags);
+            memory = vk::raii::DeviceMemory(device_, alloc);
             buffer.bindMemory(*memory, 0);
             mapped = host ? memory.mapMemory(0, VK_WHOLE_SIZE) : nullptr;
         } catch (const vk::SystemError& e) {
@@ -493,10 +507,17 @@ private:
 
 VulkanBuffer::VulkanBuffer(VulkanDevice& dev, std::size_t bytes) : dev_(dev), size_(bytes)
 {
-    dev.allocate(bytes,
-                 vk::BufferUsageFlagBits::eStorageBuffer | vk::BufferUsageFlagBits::eTransferSrc |
-                     vk::BufferUsageFlagBits::eTransferDst,
-                 false, buffer_, memory_, mapped_);
+    vk::BufferUsageFlags usage = vk::BufferUsageFlagBits::eStorageBuffer | vk::BufferUsageFlagBits::eTransferSrc |
+                                 vk::BufferUsageFlagBits::eTransferDst;
+    if (dev.info().buffer_device_address) usage |= vk::BufferUsageFlagBits::eShaderDeviceAddress;
+    dev.allocate(bytes, usage, false, buffer_, memory_, mapped_);
+}
+
+std::uint64_t VulkanBuffer::device_address() const
+{
+    if (!dev_.info().buffer_device_address)
+        throw Error("Vulkan device '" + dev_.info().name + "' has no bufferDeviceAddress");
+    return dev_.device().getBufferAddress(vk::BufferDeviceAddressInfo(*buffer_));
 }
 
 void VulkanBuffer::write(const void* src, std::size_t bytes, std::size_t offset)

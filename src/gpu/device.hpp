@@ -39,6 +39,10 @@ struct DeviceInfo {
     std::uint32_t max_local_size_x = 0;   // min(maxComputeWorkGroupSize[0], maxComputeWorkGroupInvocations)
     std::uint64_t max_storage_buffer_range = 0;
     std::uint64_t max_allocation_size = 0;
+    // bufferDeviceAddress (Vulkan 1.2): enabled when supported, and then every
+    // Buffer has a device_address() for kernels that take pointers
+    // (GL_EXT_buffer_reference) in push constants instead of descriptors.
+    bool buffer_device_address = false;
     bool is_lavapipe() const;
 };
 
@@ -65,6 +69,9 @@ public:
     virtual std::size_t size() const = 0;
     virtual void write(const void* src, std::size_t bytes, std::size_t offset = 0) = 0;
     virtual void read(void* dst, std::size_t bytes, std::size_t offset = 0) = 0;
+    // Its address for GL_EXT_buffer_reference. Throws Error when the device
+    // lacks bufferDeviceAddress (DeviceInfo::buffer_device_address).
+    virtual std::uint64_t device_address() const = 0;
 };
 
 struct SpecConstant {

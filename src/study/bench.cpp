@@ -107,6 +107,7 @@ json run(const Options& o, std::ostream& log)
     log << "streaming (" << name(shape.layout) << ", local size " << shape.local << ")\n" << std::flush;
     j["streaming"] = streaming_section(rig, timer, shape, reps);
     j["memcpy"] = memcpy_section(N, reps);
+    j["streaming_bda"] = bda_section(*device, rig, timer, shape, reps, j["memcpy"], j["verified"], log);
     j["scene"] = scene_section(*device, rig, timer, shape, reps);
     j["scene_ms"] = j["scene"]["ms"];
     log << "scene fragment pass\n" << std::flush;

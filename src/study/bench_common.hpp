@@ -97,5 +97,7 @@ json scene_section(gpu::Device& device, StreamRig& rig, Timer& timer, Shape shap
 json memcpy_section(std::size_t n, int reps);
 json alu_section(gpu::Device& device, Timer& timer, std::uint32_t seed, bool quick, int reps);
 json cpu_section(const Options& o, std::size_t n, std::ostream& log);
+json bda_section(gpu::Device& device, StreamRig& rig, Timer& timer, Shape shape, int reps, const json& memcpy,
+                 json& verified, std::ostream& log); // bench_bda.cpp
 
 } // namespace onb::bench
