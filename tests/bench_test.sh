@@ -57,6 +57,18 @@ if not any(k.endswith("/branchless") for k in verified):
 for k, v in verified.items():
     if v.get("checked", 0) <= 0 or v.get("differing") != 0:
         errors.append("verified[%s] = %r: the kernel's frames differ from the reference" % (k, v))
+# The buffer-device-address row (issue 13): lavapipe has the feature, so it
+# must be timed and verified there; elsewhere it may say it is unsupported.
+bda = j.get("streaming_bda", {})
+if "llvmpipe" in j.get("device", "") and bda.get("supported") is not True:
+    errors.append("streaming_bda.supported = %r on lavapipe" % bda.get("supported"))
+if bda.get("supported"):
+    for m in ("copy", "branchless", "packed4_copy", "packed4_branchless"):
+        positive("streaming_bda.%s.ns_per_frame" % m, bda.get(m, {}).get("ns_per_frame"))
+    positive("streaming_bda.copy_vs_memcpy_all_threads", bda.get("copy_vs_memcpy_all_threads"))
+    for m in ("copy", "branchless"):
+        if not any(k.startswith("bda/") and k.endswith("/" + m) for k in verified):
+            errors.append("verified: no bda/%s check" % m)
 positive("scene_ms", j.get("scene_ms"))
 positive("memcpy.all_threads.gb_per_s", j.get("memcpy", {}).get("all_threads", {}).get("gb_per_s"))
 if len(j.get("layouts", [])) < 8:
