@@ -99,5 +99,7 @@ json alu_section(gpu::Device& device, Timer& timer, std::uint32_t seed, bool qui
 json cpu_section(const Options& o, std::size_t n, std::ostream& log);
 // Vertex-shaped: packed tangent frames (4 B) against float ones (28 B).
 json tangent_section(gpu::Device& device, Timer& timer, std::uint32_t seed, bool quick, int reps, std::ostream& log);
+json bda_section(gpu::Device& device, StreamRig& rig, Timer& timer, Shape shape, int reps, const json& memcpy,
+                 json& verified, std::ostream& log); // bench_bda.cpp
 
 } // namespace onb::bench
