@@ -56,7 +56,7 @@ def render(results_dir, out_dir):
         ours = r["name"].startswith("onb")
         ax.scatter(r["bits"], r["rotation_max_deg"], marker="*" if ours else "o", s=140 if ours else 50,
                    color="tab:red" if ours else "tab:blue", zorder=3)
-        ax.annotate(r["name"], (r["bits"], r["rotation_max_deg"]), textcoords="offset points", xytext=(6, 4),
+        ax.annotate(r["name"], (r["bits"], r["rotation_max_deg"]), textcoords="offset points", xytext=(8, 0), va="center",
                     fontsize=8)
     ax.step([r["bits"] for r in front], [r["rotation_max_deg"] for r in front], where="post", color="tab:red",
             linewidth=1, label="Pareto front")
