@@ -184,13 +184,16 @@ target_sources(onb_cli PRIVATE src/cli/cmd_render.cpp)
 set_target_properties(onb_cli PROPERTIES OUTPUT_NAME onb)
 target_link_libraries(onb_cli PRIVATE onb_study CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_definitions(onb_cli PRIVATE ONB_VERSION="${PROJECT_VERSION}")
+include(cmake/onbSanitizers.cmake)
+onb_sanitized(onb_cli)
 if(ONB_INSTALL)
   install(TARGETS onb_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 endif()
 
 # tools/cpubench, the CPU side of `onb bench`, built once per compiler as its
 # own project (one CMake build has one compiler). Nothing is downloaded: both
-# use Debian's packages.
+# use Debian's packages. They are part of `all`, not of onb_cli: `onb check`
+# needs neither (tools/bootstrap.sh check builds only onb_cli).
 include(ExternalProject)
 find_program(ONB_GXX NAMES g++ g++-12)
 find_program(ONB_CLANGXX NAMES clang++ clang++-14)
@@ -211,7 +214,6 @@ foreach(c gcc clang)
     INSTALL_COMMAND ""
     BUILD_ALWAYS ON  # the sub-build tracks its own sources; this only asks it
     USES_TERMINAL_BUILD OFF)
-  add_dependencies(onb_cli onb_cpubench_${c})
 endforeach()
 
 # Why our Table 1 differs from the paper's (CPU only; see README).

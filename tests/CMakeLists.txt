@@ -17,26 +17,24 @@ target_link_libraries(onb_tests PRIVATE onb_study GTest::gtest_main)
 # onb render's scene and the bench's fragment pass (issue 12).
 target_sources(onb_tests PRIVATE test_render.cpp)
 target_link_libraries(onb_tests PRIVATE nlohmann_json::nlohmann_json)
-# Sanitizer builds (the asan preset; issue 6): the gtest processes run under `env` with
-# every library the Vulkan loader opens kept mapped (no_dlclose.cpp, preloaded
-# after the ASan runtime, which must come first) and LeakSanitizer reading
-# tests/lsan.supp. (gtest_discover_tests takes its executor from
-# CROSSCOMPILING_EMULATOR, read when it is called: set it first.)
-if(CMAKE_CXX_FLAGS MATCHES "-fsanitize=[^ ]*address")
-  add_library(onb_no_dlclose SHARED no_dlclose.cpp)
-  target_compile_options(onb_no_dlclose PRIVATE -fno-sanitize=all)
-  set_target_properties(onb_no_dlclose PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
-  add_dependencies(onb_tests onb_no_dlclose)
-  # gcc links the ASan runtime as a shared library, which must be preloaded
-  # first; clang links it into the executable.
-  set(onb_preload ${CMAKE_CURRENT_BINARY_DIR}/libonb_no_dlclose.so)
-  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
-    execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libasan.so
-                    OUTPUT_VARIABLE onb_asan_runtime OUTPUT_STRIP_TRAILING_WHITESPACE)
-    set(onb_preload "${onb_asan_runtime} ${onb_preload}")
-  endif()
-  set_target_properties(onb_tests PROPERTIES CROSSCOMPILING_EMULATOR
-    "env;LD_PRELOAD=${onb_preload};LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp:print_suppressions=1")
+# Sanitizer builds: the gtests carry the same runtime as `onb` (libraries kept
+# mapped, the LeakSanitizer suppressions; cmake/onbSanitizers.cmake).
+onb_sanitized(onb_tests)
+if(TARGET onb_sanitizer_runtime)
+  # The runtime's reason to exist, shown on any CPU: a block held only by an
+  # unloaded library's global (what Mesa does on AMD Zen) is a leak report
+  # without it and none with it.
+  add_library(onb_held_block SHARED sanitizer/held_block.cpp)
+  target_compile_options(onb_held_block PRIVATE -fno-sanitize=all)
+  set_target_properties(onb_held_block PROPERTIES PREFIX "")
+  add_executable(onb_unload_probe_plain sanitizer/unload_probe.cpp)
+  add_executable(onb_unload_probe_kept sanitizer/unload_probe.cpp)
+  target_link_libraries(onb_unload_probe_plain PRIVATE ${CMAKE_DL_LIBS})
+  target_link_libraries(onb_unload_probe_kept PRIVATE ${CMAKE_DL_LIBS})
+  onb_sanitized(onb_unload_probe_kept)
+  add_test(NAME sanitizer_world
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sanitizer/world_test.sh $<TARGET_FILE:onb_unload_probe_plain>
+                   $<TARGET_FILE:onb_unload_probe_kept> $<TARGET_FILE:onb_held_block> $<TARGET_FILE:onb_cli>)
 endif()
 # Device tests run on lavapipe with the validation layer on.
 gtest_discover_tests(onb_tests
@@ -219,13 +217,3 @@ add_test(NAME progress_tty COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/progress_tes
 add_test(NAME render_cli
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/render_cli_test.sh $<TARGET_FILE:onb_cli> ${ONB_SYSTEM_PYTHON3})
 # ===== end onb render =====
-# Sanitizer builds: the command-line tests that draw (bench's fragment pass,
-# render) run `onb` straight from a script, where the driver's libraries are
-# unloaded before LeakSanitizer looks, so what Mesa allocated for a graphics
-# pipeline shows as leaks from "<unknown module>" (none with the libraries
-# kept mapped by no_dlclose.cpp). Leak checking of our render and bench code
-# is done by the gtest suites (Render*, the fragment pass), which run with
-# them mapped; these scripts keep every other ASan and UBSan check.
-if(CMAKE_CXX_FLAGS MATCHES "-fsanitize=[^ ]*address")
-  set_property(TEST bench_quick render_cli gpu_results_quick APPEND PROPERTY ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
-endif()

@@ -31,8 +31,10 @@ if [ ${#missing[@]} -gt 0 ]; then
 fi
 
 if [ "$mode" = check ]; then
+    # Only what `onb check` needs: the host and its kernels, not the tests,
+    # the stage shaders or the CPU benchmarks.
     cmake --preset default
-    cmake --build --preset default
+    cmake --build --preset default --target onb_cli
     exec ./build/onb check
 fi
 
