@@ -18,6 +18,7 @@ function(onb_sanitized target)
     target_link_libraries(${target} PRIVATE onb_sanitizer_runtime)
     # A PIE exports nothing by default; both must be found by name.
     target_link_options(${target} PRIVATE "LINKER:--export-dynamic-symbol=dlclose"
-                        "LINKER:--export-dynamic-symbol=__lsan_default_suppressions")
+                        "LINKER:--export-dynamic-symbol=__lsan_default_suppressions"
+                        "LINKER:--export-dynamic-symbol=__lsan_default_options")
   endif()
 endfunction()
