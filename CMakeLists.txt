@@ -106,7 +106,7 @@ add_custom_target(onb_kernels)
 onb_add_shaders(onb_kernels SOURCES ${ONB_KERNELS} OUTPUT_DIR ${ONB_SPIRV_DIR} TARGET_ENV ${ONB_SPIRV_ENV})
 # Their HLSL twins (*.comp.hlsl), for `--language hlsl`, at vulkan1.1: glslang
 # 12 decorates HLSL storage buffers BufferBlock, which SPIR-V 1.4+ forbids
-# (README, "Use it in your shader").
+# (docs/hlsl.md, "Target environment").
 set(ONB_HLSL_SPIRV_ENV vulkan1.1)
 file(GLOB ONB_HLSL_KERNELS CONFIGURE_DEPENDS ${ONB_KERNEL_DIR}/*.comp.hlsl)
 onb_add_shaders(onb_kernels SOURCES ${ONB_HLSL_KERNELS} OUTPUT_DIR ${ONB_SPIRV_DIR} TARGET_ENV ${ONB_HLSL_SPIRV_ENV})
@@ -121,7 +121,7 @@ add_custom_command(
   COMMENT "Embedding SPIR-V kernels"
   VERBATIM)
 
-# --- The host, one static library per layer of src/ (README "Source layout");
+# --- The host, one static library per layer of src/ (CONTRIBUTING.md "Source layout");
 # each links only the layers below it, and tests/layering_test.py checks the
 # includes follow the same rule.
 add_library(onb_vectors STATIC src/vectors/sets.cpp)
@@ -216,7 +216,7 @@ foreach(c gcc clang)
     USES_TERMINAL_BUILD OFF)
 endforeach()
 
-# Why our Table 1 differs from the paper's (CPU only; see README).
+# Why our Table 1 differs from the paper's (CPU only; see docs/accuracy.md).
 add_executable(paper_variants tools/paper_variants.cpp)
 target_link_libraries(paper_variants PRIVATE onb_vectors)
 

@@ -217,3 +217,23 @@ add_test(NAME progress_tty COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/progress_tes
 add_test(NAME render_cli
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/render_cli_test.sh $<TARGET_FILE:onb_cli> ${ONB_SYSTEM_PYTHON3})
 # ===== end onb render =====
+# ===== docs that cannot rot (issue 25): README.md, CONTRIBUTING.md and docs/**/*.md. =====
+# Every relative link and anchor resolves; every glsl/hlsl block compiles with the project's includes
+# and validates; every wgsl block passes naga with shaders/onb.wgsl prepended (skipped, with the reason,
+# where naga or onb.wgsl is missing); every `onb ...` line shown runs (tiny sizes) or, as a synopsis or
+# a mention in prose, names only flags that `onb COMMAND --help` lists.
+find_program(ONB_NAGA naga)
+set(onb_naga_arg "")
+if(ONB_NAGA)
+  set(onb_naga_arg ${ONB_NAGA})
+endif()
+set(onb_docs_test ${CMAKE_CURRENT_SOURCE_DIR}/docs_test.py)
+add_test(NAME docs_links COMMAND ${ONB_SYSTEM_PYTHON3} ${onb_docs_test} links ${PROJECT_SOURCE_DIR})
+add_test(NAME docs_snippets
+         COMMAND ${ONB_SYSTEM_PYTHON3} ${onb_docs_test} snippets ${PROJECT_SOURCE_DIR} ${GLSLANG_VALIDATOR} ${SPIRV_VAL})
+add_test(NAME docs_snippets_wgsl COMMAND ${ONB_SYSTEM_PYTHON3} ${onb_docs_test} wgsl ${PROJECT_SOURCE_DIR} ${onb_naga_arg})
+set_tests_properties(docs_snippets_wgsl PROPERTIES SKIP_RETURN_CODE 77)
+add_test(NAME docs_commands
+         COMMAND ${ONB_SYSTEM_PYTHON3} ${onb_docs_test} commands ${PROJECT_SOURCE_DIR} $<TARGET_FILE:onb_cli>)
+set_tests_properties(docs_commands PROPERTIES TIMEOUT 600)
+# ===== end docs =====

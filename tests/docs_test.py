@@ -18,6 +18,7 @@ import shutil
 import subprocess
 import sys
 import tempfile
+import time
 import unicodedata
 
 # Files another branch adds (issue 21: WGSL). A link to them passes, with a line saying so, until
@@ -307,16 +308,20 @@ def command_lines(root):
             if kind == "block":
                 if rest[0] not in ("", "sh", "bash", "console", "shell", "text"):
                     continue
-                for k, line in enumerate(rest[1].splitlines()):
+                lines = rest[1].splitlines()
+                prompted = any(re.match(r"^\s*\$\s", l) for l in lines)
+                for k, line in enumerate(lines):
+                    if prompted and not re.match(r"^\s*\$\s", line):
+                        continue                     # a console block: the rest is output
                     line = re.sub(r"^\s*\$\s+", "", line)
                     line = re.sub(r"\s+#.*$", "", line).strip()
                     for seg in re.split(r"\s*(?:&&|;)\s*", line):
                         if is_onb(seg):
-                            yield f"{rel}:{lineno + k}", seg
+                            yield f"{rel}:{lineno + k}", seg, True
             else:
                 for span in re.findall(r"(?<!`)`([^`]+)`(?!`)", rest[0]):
                     if is_onb(span.strip()):
-                        yield f"{rel}:{lineno}", span.strip()
+                        yield f"{rel}:{lineno}", span.strip(), False
 
 
 def is_onb(seg):
@@ -360,7 +365,8 @@ def check_synopsis(onb, args):
     return None
 
 
-def tiny(args, tmp):
+def tiny(args, tmp, inputs):
+    """The command with tiny sizes, outputs in tmp/out, inputs (to write) appended to inputs."""
     sub, out = args[0], [args[0]]
     forced = dict(TINY.get(sub, {}))
     if sub == "pack-accuracy" and "--exhaustive" in args:
@@ -386,7 +392,7 @@ def tiny(args, tmp):
                 v = os.path.join(tmp, "out", os.path.basename(v.rstrip("/")) or "out")
             elif flag == "--input":
                 v = os.path.join(tmp, os.path.basename(v))
-                write_input(sub, v)
+                inputs.append((sub, v))
             out.append(v)
             i += 1 if eq else 2
         else:
@@ -394,6 +400,19 @@ def tiny(args, tmp):
     for flag, v in forced.items():
         out += [flag] if v is None else [flag, v]
     return out
+
+
+def canonical(args):
+    """The subcommand, then its flags with their values, sorted: the same command however ordered."""
+    pairs, i = [], 1
+    while i < len(args):
+        if i + 1 < len(args) and not args[i + 1].startswith("--"):
+            pairs.append(args[i] + " " + ("OUT" if args[i] in OUTPUT_FLAGS else args[i + 1]))
+            i += 2
+        else:
+            pairs.append(args[i])
+            i += 1
+    return args[:1] + sorted(pairs)
 
 
 def write_input(sub, path):
@@ -407,32 +426,46 @@ def write_input(sub, path):
 
 def check_commands(root, onb):
     failures, ran, synopses, seen = [], 0, 0, {}
-    for where, seg in command_lines(root):
+    for where, seg, in_block in command_lines(root):
         env, args = split_command(seg)
-        key = " ".join(env + args)
+        # A line in a code block is there to be copied, so it must run as it stands; a span in prose
+        # names a command or a few of its flags, so its flags must exist.
+        run = in_block and not is_synopsis(env, args)
+        key = ("run " if run else "help ") + " ".join(env + args)
         if key in seen:
             if seen[key]:
                 failures.append(f"{where}: `{seg}`: {seen[key]}")
             continue
-        if is_synopsis(env, args):
-            err = check_synopsis(onb, args)
-            synopses += 1
-        else:
+        if run and args and not args[0].startswith("-"):
+            # Lines that differ only in their output paths (or in sizes that tiny() replaces) run once.
+            key = "run " + " ".join(env + canonical(tiny(args, "TMP", [])))
+            if key in seen:
+                continue
+        t = time.monotonic()
+        if run:
             err = run_tiny(onb, env, args)
             ran += 1
+        else:
+            err = check_synopsis(onb, args)
+            synopses += 1
+        if os.environ.get("DOCS_TEST_VERBOSE"):
+            print(f"{time.monotonic() - t:6.1f} s  {'run ' if run else 'help'}  {seg}")
         seen[key] = err
         if err:
             failures.append(f"{where}: `{seg}`: {err}")
-    return failures, f"{synopses} synopsis lines checked against --help, {ran} command lines run"
+    return failures, f"{synopses} synopses and prose mentions checked against --help, {ran} command lines run"
 
 
 def run_tiny(onb, env, args):
     with tempfile.TemporaryDirectory() as tmp:
         os.makedirs(os.path.join(tmp, "out"))
+        inputs = []
         try:
-            cmd = [onb] + (tiny(args, tmp) if args and not args[0].startswith("-") else args)
+            cmd = [onb] + (tiny(args, tmp, inputs) if args and not args[0].startswith("-") else args)
         except (IndexError, ValueError) as e:
             return f"cannot be made tiny: {e}"
+        for sub, path in inputs:
+            write_input(sub, path)
         e = dict(os.environ)
         e.update(kv.split("=", 1) for kv in env)
         try:

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""The source tree's shape (README "Source layout").
+"""The source tree's shape (CONTRIBUTING.md "Source layout").
 
 Layering: every quoted include in src/ names a layer folder, and no layer
 includes one above it; the public includes in shaders/ include nothing of
