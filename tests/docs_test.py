@@ -24,6 +24,8 @@ import unicodedata
 # Files another branch adds (issue 21: WGSL). A link to them passes, with a line saying so, until
 # they exist here; then they are checked like any other.
 PENDING = {"docs/wgsl.md", "shaders/onb.wgsl"}
+README_MAX_LINES = 300
+README_MIN_DOC_PAGES = 6
 
 FENCE = re.compile(r"^(\s*)(`{3,}|~{3,})\s*([\w+-]*)(.*)$")
 MARKER = re.compile(r"^\s*<!--\s*snippet:(.*?)-->\s*$")
@@ -134,7 +136,22 @@ def check_links(root):
                     failures.append(f"{rel}:{lineno}: link {target}: {err}")
     for p in sorted(pending):
         print(f"pending: {p} is linked but comes from another branch (issue 21); not checked here")
+    failures += front_page(root)
     return failures, f"{count} relative links"
+
+
+def front_page(root):
+    """README.md is a front page (issue 25): short, and it sends the reader to the manual."""
+    with open(os.path.join(root, "README.md"), encoding="utf-8") as f:
+        text = f.read()
+    out = []
+    lines = text.count("\n")
+    if lines > README_MAX_LINES:
+        out.append(f"README.md: {lines} lines; the front page keeps to {README_MAX_LINES} (move detail to docs/)")
+    pages = set(re.findall(r"\]\((docs/[\w./-]+\.md)", text))
+    if len(pages) < README_MIN_DOC_PAGES:
+        out.append(f"README.md: links {len(pages)} pages of docs/, fewer than {README_MIN_DOC_PAGES}")
+    return out
 
 
 def resolve(root, rel, target, pending):
