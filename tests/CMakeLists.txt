@@ -86,6 +86,9 @@ add_test(NAME cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_
                   ${CMAKE_CURRENT_SOURCE_DIR}/data $<TARGET_FILE_DIR:onb_vulkan_stub>)
 # onb pack / unpack / pack-accuracy as a user runs them (issue 11).
 add_test(NAME pack_cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/pack_cli_test.sh $<TARGET_FILE:onb_cli>)
+# What a newcomer hit (issue 26): outputs that are inputs, errors naming the
+# typo, count notation, BOM and CRLF, --layout 64, bench without cpubench.
+add_test(NAME newcomer COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/newcomer_test.sh $<TARGET_FILE:onb_cli>)
 # A signal mid-run leaves no file (SIGINT, SIGTERM, SIGHUP), sent on an
 # observable event rather than after a fixed sleep.
 add_test(NAME signals COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/signal_test.sh $<TARGET_FILE:onb_cli>)
@@ -210,6 +213,13 @@ set_tests_properties(bench_chart PROPERTIES TIMEOUT 120 FIXTURES_REQUIRED onb_be
 add_test(NAME frames_npy COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/npy_test.sh $<TARGET_FILE:onb_cli> ${ONB_SYSTEM_PYTHON3})
 # The speed-against-accuracy chart: size and not blank (issue 13).
 add_test(NAME speed_chart COMMAND ${ONB_SYSTEM_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/speed_chart_test.py ${PROJECT_SOURCE_DIR})
+# README facts a newcomer checked (issue 26): its shader compiles as pasted,
+# its synopsis and package list match the program, its NaN count is the
+# committed run's; and the redraw-only charts command gives the committed charts.
+add_test(NAME readme_facts COMMAND ${ONB_SYSTEM_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/readme_facts_test.py
+                                   ${PROJECT_SOURCE_DIR} $<TARGET_FILE:onb_cli> ${GLSLANG_VALIDATOR})
+add_test(NAME charts_reproduce COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/charts_reproduce_test.sh ${PROJECT_SOURCE_DIR}
+                                       ${ONB_SYSTEM_PYTHON3})
 # tools/gpu-results.sh --quick on lavapipe (issue 13).
 add_test(NAME gpu_results_quick COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/gpu_results_test.sh ${PROJECT_SOURCE_DIR}
                                         $<TARGET_FILE:onb_cli> ${ONB_SYSTEM_PYTHON3})

@@ -141,10 +141,10 @@ expect_error "missing --output" 2 "--output is required" -- frames --input "$dat
 expect_error "--input twice" 2 "--input" -- frames --input "$data/good.txt" --input "$data/good.txt" --output out.txt
 expect_error "stray argument" 2 "not expected: extra" -- check extra
 expect_error "no subcommand" 2 "subcommand" --
-expect_error "unknown subcommand" 2 "subcommand" -- bogus
+expect_error "unknown subcommand" 2 "unknown command 'bogus'" -- bogus
 expect_error "count 0" 2 "--count" -- check --count 0
 expect_error "count -1" 2 "--count" -- check --count -1
-expect_error "count 1e3" 2 "--count" -- check --count 1e3
+expect_error "count 1e-3" 2 "--count" -- check --count 1e-3
 expect_error "count abc" 2 "--count" -- check --count abc
 expect_error "count 2^30 + 1" 2 "--count" -- check --count 1073741825
 expect_error "count beyond 64 bits" 2 "--count" -- check --count 99999999999999999999999

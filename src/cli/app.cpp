@@ -1,7 +1,12 @@
 #include "cli/app.hpp"
 
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <new>
+#include <stdexcept>
 #include <string>
 
 #include "gpu/device.hpp"
@@ -35,11 +40,96 @@ void error_line(const char* what, const char* suffix = "")
 {
     std::fprintf(stderr, "onb: %s%s\n", one_line(what).c_str(), suffix);
 }
+
+std::size_t edit_distance(const std::string& a, const std::string& b)
+{
+    std::vector<std::size_t> row(b.size() + 1);
+    for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+    for (std::size_t i = 1; i <= a.size(); ++i) {
+        std::size_t diagonal = row[0];
+        row[0] = i;
+        for (std::size_t j = 1; j <= b.size(); ++j) {
+            const std::size_t up = row[j];
+            row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
+            diagonal = up;
+        }
+    }
+    return row[b.size()];
+}
+
+// " (did you mean 'x'?)" for the name nearest to `typed` (at most 2 edits,
+// or one it starts), else "" (a guess far off misleads more than none).
+std::string did_you_mean(const std::string& typed, const std::vector<std::string>& names)
+{
+    std::string best;
+    std::size_t best_distance = 3;
+    for (const auto& n : names) {
+        const std::size_t d = n.rfind(typed, 0) == 0 && typed.size() > 2 ? 1 : edit_distance(typed, n);
+        if (d < best_distance) best = n, best_distance = d;
+    }
+    return best.empty() ? "" : " (did you mean '" + best + "'?)";
+}
+
+bool is_option(const std::string& arg)
+{
+    // "-1" and "-.5" are negative numbers, not options.
+    return arg.size() > 1 && arg[0] == '-' && !std::isdigit(static_cast<unsigned char>(arg[1])) && arg[1] != '.';
+}
+
+// What a parse error should name first: the command or option the user got
+// wrong. CLI11 reports a missing required flag (or subcommand) before an
+// unknown one, and an unknown option with its value as "not expected: 10
+// --counts". Empty when nothing typed is unknown.
+std::string unknown_argument(const CLI::App& app)
+{
+    const auto parsed = app.get_subcommands();
+    const auto extras = app.remaining(true);
+    if (parsed.empty() && !extras.empty() && !is_option(extras.front())) {
+        std::vector<std::string> commands;
+        for (const CLI::App* sub : app.get_subcommands([](const CLI::App*) { return true; }))
+            commands.push_back(sub->get_name());
+        const std::string hint = did_you_mean(extras.front(), commands);
+        return "unknown command '" + extras.front() + "'" + (hint.empty() ? " (see 'onb --help')" : hint);
+    }
+    const CLI::App& where = parsed.empty() ? app : *parsed.front();
+    for (const auto& arg : extras) {
+        if (!is_option(arg)) continue;
+        std::vector<std::string> flags;
+        for (const CLI::Option* o : where.get_options())
+            for (const auto& n : o->get_lnames()) flags.push_back("--" + n);
+        const std::string name = arg.substr(0, arg.find('='));
+        const std::string hint = did_you_mean(name, flags);
+        const std::string help = parsed.empty() ? "'onb --help'" : "'onb " + where.get_name() + " --help'";
+        return "unknown option " + name + (hint.empty() ? " (see " + help + ")" : hint);
+    }
+    return "";
+}
 } // namespace
 
 void add_device_option(CLI::App* sub, std::string& selector)
 {
     sub->add_option("--device", selector, "device index or name substring (default: lavapipe; see 'onb devices')");
+}
+
+CLI::Validator count_notation()
+{
+    auto rewrite = [](std::string& s) -> std::string {
+        if (s.find_first_of("eE^") == std::string::npos) return {};
+        std::size_t used = 0;
+        try {
+            if (const auto caret = s.find('^'); caret != std::string::npos) {
+                const unsigned long e = std::stoul(s.substr(caret + 1), &used);
+                if (s.compare(0, caret, "2") == 0 && used == s.size() - caret - 1 && e < 64)
+                    s = std::to_string(std::uint64_t(1) << e);
+            } else if (const double d = std::stod(s, &used);
+                       used == s.size() && d >= 0 && d < 0x1p64 && d == std::floor(d)) {
+                s = std::to_string(std::uint64_t(d));
+            }
+        } catch (const std::logic_error&) { // not a number: the flag's conversion says so
+        }
+        return {};
+    };
+    return CLI::Validator(rewrite, "", "count notation");
 }
 
 Method method_from(const std::string& flag, const std::string& s)
@@ -86,7 +176,13 @@ int parse(App& a, int argc, const char* const* argv)
     } catch (const CLI::CallForVersion& e) {
         return a.app->exit(e);
     } catch (const CLI::ParseError& e) {
-        error_line(e.what(), " (see 'onb --help')");
+        // A missing flag or stray argument may be the consequence of a typo:
+        // name the typo.
+        const bool may_be_typo = dynamic_cast<const CLI::RequiredError*>(&e) || dynamic_cast<const CLI::ExtrasError*>(&e);
+        if (const std::string typo = may_be_typo ? unknown_argument(*a.app) : ""; !typo.empty())
+            error_line(typo.c_str());
+        else
+            error_line(e.what(), " (see 'onb --help')");
         return exit_usage;
     }
     return -1;

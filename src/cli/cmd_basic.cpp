@@ -109,6 +109,7 @@ Action register_frames(CLI::App& app)
         const Method method = method_from("--method", f->method);
         const Language language = languages_from("--language", f->language, false).front();
         const FileFormat out_format = format_of(f->output, f->format);
+        refuse_overwrite({{"--input", f->input}}, {{"--output", f->output}});
         FrameInput input(f->input, format_of(f->input, f->format)); // opens (or fails) before the device starts
         auto device = gpu::Device::open({f->device, false});
         FrameRunner runner(*device, {}, language);
@@ -152,6 +153,7 @@ Action register_check(CLI::App& app)
     auto* sub = app.add_subcommand("check", "every method over every built-in set, device against reference");
     sub->add_option("--count", f->count, "uniform directions in the random set")
         ->capture_default_str()
+        ->transform(count_notation())
         ->check(CLI::Range(std::size_t(1), std::size_t(1) << 30));
     sub->add_option("--seed", f->seed, "seed of the random set")->capture_default_str();
     sub->add_option("--language", f->language, "kernels to check: glsl (onb.glsl), hlsl (onb.hlsl) or all")

@@ -23,8 +23,11 @@ Action register_bench(CLI::App& app)
     sub->add_option("--json", f->json, "write the results here as JSON (default: standard output)");
     sub->add_flag("--quick", f->quick, "small sizes and few repetitions, for CI (seconds)");
     sub->add_option("--count", f->count, "streaming normals (default 2^24, --quick 2^16)")
+        ->transform(count_notation())
         ->check(CLI::Range(std::size_t(4096), std::size_t(1) << 28));
-    sub->add_option("--reps", f->reps, "timed repetitions (default 10, --quick 3)")->check(CLI::Range(1, 1000));
+    sub->add_option("--reps", f->reps, "timed repetitions (default 10, --quick 3)")
+        ->transform(count_notation())
+        ->check(CLI::Range(1, 1000));
     sub->add_option("--seed", f->seed, "seed of the normals (device and CPU get the same)")->capture_default_str();
     sub->add_flag("--no-cpu", f->no_cpu, "skip the CPU benchmark (e.g. to sweep LP_NUM_THREADS)");
     sub->add_option("--cpubench", f->cpubench, "folder of the cpubench builds (default: this build's)");

@@ -63,6 +63,7 @@ Action register_pack(CLI::App& app)
         if (!*sub) return -1;
         const Method reference = method_from("--reference", f->reference);
         const int bits = layout_from(f->layout);
+        refuse_overwrite({{"--input", f->input}}, {{"--output", f->output}});
         VectorReader reader(f->input); // opens (or fails) before the device starts
         auto device = gpu::Device::open({f->device, false});
         TangentRunner runner(*device);
@@ -96,6 +97,7 @@ Action register_unpack(CLI::App& app)
         if (!*sub) return -1;
         const Method reference = method_from("--reference", f->reference);
         const int bits = layout_from(f->layout);
+        refuse_overwrite({{"--input", f->input}}, {{"--output", f->output}});
         VectorReader reader(f->input);
         auto device = gpu::Device::open({f->device, false});
         TangentRunner runner(*device);
@@ -207,6 +209,7 @@ Action register_pack_accuracy(CLI::App& app)
     auto* sub = app.add_subcommand("pack-accuracy", "errors of packed tangent frames, per layout and reference");
     sub->add_option("--samples", f->samples, "random frames per layout and reference")
         ->capture_default_str()
+        ->transform(count_notation())
         ->check(CLI::Range(std::size_t(1), std::size_t(1) << 30));
     sub->add_option("--layout", f->layout, "32, 64 or all")->capture_default_str();
     sub->add_option("--reference", f->reference, "a method or all")->capture_default_str();
@@ -214,6 +217,7 @@ Action register_pack_accuracy(CLI::App& app)
     sub->add_flag("--exhaustive", f->exhaustive, "also decode all 2^32 words of the 32-bit layout on the device");
     sub->add_option("--stride", f->stride, "with --exhaustive: every stride-th word only (CI)")
         ->capture_default_str()
+        ->transform(count_notation())
         ->check(CLI::Range(1u, 1u << 31));
     sub->add_flag("--peers", f->peers, "also measure the peers (QTangent, Godot 4, DOOM Eternal, vierkant, ...)");
     sub->add_option("--json", f->json, "also write the results as JSON to this file");

@@ -52,6 +52,7 @@ Action register_render(CLI::App& app)
         ->check(CLI::IsMember({"per-pixel", "packed"}));
     sub->add_option("--size", f->size, "image width and height in pixels (even)")
         ->capture_default_str()
+        ->transform(count_notation())
         ->check(CLI::Range(16u, 2048u));
     sub->add_option("--out", f->out, "folder for the PNGs (made if missing)")->required();
     sub->add_option("--json", f->json, "also write the checks and seam figures here as JSON");

@@ -52,9 +52,11 @@ Action register_disc(CLI::App& app)
     add_method_option(sub, f->method);
     sub->add_option("--side", f->side, "grid points along each side of the disc")
         ->capture_default_str()
+        ->transform(count_notation())
         ->check(CLI::Range(std::size_t(2), std::size_t(4096))); // 4096: ~1 GB of frames and errors
     sub->add_option("--figure2-points", f->figure2_points, "values of z for Figure 2")
         ->capture_default_str()
+        ->transform(count_notation())
         ->check(CLI::Range(std::size_t(2), std::size_t(1) << 20));
     sub->add_option("--json", f->json, "summary and Figure 2 data (JSON)");
     sub->add_option("--grid", f->grid, "per-point errors, float32 .npy of shape (methods, side, side)");
@@ -62,6 +64,7 @@ Action register_disc(CLI::App& app)
     return [sub, f] {
         if (!*sub) return -1;
         const auto methods = methods_from(f->method);
+        refuse_overwrite({}, {{"--json", f->json}, {"--grid", f->grid}});
         auto json = open_output(f->json);
         auto grid = open_output(f->grid);
         auto device = gpu::Device::open({f->device, false});
@@ -99,9 +102,11 @@ Action register_seams(CLI::App& app)
         ->check(CLI::Range(1e-6, 0.1));
     sub->add_option("--width", f->options.width, "longitudes of the equirectangular grid")
         ->capture_default_str()
+        ->transform(count_notation())
         ->check(CLI::Range(std::size_t(4), std::size_t(2880))); // 2880 x 1441: ~1.5 GB of frames
     sub->add_option("--height", f->options.height, "latitudes, poles included; odd puts a row on the equator")
         ->capture_default_str()
+        ->transform(count_notation())
         ->check(CLI::Range(std::size_t(3), std::size_t(1441)));
     sub->add_option("--cap", f->options.cap_degrees, "cap or band left out around singular points and seams (deg)")
         ->capture_default_str()
@@ -113,6 +118,7 @@ Action register_seams(CLI::App& app)
     return [sub, f] {
         if (!*sub) return -1;
         const auto methods = methods_from(f->method);
+        refuse_overwrite({}, {{"--json", f->json}, {"--map", f->map}});
         auto json = open_output(f->json);
         auto map = open_output(f->map);
         auto device = gpu::Device::open({f->device, false});
@@ -150,6 +156,7 @@ Action register_bad_inputs(CLI::App& app)
     add_method_option(sub, f->method);
     sub->add_option("--unit-count", f->unit_count, "random unit inputs checked for finite frames, per method")
         ->capture_default_str()
+        ->transform(count_notation())
         ->check(CLI::Range(std::size_t(1), std::size_t(1) << 28));
     sub->add_option("--json", f->json, "every row (JSON)");
     sub->add_option("--markdown", f->markdown, "the table (markdown)");
@@ -157,6 +164,7 @@ Action register_bad_inputs(CLI::App& app)
     return [sub, f] {
         if (!*sub) return -1;
         const auto methods = methods_from(f->method);
+        refuse_overwrite({}, {{"--json", f->json}, {"--markdown", f->markdown}});
         auto json = open_output(f->json);
         auto md = open_output(f->markdown);
         auto device = gpu::Device::open({f->device, false});

@@ -31,6 +31,10 @@ using Action = std::function<int()>;
 
 // Adds `--device` to a subcommand.
 void add_device_option(CLI::App* sub, std::string& selector);
+// A transform for every count flag: "1e5", "2.5e3" and "2^20" become the
+// whole number they write (as `accuracy --samples` takes them); anything else
+// is left to the flag's own conversion and range check.
+CLI::Validator count_notation();
 // Parses a method name or throws UsageError naming the flag.
 Method method_from(const std::string& flag, const std::string& s);
 

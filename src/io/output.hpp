@@ -9,7 +9,9 @@
 #include <fstream>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
+#include <sys/stat.h>
 #include <unistd.h>
 
 namespace onb {
@@ -110,5 +112,45 @@ private:
     bool committed_ = false;
     int slot_ = -1;
 };
+
+// A file named on the command line, with the flag that named it.
+struct NamedPath {
+    std::string flag, path;
+};
+
+namespace detail {
+inline bool same_file(const std::string& a, const std::string& b)
+{
+    struct stat sa {}, sb {};
+    if (::stat(a.c_str(), &sa) == 0 && ::stat(b.c_str(), &sb) == 0)
+        return sa.st_dev == sb.st_dev && sa.st_ino == sb.st_ino;
+    // Not both there yet (two new outputs): the same path once normalised.
+    std::error_code ea, eb;
+    const auto ca = std::filesystem::weakly_canonical(std::filesystem::absolute(a, ea), ea);
+    const auto cb = std::filesystem::weakly_canonical(std::filesystem::absolute(b, eb), eb);
+    return !ea && !eb && ca == cb;
+}
+} // namespace detail
+
+// Throws OutputError, before anything is opened for writing, when an output
+// is an input (by device and inode: a hard link, a symlink or "./x" is caught
+// too), when its temporary file would be, or when two outputs are one file.
+// Empty paths (flags not given) are skipped.
+inline void refuse_overwrite(const std::vector<NamedPath>& inputs, const std::vector<NamedPath>& outputs)
+{
+    for (std::size_t o = 0; o < outputs.size(); ++o) {
+        const NamedPath& out = outputs[o];
+        if (out.path.empty()) continue;
+        for (const NamedPath& in : inputs)
+            if (!in.path.empty() && (detail::same_file(out.path, in.path) ||
+                                     detail::same_file(out.path + ".onb-partial", in.path)))
+                throw OutputError(out.flag + " " + out.path + ": same file as " + in.flag + " " + in.path +
+                                  " (refusing to overwrite an input)");
+        for (std::size_t p = 0; p < o; ++p)
+            if (!outputs[p].path.empty() && detail::same_file(out.path, outputs[p].path))
+                throw OutputError(out.flag + " " + out.path + ": same file as " + outputs[p].flag + " " +
+                                  outputs[p].path + " (refusing to write one file twice)");
+    }
+}
 
 } // namespace onb

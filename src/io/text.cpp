@@ -58,7 +58,8 @@ std::uint64_t parse_word(const char* first, const char* last, const Where& where
     if (ec == std::errc() && end == last && (bits >= 64 || v >> bits == 0)) return v;
     if (ec == std::errc::invalid_argument || end != last)
         throw InputError(where() + ": " + quoted(first, last) + " is not a word (0x... or decimal)");
-    throw InputError(where() + ": word " + quoted(first, last) + " does not fit in " + std::to_string(bits) + " bits");
+    throw InputError(where() + ": word " + quoted(first, last) + " does not fit in " + std::to_string(bits) + " bits" +
+                     (bits == 32 ? " (64-bit words: --layout 64)" : ""));
 }
 
 const char* count_name(int n)
@@ -198,7 +199,12 @@ bool VectorReader::refill()
         eof_ = true;
         return false;
     }
+    // A UTF-8 byte order mark (Windows editors write one) would make the
+    // first number "\xef\xbb\xbf0", with the culprit invisible: skip it. The
+    // first fread fills the buffer unless the file ends first.
     end_ += got;
+    if (!started_ && end_ >= 3 && std::memcmp(chunk_.data(), "\xef\xbb\xbf", 3) == 0) pos_ = 3;
+    started_ = true;
     return true;
 }
 

@@ -23,7 +23,8 @@ public:
 };
 
 // Reads the text format in chunks, so memory stays bounded whatever the
-// file's size: one vector per line, three numbers separated by white space,
+// file's size: one vector per line, three numbers separated by white space
+// (CRLF line ends and a leading UTF-8 byte order mark are accepted),
 // '#' starts a comment, blank lines are skipped, nan and inf accepted. A line
 // that is not exactly three numbers, or a number outside float's range, throws
 // InputError("FILE:LINE: ..."). Lines are read through a fixed buffer: a line
@@ -84,6 +85,7 @@ private:
     Pending<std::uint64_t> words_pending_;
     std::size_t pos_ = 0, end_ = 0;
     bool eof_ = false;
+    bool started_ = false; // the first block read (and a byte order mark skipped)
 };
 
 // Parses one line into `out`; false for a line with no vector (blank or

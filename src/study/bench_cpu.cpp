@@ -7,6 +7,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <iostream>
 #include <map>
 #include <thread>
 
@@ -143,16 +144,25 @@ json cpu_section(const Options& o, std::size_t n, std::ostream& log)
     if (dir.empty())
         if (const char* e = std::getenv("ONB_CPUBENCH_DIR")) dir = e;
     if (dir.empty()) dir = ONB_CPUBENCH_DIR;
+    int missing = 0, total = 0;
     for (const char* compiler : {"gcc", "clang"})
         for (const char* variant : {"scalar", "vec"}) {
             const auto exe = std::filesystem::path(dir) / compiler / (std::string("cpubench_") + variant);
             const std::string key = std::string(compiler == std::string("gcc") ? "g++" : "clang") + " " + variant;
+            ++total;
             if (!std::filesystem::exists(exe)) {
                 cpu[key] = {{"error", "not built: " + exe.string()}};
+                ++missing;
                 continue;
             }
             cpu[key] = run_cpubench(exe, n, o.seed, o.quick ? 2 : 5, o.quick, log);
         }
+    // Said on stderr too: an installed onb has no build folder, and a JSON
+    // entry alone goes unnoticed.
+    if (missing)
+        std::cerr << "onb bench: " << missing << " of " << total << " CPU benchmarks not built in " << dir
+                  << " (their JSON entries say 'not built'; build onb from source and pass --cpubench DIR, or "
+                     "--no-cpu)\n";
     return cpu;
 }
 
