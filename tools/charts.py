@@ -52,7 +52,9 @@ def main(argv=None):
         for f in written:
             print(f)
         if not written:
-            print(f"charts.py: onbcharts.{name}: no inputs in {args.results}, nothing written", file=sys.stderr)
+            # disc.npy and seams.npy are not committed (22 MB): say what makes them.
+            print(f"charts.py: onbcharts.{name}: no inputs in {args.results}, nothing written "
+                  "(tools/make_results.sh writes them)", file=sys.stderr)
     return 1 if failed else 0
 
 

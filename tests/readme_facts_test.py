@@ -1,0 +1,164 @@
+#!/usr/bin/env python3
+"""README facts a newcomer checked against the program (issue 26).
+
+- every GLSL block with a main() compiles as pasted (a line of only "..." is
+  dropped) with glslangValidator -I shaders;
+- each synopsis line marks a flag required (no brackets) exactly when
+  `onb COMMAND --help` says REQUIRED;
+- the package list names every package tools/bootstrap.sh installs;
+- the bad-input NaN count in README and docs/bad-inputs.md is the committed
+  run's (docs/results/bad-inputs.json);
+- paper_variants is said to print the methods tools/paper_variants.cpp has;
+- no `onb render` command shown writes into the tree.
+
+Usage: readme_facts_test.py <repo> <onb> <glslangValidator>
+"""
+import json
+import pathlib
+import re
+import subprocess
+import sys
+import tempfile
+
+failures = []
+
+
+def check(ok, what):
+    if not ok:
+        failures.append(what)
+
+
+def code_blocks(readme, lang):
+    """The blocks fenced with ```LANG (LANG "" for bare fences)."""
+    blocks, current, fence = [], None, None
+    for line in readme.splitlines(True):
+        if current is None and line.startswith("```"):
+            fence, current = line[3:].strip(), []
+        elif current is not None and line.startswith("```"):
+            if fence == lang:
+                blocks.append("".join(current))
+            current = None
+        elif current is not None:
+            current.append(line)
+    return blocks
+
+
+def glsl_blocks_compile(repo, readme, glslang):
+    blocks = [b for b in code_blocks(readme, "glsl") if "void main" in b]
+    check(blocks, "no GLSL block with a main() in README")
+    with tempfile.TemporaryDirectory() as tmp:
+        for i, block in enumerate(blocks):
+            src = pathlib.Path(tmp) / f"block{i}.vert"
+            src.write_text("".join(l for l in block.splitlines(True) if l.strip() != "..."))
+            r = subprocess.run([glslang, "-V", "--target-env", "vulkan1.2", f"-I{repo}/shaders", str(src),
+                                "-o", str(src) + ".spv"], capture_output=True, text=True)
+            check(r.returncode == 0, f"README GLSL block {i} does not compile: {r.stdout.strip()[-300:]}")
+
+
+def synopsis_lines(readme):
+    """(command, text) of each `onb COMMAND [flags]` line in code blocks, continuations joined."""
+    lines = []
+    for block in code_blocks(readme, ""):
+        for line in block.splitlines():
+            m = re.match(r"onb ([a-z-]+)\s+(.*)", line)
+            if m and "--" in m.group(2) and "|" not in m.group(2).split("--")[0]:
+                lines.append([m.group(1), m.group(2)])
+            elif lines and re.match(r"\s{8,}\[", line):
+                lines[-1][1] += " " + line.strip()
+    return lines
+
+
+def required_in_synopsis(text):
+    text = text.split("#")[0]
+    depth, required, flags = 0, set(), set()
+    for token in re.findall(r"\[|\]|--[a-z0-9-]+", text):
+        if token == "[":
+            depth += 1
+        elif token == "]":
+            depth -= 1
+        else:
+            flags.add(token)
+            if depth == 0:
+                required.add(token)
+    return flags, required
+
+
+def synopsis_matches_help(readme, onb):
+    lines = synopsis_lines(readme)
+    check(any(c == "frames" for c, _ in lines), "no synopsis line for onb frames")
+    for command, text in lines:
+        flags, required = required_in_synopsis(text)
+        help_text = subprocess.run([onb, command, "--help"], capture_output=True, text=True).stdout
+        help_required = set(re.findall(r"^\s*(--[a-z0-9-]+)\b[^\n]*\bREQUIRED\b", help_text, re.M))
+        check(required <= help_required,
+              f"synopsis of onb {command} marks {sorted(required - help_required)} required; --help does not")
+        check(help_required <= required,
+              f"synopsis of onb {command} shows {sorted(help_required - required)} as optional; --help requires it")
+
+
+# README's words for packages whose Debian names it does not spell out.
+PROSE = {"libcli11-dev": "CLI11", "nlohmann-json3-dev": "nlohmann-json", "python3": None}
+
+
+def package_list_complete(repo, readme):
+    bootstrap = (repo / "tools/bootstrap.sh").read_text()
+    packages = re.search(r"packages=\((.*?)\)", bootstrap, re.S).group(1).split()
+    start = readme.index("`bootstrap.sh` installs only Debian packages")
+    listed = readme[start:readme.index("Nothing is downloaded", start)]
+    for p in packages:
+        word = PROSE.get(p, p)
+        if word is None:
+            continue
+        check(re.search(r"(?<![\w-])" + re.escape(word) + r"(?![\w-])", listed),
+              f"README's package list lacks {p} (tools/bootstrap.sh installs it)")
+
+
+def nan_count_is_the_runs(repo, readme):
+    rows = json.loads((repo / "docs/results/bad-inputs.json").read_text())["rows"]
+    measured = sum(r["nan_payload_only"] for r in rows)
+    m = re.search(r"only the sign bits of (\d+) NaNs", readme)
+    check(m and int(m.group(1)) == measured,
+          f"README's NaN count {m and m.group(1)} is not the committed run's {measured}")
+    doc = (repo / "docs/bad-inputs.md").read_text()
+    for n in re.findall(r"(\d+) NaN components differ", doc):
+        check(int(n) == measured, f"docs/bad-inputs.md's NaN count {n} is not the committed run's {measured}")
+
+
+def paper_variants_described(repo, readme):
+    source = (repo / "tools/paper_variants.cpp").read_text()
+    table = re.search(r"const Variant variants\[\] = \{(.*?)\};", source, re.S).group(1)
+    methods = sorted({n for n in re.findall(r'\{"([a-z-]+)(?:, fma)?"', table)})
+    start = readme.index("`build/paper_variants 1e7`")
+    sentence = readme[start:readme.index("contraction.", start)]
+    names = {"hughes-moller": "Hughes–Möller", "frisvad": "Frisvad", "branchless": "branchless"}
+    for method in methods:
+        check(names.get(method, method) in sentence, f"README's paper_variants line does not name {method}")
+    check("every method" not in sentence, f"README says paper_variants prints every method; it prints {methods}")
+
+
+def render_writes_outside(repo, readme):
+    shown = [l for b in code_blocks(readme, "") + code_blocks(readme, "sh") for l in b.splitlines()
+             if re.match(r"\s*build/onb render\b", l)]
+    check(shown, "no `build/onb render` command in README")
+    for line in shown:
+        for flag, path in re.findall(r"(--out|--json)\s+(\S+)", line):
+            check(path.startswith("/"), f"README's `{line.strip()}` writes {flag} {path} into the tree")
+
+
+def main():
+    repo, onb, glslang = pathlib.Path(sys.argv[1]), sys.argv[2], sys.argv[3]
+    readme = (repo / "README.md").read_text()
+    glsl_blocks_compile(repo, readme, glslang)
+    synopsis_matches_help(readme, onb)
+    package_list_complete(repo, readme)
+    nan_count_is_the_runs(repo, readme)
+    paper_variants_described(repo, readme)
+    render_writes_outside(repo, readme)
+    for f in failures:
+        print("FAIL:", f)
+    print(f"readme_facts: {len(failures)} failures")
+    return 1 if failures else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
