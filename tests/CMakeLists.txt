@@ -230,12 +230,12 @@ add_test(NAME render_cli
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/render_cli_test.sh $<TARGET_FILE:onb_cli> ${ONB_SYSTEM_PYTHON3})
 # ===== end onb render =====
 # Sanitizer builds: the command-line tests that draw (bench's fragment pass,
-# render) run `onb` straight from a script, where the driver's libraries are
+# render; newcomer runs bench --quick) run `onb` straight from a script, where the driver's libraries are
 # unloaded before LeakSanitizer looks, so what Mesa allocated for a graphics
 # pipeline shows as leaks from "<unknown module>" (none with the libraries
 # kept mapped by no_dlclose.cpp). Leak checking of our render and bench code
 # is done by the gtest suites (Render*, the fragment pass), which run with
 # them mapped; these scripts keep every other ASan and UBSan check.
 if(CMAKE_CXX_FLAGS MATCHES "-fsanitize=[^ ]*address")
-  set_property(TEST bench_quick render_cli gpu_results_quick APPEND PROPERTY ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
+  set_property(TEST bench_quick render_cli gpu_results_quick newcomer APPEND PROPERTY ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
 endif()
