@@ -165,6 +165,15 @@ App build_app()
     return a;
 }
 
+std::string parse_error_message(const App& a, const CLI::ParseError& e)
+{
+    // A missing flag or stray argument may be the consequence of a typo:
+    // name the typo.
+    const bool may_be_typo = dynamic_cast<const CLI::RequiredError*>(&e) || dynamic_cast<const CLI::ExtrasError*>(&e);
+    if (std::string typo = may_be_typo ? unknown_argument(*a.app) : ""; !typo.empty()) return typo;
+    return std::string(e.what()) + " (see 'onb --help')";
+}
+
 int parse(App& a, int argc, const char* const* argv)
 {
     try {
@@ -176,13 +185,7 @@ int parse(App& a, int argc, const char* const* argv)
     } catch (const CLI::CallForVersion& e) {
         return a.app->exit(e);
     } catch (const CLI::ParseError& e) {
-        // A missing flag or stray argument may be the consequence of a typo:
-        // name the typo.
-        const bool may_be_typo = dynamic_cast<const CLI::RequiredError*>(&e) || dynamic_cast<const CLI::ExtrasError*>(&e);
-        if (const std::string typo = may_be_typo ? unknown_argument(*a.app) : ""; !typo.empty())
-            error_line(typo.c_str());
-        else
-            error_line(e.what(), " (see 'onb --help')");
+        error_line(parse_error_message(a, e).c_str());
         return exit_usage;
     }
     return -1;

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "cli/commands.hpp"
@@ -24,6 +25,10 @@ App build_app();
 // code (0 after --help or --version, exit_usage after a parse error, whose one
 // line is printed to stderr).
 int parse(App& app, int argc, const char* const* argv);
+
+// The line parse() prints for a parse error (after "onb: "): the misspelt
+// command or option first, where one caused the error.
+std::string parse_error_message(const App& app, const CLI::ParseError& e);
 
 // Runs the parsed subcommand, mapping its errors to one line on stderr and an
 // exit code.

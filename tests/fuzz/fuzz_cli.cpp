@@ -2,7 +2,8 @@
 // bytes; the app is the one main() builds (src/cli/app.cpp, every subcommand), so
 // parsing runs exactly as for a user, but no subcommand runs and no device is
 // opened. A parse either succeeds or throws CLI::ParseError (help, version
-// and errors alike); anything else escaping is a crash the fuzzer reports.
+// and errors alike), whose message is then made as onb makes it; anything
+// else escaping is a crash the fuzzer reports.
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -28,7 +29,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     auto app = onb::cli::build_app();
     try {
         app.app->parse(int(argv.size()), argv.data());
-    } catch (const CLI::ParseError&) {
+    } catch (const CLI::ParseError& e) {
+        (void)onb::cli::parse_error_message(app, e); // the typo search over what was left unparsed
     }
     // --method values go through method_from after parsing: give it every
     // argument too.
