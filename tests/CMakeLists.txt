@@ -218,8 +218,11 @@ add_test(NAME speed_chart COMMAND ${ONB_SYSTEM_PYTHON3} ${CMAKE_CURRENT_SOURCE_D
 # committed run's; and the redraw-only charts command gives the committed charts.
 add_test(NAME readme_facts COMMAND ${ONB_SYSTEM_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/readme_facts_test.py
                                    ${PROJECT_SOURCE_DIR} $<TARGET_FILE:onb_cli> ${GLSLANG_VALIDATOR})
-add_test(NAME charts_reproduce COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/charts_reproduce_test.sh ${PROJECT_SOURCE_DIR}
-                                       ${ONB_SYSTEM_PYTHON3})
+# (Python and committed files only: once is enough, so not in sanitizer builds.)
+if(NOT CMAKE_CXX_FLAGS MATCHES "-fsanitize=")
+  add_test(NAME charts_reproduce COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/charts_reproduce_test.sh ${PROJECT_SOURCE_DIR}
+                                         ${ONB_SYSTEM_PYTHON3})
+endif()
 # tools/gpu-results.sh --quick on lavapipe (issue 13).
 add_test(NAME gpu_results_quick COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/gpu_results_test.sh ${PROJECT_SOURCE_DIR}
                                         $<TARGET_FILE:onb_cli> ${ONB_SYSTEM_PYTHON3})
