@@ -217,6 +217,10 @@ endforeach()
 # Why our Table 1 differs from the paper's (CPU only; see README).
 add_executable(paper_variants tools/paper_variants.cpp)
 target_link_libraries(paper_variants PRIVATE onb_vectors)
+# The C++ side of the WGSL check (tools/wgsl-check.sh): the inputs for the
+# WebGPU harnesses and the comparison of their results with the reference.
+add_executable(onb_wgsl tools/wgsl/onb_wgsl.cpp)
+target_link_libraries(onb_wgsl PRIVATE onb_study CLI11::CLI11 nlohmann_json::nlohmann_json)
 
 if(ONB_BUILD_TESTS)
   enable_testing()

@@ -229,3 +229,20 @@ add_test(NAME render_cli
 if(CMAKE_CXX_FLAGS MATCHES "-fsanitize=[^ ]*address")
   set_property(TEST bench_quick render_cli gpu_results_quick APPEND PROPERTY ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
 endif()
+# ===== The WGSL include (issue 21): shaders/onb.wgsl and onb_tangent.wgsl in
+# two WebGPU implementations, every result against the C++ reference with
+# onb check's sets, bad inputs, +-0 and NaN rules (tools/wgsl-check.sh).
+# wgpu (naga) on lavapipe preserves denormals: bit-exact as onb check on
+# lavapipe. Chromium (Dawn, Tint) on SwiftShader flushes them: bit-exact where
+# no denormal occurs, else as the reference with them flushed (docs/wgsl.md).
+# Exit 77 (skipped) without .venv or chromium, unless ONB_WGSL_REQUIRED=1
+# (tools/bootstrap.sh test sets it).
+add_test(NAME wgsl_wgpu COMMAND bash ${PROJECT_SOURCE_DIR}/tools/wgsl-check.sh wgpu --build ${PROJECT_BINARY_DIR}
+                                --denormals preserve)
+add_test(NAME wgsl_chromium COMMAND bash ${PROJECT_SOURCE_DIR}/tools/wgsl-check.sh chromium
+                                    --build ${PROJECT_BINARY_DIR} --denormals either)
+set_tests_properties(wgsl_wgpu wgsl_chromium PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 180)
+# The verifier itself against planted errors (sign of zero, tangent words, NaN, denormals).
+add_test(NAME wgsl_verify COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/wgsl_verify_test.sh $<TARGET_FILE:onb_wgsl>
+                                  ${ONB_SYSTEM_PYTHON3})
+# ===== end WGSL =====
