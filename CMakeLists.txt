@@ -11,7 +11,7 @@ if(PROJECT_IS_TOP_LEVEL AND NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYP
 endif()
 
 # Through add_subdirectory() or FetchContent, onb gives its parent onb::onb,
-# ONB_GLSL_DIR, ONB_HLSL_DIR and onb_add_shaders() and builds nothing else, so a renderer
+# ONB_GLSL_DIR, ONB_HLSL_DIR, ONB_WGSL_DIR and onb_add_shaders() and builds nothing else, so a renderer
 # needs neither CLI11 nor the Vulkan headers for it.
 option(ONB_BUILD_CLI "Build the onb command (Vulkan host and kernels)" ${PROJECT_IS_TOP_LEVEL})
 option(ONB_BUILD_TESTS "Build the test suite (needs ONB_BUILD_CLI)" ${PROJECT_IS_TOP_LEVEL})
@@ -38,10 +38,12 @@ target_compile_features(onb INTERFACE cxx_std_17)
 # the same function the installed package gives.
 set(ONB_GLSL_DIR ${CMAKE_CURRENT_SOURCE_DIR}/shaders)
 set(ONB_HLSL_DIR ${CMAKE_CURRENT_SOURCE_DIR}/shaders)
+set(ONB_WGSL_DIR ${CMAKE_CURRENT_SOURCE_DIR}/shaders)
 include(cmake/onbShaders.cmake)
 if(NOT PROJECT_IS_TOP_LEVEL)
   set(ONB_GLSL_DIR ${ONB_GLSL_DIR} PARENT_SCOPE)
   set(ONB_HLSL_DIR ${ONB_HLSL_DIR} PARENT_SCOPE)
+  set(ONB_WGSL_DIR ${ONB_WGSL_DIR} PARENT_SCOPE)
 endif()
 
 # --- Install: the headers, onb.glsl, the CMake package (the onb command below).
@@ -52,18 +54,21 @@ if(ONB_INSTALL)
       "Where onbConfig.cmake is installed, relative to the prefix")
   set(ONB_INSTALL_GLSLDIR ${CMAKE_INSTALL_DATADIR}/onb/glsl)
   set(ONB_INSTALL_HLSLDIR ${CMAKE_INSTALL_DATADIR}/onb/hlsl)
+  # WGSL has no include: users prepend or import these (docs/wgsl.md).
+  set(ONB_INSTALL_WGSLDIR ${CMAKE_INSTALL_DATADIR}/onb/wgsl)
 
   install(TARGETS onb EXPORT onbTargets)
   install(DIRECTORY src/onb/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/onb FILES_MATCHING PATTERN "*.hpp")
   # Only the public include: onb_method.glsl belongs to our kernels.
   install(FILES shaders/onb.glsl shaders/onb_tangent.glsl DESTINATION ${ONB_INSTALL_GLSLDIR})
   install(FILES shaders/onb.hlsl shaders/onb_tangent.hlsl DESTINATION ${ONB_INSTALL_HLSLDIR})
+  install(FILES shaders/onb.wgsl shaders/onb_tangent.wgsl DESTINATION ${ONB_INSTALL_WGSLDIR})
   install(FILES LICENSE README.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
 
   install(EXPORT onbTargets NAMESPACE onb:: DESTINATION ${ONB_INSTALL_CMAKEDIR})
   configure_package_config_file(cmake/onbConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/onbConfig.cmake
     INSTALL_DESTINATION ${ONB_INSTALL_CMAKEDIR}
-    PATH_VARS ONB_INSTALL_GLSLDIR ONB_INSTALL_HLSLDIR)
+    PATH_VARS ONB_INSTALL_GLSLDIR ONB_INSTALL_HLSLDIR ONB_INSTALL_WGSLDIR)
   write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/onbConfigVersion.cmake
     COMPATIBILITY SameMajorVersion ARCH_INDEPENDENT)
   install(FILES ${CMAKE_CURRENT_BINARY_DIR}/onbConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/onbConfigVersion.cmake

@@ -1,12 +1,13 @@
 # Installs the build into a fresh prefix, as a user would, and checks what
-# came out: the headers, onb.glsl, onb.hlsl, the onb command and the CMake package.
+# came out: the headers, onb.glsl, onb.hlsl, onb.wgsl, the onb command and the CMake package.
 # cmake -DBUILD_DIR=<build> -DPREFIX=<prefix> -DCONFIG=<cfg> -DVERSION=<project version> -P install_test.cmake
 file(REMOVE_RECURSE "${PREFIX}")
 execute_process(COMMAND "${CMAKE_COMMAND}" --install "${BUILD_DIR}" --prefix "${PREFIX}" --config "${CONFIG}"
                 OUTPUT_QUIET COMMAND_ERROR_IS_FATAL ANY)
 
 foreach(f include/onb/onb.hpp include/onb/method.hpp include/onb/metrics.hpp share/onb/glsl/onb.glsl
-          share/onb/hlsl/onb.hlsl share/onb/hlsl/onb_tangent.hlsl bin/onb
+          share/onb/hlsl/onb.hlsl share/onb/hlsl/onb_tangent.hlsl share/onb/wgsl/onb.wgsl
+          share/onb/wgsl/onb_tangent.wgsl bin/onb
           share/cmake/onb/onbConfig.cmake share/cmake/onb/onbConfigVersion.cmake share/cmake/onb/onbTargets.cmake
           share/cmake/onb/onbShaders.cmake)
   if(NOT EXISTS "${PREFIX}/${f}")
@@ -14,7 +15,9 @@ foreach(f include/onb/onb.hpp include/onb/method.hpp include/onb/metrics.hpp sha
   endif()
 endforeach()
 # The kernels' method switch is not part of the public include.
-foreach(f share/onb/glsl/onb_method.glsl share/onb/hlsl/onb_method.hlsl share/onb/glsl/onb.hlsl)
+# Nor is the WGSL check's harness, nor its tool.
+foreach(f share/onb/glsl/onb_method.glsl share/onb/hlsl/onb_method.hlsl share/onb/glsl/onb.hlsl
+          share/onb/wgsl/harness.wgsl bin/onb_wgsl)
   if(EXISTS "${PREFIX}/${f}")
     message(FATAL_ERROR "${f} was installed")
   endif()

@@ -17,6 +17,7 @@ packages=(
     libglm-dev googletest libgtest-dev libbenchmark-dev
     libcli11-dev nlohmann-json3-dev libpng-dev
     python3 python3-matplotlib python3-numpy time
+    python3-venv chromium
 )
 missing=()
 for p in "${packages[@]}"; do
@@ -35,6 +36,18 @@ if [ "$mode" = check ]; then
     cmake --build --preset default
     exec ./build/onb check
 fi
+
+# The WGSL tests (tests/CMakeLists.txt, wgsl_*) run wgpu from PyPI, pinned, in
+# .venv (gitignored), made from Debian's python3 once; a venv with another
+# version is remade. ONB_WGSL_REQUIRED makes a missing harness a failure.
+wgpu_version=0.32.0
+if ! .venv/bin/python -c "import sys, wgpu; sys.exit(wgpu.__version__ != '$wgpu_version')" 2>/dev/null; then
+    echo "bootstrap: making .venv with wgpu $wgpu_version"
+    rm -rf .venv
+    /usr/bin/python3 -m venv .venv
+    .venv/bin/pip install -q "wgpu==$wgpu_version"
+fi
+export ONB_WGSL_REQUIRED=1
 
 # The whole suite: a -Werror build with its tests (ctest), then the same
 # tests under AddressSanitizer and UndefinedBehaviorSanitizer, then a bounded

@@ -31,6 +31,9 @@ endif()
 if(NOT EXISTS "${ONB_HLSL_DIR}/onb.hlsl")
   message(FATAL_ERROR "onb gave ONB_HLSL_DIR '${ONB_HLSL_DIR}', which has no onb.hlsl")
 endif()
+if(NOT EXISTS "${ONB_WGSL_DIR}/onb.wgsl")
+  message(FATAL_ERROR "onb gave ONB_WGSL_DIR '${ONB_WGSL_DIR}', which has no onb.wgsl")
+endif()
 
 find_package(Vulkan REQUIRED)
 
