@@ -241,7 +241,10 @@ add_test(NAME wgsl_wgpu COMMAND bash ${PROJECT_SOURCE_DIR}/tools/wgsl-check.sh w
                                 --denormals preserve)
 add_test(NAME wgsl_chromium COMMAND bash ${PROJECT_SOURCE_DIR}/tools/wgsl-check.sh chromium
                                     --build ${PROJECT_BINARY_DIR} --denormals either)
-set_tests_properties(wgsl_wgpu wgsl_chromium PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 180)
+# wgpu on SwiftShader flushes as Chromium does: the flushing is the driver's.
+add_test(NAME wgsl_wgpu_swiftshader COMMAND bash ${PROJECT_SOURCE_DIR}/tools/wgsl-check.sh wgpu
+                                            --build ${PROJECT_BINARY_DIR} --adapter swiftshader --denormals either)
+set_tests_properties(wgsl_wgpu wgsl_wgpu_swiftshader wgsl_chromium PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 180)
 # The verifier itself against planted errors (sign of zero, tangent words, NaN, denormals).
 add_test(NAME wgsl_verify COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/wgsl_verify_test.sh $<TARGET_FILE:onb_wgsl>
                                   ${ONB_SYSTEM_PYTHON3})

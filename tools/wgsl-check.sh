@@ -4,7 +4,7 @@
 # classes, plus the packed tangent frames, and compares every result with the
 # C++ reference (tools/wgsl/onb_wgsl.cpp prints the rows).
 #
-#   tools/wgsl-check.sh wgpu     [options]   # wgpu-py (naga) on lavapipe
+#   tools/wgsl-check.sh wgpu     [options]   # wgpu-py (naga) on lavapipe (or --adapter swiftshader)
 #   tools/wgsl-check.sh chromium [options]   # headless Chromium (Dawn, Tint) on SwiftShader
 # Options:
 #   --build DIR    the build folder with onb_wgsl (default: build)
@@ -14,7 +14,8 @@
 #   --denormals D  either (default, WGSL's rule): each component as the reference
 #                  computes it or as it computes it with every denormal flushed;
 #                  preserve: as the reference only
-#   --adapter S    wgpu: the Vulkan adapter whose name contains S (default llvmpipe)
+#   --adapter S    wgpu: the Vulkan adapter whose name contains S (default llvmpipe;
+#                  swiftshader adds Chromium's SwiftShader driver to the loader's list)
 #   --keep DIR     write the inputs and results into DIR and keep them
 # Exit: 0 all rows agree, 1 a row disagrees, 2 usage or harness error,
 # 77 the implementation is missing (.venv with wgpu, or chromium) unless
@@ -49,6 +50,13 @@ tool=$build/onb_wgsl
 python=$root/.venv/bin/python
 if [ "$impl" = wgpu ]; then
     "$python" -c 'import wgpu' 2>/dev/null || missing "$python with wgpu: missing (tools/bootstrap.sh test makes .venv)"
+    # SwiftShader's Vulkan driver comes with Chromium, outside the loader's
+    # list: add it unless the caller chose the drivers.
+    icd=/usr/lib/chromium/vk_swiftshader_icd.json
+    if [[ ${adapter,,} == *swiftshader* && -z ${VK_DRIVER_FILES:-}${VK_ICD_FILENAMES:-}${VK_ADD_DRIVER_FILES:-} ]]; then
+        [ -f "$icd" ] || missing "$icd: missing (Debian package chromium-common)"
+        export VK_ADD_DRIVER_FILES=$icd
+    fi
 else
     command -v chromium >/dev/null || missing "chromium: not installed (Debian package chromium)"
     python=/usr/bin/python3
