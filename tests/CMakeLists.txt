@@ -249,3 +249,14 @@ set_tests_properties(wgsl_wgpu wgsl_wgpu_swiftshader wgsl_chromium PROPERTIES SK
 add_test(NAME wgsl_verify COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/wgsl_verify_test.sh $<TARGET_FILE:onb_wgsl>
                                   ${ONB_SYSTEM_PYTHON3})
 # ===== end WGSL =====
+# ===== web/ (issue 22): the page in headless Chromium (WebGPU on SwiftShader),
+# served from a loopback port. ?check must log pass; with a planted wrong
+# reference, FAIL; the live view's seam figures must match onb render's.
+add_test(NAME web_check COMMAND ${ONB_SYSTEM_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/web_test.py ${PROJECT_SOURCE_DIR}
+                                "check" "onb check: " "onb check: pass" --also "onb render: ")
+add_test(NAME web_check_planted COMMAND ${ONB_SYSTEM_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/web_test.py
+                                        ${PROJECT_SOURCE_DIR} "check&plant&count=4096" "onb check: " "onb check: FAIL")
+add_test(NAME web_render COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/web_render_test.sh ${PROJECT_SOURCE_DIR}
+                                 $<TARGET_FILE:onb_cli> ${ONB_SYSTEM_PYTHON3})
+set_tests_properties(web_check web_check_planted web_render PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 180)
+# ===== end web/ =====
