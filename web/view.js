@@ -129,7 +129,7 @@ export async function start(params) {
     times.push(performance.now() - t0);
     const recent = times.slice(-20).sort((p, q) => p - q);
     const ms = recent[Math.floor(recent.length / 2)];
-    timing.textContent = `${ms.toFixed(1)} ms per frame (median of the last ${recent.length})`;
+    timing.textContent = `${ms.toFixed(1)} ms per frame`;
     if (first) {
       first = false;
       console.log(`onb render: ${adapterName(adapter)}, ${ms.toFixed(1)} ms per frame`);
