@@ -12,6 +12,11 @@
 # the image centre have |x| = |z| (side) or |x| = |y| (below) exactly, a tie
 # these methods break alike in both rows (jump 0.00), while onb render's
 # tessellated normals break it (0.50). Their `elsewhere` figure is held.
+# Then real screenshots (tools/web_screenshot.py, the canvas alone, taken
+# after the page's `onb render:` line) of the b1 field of branchless from the
+# side and hughes-moller from below: inside 0.95 of the sphere's radius each
+# pixel must be within 2/255 of onb render's b1 PNG of the same method and
+# view (measured: 1/255 at most; another method differs by 0.9 to 1).
 # Usage: web_render_test.sh <repo root> <onb> <python3>
 set -euo pipefail
 root=$1 onb=$2 py=$3
@@ -39,3 +44,22 @@ for key, (wc, we) in sorted(want.items()):
 print("\n".join(bad) or f"web_render_test: {len(want)} method/view seams within 0.06 of onb render")
 sys.exit(1 if bad else 0)
 PY
+for case in branchless/side hughes-moller/below; do
+    method=${case%/*} view=${case#*/}
+    "$py" "$root/tools/web_screenshot.py" "field&method=$method&view=$view&size=256" "onb render: " \
+        "$dir/$method-$view.png" --element view --timeout 120
+    "$py" - "$dir/$method-$view.png" "$dir/png/${method}_${view}_b1.png" <<'PY'
+import sys
+import matplotlib.image as mpimg
+import numpy as np
+shot, want = ((mpimg.imread(p)[..., :3] * 255).round() for p in sys.argv[1:3])
+if shot.shape != want.shape:
+    sys.exit(f"screenshot {shot.shape} against onb render's {want.shape}")
+n = shot.shape[0]
+y, x = np.mgrid[0:n, 0:n] + 0.5
+inside = (x - n / 2) ** 2 + (y - n / 2) ** 2 <= (0.95 * 0.9 * n / 2) ** 2
+d = np.abs(shot - want).max(axis=2)[inside]
+print(f"web_render_test: {sys.argv[1]}: largest difference from onb render {d.max():.0f}/255 over {d.size} pixels")
+sys.exit(1 if d.max() > 2 else 0)
+PY
+done

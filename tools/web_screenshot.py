@@ -4,7 +4,8 @@ in headless Chromium (WebGPU on SwiftShader), through the DevTools protocol
 on a pipe: serves the repository on a loopback port, opens the page, waits
 for the line, captures the whole page as PNG. For the README's picture:
 
-  /usr/bin/python3 tools/web_screenshot.py "check&method=branchless" "onb check: " docs/charts/web-page.png
+  /usr/bin/python3 tools/web_screenshot.py "check&method=branchless" "onb check: " docs/charts/web-page.png --width 1280
+tests/web_render_test.sh takes the live view's canvas alone (--element view).
 Exit 1: no such line within --timeout seconds.
 """
 import argparse
@@ -70,6 +71,7 @@ def main():
     ap.add_argument("prefix")
     ap.add_argument("out", type=pathlib.Path)
     ap.add_argument("--width", type=int, default=1000)
+    ap.add_argument("--element", help="capture only the element of this id (e.g. view, the live view's canvas)")
     ap.add_argument("--timeout", type=float, default=120)
     args = ap.parse_args()
     server = http.server.ThreadingHTTPServer(("127.0.0.1", 0), functools.partial(Handler, directory=str(ROOT)))
@@ -107,8 +109,14 @@ def main():
             if line is None:
                 print(f"web_screenshot.py: no console line '{args.prefix}...' ({url})")
                 return 1
-            shot = pipe.call("Page.captureScreenshot", {"format": "png", "captureBeyondViewport": True},
-                             session=session)
+            params = {"format": "png", "captureBeyondViewport": True}
+            if args.element:
+                rect = pipe.call("Runtime.evaluate", {"returnByValue": True, "expression":
+                                 f"(r => [r.x + scrollX, r.y + scrollY, r.width, r.height])"
+                                 f"(document.getElementById({json.dumps(args.element)}).getBoundingClientRect())"},
+                                 session=session)["result"]["value"]
+                params["clip"] = dict(zip(["x", "y", "width", "height"], rect), scale=1)
+            shot = pipe.call("Page.captureScreenshot", params, session=session)
             args.out.write_bytes(base64.b64decode(shot["data"]))
             print(f"web_screenshot.py: {line}; {args.out}")
             return 0
