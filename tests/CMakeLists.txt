@@ -252,8 +252,11 @@ add_test(NAME wgsl_verify COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/wgsl_verify_t
 # ===== web/ (issue 22): the page in headless Chromium (WebGPU on SwiftShader),
 # served from a loopback port. ?check must log pass; with a planted wrong
 # reference, FAIL; the live view's seam figures must match onb render's.
+# &exact: on SwiftShader every row must be exact (measured: all 42), which ties
+# the page's float32 twin (web/onb_ref.js) to the C++ reference through
+# wgsl_chromium's WGSL results on the same adapter.
 add_test(NAME web_check COMMAND ${ONB_SYSTEM_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/web_test.py ${PROJECT_SOURCE_DIR}
-                                "check" "onb check: " "onb check: pass" --also "onb render: ")
+                                "check&exact" "onb check: " "onb check: pass" --also "onb render: ")
 add_test(NAME web_check_planted COMMAND ${ONB_SYSTEM_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/web_test.py
                                         ${PROJECT_SOURCE_DIR} "check&plant&count=4096" "onb check: " "onb check: FAIL")
 add_test(NAME web_render COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/web_render_test.sh ${PROJECT_SOURCE_DIR}

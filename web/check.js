@@ -96,10 +96,15 @@ export function adapterName(adapter) {
   return [i.vendor, i.architecture, i.device, i.description].filter((s) => s).join(" ") || "unknown adapter";
 }
 
-// The one console line of a finished check.
-export function verdict(result) {
+// The one console line of a finished check. With `exact` every row must be
+// exact (for an adapter known to round as the reference does, such as CI's
+// SwiftShader), not just within bound.
+export function verdict(result, exact = false) {
   const bad = result.rows.filter((r) => r.result === "beyond bound");
   if (bad.length)
     return `onb check: FAIL (${bad.length} of ${result.rows.length} rows beyond bound, first ${bad[0].method} on ${bad[0].set})`;
+  const inexact = result.rows.filter((r) => r.result !== "exact");
+  if (exact && inexact.length)
+    return `onb check: FAIL (${inexact.length} of ${result.rows.length} rows not exact, first ${inexact[0].method} on ${inexact[0].set})`;
   return `onb check: pass (${result.rows.length} rows on ${result.adapter})`;
 }

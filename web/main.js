@@ -1,7 +1,8 @@
 // main.js — wires the page: the live view (view.js) and the check (check.js).
 // URL options: ?check runs the check at once; &count=N sets the uniform set's
-// size (default 65536); &plant makes the reference wrong on purpose (the
-// page's own test: the check must then say FAIL).
+// size (default 65536); &exact asks every row to be exact, not only within
+// bound; &plant makes the reference wrong on purpose (the page's own test:
+// the check must then say FAIL).
 import { runCheck, verdict } from "./check.js";
 
 const params = new URLSearchParams(location.search);
@@ -28,7 +29,7 @@ async function check() {
   try {
     const count = Number(params.get("count") || 65536);
     const result = await runCheck({ uniformCount: count, plant: params.has("plant"), onRow: addRow });
-    const line = verdict(result);
+    const line = verdict(result, params.has("exact"));
     document.getElementById("adapter").textContent = `WebGPU adapter: ${result.adapter}`;
     status.textContent = line;
     console.log(line);
