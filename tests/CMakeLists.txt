@@ -262,4 +262,9 @@ add_test(NAME web_check_planted COMMAND ${ONB_SYSTEM_PYTHON3} ${CMAKE_CURRENT_SO
 add_test(NAME web_render COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/web_render_test.sh ${PROJECT_SOURCE_DIR}
                                  $<TARGET_FILE:onb_cli> ${ONB_SYSTEM_PYTHON3})
 set_tests_properties(web_check web_check_planted web_render PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 180)
+# web_render runs `onb render`, which draws: under ASan without leak detection,
+# as render_cli (see the sanitizer note above).
+if(CMAKE_CXX_FLAGS MATCHES "-fsanitize=[^ ]*address")
+  set_property(TEST web_render APPEND PROPERTY ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
+endif()
 # ===== end web/ =====
