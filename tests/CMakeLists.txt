@@ -250,3 +250,38 @@ add_test(NAME docs_commands
          COMMAND ${ONB_SYSTEM_PYTHON3} ${onb_docs_test} commands ${PROJECT_SOURCE_DIR} $<TARGET_FILE:onb_cli>)
 set_tests_properties(docs_commands PROPERTIES TIMEOUT 600)
 # ===== end docs =====
+# ===== The WGSL include (issue 21): shaders/onb.wgsl and onb_tangent.wgsl in
+# two WebGPU implementations, every result against the C++ reference with
+# onb check's sets, bad inputs, +-0 and NaN rules (tools/wgsl-check.sh).
+# wgpu (naga) on lavapipe preserves denormals: bit-exact as onb check on
+# lavapipe. Chromium (Dawn, Tint) on SwiftShader flushes them: bit-exact where
+# no denormal occurs, else as the reference with them flushed (docs/wgsl.md).
+# Exit 77 (skipped) without .venv or chromium, unless ONB_WGSL_REQUIRED=1
+# (tools/bootstrap.sh test sets it).
+add_test(NAME wgsl_wgpu COMMAND bash ${PROJECT_SOURCE_DIR}/tools/wgsl-check.sh wgpu --build ${PROJECT_BINARY_DIR}
+                                --denormals preserve)
+add_test(NAME wgsl_chromium COMMAND bash ${PROJECT_SOURCE_DIR}/tools/wgsl-check.sh chromium
+                                    --build ${PROJECT_BINARY_DIR} --denormals either)
+# wgpu on SwiftShader flushes as Chromium does: the flushing is the driver's.
+add_test(NAME wgsl_wgpu_swiftshader COMMAND bash ${PROJECT_SOURCE_DIR}/tools/wgsl-check.sh wgpu
+                                            --build ${PROJECT_BINARY_DIR} --adapter swiftshader --denormals either)
+set_tests_properties(wgsl_wgpu wgsl_wgpu_swiftshader wgsl_chromium PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 180)
+# The verifier itself against planted errors (sign of zero, tangent words, NaN, denormals).
+add_test(NAME wgsl_verify COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/wgsl_verify_test.sh $<TARGET_FILE:onb_wgsl>
+                                  ${ONB_SYSTEM_PYTHON3})
+# ===== end WGSL =====
+# ===== web/ (issue 22): the page in headless Chromium (WebGPU on SwiftShader),
+# served from a loopback port. ?check must log pass; with a planted wrong
+# reference, FAIL; the live view's seam figures must match onb render's.
+# &exact: on SwiftShader every row must be exact (measured: all 42), which ties
+# the page's float32 twin (web/onb_ref.js) to the C++ reference through
+# wgsl_chromium's WGSL results on the same adapter.
+add_test(NAME web_check COMMAND ${ONB_SYSTEM_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/web_test.py ${PROJECT_SOURCE_DIR}
+                                "check&exact" "onb check: " "onb check: pass" --also "onb render: ")
+add_test(NAME web_check_planted COMMAND ${ONB_SYSTEM_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/web_test.py
+                                        ${PROJECT_SOURCE_DIR} "check&plant&count=4096" "onb check: " "onb check: FAIL")
+add_test(NAME web_render COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/web_render_test.sh ${PROJECT_SOURCE_DIR}
+                                 $<TARGET_FILE:onb_cli> ${ONB_SYSTEM_PYTHON3})
+set_tests_properties(web_check web_check_planted web_render PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 180)
+# ===== end web/ =====
+

@@ -3,7 +3,7 @@
 
   docs_test.py links    ROOT                              every relative link and image resolves, anchors too
   docs_test.py snippets ROOT GLSLANG SPIRV_VAL            every ```glsl / ```hlsl block compiles and validates
-  docs_test.py wgsl     ROOT [NAGA]                       every ```wgsl block, onb.wgsl prepended, passes naga
+  docs_test.py wgsl     ROOT [NAGA]                       every ```wgsl block, onb.wgsl prepended, compiles (naga, or wgpu from .venv)
   docs_test.py commands ROOT ONB                          every `onb ...` command line shown runs
 
 A comment line right before a code block marks what it needs (CONTRIBUTING.md#documentation):
@@ -21,9 +21,9 @@ import tempfile
 import time
 import unicodedata
 
-# Files another branch adds (issue 21: WGSL). A link to them passes, with a line saying so, until
-# they exist here; then they are checked like any other.
-PENDING = {"docs/wgsl.md", "shaders/onb.wgsl"}
+# Files a branch not yet merged adds: a link to them passes, with a line saying so, until they
+# exist here. Empty: every link is checked.
+PENDING = set()
 README_MAX_LINES = 300
 README_MIN_DOC_PAGES = 6
 
@@ -253,13 +253,26 @@ def check_snippets(root, glslang, spirv_val):
     return failures, f"{count} glsl/hlsl blocks compiled"
 
 
+def wgsl_validator(root, naga):
+    """The command that compiles one WGSL file: naga-cli if given, else wgpu from .venv."""
+    if naga and shutil.which(naga):
+        return [naga]
+    python = os.path.join(root, ".venv", "bin", "python")
+    if os.path.exists(python):
+        return [python, os.path.join(root, "tools", "wgsl", "validate.py")]
+    return None
+
+
 def check_wgsl(root, naga):
     found = list(blocks(root, ("wgsl",)))
     if not found:
         return [], "no wgsl blocks"
-    if not naga or not shutil.which(naga):
-        print(f"SKIP: {len(found)} wgsl block(s) not compiled: naga not found "
-              f"(pass its path, or put naga-cli on PATH; the WGSL venv of issue 21 provides it)")
+    validator = wgsl_validator(root, naga)
+    if not validator:
+        why = f"{len(found)} wgsl block(s) not compiled: neither naga nor .venv with wgpu (tools/bootstrap.sh test makes it)"
+        if os.environ.get("ONB_WGSL_REQUIRED") == "1":
+            return [why], ""
+        print(f"SKIP: {why}")
         return None, ""
     failures, count, skipped = [], 0, 0
     with tempfile.TemporaryDirectory() as tmp:
@@ -284,9 +297,9 @@ def check_wgsl(root, naga):
             path = os.path.join(tmp, f"snippet{count}.wgsl")
             with open(path, "w") as f:
                 f.write(src + body)
-            r = subprocess.run([naga, path], capture_output=True, text=True)
+            r = subprocess.run(validator + [path], capture_output=True, text=True)
             if r.returncode != 0:
-                failures.append(f"{where}: naga: {(r.stdout + r.stderr).strip()[:400]}")
+                failures.append(f"{where}: {os.path.basename(validator[-1])}: {(r.stdout + r.stderr).strip()[:400]}")
     if count == 0 and not failures:
         print(f"SKIP: no wgsl block could be compiled ({skipped} waiting for their prepended file)")
         return None, ""
