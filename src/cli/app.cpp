@@ -39,7 +39,7 @@ void error_line(const char* what, const char* suffix = "")
 
 void add_device_option(CLI::App* sub, std::string& selector)
 {
-    sub->add_option("--device", selector, "device index or name substring (default: lavapipe; see 'onb devices')");
+    sub->add_option("--device", selector, "lavapipe, swiftshader, a device index or a name substring (default: lavapipe; see 'onb devices')");
 }
 
 Method method_from(const std::string& flag, const std::string& s)

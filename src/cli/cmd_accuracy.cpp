@@ -88,7 +88,9 @@ void print_table(std::ostream& out, const AccuracyResult& r, const AccuracyOptio
     char line[256];
     std::snprintf(line, sizeof line, "onb accuracy on %s: %" PRIu64 " samples per method, generator %s (seed %u), scored %s\n",
                   r.device.c_str(), o.samples, std::string(name(o.generator)).c_str(), o.seed,
-                  r.reduction == Reduction::device ? "on the device in double" : "on the CPU in double");
+                  r.reduction == Reduction::device        ? "on the device in double"
+                  : o.reduction == Reduction::automatic ? "on the CPU in double (the device has no shaderFloat64)"
+                                                        : "on the CPU in double");
     out << line;
     // In one pass every method's time is the pass's: it is printed once, below.
     std::snprintf(line, sizeof line, "%-14s %10s %13s %8s %9s  %-44s %8s\n", "method", "RMS error", "largest error",

@@ -33,7 +33,8 @@ Action register_devices(CLI::App& app)
     return [sub] {
         if (!*sub) return -1;
         for (const auto& d : gpu::list_devices()) {
-            std::printf("%u: %s\n", d.index, d.name.c_str());
+            const std::string alias = d.alias().empty() ? "" : "  (--device " + d.alias() + ")";
+            std::printf("%u: %s%s\n", d.index, d.name.c_str(), alias.c_str());
             std::printf("   driver: %s\n   type: %s, Vulkan %s\n", d.driver.c_str(), d.type.c_str(),
                         d.api_version.c_str());
             std::printf("   subgroup size: %u, shaderFloat64: %s, shaderInt64: %s\n", d.subgroup_size,

@@ -6,7 +6,10 @@
 #include <atomic>
 #include <cctype>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
+#include <filesystem>
+#include <fstream>
 #include <optional>
 
 namespace onb::gpu {
@@ -36,6 +39,44 @@ std::string lower(std::string s)
 }
 
 using detail::fail;
+
+// SwiftShader's ICD manifest from Debian's chromium-common: in chromium's
+// library folder, or wherever dpkg's file list of the package puts it.
+std::string swiftshader_manifest()
+{
+    namespace fs = std::filesystem;
+    const char* const name = "vk_swiftshader_icd.json";
+    std::error_code ec;
+    if (fs::is_regular_file(std::string("/usr/lib/chromium/") + name, ec))
+        return std::string("/usr/lib/chromium/") + name;
+    for (const auto& e : fs::directory_iterator("/var/lib/dpkg/info", ec)) {
+        const std::string file = e.path().filename().string();
+        if (file.rfind("chromium-common", 0) != 0 || e.path().extension() != ".list") continue;
+        std::ifstream list(e.path());
+        for (std::string line; std::getline(list, line);)
+            if (fs::path(line).filename() == name && fs::is_regular_file(line, ec)) return line;
+    }
+    return "";
+}
+
+// SwiftShader is not registered with the loader; add it beside the system's
+// drivers (VK_ADD_DRIVER_FILES, read when the instance is created) unless the
+// user chose the driver list with VK_DRIVER_FILES or VK_ICD_FILENAMES, which
+// is also how to opt out. Once per process.
+void add_swiftshader_driver()
+{
+    static const bool done = [] {
+        if (std::getenv("VK_DRIVER_FILES") || std::getenv("VK_ICD_FILENAMES")) return true;
+        const std::string manifest = swiftshader_manifest();
+        if (manifest.empty()) return true;
+        std::string list = std::getenv("VK_ADD_DRIVER_FILES") ? std::getenv("VK_ADD_DRIVER_FILES") : "";
+        if (list.find(manifest) != std::string::npos) return true;
+        list += (list.empty() ? "" : ":") + manifest;
+        setenv("VK_ADD_DRIVER_FILES", list.c_str(), 1);
+        return true;
+    }();
+    (void)done;
+}
 
 // Loader and instance, shared by list_devices() and Device::open().
 struct Instance {
@@ -73,7 +114,7 @@ struct Instance {
         return VK_FALSE;
     }
 
-    explicit Instance(bool validation) : context(load())
+    explicit Instance(bool validation) : context((add_swiftshader_driver(), load()))
     {
         vk::ApplicationInfo app("onb", 1, "onb", 1, api_version);
         std::vector<const char*> layers, extensions;
@@ -205,6 +246,10 @@ std::uint32_t pick(const std::vector<DeviceInfo>& all, const std::string& select
                         " present; see 'onb devices')");
         return std::uint32_t(i);
     }
+    // The driver's everyday name first ("lavapipe" names a device that
+    // calls itself llvmpipe), then a substring of the device name.
+    for (const auto& d : all)
+        if (!d.alias().empty() && d.alias() == lower(selector)) return d.index;
     for (const auto& d : all)
         if (lower(d.name).find(lower(selector)) != std::string::npos) return d.index;
     throw Error("no Vulkan device matches '" + selector + "' (see 'onb devices')");
@@ -568,6 +613,18 @@ vk::Buffer detail::buffer_handle(Buffer& buffer)
 bool DeviceInfo::is_lavapipe() const
 {
     return lower(name).find("llvmpipe") != std::string::npos;
+}
+
+bool DeviceInfo::is_swiftshader() const
+{
+    return lower(name).find("swiftshader") != std::string::npos;
+}
+
+std::string DeviceInfo::alias() const
+{
+    if (is_lavapipe()) return "lavapipe";
+    if (is_swiftshader()) return "swiftshader";
+    return "";
 }
 
 std::vector<DeviceInfo> list_devices()

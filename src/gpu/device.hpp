@@ -43,7 +43,15 @@ struct DeviceInfo {
     // Buffer has a device_address() for kernels that take pointers
     // (GL_EXT_buffer_reference) in push constants instead of descriptors.
     bool buffer_device_address = false;
-    bool is_lavapipe() const;
+    bool is_lavapipe() const;    // Mesa's lavapipe (it calls itself llvmpipe)
+    bool is_swiftshader() const; // Google's SwiftShader
+    // A CPU driver measured to divide with IEEE division and never contract
+    // a multiply-add (lavapipe, SwiftShader): its frames must match the C++
+    // reference bit for bit (docs/tolerance.md, docs/drivers.md).
+    bool is_exact_cpu_driver() const { return is_lavapipe() || is_swiftshader(); }
+    // "lavapipe" or "swiftshader" for those drivers, which --device also
+    // takes by that name; "" for any other.
+    std::string alias() const;
 };
 
 // All Vulkan devices the loader sees. Throws Error when there is no loader,
@@ -51,8 +59,9 @@ struct DeviceInfo {
 std::vector<DeviceInfo> list_devices();
 
 struct DeviceOptions {
-    // "" picks lavapipe (or the only device); digits pick by index; anything
-    // else is a case-insensitive substring of the device name.
+    // "" picks lavapipe (or the only device); digits pick by index;
+    // "lavapipe", "llvmpipe" or "swiftshader" (any case) pick that driver;
+    // anything else is a case-insensitive substring of the device name.
     std::string selector;
     // Enable VK_LAYER_KHRONOS_validation with synchronization validation; every
     // message it sends is printed to stderr and counted.
