@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <bit>
+#include <cfloat>
 #include <cinttypes>
 #include <cmath>
 #include <cstdio>
@@ -10,6 +11,10 @@
 #include <numbers>
 #include <ostream>
 #include <sstream>
+
+#if defined(__SSE2__)
+#include <xmmintrin.h>
+#endif
 
 #include <glm/geometric.hpp>
 #include <nlohmann/json.hpp>
@@ -138,11 +143,34 @@ FrameQuality quality(const glm::vec3& n, const Basis<float>& f)
 }
 } // namespace
 
+namespace {
+// The reference as a driver that flushes every denormal operand and result
+// (SwiftShader; Vulkan allows it) computes it: x86's flush-to-zero and
+// denormals-are-zero modes on around the same code. Elsewhere the plain one.
+Frames reference_for(Method m, const Normals& normals, bool flushed)
+{
+#if defined(__SSE2__)
+    if (flushed) {
+        const unsigned saved = _mm_getcsr();
+        _mm_setcsr(saved | 0x8040u); // FTZ (bit 15) | DAZ (bit 6)
+        Frames f = reference_frames(m, normals);
+        _mm_setcsr(saved);
+        return f;
+    }
+#endif
+    return reference_frames(m, normals);
+}
+} // namespace
+
 BadInputReport run_bad_inputs(FrameRunner& runner, gpu::Device& device, const std::vector<Method>& methods,
                               std::size_t random_unit_count)
 {
     BadInputReport report;
     report.denormals = probe_denormals(device);
+#if defined(__SSE2__)
+    const auto& dn = report.denormals;
+    report.cpu_flushed = !dn.inputs_preserved && !dn.results_preserved && !dn.sums_preserved;
+#endif
     for (const auto& cls : bad_input_classes()) {
         for (Method m : methods) {
             BadInputRow row;
@@ -151,7 +179,7 @@ BadInputReport run_bad_inputs(FrameRunner& runner, gpu::Device& device, const st
             row.count = cls.normals.size();
             row.finite_unit = cls.finite_unit;
             const Frames dev = runner.compute(m, cls.normals);
-            const Frames cpu = reference_frames(m, cls.normals);
+            const Frames cpu = reference_for(m, cls.normals, report.cpu_flushed);
             const Agreement a = compare(m, cls.normals, dev, tolerance_mode(device.info()));
             row.beyond_tolerance = a.beyond_tolerance;
             row.first_input = cls.normals.front();
@@ -162,6 +190,9 @@ BadInputReport run_bad_inputs(FrameRunner& runner, gpu::Device& device, const st
                 const float* c = &cpu[i].b1.x;
                 for (int k = 0; k < 6; ++k) {
                     if (bits(d[k]) == bits(c[k])) continue;
+                    // A flushing device may also flush what the CPU only
+                    // copies (a negated denormal): zero and denormal agree.
+                    if (report.cpu_flushed && std::abs(d[k]) < FLT_MIN && std::abs(c[k]) < FLT_MIN) continue;
                     row.differing_bits++;
                     if (std::isnan(d[k]) && std::isnan(c[k])) {
                         row.nan_payload_only++;
@@ -184,7 +215,10 @@ BadInputReport run_bad_inputs(FrameRunner& runner, gpu::Device& device, const st
             row.max_error = max_error < 0 ? std::numeric_limits<double>::quiet_NaN() : max_error;
             bool finite_inputs = true;
             for (const auto& n : cls.normals) finite_inputs = finite_inputs && all_finite(n);
-            row.agrees = bit_exact_required(tolerance_mode(device.info()), m) ? row.differing_bits == row.nan_payload_only
+            // Against the flushed reference every method is held bit for
+            // bit (compare()'s bound is for the plain reference).
+            const bool exact = bit_exact_required(tolerance_mode(device.info()), m) || report.cpu_flushed;
+            row.agrees = exact ? row.differing_bits == row.nan_payload_only
                                                               : row.beyond_tolerance == 0 || !finite_inputs;
             if (!row.agrees) report.device_matches_cpu = false;
             report.rows.push_back(row);
@@ -238,6 +272,7 @@ std::string bad_inputs_json(const gpu::DeviceInfo& info, const BadInputReport& r
     j["unit_inputs_checked"] = report.unit_inputs_checked;
     j["unit_nonfinite_frames"] = report.unit_nonfinite_frames;
     j["device_matches_cpu"] = report.device_matches_cpu;
+    j["cpu_reference_flushed"] = report.cpu_flushed;
     j["pass"] = report.pass;
     json rows = json::array();
     for (const auto& r : report.rows) {
@@ -321,7 +356,8 @@ std::string bad_inputs_markdown(const gpu::DeviceInfo& info, const BadInputRepor
                         std::to_string(sign_only) + " of them in the sign bit only"
                   : ", NaN bits included")
       << ". Random finite unit inputs: " << report.unit_inputs_checked << " frames, " << report.unit_nonfinite_frames
-      << " non-finite.\n\nDenormals on this device: " << report.denormals.summary() << ".\n";
+      << " non-finite.\n\nDenormals on this device: " << report.denormals.summary()
+      << (report.cpu_flushed ? "; compared with the CPU reference run with denormals flushed too" : "") << ".\n";
     return s.str();
 }
 
@@ -345,6 +381,7 @@ void print_bad_inputs(std::ostream& out, const BadInputReport& report)
     out << "random finite unit inputs: " << report.unit_inputs_checked << " frames, " << report.unit_nonfinite_frames
         << " non-finite\n";
     out << "denormals: " << report.denormals.summary() << "\n";
+    if (report.cpu_flushed) out << "the device flushes denormals: compared with the CPU reference run flushing them too\n";
     out << (report.pass ? "bad inputs: device == CPU, every finite unit input gives a finite frame\n"
                         : "bad inputs: FAIL\n");
 }

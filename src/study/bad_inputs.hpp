@@ -61,6 +61,9 @@ struct BadInputReport {
     std::size_t unit_inputs_checked = 0;   // random unit inputs checked for finiteness
     std::size_t unit_nonfinite_frames = 0; // frames with a non-finite component among them
     bool device_matches_cpu = true;        // every row, NaN payloads aside
+    // The device flushes denormal operands and results, so the CPU reference
+    // it is compared with does too (x86's FTZ and DAZ modes).
+    bool cpu_flushed = false;
     bool pass = false;
 };
 
