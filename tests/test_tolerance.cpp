@@ -8,6 +8,10 @@
 
 #include <cmath>
 
+#include <algorithm>
+#include <cstdio>
+
+#include "adversarial_driver.hpp"
 #include "study/check.hpp"
 #include "study/tolerance.hpp"
 #include "vectors/sets.hpp"
@@ -152,6 +156,104 @@ TEST(Tolerance, EveryMethodModelledAsAConformingDriver)
         // far outside the rules, and caught.
         const Agreement far = compare(d.method, n, run(n, d, 64), ToleranceMode::vulkan_rules);
         EXPECT_GT(far.beyond_tolerance, n.size() / 10) << name(d.method);
+    }
+}
+
+// The adversarial models of adversarial_driver.hpp: every rounding of the
+// formula pushed towards one component's error (each of the six components,
+// up and down, with and without contraction: 24 conforming drivers per
+// method). Every frame of every one passes onb check's bound; the largest
+// error they reach, in u times the component's magnitude, is printed and
+// must be over half the derived count (docs/tolerance.md): the models do
+// push the error outward.
+struct Reach {
+    double ratio = 0;
+    std::size_t frame = 0;
+    int component = 0;
+};
+
+Reach adversarial_reach(Method m, const Normals& n, std::uint64_t& beyond)
+{
+    const Frames ref = reference_frames(m, n);
+    Reach worst;
+    for (int k = 0; k < 6; ++k)
+        for (int dir : {-1, 1})
+            for (bool fuse : {false, true}) {
+                Frames f(n.size());
+                for (std::size_t i = 0; i < n.size(); ++i) {
+                    f[i] = adversarial::worst_frame(m, n[i], k, dir, fuse);
+                    const double mag = component_magnitude(m, n[i], ref[i])[k];
+                    const float dev = k < 3 ? f[i].b1[k] : f[i].b2[k - 3];
+                    const float r = k < 3 ? ref[i].b1[k] : ref[i].b2[k - 3];
+                    const double ratio = mag > 0 ? std::abs(double(dev) - r) / (float_u * mag) : 0;
+                    if (ratio > worst.ratio) worst = {ratio, i, k};
+                }
+                beyond += compare(m, n, f, ToleranceMode::vulkan_rules).beyond_tolerance;
+            }
+    return worst;
+}
+
+// Where the counts peak: continuous's south just below the equator with
+// x^2 ~ y^2, the cross products' same-sign components.
+Normals adversarial_set()
+{
+    Normals all = uniform_set(4000, 17);
+    for (const auto& s : {south_pole_sweep(256, 8), equator_band(), axes_set(), paper_set()})
+        all.insert(all.end(), s.begin(), s.end());
+    for (int i = 1; i <= 2000; ++i) {
+        const float z = -float(i) * 1e-4f, phi = 0.785398f + float(i % 40 - 20) * 1e-3f;
+        const double r = std::sqrt(1.0 - double(z) * z);
+        all.push_back(V(float(r * std::cos(phi)), float(r * std::sin(phi)), z));
+    }
+    return all;
+}
+
+TEST(Tolerance, AdversarialDriversStayWithinTheBound)
+{
+    const Normals n = adversarial_set();
+    for (Method m : all_methods) {
+        std::uint64_t beyond = 0;
+        const Reach r = adversarial_reach(m, n, beyond);
+        std::printf("%-14s adversarial drivers reach %5.2f u*M (bound %g u*M, derived count %g), component %d of "
+                    "(%a, %a, %a)\n",
+                    std::string(name(m)).c_str(), r.ratio, tolerance_factor(m), derived_count(m), r.component,
+                    n[r.frame].x, n[r.frame].y, n[r.frame].z);
+        EXPECT_EQ(beyond, 0u) << name(m) << ": an adversarial conforming driver fails the bound";
+        EXPECT_LE(r.ratio, derived_count(m)) << name(m) << ": beyond the derivation's count";
+        EXPECT_GT(r.ratio, derived_count(m) / 2) << name(m) << ": the model does not push the error outward";
+    }
+}
+
+// Twice the bound fails for every component with a non-zero bound, and the
+// bound itself (rounded inwards to float) passes: compare() applies exactly
+// the bound of tolerance.hpp.
+TEST(Tolerance, TwiceTheBoundFails)
+{
+    const Normals n = stress();
+    for (Method m : all_methods) {
+        const Frames ref = reference_frames(m, n);
+        for (double scale : {2.0, 0.999}) {
+            Frames f = ref;
+            std::uint64_t moved = 0;
+            for (std::size_t i = 0; i < n.size(); i += 7) {
+                const auto tol = vulkan_tolerance(m, n[i], ref[i]);
+                const int k = int(i / 7 % 6);
+                float& c = k < 3 ? f[i].b1[k] : f[i].b2[k - 3];
+                if (!(tol[k] > 0x1p-100) || !std::isfinite(tol[k]) || tol[k] < std::abs(c) * 0x1p-22) continue;
+                const double to = double(c) + scale * tol[k];
+                float moved_c = float(to);
+                if (std::abs(double(moved_c) - c) > scale * tol[k]) moved_c = std::nextafter(moved_c, c);
+                c = moved_c;
+                ++moved;
+            }
+            const auto beyond = compare(m, n, f, ToleranceMode::vulkan_rules).beyond_tolerance;
+            if (scale > 1) {
+                EXPECT_EQ(beyond, moved) << name(m);
+                EXPECT_GT(moved, n.size() / 20) << name(m);
+            } else {
+                EXPECT_EQ(beyond, 0u) << name(m);
+            }
+        }
     }
 }
 

@@ -63,10 +63,25 @@ std::array<double, 6> component_magnitude(Method m, const vec3<float>& nf, const
     return {};
 }
 
+double derived_count(Method m)
+{
+    switch (m) {
+    case Method::hughes_moller:
+    case Method::stark: return 18; // the cross product of a normalised vector
+    case Method::continuous: return 24; // z - t a in the south, next to the equator
+    default: return 15; // the product x y a
+    }
+}
+
+double tolerance_factor(Method m)
+{
+    return derived_count(m) + 1;
+}
+
 std::array<double, 6> vulkan_tolerance(Method m, const vec3<float>& n, const Basis<float>& ref)
 {
     auto t = component_magnitude(m, n, ref);
-    for (double& v : t) v *= tolerance_factor * float_u;
+    for (double& v : t) v *= tolerance_factor(m) * float_u;
     return t;
 }
 
