@@ -229,3 +229,54 @@ add_test(NAME render_cli
 if(CMAKE_CXX_FLAGS MATCHES "-fsanitize=[^ ]*address")
   set_property(TEST bench_quick render_cli gpu_results_quick APPEND PROPERTY ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
 endif()
+
+# ===== SwiftShader (issue 20): a second Vulkan implementation, with its own
+# shader compiler (Subzero), from Debian's chromium-common. onb adds its ICD
+# to the loader's list by itself (src/gpu/device.cpp); here the device
+# suites and the command-line tests run again on it, named "swiftshader:...".
+# Not installed: said once at configure time, and not registered.
+find_file(ONB_SWIFTSHADER_ICD vk_swiftshader_icd.json PATHS /usr/lib/chromium NO_DEFAULT_PATH)
+if(NOT ONB_SWIFTSHADER_ICD)
+  execute_process(COMMAND dpkg -L chromium-common OUTPUT_VARIABLE onb_chromium_files ERROR_QUIET)
+  string(REGEX MATCH "[^\n]*/vk_swiftshader_icd\\.json" onb_swiftshader_icd "${onb_chromium_files}")
+  if(onb_swiftshader_icd)
+    set(ONB_SWIFTSHADER_ICD ${onb_swiftshader_icd} CACHE FILEPATH "SwiftShader's ICD manifest" FORCE)
+  endif()
+endif()
+if(ONB_SWIFTSHADER_ICD)
+  # Every gtest device suite (the poison: list), on SwiftShader.
+  gtest_discover_tests(onb_tests
+    TEST_PREFIX "swiftshader:"
+    TEST_FILTER "-${onb_cpu_only_tests}"
+    DISCOVERY_TIMEOUT 60
+    PROPERTIES ENVIRONMENT "ONB_TEST_VALIDATION=1" ENVIRONMENT_MODIFICATION "ONB_TEST_DEVICE=set:swiftshader")
+  # The command-line tests, through onb_on_device.sh (every device command
+  # gets --device swiftshader).
+  set(onb_ss env ONB_REAL=$<TARGET_FILE:onb_cli> ONB_DEVICE=swiftshader)
+  set(onb_ss_cli ${CMAKE_CURRENT_SOURCE_DIR}/onb_on_device.sh)
+  add_test(NAME swiftshader:cli COMMAND ${onb_ss} bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh ${onb_ss_cli}
+                                        ${CMAKE_CURRENT_SOURCE_DIR}/data $<TARGET_FILE_DIR:onb_vulkan_stub>)
+  add_test(NAME swiftshader:pack_cli COMMAND ${onb_ss} bash ${CMAKE_CURRENT_SOURCE_DIR}/pack_cli_test.sh ${onb_ss_cli})
+  add_test(NAME swiftshader:stability_cli
+           COMMAND ${onb_ss} bash ${CMAKE_CURRENT_SOURCE_DIR}/stability_cli_test.sh ${onb_ss_cli}
+                   ${ONB_SYSTEM_PYTHON3} ${PROJECT_SOURCE_DIR}/tools/charts.py)
+  add_test(NAME swiftshader:render_cli
+           COMMAND ${onb_ss} bash ${CMAKE_CURRENT_SOURCE_DIR}/render_cli_test.sh ${onb_ss_cli} ${ONB_SYSTEM_PYTHON3})
+  add_test(NAME swiftshader:frames_npy
+           COMMAND ${onb_ss} bash ${CMAKE_CURRENT_SOURCE_DIR}/npy_test.sh ${onb_ss_cli} ${ONB_SYSTEM_PYTHON3})
+  add_test(NAME swiftshader:bench_quick
+           COMMAND ${onb_ss} bash ${CMAKE_CURRENT_SOURCE_DIR}/bench_test.sh run ${onb_ss_cli}
+                   ${CMAKE_CURRENT_BINARY_DIR}/bench_test_swiftshader)
+  add_test(NAME swiftshader:gpu_results_quick
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/gpu_results_test.sh ${PROJECT_SOURCE_DIR} $<TARGET_FILE:onb_cli>
+                   ${ONB_SYSTEM_PYTHON3} swiftshader)
+  add_test(NAME swiftshader:signals COMMAND ${onb_ss} bash ${CMAKE_CURRENT_SOURCE_DIR}/signal_test.sh ${onb_ss_cli})
+  set_tests_properties(swiftshader:signals swiftshader:bench_quick PROPERTIES TIMEOUT 300)
+  if(CMAKE_CXX_FLAGS MATCHES "-fsanitize=[^ ]*address")
+    set_property(TEST swiftshader:bench_quick swiftshader:render_cli swiftshader:gpu_results_quick
+                 APPEND PROPERTY ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
+  endif()
+else()
+  message(STATUS "SwiftShader not found (Debian chromium-common): the swiftshader: tests are not registered")
+endif()
+# ===== end SwiftShader =====

@@ -163,6 +163,27 @@ for sub in devices "check --count 10" "frames --input $data/good.txt --output ou
     # shellcheck disable=SC2086 # $sub is words on purpose
     VK_DRIVER_FILES=/nonexistent.json expect_error "no driver: $sub" 3 "no Vulkan driver" -- $sub
 done
+# The drivers' everyday names select them, in any case (issue 26: lavapipe
+# calls itself llvmpipe, and `--device lavapipe` was refused), and
+# `onb devices` shows each one's name for --device.
+"$onb" devices >devices.txt 2>&1
+names="lavapipe LavaPipe LLVMPIPE llvmpipe"
+if grep -q "SwiftShader" devices.txt; then
+    names+=" swiftshader SwiftShader"
+    if grep -q "SwiftShader.*(--device swiftshader)" devices.txt; then ok; else bad "devices: no swiftshader alias"; fi
+else
+    echo "cli: SwiftShader not installed (Debian chromium-common): its names not tried"
+fi
+if grep -q "llvmpipe.*(--device lavapipe)" devices.txt; then ok; else bad "devices: no lavapipe alias"; fi
+for name in $names; do
+    want=llvmpipe
+    case "$name" in [sS][wW]*) want=SwiftShader ;; esac
+    if "$onb" accuracy --device "$name" --samples 1000 --method branchless >alias.txt 2>&1 && grep -q "$want" alias.txt; then
+        ok
+    else
+        bad "--device $name: $(tail -1 alias.txt)"
+    fi
+done
 if [ -n "$stub_loader" ]; then
     # A libvulkan without vkGetInstanceProcAddr first on the library path.
     LD_LIBRARY_PATH=$stub_loader expect_error "stub loader" 3 "no Vulkan loader" -- devices
@@ -199,9 +220,12 @@ if "$onb" frames --input noeol-good.txt --output out.txt 2>/dev/null && [ "$(wc 
 # --help succeeds and names the subcommands.
 if "$onb" --help | grep -q "check" && "$onb" frames --help | grep -q -- "--method"; then ok; else bad "--help"; fi
 
-# devices lists lavapipe; check names it and agrees.
+# devices lists lavapipe; check names the device it ran on (lavapipe, or
+# SwiftShader in the swiftshader: rerun) and agrees.
+expect_name=llvmpipe
+[ "${ONB_DEVICE:-}" = swiftshader ] && expect_name=SwiftShader
 if "$onb" devices | grep -q "llvmpipe"; then ok; else bad "devices"; fi
-if "$onb" check --count 5000 >check.txt 2>&1 && grep -q "llvmpipe" check.txt && grep -q "all .* agree" check.txt; then ok; else bad "check: $(tail -3 check.txt)"; fi
+if "$onb" check --count 5000 >check.txt 2>&1 && grep -q "$expect_name" check.txt && grep -q "all .* agree" check.txt; then ok; else bad "check: $(tail -3 check.txt)"; fi
 # Both languages by default, each row naming its language, the same rows
 # for each (every method on every set), and the same figures: on lavapipe
 # the two kernels give the same bits.

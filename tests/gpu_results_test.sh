@@ -1,26 +1,30 @@
 #!/bin/bash
-# tools/gpu-results.sh --quick on lavapipe: every file it promises, the
-# accuracy run with all seven methods, the bench JSON naming the device, the
-# charts drawn, and a bad argument refused with exit 2.
-# Usage: gpu_results_test.sh SOURCE_DIR ONB PYTHON3
+# tools/gpu-results.sh --quick --device lavapipe (or DEVICE): every file it
+# promises, the accuracy run with all seven methods, the bench JSON naming
+# the device, the charts drawn, and a bad argument refused with exit 2.
+# (--device lavapipe was refused before issue 26: lavapipe calls itself
+# llvmpipe.)
+# Usage: gpu_results_test.sh SOURCE_DIR ONB PYTHON3 [DEVICE]
 set -u
-src=$1 onb=$2 py=$3
+src=$1 onb=$2 py=$3 device=${4:-lavapipe}
 out=$(mktemp -d)
 trap 'rm -rf "$out"' EXIT
 fails=0
 bad() { echo "FAIL: $*"; fails=$((fails + 1)); }
-"$src/tools/gpu-results.sh" --quick --onb "$onb" --out "$out/r" 2>"$out/log" || { cat "$out/log"; bad "exit $?"; }
+"$src/tools/gpu-results.sh" --quick --device "$device" --onb "$onb" --out "$out/r" 2>"$out/log" || { cat "$out/log"; bad "exit $?"; }
 for f in devices.txt check.txt accuracy-double.txt accuracy-double.json bench.json commands.txt \
          charts/speed_accuracy.png charts/speed_table.md; do
     [ -s "$out/r/$f" ] || bad "missing or empty: $f"
 done
-"$py" - "$out/r" <<'PY' || bad "JSON contents"
+"$py" - "$out/r" "$device" <<'PY' || bad "JSON contents"
 import json, sys
 d = sys.argv[1]
+want = {"lavapipe": "llvmpipe", "swiftshader": "SwiftShader"}.get(sys.argv[2], sys.argv[2])
 a = json.load(open(d + "/accuracy-double.json"))
 assert len(a["methods"]) == 7 and a["samples"] == 1000000, (len(a["methods"]), a["samples"])
 b = json.load(open(d + "/bench.json"))
 assert b["device"] == a["device"], (b["device"], a["device"])
+assert want.lower() in a["device"].lower(), (want, a["device"])
 PY
 grep -q "accuracy --samples 1e6 --method all" "$out/r/commands.txt" || bad "commands.txt lacks the accuracy run"
 "$src/tools/gpu-results.sh" --bogus >/dev/null 2>&1

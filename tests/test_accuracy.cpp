@@ -3,6 +3,7 @@
 // against the device one, and continuous against its targets.
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <cstdlib>
 #include <map>
 
@@ -78,7 +79,7 @@ TEST_P(Accuracy, EveryMethodWithinItsMeasuredBounds)
         by[m.method] = m;
         const Bound b = measured.at(o.generator).at(m.method);
         // --- issue 15: two-sided where the run is deterministic.
-        if (device().info().is_lavapipe()) {
+        if (device().info().is_exact_cpu_driver()) {
             EXPECT_NEAR(m.rms, b.rms, 0.01 * b.rms) << name(m.method);
             EXPECT_NEAR(m.max_error, b.max, 0.01 * b.max) << name(m.method);
         } else {
@@ -91,7 +92,14 @@ TEST_P(Accuracy, EveryMethodWithinItsMeasuredBounds)
         if (stable(m.method)) {
             EXPECT_EQ(m.negative_det, 0u) << name(m.method);
         }
-        EXPECT_GT(m.verified, 10u);
+        // The fused kernel (float64) checks dozens of dumped samples; CPU
+        // scoring, where the device has no float64 (SwiftShader), the first
+        // frame of each 2^20 chunk.
+        if (r.reduction == Reduction::device) {
+            EXPECT_GT(m.verified, 10u);
+        } else {
+            EXPECT_EQ(m.verified, (o.samples + (1u << 20) - 1) >> 20);
+        }
         // The worst input is the generator's vector at the worst index.
         EXPECT_EQ(m.worst_input, generate(o.generator, o.seed, m.worst_index)) << name(m.method);
     }
@@ -111,6 +119,20 @@ INSTANTIATE_TEST_SUITE_P(Generators, Accuracy,
 // on the CPU of the same vectors and the device's frames.
 TEST(AccuracyReduction, DeviceAgreesWithCpuScoring)
 {
+    if (!device().info().float64) {
+        // Said, and what can be checked: device scoring is refused with one
+        // clear error, and `auto` falls back to the CPU.
+        std::printf("%s has no shaderFloat64: device scoring refused, CPU scoring checked\n",
+                    device().info().name.c_str());
+        AccuracyOptions o;
+        o.samples = 1000;
+        o.methods = {Method::frisvad};
+        o.reduction = Reduction::device;
+        EXPECT_THROW(run_accuracy(device(), o), gpu::Error);
+        o.reduction = Reduction::automatic;
+        EXPECT_EQ(run_accuracy(device(), o).reduction, Reduction::cpu);
+        return;
+    }
     for (Method m : {Method::frisvad, Method::continuous}) {
         AccuracyOptions o;
         o.samples = (1 << 18) + 77; // not a multiple of any batch size

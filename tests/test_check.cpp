@@ -130,7 +130,7 @@ protected:
 // FAIL, the verdict counts them, the status is 1.
 TEST_F(CheckFails, OneUlpOffFailsTheRowAndExitsOne)
 {
-    if (!dev.info().is_lavapipe()) GTEST_SKIP() << "one ulp is within the Vulkan bound off lavapipe";
+    if (!dev.info().is_exact_cpu_driver()) GTEST_SKIP() << "one ulp is within the Vulkan bound off the exact CPU drivers";
     dev.substitute_kernel = true;
     dev.fault = test::bit_flip;
     dev.fault_index = 5;
@@ -161,7 +161,7 @@ TEST_F(CheckFails, OneUlpOffFailsTheRowAndExitsOne)
 // zeros) passes.
 TEST_F(CheckFails, SignOfZeroFromTheDeviceFailsInZeroUlpMode)
 {
-    if (!dev.info().is_lavapipe()) GTEST_SKIP() << "0-ULP mode is lavapipe's";
+    if (!dev.info().is_exact_cpu_driver()) GTEST_SKIP() << "0-ULP mode is the exact CPU drivers'";
     dev.substitute_kernel = true;
     dev.fault = test::zero_sign;
     dev.fault_index = 5;

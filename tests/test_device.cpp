@@ -2,6 +2,7 @@
 // the validation layer on when ONB_TEST_VALIDATION is set.
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 
@@ -27,9 +28,17 @@ protected:
 TEST_F(Device, IsTheExpectedDriver)
 {
     const auto& info = device().info();
-    if (!std::getenv("ONB_TEST_DEVICE")) {
+    const char* chosen = std::getenv("ONB_TEST_DEVICE");
+    if (!chosen || std::strcmp(chosen, "lavapipe") == 0) {
         EXPECT_TRUE(info.is_lavapipe()) << info.name;
+    } else if (std::strcmp(chosen, "swiftshader") == 0) {
+        // Measured (docs/drivers.md): no float64, no int64, subgroups of 4.
+        EXPECT_TRUE(info.is_swiftshader()) << info.name;
+        EXPECT_FALSE(info.float64);
+        std::printf("SwiftShader: shaderFloat64 %s, shaderInt64 %s: the double-precision scorer runs on the CPU\n",
+                    info.float64 ? "yes" : "no", info.int64 ? "yes" : "no");
     }
+    EXPECT_TRUE(info.is_exact_cpu_driver() || chosen) << info.name;
     EXPECT_GT(info.timestamp_period_ns, 0.0);
     EXPECT_GT(info.max_group_count_x, 0u);
     EXPECT_GE(info.max_local_size_x, 128u); // Vulkan's minimum for both limits

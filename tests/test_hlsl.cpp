@@ -80,7 +80,7 @@ TEST_P(HlslMethod, AgreesWithReferenceAndGlslOnEveryBuiltinSet)
         if (bit_exact_required(mode, m)) {
             EXPECT_EQ(a.differing, 0u) << name(m) << " on " << set.name << ": max ulp " << a.max_ulp;
         }
-        if (device().info().is_lavapipe()) {
+        if (device().info().is_exact_cpu_driver()) {
             EXPECT_EQ(differing_components(h, glsl.compute(m, set.normals), false), 0u)
                 << name(m) << " on " << set.name << ": HLSL and GLSL kernels differ";
         }
@@ -158,7 +158,7 @@ TEST_F(Hlsl, BadInputTableIsTheSameForBothLanguages)
 // bits on lavapipe, NaN sign bits aside.
 TEST_F(Hlsl, BadInputFramesMatchGlslBitForBit)
 {
-    if (!device().info().is_lavapipe()) GTEST_SKIP() << "bit-for-bit between kernels is a lavapipe fact";
+    if (!device().info().is_exact_cpu_driver()) GTEST_SKIP() << "kernel twins are bit-exact on lavapipe and SwiftShader";
     FrameRunner glsl(device(), {}, Language::glsl);
     FrameRunner hlsl(device(), {}, Language::hlsl);
     for (const auto& cls : stability::bad_input_classes())
@@ -236,7 +236,7 @@ float as_float(std::uint32_t u)
 // words and unpacked frames, over 2^16 scattered words and the edge words.
 TEST_F(Hlsl, TangentTwinGivesTheGlslBits)
 {
-    if (!device().info().is_lavapipe()) GTEST_SKIP() << "bit for bit is a lavapipe fact";
+    if (!device().info().is_exact_cpu_driver()) GTEST_SKIP() << "bit for bit on lavapipe and SwiftShader";
     std::vector<std::uint32_t> words = {0u, 0xffffffffu, 0x3ffu, 0x80000000u, 0x7fffffffu, 0x000ffc00u};
     std::uint32_t x = 12345;
     while (words.size() < (1u << 16)) {

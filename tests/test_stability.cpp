@@ -40,7 +40,7 @@ const std::vector<Method> every_method{all_methods.begin(), all_methods.end()};
 
 bool lavapipe()
 {
-    return device().info().is_lavapipe();
+    return device().info().is_exact_cpu_driver();
 }
 
 TEST_F(Stability, DiscDeviceEqualsCpu)

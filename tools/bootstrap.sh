@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Sets up a Debian 12 machine for onb and runs it: installs what is missing
-# (apt, as root), configures, builds, then either runs `onb check` on lavapipe
+# (apt, as root; chromium-common for SwiftShader, the second Vulkan driver),
+# configures, builds, then either runs `onb check` on lavapipe
 # or the whole test suite.
 #   tools/bootstrap.sh check   # build, then onb check
 #   tools/bootstrap.sh test    # build, then every test (what CI runs)
@@ -11,7 +12,7 @@ mode=${1:-check}
 case "$mode" in check | test) ;; *) echo "usage: $0 check|test" >&2; exit 2 ;; esac
 
 packages=(
-    cmake ninja-build g++ clang libclang-rt-14-dev pkg-config
+    cmake ninja-build g++ clang libclang-rt-14-dev pkg-config chromium-common
     glslang-tools spirv-tools glslc
     mesa-vulkan-drivers libvulkan-dev vulkan-validationlayers
     libglm-dev googletest libgtest-dev libbenchmark-dev

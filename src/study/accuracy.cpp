@@ -101,7 +101,7 @@ std::uint64_t verify_dumps(const std::vector<Dump>& dumps, std::size_t used, con
         const std::uint64_t index = (std::uint64_t(hi) << 32) | lo;
         const glm::vec3 cpu = generate(o.generator, o.seed, index);
         const glm::vec3 dev(d.n[0], d.n[1], d.n[2]);
-        const bool same = info.is_lavapipe() ? same_bits(&cpu.x, d.n, 3)
+        const bool same = info.is_exact_cpu_driver() ? same_bits(&cpu.x, d.n, 3)
                                              : glm::all(glm::lessThanEqual(glm::abs(cpu - dev), glm::vec3(8 * 0x1p-24f)));
         if (!same)
             throw gpu::Error("accuracy: the device generated (" + format_floats(d.n, 3) + ") for sample " +

@@ -53,7 +53,7 @@ Agreement compare(Method m, const Normals& normals, const Frames& device, Tolera
 
 ToleranceMode tolerance_mode(const gpu::DeviceInfo& info)
 {
-    return info.is_lavapipe() ? ToleranceMode::bit_exact_where_possible : ToleranceMode::vulkan_rules;
+    return info.is_exact_cpu_driver() ? ToleranceMode::bit_exact_where_possible : ToleranceMode::vulkan_rules;
 }
 
 std::vector<CheckRow> run_check(FrameRunner& runner, const gpu::DeviceInfo& info, const CheckOptions& options)

@@ -63,7 +63,7 @@ Figure2 run_figure2(gpu::Device& device, std::size_t points)
     }
     const auto dev = device_arith(device, pairs);
     const auto cpu = cpu_arith(pairs);
-    f.allowed_ulp = device.info().is_lavapipe() ? 0 : 3;
+    f.allowed_ulp = device.info().is_exact_cpu_driver() ? 0 : 3;
     for (std::size_t i = 0; i < points; ++i) {
         f.single.push_back(dev[i].reciprocal_of_sum);
         f.ratio.push_back(f.dbl[i] / double(dev[i].reciprocal_of_sum));

@@ -185,7 +185,7 @@ Result Renderer::render(Method method, View view)
         // what is checked is the vertex stage's decoding, and the coverage.
         std::vector<float> decoded(grid_points * decoded_floats);
         decoded_->read(decoded.data(), decoded.size() * 4);
-        r.vertex = check_decoded(method, words, decoded, device_.info().is_lavapipe());
+        r.vertex = check_decoded(method, words, decoded, device_.info().is_exact_cpu_driver());
         r.check.agreement = {};
         r.check.exact_required = false;
         r.check.pass = r.check.covered > 0 && r.check.miscounted == 0 && r.vertex.pass;
@@ -229,7 +229,7 @@ void print(std::ostream& out, const gpu::DeviceInfo& info, const std::vector<Res
     if (packed)
         out << "frames packed per vertex (32 bits, onb_tangent.glsl, the method as reference basis), decoded in the "
                "vertex shader and compared with the C++ decoder "
-            << (info.is_lavapipe() ? "bit for bit" : "within 16 ULP of 1") << "\n";
+            << (info.is_exact_cpu_driver() ? "bit for bit" : "within 16 ULP of 1") << "\n";
     else
         out << "frames per pixel in the fragment shader, from the interpolated normal; compared with the C++ twin "
             << (tolerance_mode(info) == ToleranceMode::bit_exact_where_possible ? "bit for bit where exact"
