@@ -236,10 +236,17 @@ TEST_F(Stability, BadInputsIdenticalOnDeviceAndCpu)
         EXPECT_EQ(row.differing_bits, row.nan_payload_only) << row.input_class << ", " << name(row.method);
         EXPECT_EQ(row.nan_payload_only, row.nan_sign_only) << row.input_class << ", " << name(row.method);
     }
-    if (lavapipe()) {
+    if (device().info().is_lavapipe()) {
         // What docs/bad-inputs.md states about lavapipe: denormals kept, as on the CPU.
         EXPECT_TRUE(r.denormals.matches_cpu) << r.denormals.summary();
         EXPECT_TRUE(r.denormals.inputs_preserved && r.denormals.results_preserved) << r.denormals.summary();
+    }
+    if (device().info().is_swiftshader()) {
+        // Measured (docs/drivers.md): SwiftShader flushes denormal operands
+        // and results, so the rows above were held to the CPU reference run
+        // with FTZ and DAZ, bit for bit.
+        EXPECT_FALSE(r.denormals.inputs_preserved || r.denormals.results_preserved) << r.denormals.summary();
+        EXPECT_TRUE(r.cpu_flushed);
     }
 }
 

@@ -96,7 +96,7 @@ void print_check(std::ostream& out, const gpu::DeviceInfo& info, ToleranceMode m
     out << (mode == ToleranceMode::bit_exact_where_possible
                 ? "tolerance: 0 ULP (IEEE division, no contraction); hughes-moller and stark within the Vulkan "
                   "inversesqrt bound\n"
-                : "tolerance: Vulkan precision rules, 16u x component magnitude (docs/tolerance.md)\n");
+                : "tolerance: Vulkan precision rules, 16u to 25u x component magnitude by method (docs/tolerance.md)\n");
     std::snprintf(line, sizeof line, "%-4s %-14s %-11s %8s %8s %8s %9s %10s %10s %7s %9s  %s\n", "lang", "method", "set",
                   "frames", "differ", "max ulp", "beyond", "rms", "max err", "neg det", "nonfinite", "result");
     out << line;
