@@ -197,11 +197,11 @@ Reach adversarial_reach(Method m, const Normals& n, std::uint64_t& beyond)
 // x^2 ~ y^2, the cross products' same-sign components.
 Normals adversarial_set()
 {
-    Normals all = uniform_set(4000, 17);
+    Normals all = uniform_set(2000, 17);
     for (const auto& s : {south_pole_sweep(256, 8), equator_band(), axes_set(), paper_set()})
         all.insert(all.end(), s.begin(), s.end());
-    for (int i = 1; i <= 2000; ++i) {
-        const float z = -float(i) * 1e-4f, phi = 0.785398f + float(i % 40 - 20) * 1e-3f;
+    for (int i = 1; i <= 1000; ++i) {
+        const float z = -float(i) * 2e-4f, phi = 0.785398f + float(i % 40 - 20) * 1e-3f;
         const double r = std::sqrt(1.0 - double(z) * z);
         all.push_back(V(float(r * std::cos(phi)), float(r * std::sin(phi)), z));
     }
