@@ -205,6 +205,13 @@ Normals adversarial_set()
         const double r = std::sqrt(1.0 - double(z) * z);
         all.push_back(V(float(r * std::cos(phi)), float(r * std::sin(phi)), z));
     }
+    // Found by a random search of 1.8e7 inputs just south of the equator
+    // (|y| < 0.4, z in [-1e-2, -1e-6]): continuous's b1x reaches 16.2 u*M
+    // there, beyond the 16 u*M it was allowed before.
+    for (const V& v : {V(0x1.fdc7b2p-1f, -0x1.7d032ap-4f, -0x1.46f6fcp-18f),
+                       V(-0x1.fdc9d8p-1f, 0x1.7c4ac4p-4f, -0x1.9d8842p-16f),
+                       V(-0x1.fee498p-1f, 0x1.0d3566p-4f, -0x1.9738c8p-18f)})
+        all.push_back(v);
     return all;
 }
 
@@ -221,6 +228,10 @@ TEST(Tolerance, AdversarialDriversStayWithinTheBound)
         EXPECT_EQ(beyond, 0u) << name(m) << ": an adversarial conforming driver fails the bound";
         EXPECT_LE(r.ratio, derived_count(m)) << name(m) << ": beyond the derivation's count";
         EXPECT_GT(r.ratio, derived_count(m) / 2) << name(m) << ": the model does not push the error outward";
+        if (m == Method::continuous) {
+            // The southern case decided: a conforming driver exceeds 16 u*M.
+            EXPECT_GT(r.ratio, 16.0);
+        }
     }
 }
 
