@@ -84,6 +84,8 @@ public:
     void start(const std::vector<int>* dirs, bool fuse)
     {
         nodes_.clear();
+        dirs_store_ = dirs ? *dirs : std::vector<int>();
+        dirs = dirs ? &dirs_store_ : nullptr;
         dirs_ = dirs;
         fuse_ = fuse;
     }
@@ -169,6 +171,7 @@ private:
         return {int(nodes_.size()) - 1, n.v};
     }
     std::vector<Node> nodes_;
+    std::vector<int> dirs_store_;
     const std::vector<int>* dirs_ = nullptr;
     bool fuse_ = false;
 };
@@ -291,19 +294,30 @@ inline Out model(Method m, Tape& t, const vec3<float>& n)
     return {};
 }
 
-// The frame of `n` with every rounding pushing component `k` in direction
-// `dir` (+1 or -1).
-inline Basis<float> worst_frame(Method m, const vec3<float>& n, int k, int dir, bool fuse)
+// The second evaluation's tape and frame of `n`, every rounding pushing
+// component `k` in direction `dir` (+1 or -1).
+struct Worst {
+    Tape tape;
+    Basis<float> frame;
+};
+
+inline Worst worst_case(Method m, const vec3<float>& n, int k, int dir, bool fuse)
 {
-    Tape t;
-    t.start(nullptr, fuse);
-    const Out first = model(m, t, n);
-    const std::vector<double> g = t.adjoints(first.c[k].id);
+    Worst w;
+    w.tape.start(nullptr, fuse);
+    const Out first = model(m, w.tape, n);
+    const std::vector<double> g = w.tape.adjoints(first.c[k].id);
     std::vector<int> dirs(g.size());
     for (std::size_t i = 0; i < g.size(); ++i) dirs[i] = g[i] < 0 ? -dir : dir;
-    t.start(&dirs, fuse);
-    const Out o = model(m, t, n);
-    return {{o.c[0].v, o.c[1].v, o.c[2].v}, {o.c[3].v, o.c[4].v, o.c[5].v}};
+    w.tape.start(&dirs, fuse);
+    const Out o = model(m, w.tape, n);
+    w.frame = {{o.c[0].v, o.c[1].v, o.c[2].v}, {o.c[3].v, o.c[4].v, o.c[5].v}};
+    return w;
+}
+
+inline Basis<float> worst_frame(Method m, const vec3<float>& n, int k, int dir, bool fuse)
+{
+    return worst_case(m, n, k, dir, fuse).frame;
 }
 
 } // namespace onb::adversarial

@@ -235,6 +235,52 @@ TEST(Tolerance, AdversarialDriversStayWithinTheBound)
     }
 }
 
+// The models are conforming drivers: every operation of every model's
+// second evaluation gives what Vulkan allows for its operands (a float
+// neighbour of the exact sum, product or fma; within 2.5 ULP of the exact
+// quotient, 2 ULP of the exact inverse square root), checked from the tape
+// with long double arithmetic. Planted: the division 3.5 ULP off; failed.
+TEST(Tolerance, AdversarialModelsAreConforming)
+{
+    using adversarial::Op;
+    const Normals n = adversarial_set();
+    std::uint64_t ops = 0, bad = 0;
+    for (Method m : all_methods)
+        for (std::size_t i = 0; i < n.size(); i += 5)
+            for (int k = 0; k < 6; ++k)
+                for (bool fuse : {false, true}) {
+                    const auto w = adversarial::worst_case(m, n[i], k, (i & 1) ? 1 : -1, fuse);
+                    const auto& t = w.tape.nodes();
+                    for (const auto& node : t) {
+                        auto v = [&](int j) { return (long double)t[j].v; };
+                        long double exact;
+                        double ulps = 0;
+                        switch (node.op) {
+                        case Op::add: exact = v(node.a) + v(node.b); break;
+                        case Op::sub: exact = v(node.a) - v(node.b); break;
+                        case Op::mul: exact = v(node.a) * v(node.b); break;
+                        case Op::fma: exact = v(node.a) * v(node.b) + v(node.c); break;
+                        case Op::div: exact = v(node.a) / v(node.b), ulps = 2.5; break;
+                        case Op::rsqrt: exact = 1 / std::sqrt(v(node.a)), ulps = 2; break;
+                        default: continue;
+                        }
+                        if (!std::isfinite(exact) || std::abs(exact) < 0x1p-126L) continue;
+                        ++ops;
+                        const long double got = node.v;
+                        if (ulps == 0) {
+                            // A neighbour: no float strictly between got and exact.
+                            const float towards = std::nextafter(node.v, exact > got ? INFINITY : -INFINITY);
+                            bad += got != exact && (exact > got ? towards < exact : towards > exact);
+                        } else {
+                            bad += std::abs(got - exact) > ulps * adversarial::spec_ulp(double(exact));
+                        }
+                    }
+                }
+    std::printf("adversarial models: %llu operations checked against Vulkan's rules\n", (unsigned long long)ops);
+    EXPECT_GT(ops, 100000u);
+    EXPECT_EQ(bad, 0u);
+}
+
 // Twice the bound fails for every component with a non-zero bound, and the
 // bound itself (rounded inwards to float) passes: compare() applies exactly
 // the bound of tolerance.hpp.
