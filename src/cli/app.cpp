@@ -108,7 +108,7 @@ std::string unknown_argument(const CLI::App& app)
 
 void add_device_option(CLI::App* sub, std::string& selector)
 {
-    sub->add_option("--device", selector, "device index or name substring (default: lavapipe; see 'onb devices')");
+    sub->add_option("--device", selector, "lavapipe, swiftshader, a device index or a name substring (default: lavapipe; see 'onb devices')");
 }
 
 CLI::Validator count_notation()
