@@ -9,6 +9,11 @@
 // The C++ twin is src/onb/tangent.hpp (onb::pack_tangent_frame, ...), the
 // same operations in the same order: lavapipe gives the C++ twin's bits.
 //
+// Format onb-tangent-1 (ONB_TANGENT_FORMAT_VERSION 1): the two layouts below,
+// frozen by the golden words of tests/data/tangent_golden.txt. A word written
+// by this file decodes the same way in every later version of it; a change of
+// any bit of a word or of its decoded frame must come with a new format name.
+//
 // The 32-bit word, low bit first:
 //   bits  0..9   octahedral x code, bits 10..19 octahedral y code: the normal
 //                on Cigolle et al. 2014's octahedral lattice (JCGT 3(2)),
@@ -64,6 +69,9 @@
 #ifndef ONB_TANGENT_REFERENCE
 #define ONB_TANGENT_REFERENCE ONB_METHOD_CONTINUOUS
 #endif
+
+// onb-tangent-1, the layouts above (a macro, so #if can test it).
+#define ONB_TANGENT_FORMAT_VERSION 1
 
 const int ONB_TANGENT_NORMAL_BITS = 10;   // per octahedral axis, 32-bit word
 const int ONB_TANGENT_ANGLE_BITS = 11;

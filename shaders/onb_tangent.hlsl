@@ -6,6 +6,9 @@
 //     #define ONB_TANGENT_REFERENCE ONB_METHOD_CONTINUOUS   // optional, the default
 //     #include "onb_tangent.hlsl"
 //
+// Format onb-tangent-1 (ONB_TANGENT_FORMAT_VERSION 1), as onb_tangent.glsl:
+// the same words and decoded bits (tests/data/tangent_golden.txt).
+//
 // The same functions, layouts, constants and operation order as
 // onb_tangent.glsl, whose header and per-function comments (layout, measured
 // precision, cost, bad input) hold for this file too and are not repeated.
@@ -24,6 +27,9 @@
 #ifndef ONB_TANGENT_REFERENCE
 #define ONB_TANGENT_REFERENCE ONB_METHOD_CONTINUOUS
 #endif
+
+// onb-tangent-1 (a macro, so #if can test it).
+#define ONB_TANGENT_FORMAT_VERSION 1
 
 static const int ONB_TANGENT_NORMAL_BITS = 10;   // per octahedral axis, 32-bit word
 static const int ONB_TANGENT_ANGLE_BITS = 11;

@@ -56,13 +56,15 @@ target_compile_definitions(onb_tests PRIVATE ONB_TEST_SPIRV="${faulty_spv}")
 # onb_tangent.glsl and its HLSL twin through every entry point (test_hlsl.cpp).
 add_custom_target(onb_tangent_twin_shaders)
 onb_add_shaders(onb_tangent_twin_shaders SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/tangent_twin.comp
-                OUTPUT_DIR ${CMAKE_CURRENT_BINARY_DIR}/spirv TARGET_ENV ${ONB_SPIRV_ENV})
+                OUTPUT_DIR ${CMAKE_CURRENT_BINARY_DIR}/spirv TARGET_ENV ${ONB_SPIRV_ENV} INCLUDE_DIRS ${ONB_KERNEL_DIR})
 onb_add_shaders(onb_tangent_twin_shaders SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/tangent_twin.comp.hlsl
-                OUTPUT_DIR ${CMAKE_CURRENT_BINARY_DIR}/spirv TARGET_ENV ${ONB_HLSL_SPIRV_ENV})
+                OUTPUT_DIR ${CMAKE_CURRENT_BINARY_DIR}/spirv TARGET_ENV ${ONB_HLSL_SPIRV_ENV} INCLUDE_DIRS ${ONB_KERNEL_DIR})
 add_dependencies(onb_tests onb_tangent_twin_shaders)
 target_compile_definitions(onb_tests PRIVATE
   ONB_TANGENT_TWIN_GLSL="${CMAKE_CURRENT_BINARY_DIR}/spirv/tangent_twin.comp.spv"
-  ONB_TANGENT_TWIN_HLSL="${CMAKE_CURRENT_BINARY_DIR}/spirv/tangent_twin.comp.hlsl.spv")
+  ONB_TANGENT_TWIN_HLSL="${CMAKE_CURRENT_BINARY_DIR}/spirv/tangent_twin.comp.hlsl.spv"
+  ONB_TANGENT_GOLDEN="${CMAKE_CURRENT_SOURCE_DIR}/data/tangent_golden.txt"
+  ONB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # The device tests again with lavapipe poisoning every allocation, so a read
 # of memory nobody wrote shows up as garbage rather than as lucky zeros. Every
 # test but the suites listed here, which never open a device (CPU only), so a
@@ -71,6 +73,7 @@ target_compile_definitions(onb_tests PRIVATE
 set(onb_cpu_only_tests "SignedZero.*:Paper.*:Continuous.NearTheSouthPole:Frame.*:Metrics.*:Sets.*:Random.*")
 string(APPEND onb_cpu_only_tests ":Parse.*:Reader.*:Format.*:Generators.AreUnitAndDistinct:Tolerance.*:Compare.*")
 string(APPEND onb_cpu_only_tests ":FlushToZero.*:TurnAngle.*:Npy.*:Reference/EveryMethod.*:FormatFloat.*:FormatRows.*")
+string(APPEND onb_cpu_only_tests ":TangentGolden.*")
 gtest_discover_tests(onb_tests
   TEST_PREFIX "poison:"
   TEST_FILTER "-${onb_cpu_only_tests}"

@@ -3,9 +3,13 @@
 # layouts (exact for axis frames, within the measured bound otherwise), the
 # output formats, every kind of malformed input (exit 2, one line on stderr
 # naming file and line, no output file), and a strided exhaustive decode.
-# Usage: pack_cli_test.sh <path to onb>
+# The golden words of tests/data/tangent_golden.txt (the frozen format) come
+# out of `onb pack`, and their frames' exact %.9g out of `onb unpack`, for
+# every layout and reference.
+# Usage: pack_cli_test.sh <path to onb> [<tangent_golden.txt>]
 set -u
 onb=$1
+golden=$(realpath "${2:-$(dirname "${BASH_SOURCE[0]}")/data/tangent_golden.txt}")
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 cd "$work" || exit 1
@@ -84,6 +88,31 @@ expect_error "bad layout" 2 "--layout: '16' is not a layout" -- pack --layout 16
 expect_error "bad reference" 2 "--reference: unknown method 'x'" -- unpack --reference x --input wide.txt --output out.txt
 # 64-bit words are accepted by the 64-bit layout.
 "$onb" unpack --layout 64 --input wide.txt --output wide_out.txt 2>/dev/null && ok || bad "64-bit word rejected"
+
+# The frozen format: every golden line through the real commands. Each float
+# is the table's %.9g spelling, which onb's output uses too, so equal text is
+# equal bits.
+golden_lines=0
+for layout in 32 64; do
+    for reference in branchless revised frisvad hughes-moller frisvad-max stark continuous; do
+        awk -v l=$layout -v r=$reference '{ sub(/#.*/, "") } $1 == "pack" && $2 == l && $3 == r {
+            print $4, $5, $6, $7, $8, $9, $10 > "g_frames.txt"; print $11 > "g_words_want.txt" }
+            $1 == "unpack" && $2 == l && $3 == r {
+            print $4 > "g_words.txt"; print $5, $6, $7, $8, $9, $10, $11 > "g_frames_want.txt" }' "$golden"
+        for f in g_frames.txt g_words_want.txt g_words.txt g_frames_want.txt; do
+            [ -s $f ] || bad "golden $layout $reference: no lines for $f"
+        done
+        golden_lines=$((golden_lines + $(wc -l <g_words_want.txt) + $(wc -l <g_words.txt)))
+        if "$onb" pack --layout $layout --reference $reference --input g_frames.txt --output g_words_got.txt 2>stderr.txt &&
+            diff g_words_want.txt g_words_got.txt >diff.txt; then ok; else
+            bad "golden pack $layout $reference: $(head -c 300 stderr.txt; head -4 diff.txt)"; fi
+        if "$onb" unpack --layout $layout --reference $reference --input g_words.txt --output g_frames_got.txt 2>stderr.txt &&
+            diff g_frames_want.txt g_frames_got.txt >diff.txt; then ok; else
+            bad "golden unpack $layout $reference: $(head -c 300 stderr.txt; head -4 diff.txt)"; fi
+        rm -f g_*.txt
+    done
+done
+[ "$golden_lines" -ge 300 ] && ok || bad "golden table: only $golden_lines lines"
 
 # CI's slice of the exhaustive decode: every 65537th word (65537 words).
 if "$onb" pack-accuracy --samples 100 --layout 32 --reference continuous --exhaustive --stride 65537 \

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cstdint>
 #include <cstdlib>
 #include <cstring>
@@ -20,6 +21,7 @@
 #include "onb/tangent.hpp"
 #include "study/bad_inputs.hpp"
 #include "study/check.hpp"
+#include "tangent_golden.hpp"
 #include "test_support.hpp"
 #include "vectors/sets.hpp"
 
@@ -207,72 +209,141 @@ std::vector<std::uint32_t> read_spirv(const char* path)
     return words;
 }
 
-// tests/tangent_twin.comp(.hlsl) over `words`: 17 output words per input.
-std::vector<std::uint32_t> run_tangent_twin(const char* spirv_path, const std::vector<std::uint32_t>& words)
+// One element of tests/tangent_twin.comp(.hlsl): a 32-bit word p, a 64-bit
+// word q and a frame f to pack.
+struct TwinInput {
+    std::uint32_t p = 0;
+    std::uint64_t q = 0;
+    TangentFrame f{};
+};
+constexpr std::size_t twin_in_words = 10, twin_out_words = 35;
+
+// The kernel at `spirv_path` with reference `m` over `in`: 35 words each (the
+// kernel's header lists them), poison where it wrote nothing.
+std::vector<std::uint32_t> run_tangent_twin(const char* spirv_path, Method m, const std::vector<TwinInput>& in)
 {
-    auto kernel = device().make_kernel(read_spirv(spirv_path), 2, sizeof(std::uint32_t), {});
-    auto in = device().make_buffer(words.size() * 4);
-    auto out = device().make_buffer(words.size() * 17 * 4);
-    in->write(words.data(), words.size() * 4);
-    std::vector<std::uint32_t> host(words.size() * 17, poison_word);
+    std::vector<std::uint32_t> words;
+    for (const TwinInput& e : in) {
+        words.insert(words.end(), {e.p, std::uint32_t(e.q), std::uint32_t(e.q >> 32)});
+        for (const float* f = &e.f.n.x; f != &e.f.n.x + 7; ++f) words.push_back(bits(*f));
+    }
+    const gpu::SpecConstant reference{1, std::uint32_t(int(m))};
+    auto kernel = device().make_kernel(read_spirv(spirv_path), 2, sizeof(std::uint32_t), {&reference, 1});
+    auto input = device().make_buffer(words.size() * 4);
+    auto out = device().make_buffer(in.size() * twin_out_words * 4);
+    input->write(words.data(), words.size() * 4);
+    std::vector<std::uint32_t> host(in.size() * twin_out_words, poison_word);
     out->write(host.data(), host.size() * 4);
-    gpu::Dispatch d{kernel.get(), {in.get(), out.get()}, {std::uint32_t(words.size())},
-                    std::uint32_t((words.size() + 63) / 64)};
+    gpu::Dispatch d{kernel.get(), {input.get(), out.get()}, {std::uint32_t(in.size())},
+                    std::uint32_t((in.size() + 63) / 64)};
     device().run({&d, 1});
     out->read(host.data(), host.size() * 4);
     return host;
 }
 
-float as_float(std::uint32_t u)
+// What the C++ twin (onb/tangent.hpp) says the kernel writes for `e`.
+std::array<std::uint32_t, twin_out_words> twin_expected(Method m, const TwinInput& e)
 {
-    float f;
-    std::memcpy(&f, &u, sizeof f);
-    return f;
+    std::array<std::uint32_t, twin_out_words> o{};
+    const auto put = [&](std::size_t at, const float* v, int count) {
+        for (int k = 0; k < count; ++k) o[at + k] = bits(v[k]);
+    };
+    const TangentFrame u = unpack_tangent_frame(m, tangent_layout32, e.p);
+    const TangentFrame u64 = unpack_tangent_frame(m, tangent_layout64, e.q);
+    put(0, &u.n.x, 7);
+    o[7] = std::uint32_t(pack_tangent_frame(m, tangent_layout32, e.f.n, e.f.t, e.f.w));
+    const std::uint64_t p64 = pack_tangent_frame(m, tangent_layout64, e.f.n, e.f.t, e.f.w);
+    o[8] = std::uint32_t(p64);
+    o[9] = std::uint32_t(p64 >> 32);
+    put(10, &u64.n.x, 7);
+    const glm::mat3 t32 = tbn(u), t64 = tbn(u64);
+    put(17, &t32[0][0], 9);
+    put(26, &t64[0][0], 9);
+    return o;
 }
 
 // onb_tangent.hlsl, the twin of onb_tangent.glsl: on lavapipe the same bits
-// as the GLSL include for every entry point (pack, unpack, 64-bit pack and
-// unpack, unpack_tbn), and the C++ twin's (onb/tangent.hpp) for the packed
-// words and unpacked frames, over 2^16 scattered words and the edge words.
-TEST_F(Hlsl, TangentTwinGivesTheGlslBits)
+// as the GLSL include and as the C++ twin for every entry point (pack, unpack,
+// their 64-bit forms, unpack_tbn and unpack_tbn64, all 9 entries) and every
+// reference, over 2^14 scattered words each, the edge words, and frames
+// perturbed from the unpacked ones (non-unit, not perpendicular, w flipped).
+TEST_F(Hlsl, TangentTwinGivesTheGlslAndCppBitsForEveryReference)
 {
     if (!device().info().is_lavapipe()) GTEST_SKIP() << "bit for bit is a lavapipe fact";
-    std::vector<std::uint32_t> words = {0u, 0xffffffffu, 0x3ffu, 0x80000000u, 0x7fffffffu, 0x000ffc00u};
-    std::uint32_t x = 12345;
-    while (words.size() < (1u << 16)) {
-        x ^= x << 13, x ^= x >> 17, x ^= x << 5;
-        words.push_back(x);
+    for (const Method m : all_methods) {
+        std::vector<TwinInput> in;
+        std::uint32_t x = 12345 + std::uint32_t(m);
+        for (const std::uint32_t edge : {0u, 0xffffffffu, 0x3ffu, 0x80000000u, 0x7fffffffu, 0x000ffc00u})
+            in.push_back({edge, 0, {}});
+        while (in.size() < (1u << 14)) {
+            x ^= x << 13, x ^= x >> 17, x ^= x << 5;
+            in.push_back({x, 0, {}});
+        }
+        for (TwinInput& e : in) {
+            const TangentFrame u = unpack_tangent_frame(m, tangent_layout32, e.p);
+            e.q = (std::uint64_t(e.p) << 32) | std::uint32_t(e.p * 2654435761u);
+            e.f = {u.n * 1.5f + glm::vec3(1e-3f, 0.0f, -2e-3f), u.t + u.n * 0.25f, -u.w};
+        }
+        const auto g = run_tangent_twin(ONB_TANGENT_TWIN_GLSL, m, in);
+        const auto h = run_tangent_twin(ONB_TANGENT_TWIN_HLSL, m, in);
+        std::size_t differ = 0, unwritten = 0, cpu_differ[twin_out_words] = {};
+        for (std::size_t i = 0; i < g.size(); ++i) {
+            differ += g[i] != h[i];
+            unwritten += h[i] == poison_word;
+        }
+        for (std::size_t i = 0; i < in.size(); ++i) {
+            const auto want = twin_expected(m, in[i]);
+            for (std::size_t k = 0; k < twin_out_words; ++k) cpu_differ[k] += want[k] != h[twin_out_words * i + k];
+        }
+        SCOPED_TRACE(std::string(name(m)));
+        EXPECT_EQ(unwritten, 0u);
+        EXPECT_EQ(differ, 0u) << "of " << g.size() << " words, HLSL against GLSL";
+        for (std::size_t k = 0; k < twin_out_words; ++k) EXPECT_EQ(cpu_differ[k], 0u) << "output word " << k << ", HLSL against C++";
     }
-    const auto g = run_tangent_twin(ONB_TANGENT_TWIN_GLSL, words);
-    const auto h = run_tangent_twin(ONB_TANGENT_TWIN_HLSL, words);
-    std::size_t differ = 0, unwritten = 0, cpu_differ = 0;
-    for (std::size_t i = 0; i < g.size(); ++i) {
-        differ += g[i] != h[i];
-        unwritten += h[i] == poison_word;
+}
+
+// Both shader twins give the golden words and decoded bits of
+// tests/data/tangent_golden.txt for every layout and reference: bit for bit
+// where the device tests ask for it (on lavapipe for all seven), else within
+// their tolerance.
+TEST_F(Hlsl, TangentTwinsGiveTheGoldenBits)
+{
+    const test::GoldenTable table = test::read_golden();
+    const bool exact_mode = tolerance_mode(device().info()) == ToleranceMode::bit_exact_where_possible;
+    std::size_t checked = 0;
+    for (const Method m : all_methods) {
+        std::vector<const test::GoldenLine*> lines;
+        std::vector<TwinInput> in;
+        for (const auto& g : table.lines) {
+            if (g.reference != m) continue;
+            lines.push_back(&g);
+            TwinInput e;
+            if (g.pack) e.f = g.frame;
+            else if (g.layout == 32) e.p = std::uint32_t(g.word);
+            else e.q = g.word;
+            in.push_back(e);
+        }
+        const bool exact = device().info().is_lavapipe() || (exact_mode && exact_on_ieee_driver(m));
+        for (const char* spirv : {ONB_TANGENT_TWIN_GLSL, ONB_TANGENT_TWIN_HLSL}) {
+            const auto out = run_tangent_twin(spirv, m, in);
+            for (std::size_t i = 0; i < lines.size(); ++i, ++checked) {
+                const test::GoldenLine& g = *lines[i];
+                SCOPED_TRACE(std::string(spirv) + ", tangent_golden.txt:" + std::to_string(g.line));
+                const std::uint32_t* o = &out[twin_out_words * i];
+                const TangentLayout l = g.layout == 64 ? tangent_layout64 : tangent_layout32;
+                if (g.pack) {
+                    const std::uint64_t word = g.layout == 64 ? o[8] | (std::uint64_t(o[9]) << 32) : o[7];
+                    EXPECT_TRUE(exact ? word == g.word : test::within_one_angle_code(word, g.word, l));
+                } else {
+                    TangentFrame f;
+                    std::memcpy(&f.n.x, o + (g.layout == 64 ? 10 : 0), 7 * 4);
+                    EXPECT_TRUE(exact ? test::same_bits(f, g.frame) : test::within_unpack_tolerance(f, g.frame))
+                        << "decoded " << test::golden_spelling(f);
+                }
+            }
+        }
     }
-    for (std::size_t i = 0; i < words.size(); ++i) {
-        const std::uint32_t* o = &h[17 * i];
-        glm::vec3 n, t;
-        float w;
-        unpack_tangent_frame(words[i], n, t, w);
-        const float unpacked[7] = {n.x, n.y, n.z, t.x, t.y, t.z, w};
-        for (int k = 0; k < 7; ++k) cpu_differ += bits(unpacked[k]) != o[k];
-        // The kernel packs this perturbed frame of the device's own unpacked one.
-        const glm::vec3 dn(as_float(o[0]), as_float(o[1]), as_float(o[2]));
-        const glm::vec3 dt(as_float(o[3]), as_float(o[4]), as_float(o[5]));
-        const float dw = as_float(o[6]);
-        const glm::vec3 n2 = dn * 1.5f + glm::vec3(1e-3f, 0.0f, -2e-3f), t2 = dt + dn * 0.25f;
-        cpu_differ += pack_tangent_frame(n2, t2, -dw) != o[7];
-        const std::uint64_t p64 = pack_tangent_frame64(n2, t2, dw);
-        cpu_differ += std::uint32_t(p64) != o[8];
-        cpu_differ += std::uint32_t(p64 >> 32) != o[9];
-        unpack_tangent_frame64((std::uint64_t(words[i]) << 32) | std::uint32_t(words[i] * 2654435761u), n, t, w);
-        const float unpacked64[6] = {n.x, n.y, n.z, t.x, t.y, t.z};
-        for (int k = 0; k < 6; ++k) cpu_differ += bits(unpacked64[k]) != o[10 + k];
-    }
-    EXPECT_EQ(unwritten, 0u);
-    EXPECT_EQ(differ, 0u) << "of " << g.size() << " words, HLSL against GLSL";
-    EXPECT_EQ(cpu_differ, 0u) << "HLSL against the C++ twin";
+    EXPECT_GE(checked, 600u);
 }
 
 TEST(Language, NamesRoundTrip)

@@ -6,7 +6,11 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <fstream>
 #include <limits>
+#include <map>
+#include <sstream>
+#include <tuple>
 #include <vector>
 
 #include <glm/geometric.hpp>
@@ -15,6 +19,7 @@
 #include "onb/tangent.hpp"
 #include "study/check.hpp"
 #include "study/pack_accuracy.hpp"
+#include "tangent_golden.hpp"
 #include "test_support.hpp"
 
 using namespace onb;
@@ -190,6 +195,103 @@ TEST(Tangent, SampledWordsDecodeToOrthonormalFrames)
     }
 }
 
+// --- The frozen format: tests/data/tangent_golden.txt (words of 2026-12-18).
+
+using test::same_bits;
+
+std::string read_text(const std::string& path)
+{
+    std::ifstream in(path);
+    std::stringstream s;
+    s << in.rdbuf();
+    return s.str();
+}
+
+// The table has both directions for every layout and reference, every float
+// in its exact spelling, and names the format that the C++ twin, both shader
+// includes and docs/tangent.md name.
+TEST(TangentGolden, TableIsWholeAndNamesTheFormat)
+{
+    const test::GoldenTable g = test::read_golden();
+    EXPECT_EQ(g.format, tangent_format);
+    EXPECT_EQ(std::string(tangent_format), "onb-tangent-" + std::to_string(tangent_format_version));
+    std::map<std::tuple<bool, int, Method>, int> count;
+    for (const auto& l : g.lines) {
+        count[{l.pack, l.layout, l.reference}]++;
+        const float* f = &l.frame.n.x;
+        for (int k = 0; k < 7; ++k) {
+            EXPECT_EQ(l.frame_text[k], test::golden_spelling(f[k])) << "line " << l.line;
+        }
+        if (l.layout == 32) {
+            EXPECT_EQ(l.word >> 32, 0u) << "line " << l.line;
+        }
+    }
+    for (const bool pack : {true, false})
+        for (const int bits : {32, 64})
+            for (const Method m : all_methods) {
+                EXPECT_GE((count[{pack, bits, m}]), 5) << pack << " " << bits << " " << name(m);
+            }
+    EXPECT_GE(g.lines.size(), 300u);
+    const std::string version = "#define ONB_TANGENT_FORMAT_VERSION " + std::to_string(tangent_format_version);
+    for (const char* file : {"shaders/onb_tangent.glsl", "shaders/onb_tangent.hlsl", "docs/tangent.md"}) {
+        const std::string text = read_text(std::string(ONB_SOURCE_DIR) + "/" + file);
+        EXPECT_NE(text.find(tangent_format), std::string::npos) << file << " does not name " << tangent_format;
+        if (file[0] == 's') {
+            EXPECT_NE(text.find(version), std::string::npos) << file << " lacks '" << version << "'";
+        }
+    }
+}
+
+// The C++ twin, through the runtime overloads and (continuous, the default)
+// through the templates, gives every golden word and every decoded bit.
+TEST(TangentGolden, CppTwinGivesTheGoldenBits)
+{
+    std::size_t lines = 0;
+    for (const auto& g : test::read_golden().lines) {
+        SCOPED_TRACE("tangent_golden.txt:" + std::to_string(g.line));
+        const TangentLayout l = g.layout == 64 ? tangent_layout64 : tangent_layout32;
+        const TangentFrame& f = g.frame;
+        const bool templates = g.reference == default_tangent_reference;
+        if (g.pack) {
+            EXPECT_EQ(pack_tangent_frame(g.reference, l, f.n, f.t, f.w), g.word);
+            if (templates && g.layout == 32) {
+                EXPECT_EQ(pack_tangent_frame(f.n, f.t, f.w), g.word);
+            }
+            if (templates && g.layout == 64) {
+                EXPECT_EQ(pack_tangent_frame64(f.n, f.t, f.w), g.word);
+            }
+        } else {
+            const TangentFrame got = unpack_tangent_frame(g.reference, l, g.word);
+            EXPECT_TRUE(same_bits(got, f)) << "decoded " << test::golden_spelling(got);
+            TangentFrame t;
+            if (templates && g.layout == 32) unpack_tangent_frame(std::uint32_t(g.word), t.n, t.t, t.w);
+            if (templates && g.layout == 64) unpack_tangent_frame64(g.word, t.n, t.t, t.w);
+            if (templates) {
+                EXPECT_TRUE(same_bits(t, f));
+            }
+        }
+        lines++;
+    }
+    EXPECT_GE(lines, 300u);
+}
+
+// The one code above 2m of an octahedral axis (1023 in the 32-bit word,
+// 2^21 - 1 in the 64-bit one) decodes as 2m, bit for bit.
+TEST(TangentGolden, TopOctahedralCodeDecodesAsTheOneBelow)
+{
+    for (const auto& g : test::read_golden().lines) {
+        if (g.pack) continue;
+        const TangentLayout l = g.layout == 64 ? tangent_layout64 : tangent_layout32;
+        const std::uint64_t top = (std::uint64_t(1) << l.normal_bits) - 1;
+        for (const int shift : {0, l.normal_bits}) {
+            const std::uint64_t field = top << shift;
+            const std::uint64_t below = (g.word & ~field) | ((top - 1) << shift), at_top = g.word | field;
+            EXPECT_TRUE(same_bits(unpack_tangent_frame(g.reference, l, at_top), unpack_tangent_frame(g.reference, l, below)))
+                << "line " << g.line << " shift " << shift;
+        }
+    }
+}
+
 // --- The device against the twin.
 
 class DeviceTangent : public ::testing::Test {
@@ -198,6 +300,9 @@ protected:
 };
 
 bool exact_device() { return tolerance_mode(test::device().info()) == ToleranceMode::bit_exact_where_possible; }
+
+using test::within_one_angle_code;
+using test::within_unpack_tolerance;
 
 TEST_F(DeviceTangent, PackEqualsTheTwinBitForBit)
 {
@@ -213,12 +318,7 @@ TEST_F(DeviceTangent, PackEqualsTheTwinBitForBit)
                 const std::uint64_t want = pack_tangent_frame(m, l, frames[i].n, frames[i].t, frames[i].w);
                 if (words[i] == want) continue;
                 differ++;
-                // inversesqrt (hughes-moller, stark) may move the angle by one code.
-                const std::uint64_t angle_mask = ((std::uint64_t(1) << l.angle_bits) - 1) << (2 * l.normal_bits);
-                const auto a = [&](std::uint64_t p) { return std::int64_t((p & angle_mask) >> (2 * l.normal_bits)); };
-                const std::int64_t d = std::abs(a(words[i]) - a(want));
-                if ((words[i] & ~angle_mask) != (want & ~angle_mask) || (d != 1 && d != (1 << l.angle_bits) - 1))
-                    beyond++;
+                if (!within_one_angle_code(words[i], want, l)) beyond++;
             }
             SCOPED_TRACE(std::string(name(m)) + " " + std::to_string(bits));
             if (exact_device() && exact_on_ieee_driver(m)) {
@@ -247,17 +347,8 @@ TEST_F(DeviceTangent, UnpackEqualsTheTwinBitForBit)
             std::size_t differ = 0, beyond = 0;
             for (std::size_t i = 0; i < in.size(); ++i) {
                 const TangentFrame want = unpack_tangent_frame(m, l, in[i]);
-                const float d[7] = {got[i].n.x - want.n.x, got[i].n.y - want.n.y, got[i].n.z - want.n.z,
-                                    got[i].t.x - want.t.x, got[i].t.y - want.t.y, got[i].t.z - want.t.z,
-                                    got[i].w - want.w};
-                bool same = std::memcmp(&got[i], &want, sizeof want) == 0;
-                if (!same) differ++;
-                // inversesqrt's 2 ULP, carried through the tangent's sum.
-                for (const float e : d)
-                    if (!(std::abs(e) <= 1e-6f)) {
-                        beyond++;
-                        break;
-                    }
+                if (std::memcmp(&got[i], &want, sizeof want) != 0) differ++;
+                if (!within_unpack_tolerance(got[i], want)) beyond++;
             }
             SCOPED_TRACE(std::string(name(m)) + " " + std::to_string(bits));
             if (exact_device() && exact_on_ieee_driver(m)) {
@@ -265,6 +356,47 @@ TEST_F(DeviceTangent, UnpackEqualsTheTwinBitForBit)
             }
             EXPECT_EQ(beyond, 0u);
         }
+}
+
+// The golden words through the GLSL kernels (onb_pack.comp, onb_unpack.comp)
+// for every layout and reference: bit for bit where the twin tests ask for
+// it (and on lavapipe for all seven), else within their tolerance.
+TEST_F(DeviceTangent, GoldenWordsAndFramesOnTheDevice)
+{
+    const test::GoldenTable g = test::read_golden();
+    TangentRunner runner(test::device());
+    std::size_t checked = 0;
+    for (const int bits : {32, 64})
+        for (const Method m : all_methods) {
+            const TangentLayout l = bits == 64 ? tangent_layout64 : tangent_layout32;
+            std::vector<const test::GoldenLine*> packs, unpacks;
+            std::vector<TangentFrame> frames;
+            std::vector<std::uint64_t> words;
+            for (const auto& line : g.lines) {
+                if (line.layout != bits || line.reference != m) continue;
+                (line.pack ? packs : unpacks).push_back(&line);
+                if (line.pack) frames.push_back(line.frame);
+                else words.push_back(line.word);
+            }
+            const bool exact = test::device().info().is_lavapipe() || (exact_device() && exact_on_ieee_driver(m));
+            const auto got_words = runner.pack(m, bits, frames);
+            const auto got_frames = runner.unpack(m, bits, words);
+            for (std::size_t i = 0; i < packs.size(); ++i, ++checked) {
+                SCOPED_TRACE("tangent_golden.txt:" + std::to_string(packs[i]->line));
+                if (exact) {
+                    EXPECT_EQ(got_words[i], packs[i]->word);
+                }
+                else EXPECT_TRUE(within_one_angle_code(got_words[i], packs[i]->word, l));
+            }
+            for (std::size_t i = 0; i < unpacks.size(); ++i, ++checked) {
+                SCOPED_TRACE("tangent_golden.txt:" + std::to_string(unpacks[i]->line));
+                if (exact) {
+                    EXPECT_TRUE(same_bits(got_frames[i], unpacks[i]->frame));
+                }
+                else EXPECT_TRUE(within_unpack_tolerance(got_frames[i], unpacks[i]->frame));
+            }
+        }
+    EXPECT_GE(checked, 300u);
 }
 
 // The device's own round trip (pack, then unpack, both on the device) of

@@ -24,6 +24,12 @@ namespace onb {
 // (docs/tangent.md has the counts that chose it).
 inline constexpr Method default_tangent_reference = Method::continuous;
 
+// The format's name: the layouts below, their fields' order and encodings.
+// tests/data/tangent_golden.txt freezes its words; a change of any bit is a
+// new format with a new name (onb_tangent.glsl's ONB_TANGENT_FORMAT_VERSION).
+inline constexpr const char* tangent_format = "onb-tangent-1";
+inline constexpr int tangent_format_version = 1;
+
 // Bits of one octahedral axis and of the angle; one more bit holds the
 // handedness. 2 * normal_bits + angle_bits + 1 is the word's size.
 struct TangentLayout {
