@@ -11,11 +11,11 @@
 #include <limits>
 #include <random>
 #include <sstream>
-#include <unistd.h>
 #include <string>
 
 #include "io/npy.hpp"
 #include "io/text.hpp"
+#include "temp_dir.hpp"
 
 using namespace onb;
 
@@ -34,9 +34,9 @@ std::string fast9(float v)
     return std::string(buf, format_float(buf, v));
 }
 
-std::filesystem::path temp_file(const std::string& name, const std::string& bytes)
+std::filesystem::path temp_file(const test::TempDir& dir, const std::string& name, const std::string& bytes)
 {
-    const auto path = std::filesystem::temp_directory_path() / ("onb_io_" + std::to_string(::getpid()) + "_" + name);
+    const auto path = dir / name;
     std::ofstream(path, std::ios::binary) << bytes;
     return path;
 }
@@ -97,7 +97,8 @@ TEST(Reader, TwoThreadsReadBigFilesInOrderAndNameTheFirstBadLine)
         expected.push_back(v);
         text += format_floats(&v.x, 3) + (i % 7 == 0 ? "   # comment\n" : "\n");
     }
-    const auto good = temp_file("big.txt", text);
+    const test::TempDir dir;
+    const auto good = temp_file(dir, "big.txt", text);
     Normals chunk;
     for (const std::size_t max : {std::size_t(3000), std::size_t(1) << 20}) { // one thread, two
         VectorReader reader(good.string());
@@ -118,7 +119,7 @@ TEST(Reader, TwoThreadsReadBigFilesInOrderAndNameTheFirstBadLine)
     };
     bad.insert(at_line(bad, 30001), "x y z\n");
     bad.insert(at_line(bad, 1234), "1 2\n");
-    const auto bad_file = temp_file("bad.txt", bad);
+    const auto bad_file = temp_file(dir, "bad.txt", bad);
     try {
         VectorReader r(bad_file.string());
         while (r.next(chunk, std::size_t(1) << 20)) {
@@ -128,7 +129,7 @@ TEST(Reader, TwoThreadsReadBigFilesInOrderAndNameTheFirstBadLine)
         EXPECT_EQ(std::string(e.what()), bad_file.string() + ":1234: expected three numbers, found 2");
     }
     bad.erase(at_line(bad, 1234), 4);
-    const auto second_half = temp_file("bad2.txt", bad);
+    const auto second_half = temp_file(dir, "bad2.txt", bad);
     try {
         VectorReader r(second_half.string());
         while (r.next(chunk, std::size_t(1) << 20)) {
@@ -137,16 +138,14 @@ TEST(Reader, TwoThreadsReadBigFilesInOrderAndNameTheFirstBadLine)
     } catch (const InputError& e) {
         EXPECT_EQ(std::string(e.what()), second_half.string() + ":30001: 'x' is not a number");
     }
-    std::filesystem::remove(good);
-    std::filesystem::remove(bad_file);
-    std::filesystem::remove(second_half);
 }
 
 TEST(Npy, WriterAndReaderRoundTripWithTheRowCountKnownOrNot)
 {
     const std::vector<float> values{1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12};
+    const test::TempDir dir;
     for (const bool known : {true, false}) {
-        const auto path = std::filesystem::temp_directory_path() / ("onb_io_rt_" + std::to_string(known) + ".npy");
+        const auto path = dir / ("rt_" + std::to_string(known) + ".npy");
         {
             std::ofstream out(path, std::ios::binary);
             NpyWriter w(out, NpyType::float32, {2, 3}, known ? 2 : NpyWriter::unknown);
@@ -166,7 +165,6 @@ TEST(Npy, WriterAndReaderRoundTripWithTheRowCountKnownOrNot)
         ASSERT_TRUE(r.next(back, 10));
         EXPECT_EQ(back, values);
         EXPECT_FALSE(r.next(back, 10));
-        std::filesystem::remove(path);
     }
 }
 
@@ -197,8 +195,9 @@ TEST(Npy, BadFilesAreOneLineErrorsNamingTheFile)
         {header(good) + data.substr(0, 20), "truncated: the header says 2 rows (24 bytes), the file has 20"},
         {header(good) + data + "x", "1 bytes after the data"},
     };
+    const test::TempDir dir;
     for (const auto& [bytes, message] : cases) {
-        const auto path = temp_file("bad.npy", bytes);
+        const auto path = temp_file(dir, "bad.npy", bytes);
         try {
             NpyReader r(path.string(), NpyType::float32, {3});
             ADD_FAILURE() << "no error for " << message;
@@ -208,9 +207,7 @@ TEST(Npy, BadFilesAreOneLineErrorsNamingTheFile)
             EXPECT_NE(what.find(message), std::string::npos) << what;
             EXPECT_EQ(what.find('\n'), std::string::npos) << what;
         }
-        std::filesystem::remove(path);
     }
-    const auto ok = temp_file("good.npy", header(good) + data);
+    const auto ok = temp_file(dir, "good.npy", header(good) + data);
     EXPECT_EQ(NpyReader(ok.string(), NpyType::float32, {3}).rows(), 2u);
-    std::filesystem::remove(ok);
 }

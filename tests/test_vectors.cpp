@@ -21,6 +21,7 @@
 #include "vectors/random.hpp"
 #include "vectors/sets.hpp"
 #include "io/text.hpp"
+#include "temp_dir.hpp"
 
 using namespace onb;
 
@@ -312,6 +313,8 @@ void stream_a_pipe_and_measure()
     EXPECT_LT(after - before, 16 * 1024) << "peak RSS grew from " << before << " to " << after << " KiB";
     std::printf("streamed %zu vectors in %.0f MiB: peak RSS %ld -> %ld KiB\n", vectors,
                 double(comment_lines * 4106 + short_lines * 6) / (1 << 20), before, after);
+    // The marker the parent asks for: this process did measure, and passed.
+    if (!::testing::Test::HasFailure()) std::ofstream(std::getenv("ONB_READER_RSS_CHILD")) << "measured " << vectors << "\n";
 }
 
 // Memory stays bounded whatever the input's size: 256 MiB through a pipe
@@ -322,8 +325,10 @@ void stream_a_pipe_and_measure()
 // A peak is a process-wide high-water mark: in a process that ran other
 // tests first it would already hold their memory and hide the reader's. So
 // the test runs this binary again in a process of its own, filtered to this
-// test, and measures there (ONB_READER_RSS_CHILD set); the parent only checks
-// that the child passed.
+// test, and measures there (ONB_READER_RSS_CHILD names a marker file). The
+// filter is this test's own name, and the parent requires the marker the
+// child writes after measuring: a child that ran no test (a renamed test, a
+// stale filter) exits 0 but writes none.
 TEST(Reader, StreamsAPipeInBoundedMemory)
 {
     if (std::getenv("ONB_READER_RSS_CHILD")) {
@@ -334,7 +339,9 @@ TEST(Reader, StreamsAPipeInBoundedMemory)
     // would count as growth: the child runs without it (as cli_test.sh's
     // memory checks do).
     const char* asan = std::getenv("ASAN_OPTIONS");
-    std::vector<std::string> env_strings{"ONB_READER_RSS_CHILD=1",
+    const test::TempDir dir;
+    const auto marker = dir / "measured";
+    std::vector<std::string> env_strings{"ONB_READER_RSS_CHILD=" + marker.string(),
                                          std::string("ASAN_OPTIONS=") + (asan ? std::string(asan) + ":" : "") +
                                              "quarantine_size_mb=0"};
     for (char** e = environ; *e; ++e)
@@ -342,7 +349,9 @@ TEST(Reader, StreamsAPipeInBoundedMemory)
     std::vector<char*> envp;
     for (auto& e : env_strings) envp.push_back(e.data());
     envp.push_back(nullptr);
-    std::string exe = "/proc/self/exe", filter = "--gtest_filter=Reader.StreamsAPipeInBoundedMemory";
+    const ::testing::TestInfo* self = ::testing::UnitTest::GetInstance()->current_test_info();
+    std::string exe = "/proc/self/exe",
+                filter = std::string("--gtest_filter=") + self->test_suite_name() + "." + self->name();
     char* argv[] = {exe.data(), filter.data(), nullptr};
     std::fflush(stdout);
     pid_t pid = 0;
@@ -350,6 +359,9 @@ TEST(Reader, StreamsAPipeInBoundedMemory)
     int status = 0;
     ASSERT_EQ(::waitpid(pid, &status, 0), pid);
     EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << "the measuring process failed (above), status " << status;
+    std::ifstream written(marker);
+    std::string word;
+    EXPECT_TRUE(written >> word && word == "measured") << "the measuring process (" << filter << ") did not measure";
 }
 
 TEST(Format, NineDigitsRoundTrip)
