@@ -51,6 +51,10 @@ onb_add_shaders(onb_test_shaders SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/faulty_fram
                 OUTPUT_DIR ${CMAKE_CURRENT_BINARY_DIR}/spirv TARGET_ENV ${ONB_SPIRV_ENV}
                 INCLUDE_DIRS ${ONB_KERNEL_DIR})
 get_target_property(faulty_spv onb_test_shaders ONB_SPIRV_FILES)
+# One frame wrong, for the real `onb check` (exit_status_test.sh).
+onb_add_shaders(onb_test_shaders SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/wrong_frames.comp
+                OUTPUT_DIR ${CMAKE_CURRENT_BINARY_DIR}/spirv TARGET_ENV ${ONB_SPIRV_ENV}
+                INCLUDE_DIRS ${ONB_KERNEL_DIR})
 add_dependencies(onb_tests onb_test_shaders)
 target_compile_definitions(onb_tests PRIVATE ONB_TEST_SPIRV="${faulty_spv}")
 # onb_tangent.glsl and its HLSL twin through every entry point (test_hlsl.cpp).
@@ -73,7 +77,7 @@ target_compile_definitions(onb_tests PRIVATE
 set(onb_cpu_only_tests "SignedZero.*:Paper.*:Continuous.NearTheSouthPole:Frame.*:Metrics.*:Sets.*:Random.*")
 string(APPEND onb_cpu_only_tests ":Parse.*:Reader.*:Format.*:Generators.AreUnitAndDistinct:Tolerance.*:Compare.*")
 string(APPEND onb_cpu_only_tests ":FlushToZero.*:TurnAngle.*:Npy.*:Reference/EveryMethod.*:FormatFloat.*:FormatRows.*")
-string(APPEND onb_cpu_only_tests ":TangentGolden.*")
+string(APPEND onb_cpu_only_tests ":TangentGolden.*:RotationAngle.*:PackPeers.*")
 gtest_discover_tests(onb_tests
   TEST_PREFIX "poison:"
   TEST_FILTER "-${onb_cpu_only_tests}"
@@ -83,6 +87,26 @@ gtest_discover_tests(onb_tests
 add_library(onb_vulkan_stub SHARED vulkan_stub.cpp)
 set_target_properties(onb_vulkan_stub PROPERTIES OUTPUT_NAME vulkan LIBRARY_OUTPUT_DIRECTORY
                       ${CMAKE_CURRENT_BINARY_DIR}/stub_loader)
+
+# A libvulkan.so.1 that forwards to the real loader but hands the driver
+# another kernel: exit status 1 from the real `onb check` (exit_status_test.sh).
+find_library(ONB_REAL_VULKAN_LOADER NAMES vulkan)
+if(ONB_REAL_VULKAN_LOADER)
+  add_library(onb_fault_loader SHARED fault_loader.cpp)
+  if(TARGET Vulkan::Headers)
+    target_link_libraries(onb_fault_loader PRIVATE Vulkan::Headers)
+  endif()
+  # Vulkan-Hpp opens libvulkan.so, then libvulkan.so.1: both names.
+  set_target_properties(onb_fault_loader PROPERTIES OUTPUT_NAME vulkan LIBRARY_OUTPUT_DIRECTORY
+                        ${CMAKE_CURRENT_BINARY_DIR}/fault_loader)
+  add_custom_command(TARGET onb_fault_loader POST_BUILD
+                     COMMAND ${CMAKE_COMMAND} -E create_symlink libvulkan.so ${CMAKE_CURRENT_BINARY_DIR}/fault_loader/libvulkan.so.1)
+  add_dependencies(onb_tests onb_fault_loader onb_test_shaders)
+  add_test(NAME exit_status
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/exit_status_test.sh $<TARGET_FILE:onb_cli>
+                   $<TARGET_FILE_DIR:onb_fault_loader> ${ONB_REAL_VULKAN_LOADER}
+                   ${CMAKE_CURRENT_BINARY_DIR}/spirv/wrong_frames.comp.spv ${ONB_SPIRV_DIR}/onb_frames.comp.spv)
+endif()
 
 # The command line as a user runs it.
 add_test(NAME cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_FILE:onb_cli>

@@ -16,6 +16,7 @@
 #include "onb/tangent.hpp"
 #include "study/bench_fragment.hpp"
 #include "study/render.hpp"
+#include "temp_dir.hpp"
 #include "test_support.hpp"
 
 namespace onb {
@@ -37,9 +38,13 @@ const render::Result& find(Method m, render::View v)
     throw std::logic_error("no such result");
 }
 
+// The README's claim: all 14 renders (7 methods, 2 views) match the C++ twin
+// bit for bit on lavapipe, Hughes-Moller and Stark included; elsewhere
+// wherever the check asks for bits.
 TEST(Render, FragmentFramesMatchTheReference)
 {
     const bool lavapipe = test::device().info().is_lavapipe();
+    EXPECT_EQ(results().size(), 2 * all_methods.size());
     for (const auto& r : results()) {
         SCOPED_TRACE(std::string(name(r.method)) + " " + std::string(render::name(r.view)));
         // The sphere covers about pi (0.9 * 32)^2 pixels.
@@ -50,7 +55,9 @@ TEST(Render, FragmentFramesMatchTheReference)
         EXPECT_EQ(r.check.agreement.beyond_tolerance, 0u);
         if (lavapipe && exact_on_ieee_driver(r.method)) {
             EXPECT_TRUE(r.check.exact_required);
-            EXPECT_EQ(r.check.agreement.differing, 0u) << "not bit for bit on lavapipe";
+        }
+        if (lavapipe || r.check.exact_required) {
+            EXPECT_EQ(r.check.agreement.differing, 0u) << "not bit for bit";
         }
         EXPECT_TRUE(r.check.pass);
     }
@@ -109,9 +116,8 @@ std::size_t colours(const io::RgbImage& img)
 
 TEST(Render, PngsHaveTheAskedSizeAndAreNotBlank)
 {
-    const auto dir = std::filesystem::path(::testing::TempDir()) / "onb_render_test";
-    std::filesystem::remove_all(dir);
-    std::filesystem::create_directories(dir);
+    const test::TempDir tmp;
+    const auto& dir = tmp.path();
     const auto files = render::write_images(results(), dir.string());
     ASSERT_EQ(files.size(), 2 * results().size() + 1);
     for (std::size_t i = 0; i < files.size(); ++i) {
@@ -132,7 +138,6 @@ TEST(Render, PngsHaveTheAskedSizeAndAreNotBlank)
             EXPECT_EQ(img.rgb, i % 2 ? r.tangent.rgb : r.shaded.rgb);
         }
     }
-    std::filesystem::remove_all(dir);
 }
 
 TEST(Render, PngRoundTripAndDamage)
@@ -172,15 +177,19 @@ TEST(Render, FragmentPassTimesEveryMethod)
 namespace onb {
 namespace {
 
-// --frames packed: one word per grid point, decoded in the vertex stage.
+// --frames packed: one word per grid point, decoded in the vertex stage;
+// on lavapipe the C++ decoder's bits for every reference (the README's claim).
 TEST(RenderPacked, VertexFramesMatchTheDecoder)
 {
     render::Options o;
     o.size = ci_size;
     o.frames = render::FrameSource::packed;
-    o.methods = {Method::branchless, Method::continuous};
+    o.methods.assign(all_methods.begin(), all_methods.end());
     const auto packed = render::render_all(test::device(), o);
     const bool lavapipe = test::device().info().is_lavapipe();
+    std::set<Method> seen;
+    for (const auto& r : packed) seen.insert(r.method);
+    EXPECT_EQ(seen.size(), all_methods.size());
     for (const auto& r : packed) {
         SCOPED_TRACE(std::string(name(r.method)) + " " + std::string(render::name(r.view)));
         EXPECT_EQ(r.vertex.points, std::size_t(render::sphere_rings + 1) * render::sphere_segments);

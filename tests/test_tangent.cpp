@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstring>
 #include <fstream>
+#include <iterator>
 #include <limits>
 #include <map>
 #include <sstream>
@@ -19,6 +20,7 @@
 #include "onb/tangent.hpp"
 #include "study/check.hpp"
 #include "study/pack_accuracy.hpp"
+#include "study/pack_peers.hpp"
 #include "tangent_golden.hpp"
 #include "test_support.hpp"
 
@@ -192,6 +194,68 @@ TEST(Tangent, SampledWordsDecodeToOrthonormalFrames)
             ASSERT_TRUE(finite(f.n) && finite(f.t) && (f.w == 1.0f || f.w == -1.0f)) << name(m) << " word " << p;
             ASSERT_LT(std::abs(glm::dot(f.n, f.t)), bound) << name(m) << " word " << p;
         }
+    }
+}
+
+// --- The measures behind docs/tangent.md's tables.
+
+// study::rotation_angle against known rotations: theta about an axis, by
+// Rodrigues' formula, applied to a frame that is not the identity.
+TEST(RotationAngle, KnownRotations)
+{
+    const glm::dvec3 axis = glm::normalize(glm::dvec3(1, -2, 0.5));
+    const glm::dvec3 n = glm::normalize(glm::dvec3(0.3, 0.4, -0.8));
+    const glm::dvec3 t = glm::normalize(glm::cross(n, glm::dvec3(0, 0, 1)));
+    const glm::dvec3 a[3] = {t, glm::cross(n, t), n};
+    const auto rotate = [&](const glm::dvec3& v, double theta) {
+        return v * std::cos(theta) + glm::cross(axis, v) * std::sin(theta) +
+               axis * glm::dot(axis, v) * (1 - std::cos(theta));
+    };
+    const double pi = 3.14159265358979323846;
+    EXPECT_NEAR(study::rotation_angle(a, a), 0.0, 1e-15); // a is orthonormal to rounding
+    for (const double degrees : {0.1, 1.0, 90.0, 179.0}) {
+        const double theta = degrees * pi / 180;
+        const glm::dvec3 b[3] = {rotate(a[0], theta), rotate(a[1], theta), rotate(a[2], theta)};
+        EXPECT_NEAR(study::rotation_angle(a, b), theta, 1e-12 * std::max(1.0, theta)) << degrees << " deg";
+        EXPECT_NEAR(study::rotation_angle(b, a), theta, 1e-12 * std::max(1.0, theta)) << degrees << " deg back";
+    }
+}
+
+// The peers of docs/tangent.md's "Peers at equal bits" (the figures of
+// docs/charts/pack_peers.md, 10^6 frames) over 10^5 frames: each RMS within
+// 5% both ways (a peer quantised one bit finer or coarser moves it by far
+// more), each largest error at most 10% over the table and over half of it,
+// no handedness lost.
+TEST(PackPeers, RoundTripWithinTheTablesBounds)
+{
+    struct Row {
+        const char* name;
+        double normal_rms, normal_max, rotation_rms, rotation_max;
+    };
+    const Row table[] = {
+        {"onb 10:10:11:1", 0.0839, 0.158, 0.0982, 0.179},
+        {"DOOM Eternal angle", 0.0922, 0.235, 0.105, 0.248},
+        {"smallest-three", 0.098, 0.304, 0.125, 0.32},
+        {"QTangent 4x8", 0.37, 1.07, 0.454, 1.1},
+        {"vierkant 12:12:7:1", 0.023, 0.0588, 0.812, 1.41},
+        {"onb 21:21:21:1", 4.09e-05, 7.81e-05, 6.46e-05, 0.00012},
+        {"QTangent 4x16", 0.00143, 0.00335, 0.00175, 0.00367},
+        {"Godot 4 oct+oct", 0.00144, 0.00367, 0.00233, 0.00712},
+    };
+    const auto stats = study::measure_peers(study::random_frames(100000, 21));
+    ASSERT_EQ(stats.size(), std::size(table));
+    for (const Row& row : table) {
+        SCOPED_TRACE(row.name);
+        const auto s = std::find_if(stats.begin(), stats.end(), [&](const auto& p) { return p.name == row.name; });
+        ASSERT_NE(s, stats.end());
+        EXPECT_EQ(s->frames, 100000u);
+        EXPECT_EQ(s->handedness_errors, 0u);
+        EXPECT_NEAR(s->normal_rms, row.normal_rms, 0.05 * row.normal_rms);
+        EXPECT_NEAR(s->rotation_rms, row.rotation_rms, 0.05 * row.rotation_rms);
+        EXPECT_LE(s->normal_max, 1.1 * row.normal_max);
+        EXPECT_GE(s->normal_max, 0.5 * row.normal_max);
+        EXPECT_LE(s->rotation_max, 1.1 * row.rotation_max);
+        EXPECT_GE(s->rotation_max, 0.5 * row.rotation_max);
     }
 }
 
@@ -427,17 +491,60 @@ TEST_F(DeviceTangent, RoundTripOfStressSetsWithinBounds)
     }
 }
 
-// CI's slice of the exhaustive decode: every 4099th word (odd, so the slice
-// covers every field's values), the same figure as the twin over those words.
-TEST_F(DeviceTangent, StridedDecodeOfAllWordsIsFiniteAndOrthonormal)
+// The figure onb_unpack_all.comp folds, computed by the C++ twin over the
+// same words: the largest deviation from orthonormal of (t, b, n) in float
+// (as the kernel: | |v|^2 - 1 | and the three dot products), non-finite
+// frames, w not +-1.
+UnpackAllResult twin_unpack_all(Method m, std::uint32_t base, std::uint32_t stride, std::uint32_t count)
+{
+    UnpackAllResult r;
+    r.words = count;
+    const auto dot = [](const glm::vec3& a, const glm::vec3& b) { return a.x * b.x + a.y * b.y + a.z * b.z; };
+    for (std::uint32_t k = 0; k < count; ++k) {
+        const TangentFrame f = unpack_tangent_frame(m, tangent_layout32, std::uint32_t(base + k * stride));
+        const glm::vec3 b = f.w * glm::cross(f.n, f.t);
+        if (!finite(f.n) || !finite(f.t) || !finite(b)) {
+            r.nonfinite++;
+        } else {
+            float d = std::max(std::max(std::abs(dot(f.n, f.n) - 1.0f), std::abs(dot(f.t, f.t) - 1.0f)),
+                               std::abs(dot(b, b) - 1.0f));
+            d = std::max(d, std::max(std::max(std::abs(dot(f.n, f.t)), std::abs(dot(f.n, b))), std::abs(dot(f.t, b))));
+            r.largest_deviation = std::max(r.largest_deviation, d);
+        }
+        if (f.w != 1.0f && f.w != -1.0f) r.bad_handedness++;
+    }
+    return r;
+}
+
+// CI's slice of the exhaustive decode (docs/tangent.md's table, every
+// reference): every 4099th word of 2^20 (odd, so the slice covers every
+// field's values), on the device against the twin's own figure over the same
+// words. On lavapipe the figure is the twin's to the bit; elsewhere within
+// 2 ULP of 1. Away from Frisvad's references, which lose precision near -z
+// (the exhaustive run found 4.8e-2 and 1.4e-2), the frames are
+// orthonormal to 1e-6.
+TEST_F(DeviceTangent, StridedDecodeOfAllWordsMatchesTheTwinForEveryReference)
 {
     TangentRunner runner(test::device());
-    const std::uint32_t stride = 4099, count = 1u << 20;
-    const UnpackAllResult r = runner.unpack_all(default_tangent_reference, 12345, stride, count);
-    EXPECT_EQ(r.nonfinite, 0u);
-    EXPECT_EQ(r.bad_handedness, 0u);
-    EXPECT_LT(r.largest_deviation, 1e-6f);
-    EXPECT_GT(r.largest_deviation, 0.0f); // the counters were written
+    const std::uint32_t base = 12345, stride = 4099, count = 1u << 20;
+    for (const Method m : all_methods) {
+        SCOPED_TRACE(std::string(name(m)));
+        const UnpackAllResult r = runner.unpack_all(m, base, stride, count);
+        const UnpackAllResult want = twin_unpack_all(m, base, stride, count);
+        EXPECT_EQ(r.words, std::uint64_t(count));
+        EXPECT_EQ(r.nonfinite, 0u);
+        EXPECT_EQ(r.bad_handedness, 0u);
+        EXPECT_EQ(want.nonfinite, 0u);
+        EXPECT_EQ(want.bad_handedness, 0u);
+        if (test::device().info().is_lavapipe()) {
+            EXPECT_EQ(r.largest_deviation, want.largest_deviation);
+        } else {
+            EXPECT_NEAR(r.largest_deviation, want.largest_deviation, 2.4e-7f);
+        }
+        const bool frisvad_like = m == Method::frisvad || m == Method::frisvad_max;
+        EXPECT_LT(r.largest_deviation, frisvad_like ? 5e-2f : 1e-6f);
+        EXPECT_GT(r.largest_deviation, 0.0f); // the counters were written
+    }
 }
 
 } // namespace

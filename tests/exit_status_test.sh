@@ -1,0 +1,36 @@
+#!/usr/bin/env bash
+# Exit status 1 (the device disagrees) from the real `onb` process, not from
+# print_verdict() called by a gtest: `onb check` with a kernel that computes
+# one frame one ulp off (tests/wrong_frames.comp, handed to the driver by
+# the stand-in loader tests/fault_loader.cpp), and `onb check --validation`
+# with a validation message (the layer's best-practices checks turned on,
+# which warn about onb's small allocations). Each beside its control: the
+# same run with the real kernel through the same loader, and without the
+# extra checks, exits 0.
+# Usage: exit_status_test.sh <onb> <dir of the fault loader's libvulkan.so>
+#        <real libvulkan.so.1> <wrong_frames.comp.spv> <onb_frames.comp.spv>
+set -u
+onb=$1 loader_dir=$2 real=$3 wrong=$4 right=$5
+out=$(mktemp)
+trap 'rm -f "$out"' EXIT
+passed=0
+failed=0
+expect() { # <name> <exit> <stdout pattern> -- <env and command...>
+    local name=$1 code=$2 pattern=$3
+    shift 4
+    env "$@" >"$out" 2>&1
+    local rc=$?
+    if [ "$rc" -ne "$code" ]; then failed=$((failed + 1)); echo "FAIL: $name: exit $rc, expected $code"; tail -5 "$out"; return; fi
+    if ! grep -q -- "$pattern" "$out"; then failed=$((failed + 1)); echo "FAIL: $name: no '$pattern'"; tail -5 "$out"; return; fi
+    passed=$((passed + 1))
+}
+check="$onb check --count 1000 --language glsl"
+fault_env=(LD_LIBRARY_PATH="$loader_dir" ONB_REAL_VULKAN="$real")
+expect "wrong kernel" 1 "rows disagree with the reference" -- "${fault_env[@]}" ONB_FAULT_SPIRV="$wrong" $check
+grep -q " FAIL" "$out" || { failed=$((failed + 1)); echo "FAIL: wrong kernel: no FAIL row"; }
+expect "real kernel through the same loader" 0 "agree with the reference" -- "${fault_env[@]}" ONB_FAULT_SPIRV="$right" $check
+expect "validation message" 1 "validation layer: [1-9][0-9]* messages" -- \
+    VK_LAYER_ENABLES=VK_VALIDATION_FEATURE_ENABLE_BEST_PRACTICES_EXT $check --validation
+expect "validation, no message" 0 "agree with the reference" -- $check --validation
+echo "exit_status_test: $passed passed, $failed failed"
+[ "$failed" -eq 0 ]
