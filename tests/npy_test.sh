@@ -25,7 +25,14 @@ with open("in.txt", "w") as f:
     f.write("".join("%.9g %.9g %.9g\n" % tuple(float(x) for x in r) for r in v))
 np.save("f8.npy", v.astype(np.float64))
 np.save("shape.npy", v[:, :2].copy())
-np.save("fortran.npy", np.asfortranarray(np.repeat(v[:3], 1, axis=0).T.copy().T))
+np.save("fortran.npy", np.asfortranarray(v[:3]))
+assert b"'fortran_order': True" in open("fortran.npy", "rb").read(128)
+# The same vectors under the version 2.0 and 3.0 headers (4-byte header
+# length; 3.0 allows a UTF-8 header).
+for version in (2, 3):
+    with open("in_v%d.npy" % version, "wb") as f:
+        np.lib.format.write_array(f, v, version=(version, 0))
+    assert open("in_v%d.npy" % version, "rb").read(8) == b"\x93NUMPY" + bytes([version, 0])
 np.save("big_endian.npy", v.astype(">f4"))
 np.save("empty.npy", np.zeros((0, 3), np.float32))
 raw = open("in.npy", "rb").read()
@@ -38,6 +45,9 @@ for m in branchless continuous; do
     "$onb" frames --method $m --input in.txt --output out-$m.txt || bad "$m: text to text failed"
     "$onb" frames --method $m --input in.txt --output out-txt-$m.npy || bad "$m: text to npy failed"
     "$onb" frames --method $m --format npy --input in.npy --output out-forced-$m.bin || bad "$m: --format npy failed"
+    for version in 2 3; do
+        "$onb" frames --method $m --input in_v$version.npy --output out-v$version-$m.npy || bad "$m: a $version.0 header failed"
+    done
     "$py" - "$m" <<'PY' || bad "$m: numpy's reading of the output"
 import sys
 import numpy as np
@@ -50,12 +60,17 @@ b = np.load("out-txt-%s.npy" % m)
 assert np.array_equal(a.view(np.uint32), b.view(np.uint32)), "text-input npy differs"
 c = np.fromfile("out-forced-%s.bin" % m, dtype=np.uint8)
 assert c.tobytes() == open("out-%s.npy" % m, "rb").read(), "--format npy differs"
+for version in (2, 3):
+    d = np.load("out-v%d-%s.npy" % (version, m))
+    assert np.array_equal(a.view(np.uint32), d.view(np.uint32)), "frames of the %d.0 header differ" % version
 # The frames are frames: b1, b2, n orthonormal to float precision.
 n = np.load("in.npy").astype(np.float64)[4:]  # the unit rows
 b1, b2 = a[4:, 0].astype(np.float64), a[4:, 1].astype(np.float64)
 for x, y in ((b1, b2), (b1, n), (b2, n)):
     assert np.abs((x * y).sum(axis=1)).max() < 1e-6
 assert np.abs(np.linalg.norm(b1, axis=1) - 1).max() < 1e-6
+# In this order: b1 x b2 = n (right-handed), so b1 and b2 swapped fail.
+assert np.abs(np.cross(b1, b2) - n).max() < 1e-6, "b1 x b2 is not n"
 PY
 done
 
@@ -70,6 +85,7 @@ expect_error() { # name, file, message fragment
 expect_error "float64" f8.npy "dtype '<f8', expected '<f4'"
 expect_error "shape" shape.npy "shape (70001, 2), expected (N, 3)"
 expect_error "big-endian" big_endian.npy "dtype '>f4'"
+expect_error "fortran order" fortran.npy "fortran_order True"
 expect_error "empty" empty.npy "no vectors"
 expect_error "truncated" truncated.npy "truncated"
 expect_error "nan in header" nan_header.npy "not a whole number"

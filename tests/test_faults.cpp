@@ -8,6 +8,8 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <cstdlib>
+#include <vector>
 #include <string>
 
 #include "faulty_device.hpp"
@@ -47,6 +49,26 @@ protected:
 };
 
 std::size_t frames_bytes(std::size_t count) { return (6 * count + 2 * guard_words) * sizeof(float); }
+
+// The canary of the poison: reruns (LVP_POISON_MEMORY=1): memory the device
+// never wrote reads back as the driver's poison, a non-zero byte repeated,
+// not as the zeros of fresh pages. A driver that ignored the variable would
+// make every poison: run repeat its plain run; this fails instead.
+TEST(PoisonCanary, UnwrittenDeviceMemoryIsPoisonedWhenAsked)
+{
+    const char* asked = std::getenv("LVP_POISON_MEMORY");
+    if (!asked || std::string(asked) != "1") GTEST_SKIP() << "not a poison: run (LVP_POISON_MEMORY is not 1)";
+    std::vector<std::uint8_t> bytes(std::size_t(1) << 16, 0);
+    for (int k = 0; k < 3; ++k) { // fresh allocations each time
+        const auto buffer = real_device().make_buffer(bytes.size());
+        buffer->read(bytes.data(), bytes.size());
+        const std::size_t zeros = std::size_t(std::count(bytes.begin(), bytes.end(), std::uint8_t(0)));
+        const std::size_t like_first = std::size_t(std::count(bytes.begin(), bytes.end(), bytes[0]));
+        EXPECT_EQ(zeros, 0u) << "of " << bytes.size() << " unwritten bytes: the driver did not poison";
+        EXPECT_EQ(like_first, bytes.size()) << "no single poison byte";
+        std::printf("poison byte 0x%02x\n", bytes[0]);
+    }
+}
 
 TEST_F(Faults, AllocationsAboveASizeRetryInHalvedChunks)
 {

@@ -133,7 +133,11 @@ bool parse_vector_line(const std::string& line, const std::string& where, glm::v
 
 namespace {
 // Read ahead in large blocks: one fread per 4 MiB, lines parsed in place.
+// The block starts at 16 KiB and grows 4x while reads fill it, so a small
+// file (and every fuzz input) does not pay for zeroing 4 MiB.
 constexpr std::size_t read_chunk_bytes = std::size_t(4) << 20;
+constexpr std::size_t first_chunk_bytes = std::size_t(16) << 10;
+static_assert(first_chunk_bytes > 2 * VectorReader::max_line_bytes);
 // Below this many bytes a second thread costs more than it saves.
 constexpr std::size_t parallel_bytes = std::size_t(256) << 10;
 
@@ -156,12 +160,12 @@ VectorReader::VectorReader(const std::string& path) : path_(path)
     file_ = std::fopen(path.c_str(), "rb");
     if (!file_) throw InputError(path + ": cannot open for reading (" + std::strerror(errno) + ")");
     owned_ = true;
-    chunk_.resize(read_chunk_bytes);
+    chunk_.resize(first_chunk_bytes);
 }
 
 VectorReader::VectorReader(std::FILE* file, std::string name) : path_(std::move(name)), file_(file)
 {
-    chunk_.resize(read_chunk_bytes);
+    chunk_.resize(first_chunk_bytes);
 }
 
 VectorReader::~VectorReader()
@@ -190,7 +194,10 @@ bool VectorReader::refill()
     std::memmove(chunk_.data(), chunk_.data() + pos_, end_ - pos_);
     end_ -= pos_;
     pos_ = 0;
-    const std::size_t got = std::fread(chunk_.data() + end_, 1, chunk_.size() - end_, file_);
+    if (last_read_filled_ && chunk_.size() < read_chunk_bytes) chunk_.resize(std::min(read_chunk_bytes, 4 * chunk_.size()));
+    const std::size_t asked = chunk_.size() - end_;
+    const std::size_t got = std::fread(chunk_.data() + end_, 1, asked, file_);
+    last_read_filled_ = got == asked;
     if (got == 0) {
         if (std::ferror(file_))
             throw InputError(path_ + ": read error after line " + std::to_string(line_) + " (" +

@@ -84,6 +84,7 @@ private:
     Pending<std::uint64_t> words_pending_;
     std::size_t pos_ = 0, end_ = 0;
     bool eof_ = false;
+    bool last_read_filled_ = false; // the last fread filled the block: grow it
 };
 
 // Parses one line into `out`; false for a line with no vector (blank or

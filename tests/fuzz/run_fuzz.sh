@@ -15,7 +15,7 @@ work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 
 status=0
-for target in vectors cli; do
+for target in vectors npy cli; do
     bin=$build/tests/fuzz/fuzz_$target
     corpus=$work/$target
     mkdir -p "$corpus"
@@ -37,8 +37,10 @@ for target in vectors cli; do
     rss=$(sed -n 's/^stat::peak_rss_mb: *//p' "$log" | tail -1)
     cov=$( (grep -o 'cov: [0-9]*' "$log" || true) | tail -1 | cut -d' ' -f2)
     units=$(find "$corpus" -type f | wc -l)
-    printf 'fuzz_%s: %s executions in %.1f s, coverage %s edges, corpus %s seeds -> %s inputs, peak RSS %s MB, exit %s\n' \
-        "$target" "${execs:-?}" "$(awk -v a="$start" -v b="$end" 'BEGIN { print b - a }')" "${cov:-?}" "$seeds" "$units" "${rss:-?}" "$rc"
+    elapsed=$(awk -v a="$start" -v b="$end" 'BEGIN { print b - a }')
+    rate=$(awk -v n="${execs:-0}" -v t="$elapsed" 'BEGIN { printf "%.0f", t > 0 ? n / t : 0 }')
+    printf 'fuzz_%s: %s executions in %.1f s (%s per second), coverage %s edges, corpus %s seeds -> %s inputs, peak RSS %s MB, exit %s\n' \
+        "$target" "${execs:-?}" "$elapsed" "$rate" "${cov:-?}" "$seeds" "$units" "${rss:-?}" "$rc"
     if [ "$rc" -ne 0 ] || grep -qE 'ERROR: (AddressSanitizer|LeakSanitizer|libFuzzer)|runtime error:' "$log"; then
         echo "fuzz_$target FAILED; last lines of its log:"
         tail -40 "$log"
