@@ -29,8 +29,12 @@ fault_env=(LD_LIBRARY_PATH="$loader_dir" ONB_REAL_VULKAN="$real")
 expect "wrong kernel" 1 "rows disagree with the reference" -- "${fault_env[@]}" ONB_FAULT_SPIRV="$wrong" $check
 grep -q " FAIL" "$out" || { failed=$((failed + 1)); echo "FAIL: wrong kernel: no FAIL row"; }
 expect "real kernel through the same loader" 0 "agree with the reference" -- "${fault_env[@]}" ONB_FAULT_SPIRV="$right" $check
-expect "validation message" 1 "validation layer: [1-9][0-9]* messages" -- \
+# In sanitizer builds the validation layer's own leak (tests/lsan.supp) cannot
+# be matched once the loader has unloaded it, so these two runs skip leak
+# checking; the gtests check leaks with the layer kept mapped.
+no_leaks="ASAN_OPTIONS=${ASAN_OPTIONS:+$ASAN_OPTIONS:}detect_leaks=0"
+expect "validation message" 1 "validation layer: [1-9][0-9]* messages" -- "$no_leaks" \
     VK_LAYER_ENABLES=VK_VALIDATION_FEATURE_ENABLE_BEST_PRACTICES_EXT $check --validation
-expect "validation, no message" 0 "agree with the reference" -- $check --validation
+expect "validation, no message" 0 "agree with the reference" -- "$no_leaks" $check --validation
 echo "exit_status_test: $passed passed, $failed failed"
 [ "$failed" -eq 0 ]
