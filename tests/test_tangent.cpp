@@ -520,9 +520,9 @@ UnpackAllResult twin_unpack_all(Method m, std::uint32_t base, std::uint32_t stri
 // reference): every 4099th word of 2^20 (odd, so the slice covers every
 // field's values), on the device against the twin's own figure over the same
 // words. On lavapipe the figure is the twin's to the bit; elsewhere within
-// 2 ULP of 1. Away from Frisvad's references, which lose precision near -z
-// (the exhaustive run found 4.8e-2 and 1.4e-2), the frames are
-// orthonormal to 1e-6.
+// 2 ULP of 1, Frisvad's references aside: they lose precision near -z (the
+// exhaustive run found 4.8e-2 and 1.4e-2), and their figure moves with any
+// ulp of its input. The others' frames are orthonormal to 1e-6.
 TEST_F(DeviceTangent, StridedDecodeOfAllWordsMatchesTheTwinForEveryReference)
 {
     TangentRunner runner(test::device());
@@ -536,12 +536,12 @@ TEST_F(DeviceTangent, StridedDecodeOfAllWordsMatchesTheTwinForEveryReference)
         EXPECT_EQ(r.bad_handedness, 0u);
         EXPECT_EQ(want.nonfinite, 0u);
         EXPECT_EQ(want.bad_handedness, 0u);
+        const bool frisvad_like = m == Method::frisvad || m == Method::frisvad_max;
         if (test::device().info().is_lavapipe()) {
             EXPECT_EQ(r.largest_deviation, want.largest_deviation);
-        } else {
+        } else if (!frisvad_like) { // Frisvad's figure near -z moves with any ulp of its input
             EXPECT_NEAR(r.largest_deviation, want.largest_deviation, 2.4e-7f);
         }
-        const bool frisvad_like = m == Method::frisvad || m == Method::frisvad_max;
         EXPECT_LT(r.largest_deviation, frisvad_like ? 5e-2f : 1e-6f);
         EXPECT_GT(r.largest_deviation, 0.0f); // the counters were written
     }
