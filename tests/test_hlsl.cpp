@@ -223,6 +223,7 @@ constexpr std::size_t twin_in_words = 10, twin_out_words = 35;
 std::vector<std::uint32_t> run_tangent_twin(const char* spirv_path, Method m, const std::vector<TwinInput>& in)
 {
     std::vector<std::uint32_t> words;
+    words.reserve(in.size() * twin_in_words);
     for (const TwinInput& e : in) {
         words.insert(words.end(), {e.p, std::uint32_t(e.q), std::uint32_t(e.q >> 32)});
         for (const float* f = &e.f.n.x; f != &e.f.n.x + 7; ++f) words.push_back(bits(*f));
