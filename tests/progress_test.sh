@@ -4,7 +4,7 @@
 # used to print "100.0%  3 sonb accuracy on ...").
 # The bar shows once a run has lasted 1 s, so the run is sized from probes on
 # this host: the start-up cost (1000 samples), then samples doubled until the
-# sampling itself lasts 2 s; the run on the terminal takes twice that.
+# sampling itself lasts 1.25 s; the run on the terminal takes twice that.
 # Usage: progress_test.sh ONB
 set -u
 onb=$1
@@ -21,9 +21,9 @@ startup=$(seconds 1000)
 samples=$((1 << 20))
 while :; do
     t=$(seconds $samples)
-    awk -v t="$t" -v s="$startup" 'BEGIN { exit !(t - s >= 2) }' && break
+    awk -v t="$t" -v s="$startup" 'BEGIN { exit !(t - s >= 1.25) }' && break
     samples=$((samples * 2))
-    [ $samples -le $((1 << 38)) ] || { echo "FAIL: 2^38 samples took under 2 s?"; exit 1; }
+    [ $samples -le $((1 << 38)) ] || { echo "FAIL: 2^38 samples took under 1.25 s?"; exit 1; }
 done
 samples=$((samples * 2))
 echo "start-up ${startup} s; $((samples / 2)) samples took ${t} s; the run takes $samples"
