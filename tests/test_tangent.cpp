@@ -6,7 +6,12 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <fstream>
+#include <iterator>
 #include <limits>
+#include <map>
+#include <sstream>
+#include <tuple>
 #include <vector>
 
 #include <glm/geometric.hpp>
@@ -15,6 +20,8 @@
 #include "onb/tangent.hpp"
 #include "study/check.hpp"
 #include "study/pack_accuracy.hpp"
+#include "study/pack_peers.hpp"
+#include "tangent_golden.hpp"
 #include "test_support.hpp"
 
 using namespace onb;
@@ -190,6 +197,165 @@ TEST(Tangent, SampledWordsDecodeToOrthonormalFrames)
     }
 }
 
+// --- The measures behind docs/tangent.md's tables.
+
+// study::rotation_angle against known rotations: theta about an axis, by
+// Rodrigues' formula, applied to a frame that is not the identity.
+TEST(RotationAngle, KnownRotations)
+{
+    const glm::dvec3 axis = glm::normalize(glm::dvec3(1, -2, 0.5));
+    const glm::dvec3 n = glm::normalize(glm::dvec3(0.3, 0.4, -0.8));
+    const glm::dvec3 t = glm::normalize(glm::cross(n, glm::dvec3(0, 0, 1)));
+    const glm::dvec3 a[3] = {t, glm::cross(n, t), n};
+    const auto rotate = [&](const glm::dvec3& v, double theta) {
+        return v * std::cos(theta) + glm::cross(axis, v) * std::sin(theta) +
+               axis * glm::dot(axis, v) * (1 - std::cos(theta));
+    };
+    const double pi = 3.14159265358979323846;
+    EXPECT_NEAR(study::rotation_angle(a, a), 0.0, 1e-15); // a is orthonormal to rounding
+    for (const double degrees : {0.1, 1.0, 90.0, 179.0}) {
+        const double theta = degrees * pi / 180;
+        const glm::dvec3 b[3] = {rotate(a[0], theta), rotate(a[1], theta), rotate(a[2], theta)};
+        EXPECT_NEAR(study::rotation_angle(a, b), theta, 1e-12 * std::max(1.0, theta)) << degrees << " deg";
+        EXPECT_NEAR(study::rotation_angle(b, a), theta, 1e-12 * std::max(1.0, theta)) << degrees << " deg back";
+    }
+}
+
+// The peers of docs/tangent.md's "Peers at equal bits" (the figures of
+// docs/charts/pack_peers.md, 10^6 frames) over 10^5 frames: each RMS within
+// 5% both ways (a peer quantised one bit finer or coarser moves it by far
+// more), each largest error at most 10% over the table and over half of it,
+// no handedness lost.
+TEST(PackPeers, RoundTripWithinTheTablesBounds)
+{
+    struct Row {
+        const char* name;
+        double normal_rms, normal_max, rotation_rms, rotation_max;
+    };
+    const Row table[] = {
+        {"onb 10:10:11:1", 0.0839, 0.158, 0.0982, 0.179},
+        {"DOOM Eternal angle", 0.0922, 0.235, 0.105, 0.248},
+        {"smallest-three", 0.098, 0.304, 0.125, 0.32},
+        {"QTangent 4x8", 0.37, 1.07, 0.454, 1.1},
+        {"vierkant 12:12:7:1", 0.023, 0.0588, 0.812, 1.41},
+        {"onb 21:21:21:1", 4.09e-05, 7.81e-05, 6.46e-05, 0.00012},
+        {"QTangent 4x16", 0.00143, 0.00335, 0.00175, 0.00367},
+        {"Godot 4 oct+oct", 0.00144, 0.00367, 0.00233, 0.00712},
+    };
+    const auto stats = study::measure_peers(study::random_frames(100000, 21));
+    ASSERT_EQ(stats.size(), std::size(table));
+    for (const Row& row : table) {
+        SCOPED_TRACE(row.name);
+        const auto s = std::find_if(stats.begin(), stats.end(), [&](const auto& p) { return p.name == row.name; });
+        ASSERT_NE(s, stats.end());
+        EXPECT_EQ(s->frames, 100000u);
+        EXPECT_EQ(s->handedness_errors, 0u);
+        EXPECT_NEAR(s->normal_rms, row.normal_rms, 0.05 * row.normal_rms);
+        EXPECT_NEAR(s->rotation_rms, row.rotation_rms, 0.05 * row.rotation_rms);
+        EXPECT_LE(s->normal_max, 1.1 * row.normal_max);
+        EXPECT_GE(s->normal_max, 0.5 * row.normal_max);
+        EXPECT_LE(s->rotation_max, 1.1 * row.rotation_max);
+        EXPECT_GE(s->rotation_max, 0.5 * row.rotation_max);
+    }
+}
+
+// --- The frozen format: tests/data/tangent_golden.txt (words of 2026-12-18).
+
+using test::same_bits;
+
+std::string read_text(const std::string& path)
+{
+    std::ifstream in(path);
+    std::stringstream s;
+    s << in.rdbuf();
+    return s.str();
+}
+
+// The table has both directions for every layout and reference, every float
+// in its exact spelling, and names the format that the C++ twin, both shader
+// includes and docs/tangent.md name.
+TEST(TangentGolden, TableIsWholeAndNamesTheFormat)
+{
+    const test::GoldenTable g = test::read_golden();
+    EXPECT_EQ(g.format, tangent_format);
+    EXPECT_EQ(std::string(tangent_format), "onb-tangent-" + std::to_string(tangent_format_version));
+    std::map<std::tuple<bool, int, Method>, int> count;
+    for (const auto& l : g.lines) {
+        count[{l.pack, l.layout, l.reference}]++;
+        const float* f = &l.frame.n.x;
+        for (int k = 0; k < 7; ++k) {
+            EXPECT_EQ(l.frame_text[k], test::golden_spelling(f[k])) << "line " << l.line;
+        }
+        if (l.layout == 32) {
+            EXPECT_EQ(l.word >> 32, 0u) << "line " << l.line;
+        }
+    }
+    for (const bool pack : {true, false})
+        for (const int bits : {32, 64})
+            for (const Method m : all_methods) {
+                EXPECT_GE((count[{pack, bits, m}]), 5) << pack << " " << bits << " " << name(m);
+            }
+    EXPECT_GE(g.lines.size(), 300u);
+    const std::string version = "#define ONB_TANGENT_FORMAT_VERSION " + std::to_string(tangent_format_version);
+    for (const char* file : {"shaders/onb_tangent.glsl", "shaders/onb_tangent.hlsl", "docs/tangent.md"}) {
+        const std::string text = read_text(std::string(ONB_SOURCE_DIR) + "/" + file);
+        EXPECT_NE(text.find(tangent_format), std::string::npos) << file << " does not name " << tangent_format;
+        if (file[0] == 's') {
+            EXPECT_NE(text.find(version), std::string::npos) << file << " lacks '" << version << "'";
+        }
+    }
+}
+
+// The C++ twin, through the runtime overloads and (continuous, the default)
+// through the templates, gives every golden word and every decoded bit.
+TEST(TangentGolden, CppTwinGivesTheGoldenBits)
+{
+    std::size_t lines = 0;
+    for (const auto& g : test::read_golden().lines) {
+        SCOPED_TRACE("tangent_golden.txt:" + std::to_string(g.line));
+        const TangentLayout l = g.layout == 64 ? tangent_layout64 : tangent_layout32;
+        const TangentFrame& f = g.frame;
+        const bool templates = g.reference == default_tangent_reference;
+        if (g.pack) {
+            EXPECT_EQ(pack_tangent_frame(g.reference, l, f.n, f.t, f.w), g.word);
+            if (templates && g.layout == 32) {
+                EXPECT_EQ(pack_tangent_frame(f.n, f.t, f.w), g.word);
+            }
+            if (templates && g.layout == 64) {
+                EXPECT_EQ(pack_tangent_frame64(f.n, f.t, f.w), g.word);
+            }
+        } else {
+            const TangentFrame got = unpack_tangent_frame(g.reference, l, g.word);
+            EXPECT_TRUE(same_bits(got, f)) << "decoded " << test::golden_spelling(got);
+            TangentFrame t;
+            if (templates && g.layout == 32) unpack_tangent_frame(std::uint32_t(g.word), t.n, t.t, t.w);
+            if (templates && g.layout == 64) unpack_tangent_frame64(g.word, t.n, t.t, t.w);
+            if (templates) {
+                EXPECT_TRUE(same_bits(t, f));
+            }
+        }
+        lines++;
+    }
+    EXPECT_GE(lines, 300u);
+}
+
+// The one code above 2m of an octahedral axis (1023 in the 32-bit word,
+// 2^21 - 1 in the 64-bit one) decodes as 2m, bit for bit.
+TEST(TangentGolden, TopOctahedralCodeDecodesAsTheOneBelow)
+{
+    for (const auto& g : test::read_golden().lines) {
+        if (g.pack) continue;
+        const TangentLayout l = g.layout == 64 ? tangent_layout64 : tangent_layout32;
+        const std::uint64_t top = (std::uint64_t(1) << l.normal_bits) - 1;
+        for (const int shift : {0, l.normal_bits}) {
+            const std::uint64_t field = top << shift;
+            const std::uint64_t below = (g.word & ~field) | ((top - 1) << shift), at_top = g.word | field;
+            EXPECT_TRUE(same_bits(unpack_tangent_frame(g.reference, l, at_top), unpack_tangent_frame(g.reference, l, below)))
+                << "line " << g.line << " shift " << shift;
+        }
+    }
+}
+
 // --- The device against the twin.
 
 class DeviceTangent : public ::testing::Test {
@@ -198,6 +364,9 @@ protected:
 };
 
 bool exact_device() { return tolerance_mode(test::device().info()) == ToleranceMode::bit_exact_where_possible; }
+
+using test::within_one_angle_code;
+using test::within_unpack_tolerance;
 
 TEST_F(DeviceTangent, PackEqualsTheTwinBitForBit)
 {
@@ -213,12 +382,7 @@ TEST_F(DeviceTangent, PackEqualsTheTwinBitForBit)
                 const std::uint64_t want = pack_tangent_frame(m, l, frames[i].n, frames[i].t, frames[i].w);
                 if (words[i] == want) continue;
                 differ++;
-                // inversesqrt (hughes-moller, stark) may move the angle by one code.
-                const std::uint64_t angle_mask = ((std::uint64_t(1) << l.angle_bits) - 1) << (2 * l.normal_bits);
-                const auto a = [&](std::uint64_t p) { return std::int64_t((p & angle_mask) >> (2 * l.normal_bits)); };
-                const std::int64_t d = std::abs(a(words[i]) - a(want));
-                if ((words[i] & ~angle_mask) != (want & ~angle_mask) || (d != 1 && d != (1 << l.angle_bits) - 1))
-                    beyond++;
+                if (!within_one_angle_code(words[i], want, l)) beyond++;
             }
             SCOPED_TRACE(std::string(name(m)) + " " + std::to_string(bits));
             if (exact_device() && exact_on_ieee_driver(m)) {
@@ -247,17 +411,8 @@ TEST_F(DeviceTangent, UnpackEqualsTheTwinBitForBit)
             std::size_t differ = 0, beyond = 0;
             for (std::size_t i = 0; i < in.size(); ++i) {
                 const TangentFrame want = unpack_tangent_frame(m, l, in[i]);
-                const float d[7] = {got[i].n.x - want.n.x, got[i].n.y - want.n.y, got[i].n.z - want.n.z,
-                                    got[i].t.x - want.t.x, got[i].t.y - want.t.y, got[i].t.z - want.t.z,
-                                    got[i].w - want.w};
-                bool same = std::memcmp(&got[i], &want, sizeof want) == 0;
-                if (!same) differ++;
-                // inversesqrt's 2 ULP, carried through the tangent's sum.
-                for (const float e : d)
-                    if (!(std::abs(e) <= 1e-6f)) {
-                        beyond++;
-                        break;
-                    }
+                if (std::memcmp(&got[i], &want, sizeof want) != 0) differ++;
+                if (!within_unpack_tolerance(got[i], want)) beyond++;
             }
             SCOPED_TRACE(std::string(name(m)) + " " + std::to_string(bits));
             if (exact_device() && exact_on_ieee_driver(m)) {
@@ -265,6 +420,47 @@ TEST_F(DeviceTangent, UnpackEqualsTheTwinBitForBit)
             }
             EXPECT_EQ(beyond, 0u);
         }
+}
+
+// The golden words through the GLSL kernels (onb_pack.comp, onb_unpack.comp)
+// for every layout and reference: bit for bit where the twin tests ask for
+// it (and on lavapipe for all seven), else within their tolerance.
+TEST_F(DeviceTangent, GoldenWordsAndFramesOnTheDevice)
+{
+    const test::GoldenTable g = test::read_golden();
+    TangentRunner runner(test::device());
+    std::size_t checked = 0;
+    for (const int bits : {32, 64})
+        for (const Method m : all_methods) {
+            const TangentLayout l = bits == 64 ? tangent_layout64 : tangent_layout32;
+            std::vector<const test::GoldenLine*> packs, unpacks;
+            std::vector<TangentFrame> frames;
+            std::vector<std::uint64_t> words;
+            for (const auto& line : g.lines) {
+                if (line.layout != bits || line.reference != m) continue;
+                (line.pack ? packs : unpacks).push_back(&line);
+                if (line.pack) frames.push_back(line.frame);
+                else words.push_back(line.word);
+            }
+            const bool exact = test::device().info().is_exact_cpu_driver() || (exact_device() && exact_on_ieee_driver(m));
+            const auto got_words = runner.pack(m, bits, frames);
+            const auto got_frames = runner.unpack(m, bits, words);
+            for (std::size_t i = 0; i < packs.size(); ++i, ++checked) {
+                SCOPED_TRACE("tangent_golden.txt:" + std::to_string(packs[i]->line));
+                if (exact) {
+                    EXPECT_EQ(got_words[i], packs[i]->word);
+                }
+                else EXPECT_TRUE(within_one_angle_code(got_words[i], packs[i]->word, l));
+            }
+            for (std::size_t i = 0; i < unpacks.size(); ++i, ++checked) {
+                SCOPED_TRACE("tangent_golden.txt:" + std::to_string(unpacks[i]->line));
+                if (exact) {
+                    EXPECT_TRUE(same_bits(got_frames[i], unpacks[i]->frame));
+                }
+                else EXPECT_TRUE(within_unpack_tolerance(got_frames[i], unpacks[i]->frame));
+            }
+        }
+    EXPECT_GE(checked, 300u);
 }
 
 // The device's own round trip (pack, then unpack, both on the device) of
@@ -295,17 +491,60 @@ TEST_F(DeviceTangent, RoundTripOfStressSetsWithinBounds)
     }
 }
 
-// CI's slice of the exhaustive decode: every 4099th word (odd, so the slice
-// covers every field's values), the same figure as the twin over those words.
-TEST_F(DeviceTangent, StridedDecodeOfAllWordsIsFiniteAndOrthonormal)
+// The figure onb_unpack_all.comp folds, computed by the C++ twin over the
+// same words: the largest deviation from orthonormal of (t, b, n) in float
+// (as the kernel: | |v|^2 - 1 | and the three dot products), non-finite
+// frames, w not +-1.
+UnpackAllResult twin_unpack_all(Method m, std::uint32_t base, std::uint32_t stride, std::uint32_t count)
+{
+    UnpackAllResult r;
+    r.words = count;
+    const auto dot = [](const glm::vec3& a, const glm::vec3& b) { return a.x * b.x + a.y * b.y + a.z * b.z; };
+    for (std::uint32_t k = 0; k < count; ++k) {
+        const TangentFrame f = unpack_tangent_frame(m, tangent_layout32, std::uint32_t(base + k * stride));
+        const glm::vec3 b = f.w * glm::cross(f.n, f.t);
+        if (!finite(f.n) || !finite(f.t) || !finite(b)) {
+            r.nonfinite++;
+        } else {
+            float d = std::max(std::max(std::abs(dot(f.n, f.n) - 1.0f), std::abs(dot(f.t, f.t) - 1.0f)),
+                               std::abs(dot(b, b) - 1.0f));
+            d = std::max(d, std::max(std::max(std::abs(dot(f.n, f.t)), std::abs(dot(f.n, b))), std::abs(dot(f.t, b))));
+            r.largest_deviation = std::max(r.largest_deviation, d);
+        }
+        if (f.w != 1.0f && f.w != -1.0f) r.bad_handedness++;
+    }
+    return r;
+}
+
+// CI's slice of the exhaustive decode (docs/tangent.md's table, every
+// reference): every 4099th word of 2^20 (odd, so the slice covers every
+// field's values), on the device against the twin's own figure over the same
+// words. On lavapipe the figure is the twin's to the bit; elsewhere within
+// 2 ULP of 1, Frisvad's references aside: they lose precision near -z (the
+// exhaustive run found 4.8e-2 and 1.4e-2), and their figure moves with any
+// ulp of its input. The others' frames are orthonormal to 1e-6.
+TEST_F(DeviceTangent, StridedDecodeOfAllWordsMatchesTheTwinForEveryReference)
 {
     TangentRunner runner(test::device());
-    const std::uint32_t stride = 4099, count = 1u << 20;
-    const UnpackAllResult r = runner.unpack_all(default_tangent_reference, 12345, stride, count);
-    EXPECT_EQ(r.nonfinite, 0u);
-    EXPECT_EQ(r.bad_handedness, 0u);
-    EXPECT_LT(r.largest_deviation, 1e-6f);
-    EXPECT_GT(r.largest_deviation, 0.0f); // the counters were written
+    const std::uint32_t base = 12345, stride = 4099, count = 1u << 20;
+    for (const Method m : all_methods) {
+        SCOPED_TRACE(std::string(name(m)));
+        const UnpackAllResult r = runner.unpack_all(m, base, stride, count);
+        const UnpackAllResult want = twin_unpack_all(m, base, stride, count);
+        EXPECT_EQ(r.words, std::uint64_t(count));
+        EXPECT_EQ(r.nonfinite, 0u);
+        EXPECT_EQ(r.bad_handedness, 0u);
+        EXPECT_EQ(want.nonfinite, 0u);
+        EXPECT_EQ(want.bad_handedness, 0u);
+        const bool frisvad_like = m == Method::frisvad || m == Method::frisvad_max;
+        if (test::device().info().is_exact_cpu_driver()) {
+            EXPECT_EQ(r.largest_deviation, want.largest_deviation);
+        } else if (!frisvad_like) { // Frisvad's figure near -z moves with any ulp of its input
+            EXPECT_NEAR(r.largest_deviation, want.largest_deviation, 2.4e-7f);
+        }
+        EXPECT_LT(r.largest_deviation, frisvad_like ? 5e-2f : 1e-6f);
+        EXPECT_GT(r.largest_deviation, 0.0f); // the counters were written
+    }
 }
 
 } // namespace

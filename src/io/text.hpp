@@ -86,6 +86,7 @@ private:
     std::size_t pos_ = 0, end_ = 0;
     bool eof_ = false;
     bool started_ = false; // the first block read (and a byte order mark skipped)
+    bool last_read_filled_ = false; // the last fread filled the block: grow it
 };
 
 // Parses one line into `out`; false for a line with no vector (blank or
