@@ -44,6 +44,9 @@ THIRD_PARTY = {
     "png.h": {"io"},
     "nlohmann": {"study", "cli"},
     "CLI": {"cli"},
+    # The x86 MXCSR intrinsics: the bad-input study's flush-to-zero reference.
+    "xmmintrin.h": {"study"},
+    "pmmintrin.h": {"study"},
 }
 # POSIX headers any layer may use.
 SYSTEM = {"unistd.h", "spawn.h", "signal.h", "fcntl.h", "dlfcn.h", "sys"}
