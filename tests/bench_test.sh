@@ -1,8 +1,10 @@
 #!/usr/bin/env bash
 # `onb bench --quick` runs and writes valid JSON with positive times (no
-# figure is checked: benchmarks are not timed tests); an unwritable --json
-# path is one line on stderr, exit 2, no file; the speed chart renders from
-# the JSON.
+# figure is checked against a target: benchmarks are not timed tests), names
+# its machine and the clock of each section; physically impossible figures
+# planted into that JSON fail `onb bench --check` with one line naming them
+# (exit 3) and the unplanted JSON passes; an unwritable --json path is one
+# line on stderr, exit 2, no file; the speed chart renders from the JSON.
 # Usage: bench_test.sh run <onb> <work dir>     (writes <work dir>/results/bench-quick.json)
 #        bench_test.sh chart <source dir> <work dir>
 set -u
@@ -16,7 +18,17 @@ onb=$2
 work=$3
 rm -rf "$work" && mkdir -p "$work/results" || exit 1
 
-if "$onb" bench --quick --json "$work/results/bench-quick.json" >"$work/log.txt" 2>&1; then
+# The bench refuses figures no machine can produce; on a machine loaded far
+# beyond its cores a quick run's ALU nets can be noise enough for that
+# (1 run in 6 at load 10 on 2 cores), which is the guard working, not a bug:
+# such a refusal is retried, twice at most. Any other failure is not.
+for attempt in 1 2 3; do
+    "$onb" bench --quick --json "$work/results/bench-quick.json" >"$work/log.txt" 2>&1
+    rc=$?
+    [ "$rc" -eq 3 ] && grep -q "physically impossible" "$work/log.txt" || break
+    echo "attempt $attempt refused its figures (machine too busy?): $(tail -1 "$work/log.txt")"
+done
+if [ "$rc" -eq 0 ]; then
     "$py" - "$work/results/bench-quick.json" <<'PY' || bad "JSON structure (above)"
 import json, math, sys
 j = json.load(open(sys.argv[1]))
@@ -97,10 +109,70 @@ for k in ["float"] + methods:
     v = tv.get(k, {})
     if v.get("checked", 0) <= 0 or v.get("differing") != 0:
         errors.append("tangent.verified[%s] = %r: the TBNs differ from the C++ twin" % (k, v))
+# The machine goes with the figures (issue 19).
+mach = j.get("machine", {})
+for k in ("cpu_model", "isa", "slug", "lp_num_threads"):
+    if not isinstance(mach.get(k), str) or not mach[k]:
+        errors.append("machine.%s = %r" % (k, mach.get(k)))
+positive("machine.cores", mach.get("cores"))
+if "llvmpipe" in j.get("device", ""):
+    for k in ("mesa", "llvm"):
+        if not isinstance(mach.get(k), str) or not mach[k][:1].isdigit():
+            errors.append("machine.%s = %r on lavapipe" % (k, mach.get(k)))
+    if mach.get("lavapipe_vector_bits") not in (128, 256, 512):
+        errors.append("machine.lavapipe_vector_bits = %r" % mach.get("lavapipe_vector_bits"))
+flags = open("/proc/cpuinfo").read()
+want = "AVX-512" if " avx512f" in flags else "AVX2" if " avx2" in flags else None
+if want and mach.get("isa") != want:
+    errors.append("machine.isa = %r, /proc/cpuinfo says %s" % (mach.get("isa"), want))
+# Every section says which clock timed it, and a timestamp clock only where
+# the timestamps covered the wall time.
+clocks = j.get("clocks", {})
+for s in ("layouts", "streaming", "scene", "alu", "tangent"):
+    if clocks.get(s) not in ("timestamps", "wall"):
+        errors.append("clocks.%s = %r" % (s, clocks.get(s)))
+for s in ("streaming", "scene", "alu", "tangent"):
+    c = j.get(s, {}).get("clock", {})
+    cov = c.get("timestamp_coverage", {})
+    if c.get("used") == "timestamps" and not (cov.get("median", 0) >= 0.9 and cov.get("kernel_min", 0) >= 0.9):
+        errors.append("%s timed by timestamps that covered %r of the wall time" % (s, cov))
+    if c.get("used") == "wall" and "submission_overhead_ns" not in c:
+        errors.append("%s timed by the wall clock without its overhead" % s)
+# The guard's own figures: the null kernel's operation count, every net's
+# block medians positive (else the bench must have failed).
+if not alu.get("null_flops_per_frame", 0) > 0:
+    errors.append("alu.null_flops_per_frame = %r" % alu.get("null_flops_per_frame"))
+for m in methods:
+    blocks = alu.get(m, {}).get("net_by_block")
+    if not (isinstance(blocks, list) and blocks and all(b > 0 for b in blocks)):
+        errors.append("alu.%s.net_by_block = %r (printed although not all positive)" % (m, blocks))
 for e in errors:
     print(e)
 sys.exit(1 if errors else 0)
 PY
+    # Planted impossible figures: each must fail the check, naming itself.
+    plant() { # name, python statement on j, text the message must hold
+        "$py" - "$work/results/bench-quick.json" "$work/planted-$1.json" "$2" <<'PY'
+import json, sys
+j = json.load(open(sys.argv[1]))
+exec(sys.argv[3])
+json.dump(j, open(sys.argv[2], "w"))
+PY
+        "$onb" bench --check "$work/planted-$1.json" >"$work/planted.out" 2>"$work/planted.err"
+        rc=$?
+        if [ "$rc" -ne 3 ] || [ "$(wc -l <"$work/planted.err")" -ne 1 ] || ! grep -q "$3" "$work/planted.err" ||
+            [ -s "$work/planted.out" ]; then
+            bad "planted $1: exit $rc, stderr '$(cat "$work/planted.err")', stdout '$(cat "$work/planted.out")'"
+        fi
+    }
+    plant null-fast 'j["alu"]["null"]["ns_per_frame"] = 0.003' "alu.null.ns_per_frame"
+    plant net-sign 'j["alu"]["frisvad"]["net_by_block"] = [0.2, -0.1]' "alu.frisvad"
+    plant over-one 'j["timestamp_coverage"]["max"] = 1.3' "timestamp_coverage.max"
+    "$onb" bench --check "$work/results/bench-quick.json" >"$work/check.out" 2>&1 ||
+        bad "the unplanted JSON fails --check: $(cat "$work/check.out")"
+    "$onb" bench --check "$work/no-such.json" >/dev/null 2>"$work/err.txt"
+    rc=$?
+    if [ "$rc" -ne 2 ] || [ "$(wc -l <"$work/err.txt")" -ne 1 ]; then bad "--check of a missing file: exit $rc"; fi
 else
     bad "onb bench --quick failed: $(tail -3 "$work/log.txt")"
 fi

@@ -1,17 +1,39 @@
 // `onb bench`: timings on the device and the CPU, as JSON (see bench.hpp).
+#include <fstream>
 #include <iostream>
 #include <memory>
 
 #include "study/bench.hpp"
 #include "cli/commands.hpp"
 #include "io/output.hpp"
+#include "io/text.hpp"
 
 namespace onb::cli {
+
+namespace {
+
+// `--check FILE`: the guard bench::run applies to its own figures.
+int check_file(const std::string& path)
+{
+    std::ifstream in(path);
+    if (!in) throw InputError(path + ": cannot read");
+    const auto j = nlohmann::json::parse(in, nullptr, false);
+    if (j.is_discarded() || !j.is_object()) throw InputError(path + ": not a JSON object");
+    try {
+        bench::refuse_implausible(j);
+    } catch (const nlohmann::json::exception& e) {
+        throw InputError(path + ": not an onb bench document (" + e.what() + ")");
+    }
+    std::cout << path << ": no physically impossible figure\n";
+    return 0;
+}
+
+} // namespace
 
 Action register_bench(CLI::App& app)
 {
     struct Flags {
-        std::string json, device, cpubench;
+        std::string json, device, cpubench, check;
         bool quick = false, no_cpu = false;
         std::size_t count = 0;
         int reps = 0;
@@ -28,9 +50,12 @@ Action register_bench(CLI::App& app)
     sub->add_option("--seed", f->seed, "seed of the normals (device and CPU get the same)")->capture_default_str();
     sub->add_flag("--no-cpu", f->no_cpu, "skip the CPU benchmark (e.g. to sweep LP_NUM_THREADS)");
     sub->add_option("--cpubench", f->cpubench, "folder of the cpubench builds (default: this build's)");
+    sub->add_option("--check", f->check,
+                    "only check a saved bench JSON for physically impossible figures (exit 3 naming them)");
     add_device_option(sub, f->device);
     return [sub, f] {
         if (!*sub) return -1;
+        if (!f->check.empty()) return check_file(f->check);
         // Open the output first: an unwritable path fails before minutes of work.
         std::unique_ptr<AtomicOutput> out;
         if (!f->json.empty()) out = std::make_unique<AtomicOutput>(f->json);

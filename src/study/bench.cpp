@@ -68,6 +68,17 @@ json target_ratios(const json& j)
     return r;
 }
 
+// Which clock timed each section (the detail is in each section's "clock").
+json clocks(const json& j)
+{
+    json c;
+    c["layouts"] = j["layouts_clock"].value("used", "?");
+    for (const char* s : {"streaming", "streaming_bda", "scene", "alu"})
+        if (j[s].contains("clock")) c[s] = j[s]["clock"].value("used", "?");
+    c["tangent"] = j["tangent"].value("clock", json::object()).value("used", "?");
+    return c;
+}
+
 } // namespace
 
 json run(const Options& o, std::ostream& log)
@@ -82,6 +93,7 @@ json run(const Options& o, std::ostream& log)
     Timer timer(*device);
     const std::size_t N = rig.count();
     json j = device_header(info);
+    j["machine"] = machine_json(info);
     j["n"] = N;
     j["buffer_elements"] = rig.chunk();
     j["reps"] = reps;
@@ -102,7 +114,7 @@ json run(const Options& o, std::ostream& log)
     for (int m = -1; m < int(all_methods.size()); ++m) rig.verify(shape.layout, m, shape.local, verified, log);
 
     log << "layout sweep\n" << std::flush;
-    j["layouts"] = sweep_section(rig, timer, sizes, reps, j["sweep_fastest"]);
+    j["layouts"] = sweep_section(rig, timer, sizes, reps, j["sweep_fastest"], j["layouts_clock"]);
     j["verified"] = verified;
     log << "streaming (" << name(shape.layout) << ", local size " << shape.local << ")\n" << std::flush;
     j["streaming"] = streaming_section(rig, timer, shape, reps);
@@ -110,15 +122,22 @@ json run(const Options& o, std::ostream& log)
     j["streaming_bda"] = bda_section(*device, rig, timer, shape, reps, j["memcpy"], j["verified"], log);
     j["scene"] = scene_section(*device, rig, timer, shape, reps);
     j["scene_ms"] = j["scene"]["ms"];
-    log << "scene fragment pass\n" << std::flush;
-    j["scene"]["fragment_pass"] = fragment_section(*device, std::max(reps, 10));
     log << "alu\n" << std::flush;
     j["alu"] = alu_section(*device, timer, o.seed, quick, reps);
     log << "tangent frames (packed 4 B vs float 28 B)\n" << std::flush;
     j["tangent"] = tangent_section(*device, timer, o.seed, quick, reps, log);
+    // On a device of its own, and last: once a render pass has bound a
+    // framebuffer, llvmpipe bins every later timestamp into its tiles and
+    // writes it only at the next flush, after the dispatch it should precede
+    // (docs/bench.md), so compute timed on the same device afterwards would
+    // measure nothing.
+    log << "scene fragment pass\n" << std::flush;
+    j["scene"]["fragment_pass"] = fragment_section(*gpu::Device::open({o.device, false}), std::max(reps, 10));
     j["cpu"] = cpu_section(o, N, log);
     j["timestamp_coverage"] = timer.coverage_json();
     j["ratios"] = target_ratios(j);
+    j["clocks"] = clocks(j);
+    refuse_implausible(j);
     return j;
 }
 

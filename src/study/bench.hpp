@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <ostream>
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -35,5 +36,14 @@ struct Options {
 // Runs everything; progress lines go to `log`. Throws gpu::Error on device
 // failures.
 nlohmann::json run(const Options& options, std::ostream& log);
+
+// Figures of a bench document that no machine can produce (a null kernel
+// faster than the CPU's peak, a net cost whose block medians are not all
+// positive, timestamps longer than the host's clock): one message each,
+// empty when there are none (bench_machine.cpp). run() checks its own
+// document with it and throws gpu::Error instead of returning such figures;
+// `onb bench --check FILE` checks a saved one.
+std::vector<std::string> implausible(const nlohmann::json& j);
+void refuse_implausible(const nlohmann::json& j);
 
 } // namespace onb::bench

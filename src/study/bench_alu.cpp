@@ -20,23 +20,34 @@ double net_of(const Rounds& ns, Method m, std::size_t r)
     return ns[k + 1][r] - ns[0][r];
 }
 
+// Rounds [b0, b0 + block) of each block of `block` rounds (one block when
+// there are fewer than 20 rounds).
+std::size_t block_of(std::size_t rounds) { return rounds < 20 ? rounds : 10; }
+
+// The median net of method m per block: all must be positive (a method does
+// the null kernel's work and more), else the figure is noise.
+std::vector<double> net_by_block(const Rounds& ns, Method m)
+{
+    const std::size_t rounds = ns[0].size(), block = block_of(rounds);
+    std::vector<double> medians;
+    for (std::size_t b0 = 0; b0 + block <= rounds; b0 += block) {
+        std::vector<double> n;
+        for (std::size_t r = b0; r < b0 + block; ++r) n.push_back(net_of(ns, m, r));
+        medians.push_back(stats(n).median);
+    }
+    return medians;
+}
+
 // How far a ratio of medians moves within this run: the ratio num/den per
-// block of 10 rounds (one block when there are fewer than 20).
+// block of 10 rounds.
 json ratio_by_block(const Rounds& ns, Method num, Method den)
 {
-    const std::size_t rounds = ns[0].size(), block = rounds < 20 ? rounds : 10;
+    const auto a = net_by_block(ns, num), b = net_by_block(ns, den);
     std::vector<double> ratios;
-    for (std::size_t b0 = 0; b0 + block <= rounds; b0 += block) {
-        std::vector<double> n1, n2;
-        for (std::size_t r = b0; r < b0 + block; ++r) {
-            n1.push_back(net_of(ns, num, r));
-            n2.push_back(net_of(ns, den, r));
-        }
-        ratios.push_back(stats(n1).median / stats(n2).median);
-    }
+    for (std::size_t i = 0; i < a.size(); ++i) ratios.push_back(a[i] / b[i]);
     const Stats st = stats(ratios);
     return json{{"median", st.median}, {"min", st.min}, {"max", st.max}, {"blocks", ratios.size()},
-                {"rounds_per_block", block}};
+                {"rounds_per_block", block_of(ns[0].size())}};
 }
 
 } // namespace
@@ -44,7 +55,10 @@ json ratio_by_block(const Rounds& ns, Method num, Method den)
 json alu_section(gpu::Device& device, Timer& timer, std::uint32_t seed, bool quick, int reps)
 {
     const std::uint32_t iters = 64, alu_local = 64;
-    const std::size_t invocations = quick ? (std::size_t(1) << 14) : (std::size_t(1) << 19);
+    // Quick: 2^16 invocations, ~3 ms a kernel, so a busy machine's hiccups
+    // average out within a dispatch (at 2^14, 1 quick run in 5 under load 9
+    // had a block whose branchless net was below zero).
+    const std::size_t invocations = quick ? (std::size_t(1) << 16) : (std::size_t(1) << 19);
     const double frames = double(invocations) * iters;
     auto sums = device.make_buffer(invocations * 16);
     std::vector<std::unique_ptr<gpu::Kernel>> kernels;
@@ -58,9 +72,16 @@ json alu_section(gpu::Device& device, Timer& timer, std::uint32_t seed, bool qui
     // The nets are a few tenths of a ns over a null kernel that costs more:
     // 4x the rounds (40 by default) to bring their medians out of the noise,
     // which costs seconds.
-    const int alu_rounds = quick ? reps : 4 * std::max(reps, 10);
+    // Quick runs take 20 (two blocks, milliseconds each): fewer let load
+    // push a block's net below zero, which the bench refuses.
+    const int alu_rounds = quick ? std::max(reps, 20) : 4 * std::max(reps, 10);
     const Rounds ns = timer.interleaved(ks, alu_rounds);
     json a;
+    a["clock"] = timer.clock_json();
+    // Per frame of the null kernel: the rotation (9 mul, 6 add) and the
+    // accumulation (6 add); lavapipe fuses none of them. The floor of
+    // bench_machine.cpp divides it by the CPU's peak.
+    a["null_flops_per_frame"] = 21;
     a["iters_per_invocation"] = iters;
     a["frames_per_dispatch"] = frames;
     a["rounds"] = alu_rounds;
@@ -75,6 +96,9 @@ json alu_section(gpu::Device& device, Timer& timer, std::uint32_t seed, bool qui
                                                 {"net_min", n.min / frames},
                                                 {"net_max", n.max / frames},
                                                 {"ns_per_frame", g.median / frames}};
+        auto blocks = net_by_block(ns, all_methods[m]);
+        for (double& b : blocks) b /= frames;
+        a[std::string(name(all_methods[m]))]["net_by_block"] = blocks;
     }
     a["net_ratio_by_block"] = {
         {"continuous/branchless", ratio_by_block(ns, Method::continuous, Method::branchless)},

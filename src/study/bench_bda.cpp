@@ -97,6 +97,7 @@ json bda_section(gpu::Device& device, StreamRig& rig, Timer& timer, Shape shape,
     const auto frame_d = rig.all(Layout::packed4, branchless, shape.local);
     const auto ns = timer.interleaved({copy_d, by_address(copy_d, *copy_k), frame_d, by_address(frame_d, *frame_k)},
                                       reps);
+    s["clock"] = timer.clock_json();
     const std::size_t bpf = in_bytes(Layout::packed4) + out_bytes(Layout::packed4);
     s["bytes_per_frame"] = bpf;
     s["packed4_copy"] = frame_json(ns[0], rig.count(), bpf);

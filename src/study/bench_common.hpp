@@ -36,19 +36,37 @@ std::uint32_t per_invocation(Layout l);
 
 // Times several kernels, each a run of dispatches: `reps` rounds after one
 // warm-up round, the kernels interleaved within each round (A B C A B C ...),
-// one submission per round. Returns each kernel's GPU ns per round (the sum
-// of its dispatches' timestamp intervals). The GPU time of each round over
-// its wall time is kept in `coverage`, a sanity check of the timestamps.
+// one submission per round. Returns each kernel's ns per round.
+//
+// Every timing proves that it covered the work: the GPU time of each round
+// over its host wall time is that round's coverage, and each kernel is also
+// run once alone and its timestamps compared with its own wall time less the
+// overhead of an empty submission. Where the section's median coverage or
+// any kernel's is below 0.9, the section is timed again by the host's wall
+// clock (one submission per kernel, interleaved, an empty submission's time
+// in the same round subtracted). Which clock gave the figures, and why, is
+// in clock_json() until the next call.
 class Timer {
 public:
     explicit Timer(gpu::Device& device) : device_(device) {}
     std::vector<std::vector<double>> interleaved(const std::vector<std::vector<gpu::Dispatch>>& kernels, int reps);
+    // Wall-clock rounds only (for kernels whose timestamps are known not to
+    // bracket them, or to compare the clocks).
+    std::vector<std::vector<double>> wall(const std::vector<std::vector<gpu::Dispatch>>& kernels, int reps);
     json coverage_json() const;
+    const json& clock_json() const { return clock_; }
 
 private:
+    double empty_submission_ns(const gpu::Dispatch& like);
+    double kernel_coverage(const std::vector<gpu::Dispatch>& kernel, double overhead);
+
     gpu::Device& device_;
     std::vector<double> coverage_;
+    json clock_;
 };
+
+// Below this share of the host's wall time, timestamps did not cover the work.
+inline constexpr double min_coverage = 0.9;
 
 // The streaming benchmark's state: N normals split into buffers of `chunk`
 // elements (so the largest layout fits one binding and one allocation), one
@@ -83,6 +101,13 @@ private:
     std::map<std::tuple<int, int, std::uint32_t>, std::unique_ptr<gpu::Kernel>> kernels_;
 };
 
+// The machine the figures come from: CPU model and vector ISA from
+// /proc/cpuinfo, cores, Mesa and LLVM versions, lavapipe's vector width and
+// the environment that changes it (bench_machine.cpp).
+json machine_json(const gpu::DeviceInfo& info);
+// The least ns per frame the ALU null kernel can take on j's machine.
+double alu_floor_ns(const json& j);
+
 // Normals in a layout, as 32-bit words.
 std::vector<float> layout_words(Layout l, const std::vector<glm::vec3>& n);
 
@@ -91,7 +116,8 @@ struct Shape {
     Layout layout = default_layout;
     std::uint32_t local = default_local_size;
 };
-json sweep_section(StreamRig& rig, Timer& timer, const std::vector<std::uint32_t>& sizes, int reps, json& fastest);
+json sweep_section(StreamRig& rig, Timer& timer, const std::vector<std::uint32_t>& sizes, int reps, json& fastest,
+                   json& clock);
 json streaming_section(StreamRig& rig, Timer& timer, Shape shape, int reps);
 json scene_section(gpu::Device& device, StreamRig& rig, Timer& timer, Shape shape, int reps);
 json memcpy_section(std::size_t n, int reps);

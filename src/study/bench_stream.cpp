@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstring>
+#include <span>
 
 #include "gpu/runner.hpp"
 #include "gpu/spirv.hpp"
@@ -42,21 +43,69 @@ json frame_json(const std::vector<double>& ns, std::size_t frames, std::size_t b
             {"reps", ns.size()}};
 }
 
+namespace {
+double since_ns(std::chrono::steady_clock::time_point t0)
+{
+    return std::chrono::duration<double, std::nano>(std::chrono::steady_clock::now() - t0).count();
+}
+} // namespace
+
+// A submission that does nothing (zero workgroups of a real kernel, same
+// bindings): what every submission costs besides its work.
+double Timer::empty_submission_ns(const gpu::Dispatch& like)
+{
+    gpu::Dispatch none = like;
+    none.groups = 0;
+    const auto t0 = std::chrono::steady_clock::now();
+    device_.run(std::span<const gpu::Dispatch>(&none, 1), false);
+    return since_ns(t0);
+}
+
+// One kernel alone: its timestamps over its wall time less the overhead.
+double Timer::kernel_coverage(const std::vector<gpu::Dispatch>& kernel, double overhead)
+{
+    const auto t0 = std::chrono::steady_clock::now();
+    const auto t = device_.run(kernel, true);
+    const double wall = since_ns(t0) - overhead;
+    double gpu = 0;
+    for (double x : t) gpu += x;
+    return wall > 0 ? gpu / wall : 0;
+}
+
+std::vector<std::vector<double>> Timer::wall(const std::vector<std::vector<gpu::Dispatch>>& kernels, int reps)
+{
+    std::vector<std::vector<double>> ns(kernels.size());
+    std::vector<double> overheads;
+    for (int r = -1; r < reps; ++r) {
+        const double overhead = empty_submission_ns(kernels[0][0]);
+        for (std::size_t k = 0; k < kernels.size(); ++k) {
+            const auto t0 = std::chrono::steady_clock::now();
+            device_.run(kernels[k], false);
+            const double dt = since_ns(t0) - overhead;
+            if (r >= 0) ns[k].push_back(dt);
+        }
+        if (r >= 0) overheads.push_back(overhead);
+    }
+    const Stats o = stats(overheads);
+    clock_["used"] = "wall";
+    clock_["submission_overhead_ns"] = {{"median", o.median}, {"min", o.min}, {"max", o.max}};
+    return ns;
+}
+
 std::vector<std::vector<double>> Timer::interleaved(const std::vector<std::vector<gpu::Dispatch>>& kernels, int reps)
 {
     std::vector<gpu::Dispatch> round;
     for (const auto& k : kernels) round.insert(round.end(), k.begin(), k.end());
     std::vector<std::vector<double>> ns(kernels.size());
+    std::vector<double> cover;
     for (int r = -1; r < reps; ++r) {
         const auto t0 = std::chrono::steady_clock::now();
         const auto t = device_.run(round, true);
-        const double wall = std::chrono::duration<double, std::nano>(std::chrono::steady_clock::now() - t0).count();
+        const double wall_ns = since_ns(t0);
         if (r < 0) continue; // warm-up: first touch of pages, caches, thread pool
-        // Sanity of the timestamps: the GPU intervals must fit in the host's
-        // wall time of the submission (which adds recording and the wait).
         double gpu = 0;
         for (double x : t) gpu += x;
-        coverage_.push_back(gpu / wall);
+        cover.push_back(gpu / wall_ns);
         std::size_t d = 0;
         for (std::size_t k = 0; k < kernels.size(); ++k) {
             double sum = 0;
@@ -64,7 +113,24 @@ std::vector<std::vector<double>> Timer::interleaved(const std::vector<std::vecto
             ns[k].push_back(sum);
         }
     }
-    return ns;
+    coverage_.insert(coverage_.end(), cover.begin(), cover.end());
+    const double overhead = empty_submission_ns(kernels[0][0]);
+    std::vector<double> per_kernel;
+    for (const auto& k : kernels) per_kernel.push_back(kernel_coverage(k, overhead));
+    const Stats c = stats(cover), pk = stats(per_kernel);
+    json check = {{"median", c.median}, {"min", c.min}, {"max", c.max}, {"kernel_min", pk.min},
+                  {"kernel_max", pk.max}, {"what", "GPU timestamp intervals over host wall time: per round, "
+                                                   "and per kernel alone less an empty submission"}};
+    clock_ = json::object();
+    if (c.median >= min_coverage && pk.min >= min_coverage) {
+        clock_ = {{"used", "timestamps"}, {"timestamp_coverage", check}};
+        return ns;
+    }
+    auto w = wall(kernels, reps);
+    clock_["timestamp_coverage"] = check;
+    clock_["why"] = "timestamps covered less than " + std::to_string(min_coverage).substr(0, 3) +
+                    " of the wall time";
+    return w;
 }
 
 json Timer::coverage_json() const
@@ -206,13 +272,15 @@ void StreamRig::verify(Layout l, int m, std::uint32_t local, json& verified, std
 
 // Layout x workgroup size: copy and branchless, all interleaved in each
 // round, so load that changes over time hits every shape alike.
-json sweep_section(StreamRig& rig, Timer& timer, const std::vector<std::uint32_t>& sizes, int reps, json& fastest)
+json sweep_section(StreamRig& rig, Timer& timer, const std::vector<std::uint32_t>& sizes, int reps, json& fastest,
+                   json& clock)
 {
     std::vector<std::vector<gpu::Dispatch>> ks;
     for (Layout l : all_layouts)
         for (std::uint32_t local : sizes)
             for (int m : {-1, int(Method::branchless)}) ks.push_back(rig.all(l, m, local));
     const auto ns = timer.interleaved(ks, reps);
+    clock = timer.clock_json();
     json sweep = json::array();
     std::size_t k = 0;
     double best = 0;
@@ -241,6 +309,7 @@ json streaming_section(StreamRig& rig, Timer& timer, Shape shape, int reps)
     for (Method m : all_methods) ks.push_back(rig.all(shape.layout, int(m), shape.local));
     const auto ns = timer.interleaved(ks, reps);
     json s;
+    s["clock"] = timer.clock_json();
     s["layout"] = name(shape.layout);
     s["local_size"] = shape.local;
     s["bytes_per_frame"] = bpf;
@@ -265,7 +334,7 @@ json scene_section(gpu::Device& device, StreamRig& rig, Timer& timer, Shape shap
         {rig.dispatches(shape.layout, int(Method::branchless), shape.local, sin.get(), sout.get(), S)},
         std::max(reps, 10));
     const Stats s = stats(ns[0]);
-    return {{"width", 1920}, {"height", 1080}, {"method", "branchless"}, {"layout", name(shape.layout)},
+    return {{"clock", timer.clock_json()}, {"width", 1920}, {"height", 1080}, {"method", "branchless"}, {"layout", name(shape.layout)},
             {"ms", s.median / 1e6}, {"min", s.min / 1e6}, {"max", s.max / 1e6}};
 }
 

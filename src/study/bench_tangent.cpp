@@ -6,7 +6,6 @@
 // reads the word and writes 36 B with no decode: a method's paired (same
 // round) difference to it is the decode's net ALU cost at this traffic.
 #include <algorithm>
-#include <chrono>
 #include <cstring>
 
 #include "gpu/runner.hpp"
@@ -105,30 +104,9 @@ json verify(gpu::Device& device, TangentRig& r, std::size_t k, Method m, std::os
     return {{"checked", r.n}, {"differing", bad}, {"bit_exact", true}};
 }
 
-// Each kernel's host wall time per round (one submission per kernel, waited
-// for), the kernels interleaved within each round after one warm-up round.
-// Used instead of timestamps here: on lavapipe the timestamps around these
-// kernels covered 0.3-5% of the wall time (unexplained; the streaming
-// kernels' cover 97-100%), while its submissions are synchronous, so the
-// wall time holds the work plus a per-submission overhead that the net
-// against the null kernel cancels.
-std::vector<std::vector<double>> wall_rounds(gpu::Device& device, const std::vector<std::vector<gpu::Dispatch>>& ks,
-                                             int rounds)
-{
-    std::vector<std::vector<double>> ns(ks.size());
-    for (int r = -1; r < rounds; ++r)
-        for (std::size_t k = 0; k < ks.size(); ++k) {
-            const auto t0 = std::chrono::steady_clock::now();
-            device.run(ks[k], false);
-            const double dt = std::chrono::duration<double, std::nano>(std::chrono::steady_clock::now() - t0).count();
-            if (r >= 0) ns[k].push_back(dt);
-        }
-    return ns;
-}
-
 } // namespace
 
-json tangent_section(gpu::Device& device, Timer&, std::uint32_t seed, bool quick, int reps, std::ostream& log)
+json tangent_section(gpu::Device& device, Timer& timer, std::uint32_t seed, bool quick, int reps, std::ostream& log)
 {
     TangentRig r;
     // 2^18 even when quick: at 2^16 a kernel is ~40 us, near the dispatch's
@@ -145,14 +123,13 @@ json tangent_section(gpu::Device& device, Timer&, std::uint32_t seed, bool quick
     std::vector<std::vector<gpu::Dispatch>> ks;
     for (std::size_t k = 0; k < r.kernels.size(); ++k) ks.push_back(dispatches(device, r, k));
     const int rounds = quick ? std::max(reps, 10) : 4 * std::max(reps, 10);
-    // Timestamps too, in their own Timer, so their coverage of this
-    // section's wall time is on record (see wall_rounds).
-    Timer own(device);
-    own.interleaved(ks, 2);
-    t["timestamp_coverage"] = own.coverage_json();
-    const auto ns = wall_rounds(device, ks, rounds);
+    // Timed by timestamps where they cover the work, else by the wall clock
+    // (Timer). These kernels once covered only 0.3-5% of the wall time: they
+    // ran after the fragment pass had bound a framebuffer (see bench.cpp).
+    const auto ns = timer.interleaved(ks, rounds);
     t["rounds"] = rounds;
-    t["timing"] = "host wall clock per submission (one kernel each), interleaved";
+    t["clock"] = timer.clock_json();
+    t["timestamp_coverage"] = t["clock"]["timestamp_coverage"];
     const std::size_t packed_bytes = 4 + out_floats * 4, float_bytes = 28 + out_floats * 4;
     t["null"] = frame_json(ns[0], r.n, packed_bytes);
     t["float"] = frame_json(ns[1], r.n, float_bytes);

@@ -28,6 +28,30 @@ def _load(pattern):
     return out
 
 
+def machine(b):
+    """The machine a bench JSON came from, in words (its "machine" key)."""
+    m = b.get("machine")
+    if not isinstance(m, dict):
+        return "machine not recorded"
+    words = ["%s, %s, %s CPUs" % (m.get("cpu_model", "?"), m.get("isa", "?"), m.get("cores", "?"))]
+    if m.get("mesa"):
+        words.append("Mesa %s, LLVM %s" % (m["mesa"], m.get("llvm", "?")))
+    if m.get("lavapipe_vector_bits"):
+        words.append("lavapipe %s-bit" % m["lavapipe_vector_bits"])
+    return "; ".join(words)
+
+
+def clocks(b):
+    """Which clock timed the sections, e.g. "timestamps" or "alu: wall, others: timestamps"."""
+    c = b.get("clocks")
+    if not isinstance(c, dict):
+        return "timestamps (coverage %.3g)" % b.get("timestamp_coverage", {}).get("median", float("nan"))
+    used = sorted(set(c.values()))
+    if len(used) == 1:
+        return used[0]
+    return ", ".join("%s: %s" % (k, v) for k, v in sorted(c.items()))
+
+
 def _accuracy_for(device, accuracies):
     """The accuracy run of the same device, else the first one: float errors
     are the same bits wherever division is IEEE and nothing is fused."""
@@ -84,7 +108,9 @@ def _table(benches, accuracies):
         cpu = b.get("cpu", {})
         builds = [k for k in CPU_BUILDS if isinstance(cpu.get(k), dict) and "threads" in cpu[k]]
         all_t = str(b.get("host_threads", ""))
-        lines.append("## %s — %s" % (b.get("device", "?"), os.path.basename(path)))
+        lines.append("## %s — %s" % (b.get("device", "?"), os.path.relpath(path, os.path.dirname(os.path.dirname(path)))))
+        lines.append("")
+        lines.append("Machine: %s. Clock: %s." % (machine(b), clocks(b)))
         lines.append("")
         lines.append("Driver: %s. %d normals, %d repetitions, median ns per frame. CPU columns: one thread "
                      "(all %s threads in brackets). Device: streaming through storage buffers (%s layout, "
@@ -134,7 +160,7 @@ def _short(label):
     return label.replace("llvmpipe (LLVM", "lavapipe (LLVM")
 
 
-def _small_multiples(plt, series):
+def _small_multiples(plt, series, machines=()):
     """Two rows (RMS, largest error) by one column per device or CPU build,
     shared log axes; each method one colour everywhere; each panel's Pareto
     front a line. No text labels on points: the legend names the colours."""
@@ -171,15 +197,18 @@ def _small_multiples(plt, series):
     order = [m for m in METHODS if m in handles] + [l for l in labels if l not in METHODS]
     fig.legend([handles[l] for l in order], order, loc="lower center", ncol=len(order), fontsize=11,
                frameon=False)
-    fig.suptitle("Speed against accuracy: lower left is better (device: ALU-bound net cost; CPU: the GLM loop)",
-                 fontsize=12.5)
-    fig.tight_layout(rect=(0, 0.07, 1, 0.97))
+    fig.suptitle("Speed against accuracy: lower left is better (device: ALU-bound net cost; CPU: the GLM loop)"
+                 + ("\n" + "; ".join(machines) if machines else ""), fontsize=12.5)
+    fig.tight_layout(rect=(0, 0.07, 1, 0.93 if machines else 0.97))
 
 
 def render(results_dir: str, out_dir: str) -> list[str]:
     """Writes speed_accuracy.png (when accuracy JSON is there) and
     speed_table.md into out_dir; returns their paths."""
+    # The chart draws the top-level bench files (the README's); the table also
+    # takes those of each machine folder (tools/make_results.sh writes them).
     benches = _load(os.path.join(results_dir, "bench*.json"))
+    per_machine = _load(os.path.join(results_dir, "*", "bench*.json"))
     accuracies = _load(os.path.join(results_dir, "accuracy*.json"))
     if not benches:
         return []
@@ -188,7 +217,7 @@ def render(results_dir: str, out_dir: str) -> list[str]:
 
     table = os.path.join(out_dir, "speed_table.md")
     with open(table, "w") as f:
-        f.write(_table(benches, accuracies))
+        f.write(_table(benches + per_machine, accuracies))
     written.append(table)
 
     series = _series(benches, accuracies)
@@ -198,7 +227,7 @@ def render(results_dir: str, out_dir: str) -> list[str]:
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    _small_multiples(plt, series)
+    _small_multiples(plt, series, sorted({"Device figures: " + machine(b) for _, b in benches}))
     chart = os.path.join(out_dir, "speed_accuracy.png")
     plt.savefig(chart, dpi=100)
     plt.close("all")

@@ -1,0 +1,172 @@
+// bench_machine.cpp — what goes with `onb bench`'s figures so a reader can
+// tell a slow machine from a broken measurement (the CPU, its vector ISA,
+// cores, Mesa/LLVM, lavapipe's vector width and thread count), and the guard
+// that refuses physically impossible figures before they are printed.
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <regex>
+#include <set>
+#include <sstream>
+#include <thread>
+
+#include "onb/method.hpp"
+#include "study/bench_common.hpp"
+
+namespace onb::bench {
+
+namespace {
+
+// The first value of `key` in /proc/cpuinfo ("" where there is none).
+std::string cpuinfo_field(const std::string& text, const std::string& key)
+{
+    std::istringstream in(text);
+    for (std::string line; std::getline(in, line);) {
+        if (line.compare(0, key.size(), key) != 0) continue;
+        const auto colon = line.find(':');
+        if (colon == std::string::npos) continue;
+        const auto v = line.find_first_not_of(" \t", colon + 1);
+        return v == std::string::npos ? "" : line.substr(v);
+    }
+    return "";
+}
+
+// The widest vector ISA the flags name, as people say it.
+std::string isa_of(const std::set<std::string>& flags)
+{
+    if (flags.count("avx512f")) return "AVX-512";
+    if (flags.count("avx2")) return "AVX2";
+    if (flags.count("avx")) return "AVX";
+    if (flags.count("sse4_2")) return "SSE4.2";
+    if (flags.count("sse2")) return "SSE2";
+    if (flags.count("asimd")) return "NEON";
+    return "unknown";
+}
+
+std::string env_or(const char* name, const char* fallback)
+{
+    const char* v = std::getenv(name);
+    return v && *v ? v : fallback;
+}
+
+// "Intel(R) Xeon(R) Processor" + AVX-512 + 2 CPUs -> "intel-xeon-processor-avx512-2cpu".
+std::string slug(const std::string& model, const std::string& isa, unsigned cores)
+{
+    std::string s, raw = std::regex_replace(model, std::regex(R"(\((R|TM|tm)\)|CPU|@.*)"), " ") + " " + isa;
+    for (char c : raw) {
+        const bool word = std::isalnum(static_cast<unsigned char>(c)) != 0;
+        if (word) s += char(std::tolower(static_cast<unsigned char>(c)));
+        else if (!s.empty() && s.back() != '-') s += '-';
+    }
+    while (!s.empty() && s.back() == '-') s.pop_back();
+    return s + "-" + std::to_string(cores) + "cpu";
+}
+
+} // namespace
+
+json machine_json(const gpu::DeviceInfo& info)
+{
+    std::ifstream f("/proc/cpuinfo");
+    std::stringstream text;
+    text << f.rdbuf();
+    std::set<std::string> flags;
+    std::istringstream fl(cpuinfo_field(text.str(), "flags") + " " + cpuinfo_field(text.str(), "Features"));
+    for (std::string w; fl >> w;) flags.insert(w);
+    json m;
+    m["cpu_model"] = cpuinfo_field(text.str(), "model name");
+    m["isa"] = isa_of(flags);
+    json present = json::array();
+    for (const char* x : {"sse4_2", "avx", "avx2", "fma", "avx512f", "avx512dq", "avx512vl"})
+        if (flags.count(x)) present.push_back(x);
+    m["isa_flags"] = present;
+    m["cores"] = std::thread::hardware_concurrency(); // logical CPUs this process may use
+    if (const std::string mhz = cpuinfo_field(text.str(), "cpu MHz"); !mhz.empty()) m["cpu_mhz"] = std::atof(mhz.c_str());
+    std::smatch g;
+    if (std::regex_search(info.driver, g, std::regex(R"(Mesa ([0-9][0-9.]*))"))) m["mesa"] = g[1].str();
+    if (std::regex_search(info.driver, g, std::regex(R"(LLVM ([0-9][0-9.]*))"))) m["llvm"] = g[1].str();
+    if (std::regex_search(info.name, g, std::regex(R"(([0-9]+) bits\))"))) m["lavapipe_vector_bits"] = std::stoi(g[1].str());
+    m["lp_num_threads"] = env_or("LP_NUM_THREADS", "default (one per core)");
+    m["lp_native_vector_width"] = env_or("LP_NATIVE_VECTOR_WIDTH", "default");
+    m["gallium_override_cpu_caps"] = env_or("GALLIUM_OVERRIDE_CPU_CAPS", "none");
+    m["slug"] = slug(m["cpu_model"].get<std::string>(), m["isa"].get<std::string>(), m["cores"].get<unsigned>());
+    return m;
+}
+
+namespace {
+
+// f32 lanes per vector register of an ISA; 16 where unknown (the widest, so
+// the floor below stays a floor).
+double lanes_of(const std::string& isa)
+{
+    if (isa == "AVX2" || isa == "AVX") return 8;
+    if (isa == "SSE4.2" || isa == "SSE2" || isa == "NEON") return 4;
+    return 16;
+}
+
+std::string fmt(double v)
+{
+    std::ostringstream s;
+    s.precision(3);
+    s << v;
+    return s.str();
+}
+
+} // namespace
+
+double alu_floor_ns(const json& j)
+{
+    const json& m = j.at("machine");
+    const double ops = j.at("alu").at("null_flops_per_frame").get<double>();
+    const double cores = std::max(1.0, m.value("cores", 1.0));
+    // Peak: every core retiring 4 vector float operations a cycle (two FMA
+    // and two add pipes, more than any x86 core has for mul + add pairs) at
+    // 5 GHz (no server CPU clocks higher).
+    return ops / (cores * lanes_of(m.value("isa", "")) * 4.0 * 5.0);
+}
+
+std::vector<std::string> implausible(const json& j)
+{
+    std::vector<std::string> why;
+    const double floor = alu_floor_ns(j);
+    const json& alu = j.at("alu");
+    const double null_ns = alu.at("null").at("ns_per_frame").get<double>();
+    const std::string clock = alu.value("clock", json::object()).value("used", "?");
+    if (!(null_ns >= floor))
+        why.push_back("alu.null.ns_per_frame = " + fmt(null_ns) + " ns is below what the CPU can do at its peak (" +
+                      fmt(floor) + " ns for the null kernel's float operations per frame, clock: " + clock +
+                      "): the timing missed the work");
+    for (Method m : all_methods) {
+        const std::string method(name(m));
+        const json& row = alu.at(method);
+        const auto blocks = row.at("net_by_block").get<std::vector<double>>();
+        if (std::any_of(blocks.begin(), blocks.end(), [](double b) { return !(b > 0); })) {
+            std::string list;
+            for (double b : blocks) list += (list.empty() ? "" : ", ") + fmt(b);
+            why.push_back("alu." + method + ": the net's block medians (" + list +
+                          " ns/frame) are not all positive: a method cannot cost less than the null kernel");
+        }
+    }
+    const auto over = [&](const json& cov, const std::string& where) {
+        if (cov.is_object() && cov.contains("max") && cov["max"].get<double>() > 1.05)
+            why.push_back(where + ".max = " + fmt(cov["max"].get<double>()) +
+                          ": the timestamps claim more time than the host's clock saw");
+    };
+    over(j.value("timestamp_coverage", json()), "timestamp_coverage");
+    for (const auto& [k, v] : j.at("streaming").items())
+        if (v.is_object() && v.contains("ns_per_frame") && !(v["ns_per_frame"].get<double>() > 0))
+            why.push_back("streaming." + k + ".ns_per_frame = " + fmt(v["ns_per_frame"].get<double>()) + " ns");
+    return why;
+}
+
+void refuse_implausible(const json& j)
+{
+    const auto why = implausible(j);
+    if (why.empty()) return;
+    std::string all = "onb bench: physically impossible figures, not reported: " + why[0];
+    for (std::size_t i = 1; i < why.size(); ++i) all += "; " + why[i];
+    throw gpu::Error(all);
+}
+
+} // namespace onb::bench
