@@ -55,10 +55,10 @@ json ratio_by_block(const Rounds& ns, Method num, Method den)
 json alu_section(gpu::Device& device, Timer& timer, std::uint32_t seed, bool quick, int reps)
 {
     const std::uint32_t iters = 64, alu_local = 64;
-    // Quick: 2^16 invocations, ~3 ms a kernel, so a busy machine's hiccups
-    // average out within a dispatch (at 2^14, 1 quick run in 5 under load 9
-    // had a block whose branchless net was below zero).
-    const std::size_t invocations = quick ? (std::size_t(1) << 16) : (std::size_t(1) << 19);
+    // Quick: 2^18 invocations, ~10 ms a kernel, so a busy machine's hiccups
+    // average out within a dispatch (at load 9-11 on 2 cores, 2 quick runs
+    // in 5 at 2^14 had a block whose net was below zero, 2 in 10 at 2^16).
+    const std::size_t invocations = quick ? (std::size_t(1) << 18) : (std::size_t(1) << 19);
     const double frames = double(invocations) * iters;
     auto sums = device.make_buffer(invocations * 16);
     std::vector<std::unique_ptr<gpu::Kernel>> kernels;

@@ -43,9 +43,9 @@ std::uint32_t per_invocation(Layout l);
 // run once alone and its timestamps compared with its own wall time less the
 // overhead of an empty submission. Where the section's median coverage or
 // any kernel's is below 0.9, the section is timed again by the host's wall
-// clock (one submission per kernel, interleaved, an empty submission's time
-// in the same round subtracted). Which clock gave the figures, and why, is
-// in clock_json() until the next call.
+// clock (one submission per kernel, interleaved, the median time of an
+// empty submission, one per round, subtracted). Which clock gave the
+// figures, and why, is in clock_json() until the next call.
 class Timer {
 public:
     explicit Timer(gpu::Device& device) : device_(device) {}
