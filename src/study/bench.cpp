@@ -137,6 +137,7 @@ json run(const Options& o, std::ostream& log)
     j["timestamp_coverage"] = timer.coverage_json();
     j["ratios"] = target_ratios(j);
     j["clocks"] = clocks(j);
+    j["machine"]["load_average_at_end"] = load_average();
     refuse_implausible(j);
     return j;
 }

@@ -105,6 +105,7 @@ private:
 // /proc/cpuinfo, cores, Mesa and LLVM versions, lavapipe's vector width and
 // the environment that changes it (bench_machine.cpp).
 json machine_json(const gpu::DeviceInfo& info);
+double load_average(); // 1 minute, /proc/loadavg
 // The least ns per frame the ALU null kernel can take on j's machine.
 double alu_floor_ns(const json& j);
 

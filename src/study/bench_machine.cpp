@@ -66,6 +66,16 @@ std::string slug(const std::string& model, const std::string& isa, unsigned core
 
 } // namespace
 
+// The 1-minute load average (/proc/loadavg; -1 where there is none): other
+// work on the machine inflates every timing, and the reader should know.
+double load_average()
+{
+    std::ifstream f("/proc/loadavg");
+    double one = -1;
+    f >> one;
+    return one;
+}
+
 json machine_json(const gpu::DeviceInfo& info)
 {
     std::ifstream f("/proc/cpuinfo");
@@ -81,12 +91,15 @@ json machine_json(const gpu::DeviceInfo& info)
     for (const char* x : {"sse4_2", "avx", "avx2", "fma", "avx512f", "avx512dq", "avx512vl"})
         if (flags.count(x)) present.push_back(x);
     m["isa_flags"] = present;
-    m["cores"] = std::thread::hardware_concurrency(); // logical CPUs this process may use
-    if (const std::string mhz = cpuinfo_field(text.str(), "cpu MHz"); !mhz.empty()) m["cpu_mhz"] = std::atof(mhz.c_str());
+    m["cores"] = std::thread::hardware_concurrency(); // logical CPUs
+    if (const std::string mhz = cpuinfo_field(text.str(), "cpu MHz"); !mhz.empty())
+        m["cpu_mhz"] = std::atof(mhz.c_str());
     std::smatch g;
     if (std::regex_search(info.driver, g, std::regex(R"(Mesa ([0-9][0-9.]*))"))) m["mesa"] = g[1].str();
     if (std::regex_search(info.driver, g, std::regex(R"(LLVM ([0-9][0-9.]*))"))) m["llvm"] = g[1].str();
-    if (std::regex_search(info.name, g, std::regex(R"(([0-9]+) bits\))"))) m["lavapipe_vector_bits"] = std::stoi(g[1].str());
+    if (std::regex_search(info.name, g, std::regex(R"(([0-9]+) bits\))")))
+        m["lavapipe_vector_bits"] = std::stoi(g[1].str());
+    m["load_average_at_start"] = load_average();
     m["lp_num_threads"] = env_or("LP_NUM_THREADS", "default (one per core)");
     m["lp_native_vector_width"] = env_or("LP_NATIVE_VECTOR_WIDTH", "default");
     m["gallium_override_cpu_caps"] = env_or("GALLIUM_OVERRIDE_CPU_CAPS", "none");

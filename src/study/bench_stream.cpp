@@ -342,8 +342,8 @@ json scene_section(gpu::Device& device, StreamRig& rig, Timer& timer, Shape shap
         {rig.dispatches(shape.layout, int(Method::branchless), shape.local, sin.get(), sout.get(), S)},
         std::max(reps, 10));
     const Stats s = stats(ns[0]);
-    return {{"clock", timer.clock_json()}, {"width", 1920}, {"height", 1080}, {"method", "branchless"}, {"layout", name(shape.layout)},
-            {"ms", s.median / 1e6}, {"min", s.min / 1e6}, {"max", s.max / 1e6}};
+    return {{"clock", timer.clock_json()}, {"width", 1920}, {"height", 1080}, {"method", "branchless"},
+            {"layout", name(shape.layout)}, {"ms", s.median / 1e6}, {"min", s.min / 1e6}, {"max", s.max / 1e6}};
 }
 
 } // namespace onb::bench

@@ -38,6 +38,8 @@ def machine(b):
         words.append("Mesa %s, LLVM %s" % (m["mesa"], m.get("llvm", "?")))
     if m.get("lavapipe_vector_bits"):
         words.append("lavapipe %s-bit" % m["lavapipe_vector_bits"])
+    if "load_average_at_start" in m:
+        words.append("load average %.1f to %.1f" % (m["load_average_at_start"], m.get("load_average_at_end", -1)))
     return "; ".join(words)
 
 
