@@ -48,7 +48,7 @@ fi
 if [ "${BENCH:-1}" != 0 ]; then
     tmp=$(mktemp "$results/.bench.XXXXXX")
     # shellcheck disable=SC2086 # BENCH_ARGS is a list of flags
-    run bench ${BENCH_ARGS:-} --json "$tmp"
+    run bench ${BENCH_ARGS:-} --json "$tmp" || { rm -f "$tmp"; echo "make_results.sh: onb bench failed" >&2; exit 1; }
     machine=$(/usr/bin/python3 -c 'import json, sys; print(json.load(open(sys.argv[1]))["machine"]["slug"])' "$tmp")
     mkdir -p "$results/$machine"
     mv "$tmp" "$results/$machine/bench-lavapipe.json"
