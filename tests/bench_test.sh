@@ -199,6 +199,8 @@ if [ "$mode" = chart ]; then
             grep -qx "$work/charts/$f" "$work/chart.txt" || bad "chart: render() did not return $f"
         done
         grep -q "| branchless |" "$work/charts/speed_table.md" || bad "table lacks a branchless row"
+        grep -q "^Machine: .* CPUs" "$work/charts/speed_table.md" || bad "table does not name its machine"
+        grep -q "Clock: " "$work/charts/speed_table.md" || bad "table does not name its clock"
         "$py" -c "import sys; sys.exit(open(sys.argv[1],'rb').read(8) != b'\x89PNG\r\n\x1a\n')" \
             "$work/charts/speed_accuracy.png" || bad "chart is not a PNG"
     else
