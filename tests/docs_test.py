@@ -317,10 +317,12 @@ TINY = {
     "disc": {"--side": "32", "--figure2-points": "20"},
     "seams": {"--width": "16", "--height": "9"},
     "bad-inputs": {"--unit-count": "1024"},
-    "bench": {"--quick": None, "--count": "4096", "--reps": "1"},
     "render": {"--size": "64"},
     "pack-accuracy": {"--samples": "1000"},
 }
+# Shown, but checked against --help only: a bench too small to time is refused by its own guard
+# (physically impossible figures), and a real --quick run is bench_quick's job.
+HELP_ONLY = {"bench"}
 INPUTS = {
     "frames": "0 0 1\n1 0 0\n0.6 0 -0.8\n",
     "pack": "0 0 1 1 0 0 1\n0 1 0 1 0 0 -1\n",
@@ -460,7 +462,7 @@ def check_commands(root, onb):
         env, args = split_command(seg)
         # A line in a code block is there to be copied, so it must run as it stands; a span in prose
         # names a command or a few of its flags, so its flags must exist.
-        run = in_block and not is_synopsis(env, args)
+        run = in_block and not is_synopsis(env, args) and not (args and args[0] in HELP_ONLY)
         key = ("run " if run else "help ") + " ".join(env + args)
         if key in seen:
             if seen[key]:
