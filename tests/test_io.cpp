@@ -9,12 +9,15 @@
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <new>
 #include <random>
+#include <stdexcept>
 #include <sstream>
 #include <unistd.h>
 #include <string>
 
 #include "io/npy.hpp"
+#include "io/run_two.hpp"
 #include "io/text.hpp"
 
 using namespace onb;
@@ -84,6 +87,24 @@ TEST(FormatRows, TwoThreadsGiveTheOneLineFunctionsBytes)
     std::string got = "kept ";
     format_rows(values.data(), 20011, 6, got);
     EXPECT_EQ(got, "kept " + expected);
+}
+
+// A worker that throws hands its exception to the caller (a plain
+// std::thread would end the process through std::terminate).
+TEST(FormatRows, AWorkersExceptionReachesTheCaller)
+{
+    bool first_ran = false;
+    EXPECT_THROW(run_two([&] { first_ran = true; }, [] { throw std::bad_alloc(); }), std::bad_alloc);
+    EXPECT_TRUE(first_ran);
+    // Both throw: the first half's error, as if run in order.
+    EXPECT_THROW(run_two([] { throw std::length_error("first"); }, [] { throw std::bad_alloc(); }),
+                 std::length_error);
+    // format_rows with more rows than a string can hold: each thread's
+    // resize throws, and the caller gets the exception. (The values are never
+    // read: the resize comes first.)
+    const float v = 0;
+    std::string out;
+    EXPECT_THROW(format_rows(&v, std::size_t(1) << 60, 1, out), std::length_error);
 }
 
 TEST(Reader, TwoThreadsReadBigFilesInOrderAndNameTheFirstBadLine)

@@ -7,12 +7,12 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
-#include <exception>
 #include <filesystem>
 #include <limits>
 #include <system_error>
-#include <thread>
 #include <type_traits>
+
+#include "io/run_two.hpp"
 
 namespace onb {
 
@@ -283,23 +283,9 @@ void VectorReader::parse_some(std::size_t max_lines, int bits)
         const std::size_t mid_line = line_ + count_lines(first, mid);
         std::vector<Row>& second = p.second; // kept between calls: fresh pages cost more than the parsing
         second.clear();
-        std::exception_ptr second_error;
-        std::thread worker([&] {
-            try {
-                parse_lines(mid, last, mid_line, bits, second);
-            } catch (...) {
-                second_error = std::current_exception();
-            }
-        });
-        std::exception_ptr first_error;
-        try {
-            parse_lines(first, mid, line_, bits, p.rows);
-        } catch (...) {
-            first_error = std::current_exception();
-        }
-        worker.join();
-        if (first_error) std::rethrow_exception(first_error); // the earlier line's error wins
-        if (second_error) std::rethrow_exception(second_error);
+        // The earlier line's error wins.
+        run_two([&] { parse_lines(first, mid, line_, bits, p.rows); },
+                [&] { parse_lines(mid, last, mid_line, bits, second); });
         p.rows.insert(p.rows.end(), second.begin(), second.end());
     }
     line_ += lines;
@@ -487,9 +473,7 @@ void format_rows(const float* values, std::size_t rows, std::size_t width, std::
     thread_local std::string kept;
     std::string* second = &kept;
     second->clear();
-    std::thread worker([&format, rows, second] { format(rows / 2, rows, *second); });
-    format(0, rows / 2, out);
-    worker.join();
+    run_two([&] { format(0, rows / 2, out); }, [&format, rows, second] { format(rows / 2, rows, *second); });
     out += *second;
 }
 
