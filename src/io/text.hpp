@@ -1,5 +1,6 @@
 // text.hpp — the text format of vector files (`onb frames` input and
-// output): a bounded, streaming reader and the round-trip float format.
+// output): a bounded, streaming reader; the round-trip float format is
+// io/float_format.hpp (included).
 #pragma once
 
 #include <cstddef>
@@ -11,6 +12,7 @@
 
 #include <glm/vec3.hpp>
 
+#include "io/float_format.hpp" // the output side of the format
 #include "onb/tangent.hpp"
 #include "vectors/sets.hpp"
 
@@ -94,17 +96,5 @@ bool parse_vector_line(const std::string& line, const std::string& where, glm::v
 
 // Reads a whole file (for small sets).
 Normals read_vectors(const std::string& path);
-
-// "%.9g" of v (printf's bytes, without printf: exact integer rounding for
-// 2^-33 <= |v| < 2^24, snprintf elsewhere); writes at most 16 bytes, returns
-// the end. Round-trips float32 exactly.
-char* format_float(char* out, float v);
-
-// "%.9g" of each component, space separated: round-trips float32 exactly.
-std::string format_floats(const float* values, std::size_t count);
-
-// Appends `rows` lines of `width` floats each (format_float, space
-// separated), formatted on two threads when there are many.
-void format_rows(const float* values, std::size_t rows, std::size_t width, std::string& out);
 
 } // namespace onb
