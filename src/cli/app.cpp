@@ -11,7 +11,7 @@
 
 #include "gpu/device.hpp"
 #include "io/output.hpp"
-#include "io/text.hpp"
+#include "io/input_error.hpp"
 
 namespace onb::cli {
 

@@ -7,7 +7,7 @@
 #include <system_error>
 
 #include "io/output.hpp"
-#include "io/text.hpp"
+#include "io/input_error.hpp"
 
 namespace onb {
 namespace {

@@ -12,6 +12,8 @@
 #include <string>
 #include <vector>
 
+#include "io/input_error.hpp"
+
 namespace onb {
 
 static_assert(std::endian::native == std::endian::little, ".npy data is read and written as stored");

@@ -6,23 +6,17 @@
 #include <cstddef>
 #include <cstdint>
 #include <cstdio>
-#include <stdexcept>
 #include <string>
 #include <vector>
 
 #include <glm/vec3.hpp>
 
 #include "io/float_format.hpp" // the output side of the format
+#include "io/input_error.hpp"
 #include "onb/tangent.hpp"
 #include "vectors/sets.hpp"
 
 namespace onb {
-
-// A malformed input: the message names the file and line.
-class InputError : public std::runtime_error {
-public:
-    using std::runtime_error::runtime_error;
-};
 
 // Reads the text format in chunks, so memory stays bounded whatever the
 // file's size: one vector per line, three numbers separated by white space

@@ -8,7 +8,7 @@
 #include <string>
 
 #include "io/npy.hpp"
-#include "io/text.hpp"
+#include "io/input_error.hpp"
 
 namespace {
 
