@@ -16,6 +16,7 @@
 #include "onb/tangent.hpp"
 #include "study/bench_fragment.hpp"
 #include "study/render.hpp"
+#include "png_decode.hpp"
 #include "test_support.hpp"
 
 namespace onb {
@@ -118,7 +119,7 @@ TEST(Render, PngsHaveTheAskedSizeAndAreNotBlank)
         SCOPED_TRACE(files[i]);
         std::ifstream in(dir / files[i], std::ios::binary);
         const std::vector<std::uint8_t> bytes{std::istreambuf_iterator<char>(in), {}};
-        const auto img = io::decode_png(bytes);
+        const auto img = test::decode_png(bytes);
         if (i + 1 < files.size()) {
             EXPECT_EQ(img.width, ci_size);
             EXPECT_EQ(img.height, ci_size);
@@ -139,10 +140,10 @@ TEST(Render, PngRoundTripAndDamage)
 {
     io::RgbImage img{3, 2, {1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16, 17, 18}};
     auto bytes = io::encode_png(img);
-    EXPECT_EQ(io::decode_png(bytes).rgb, img.rgb);
+    EXPECT_EQ(test::decode_png(bytes).rgb, img.rgb);
     bytes.resize(bytes.size() / 2);
-    EXPECT_THROW(io::decode_png(bytes), io::PngError);
-    EXPECT_THROW(io::decode_png(std::vector<std::uint8_t>(20, 7)), io::PngError);
+    EXPECT_THROW(test::decode_png(bytes), io::PngError);
+    EXPECT_THROW(test::decode_png(std::vector<std::uint8_t>(20, 7)), io::PngError);
 }
 
 TEST(Render, ValidationLayerSilent)

@@ -4,7 +4,6 @@
 #pragma once
 
 #include <cstdint>
-#include <span>
 #include <stdexcept>
 #include <vector>
 
@@ -22,9 +21,5 @@ struct PngError : std::runtime_error {
 // The PNG file of `image` (8-bit RGB, default compression). Throws PngError
 // when libpng fails or the image is empty or inconsistent.
 std::vector<std::uint8_t> encode_png(const RgbImage& image);
-
-// An 8-bit RGB or RGBA PNG (alpha dropped), for the tests. Throws PngError
-// on anything else or on a damaged file.
-RgbImage decode_png(std::span<const std::uint8_t> bytes);
 
 } // namespace onb::io
