@@ -180,7 +180,7 @@ target_compile_definitions(onb_study PRIVATE ONB_CPUBENCH_DIR="${ONB_CPUBENCH_DI
 add_executable(onb_cli
   src/cli/main.cpp
   src/cli/app.cpp
-  src/cli/cmd_basic.cpp
+  src/cli/cmd_frames.cpp
   src/cli/cmd_accuracy.cpp
   src/cli/cmd_stability.cpp
   src/cli/cmd_bench.cpp

@@ -39,6 +39,7 @@ CLI::Validator count_notation();
 Method method_from(const std::string& flag, const std::string& s);
 
 // Registrations (one per cmd_*.cpp).
+// cmd_frames.cpp
 Action register_devices(CLI::App& app);
 Action register_frames(CLI::App& app);
 Action register_check(CLI::App& app);
@@ -46,12 +47,14 @@ Action register_check(CLI::App& app);
 Action register_disc(CLI::App& app);
 Action register_seams(CLI::App& app);
 Action register_bad_inputs(CLI::App& app);
+// cmd_accuracy.cpp, cmd_bench.cpp
 Action register_accuracy(CLI::App& app);
 Action register_bench(CLI::App& app);
 // cmd_pack.cpp
 Action register_pack(CLI::App& app);
 Action register_unpack(CLI::App& app);
 Action register_pack_accuracy(CLI::App& app);
+// cmd_render.cpp
 Action register_render(CLI::App& app);
 
 } // namespace onb::cli

@@ -1,4 +1,5 @@
-// `onb devices`, `onb frames`, `onb check`.
+// `onb devices`, `onb frames`, `onb check`: the device list and the frames
+// kernel over a file (frames) or the built-in sets (check).
 #include <algorithm>
 #include <cstdio>
 #include <iostream>
