@@ -137,7 +137,7 @@ add_library(onb_io STATIC src/io/text.cpp src/io/float_format.cpp src/io/npy.cpp
 target_link_libraries(onb_io PUBLIC onb_vectors)
 # PNG images for `onb render` (Debian's libpng-dev).
 find_package(PNG REQUIRED)
-target_sources(onb_io PRIVATE src/io/png.cpp)
+target_sources(onb_io PRIVATE src/io/png.cpp src/io/compose.cpp)
 target_link_libraries(onb_io PRIVATE PNG::PNG)
 
 add_library(onb_gpu STATIC src/gpu/device.cpp src/gpu/runner.cpp src/gpu/tangent_runner.cpp ${gen}/gpu/spirv.cpp)

@@ -12,6 +12,7 @@
 #include <cmath>
 #include <cstring>
 
+#include "io/compose.hpp"
 #include "io/png.hpp"
 #include "onb/tangent.hpp"
 #include "study/bench_fragment.hpp"
@@ -217,6 +218,82 @@ TEST(RenderPacked, DecodedCheckSeesADifferenceAndAGap)
     const std::uint32_t poison = 0x7fa5a5a5u;
     std::memcpy(&decoded[7 * 9], &poison, 4);
     EXPECT_EQ(render::check_decoded(Method::continuous, words, decoded, false).unwritten, 1u);
+}
+
+} // namespace
+} // namespace onb
+
+// The contact sheet's layout (CPU only: results with images of the size
+// asked and no pixels): at every size no text overlaps another text or an
+// image, and all of it lies on the sheet. Before the layout followed the cell,
+// method names and seam figures printed over each other at --size 128 and the
+// legend was cut at the right edge.
+namespace onb {
+namespace {
+
+struct Box {
+    std::uint32_t x0, y0, x1, y1; // [x0, x1) x [y0, y1)
+    std::string what;
+};
+
+bool overlap(const Box& a, const Box& b)
+{
+    return a.x0 < b.x1 && b.x0 < a.x1 && a.y0 < b.y1 && b.y0 < a.y1;
+}
+
+std::vector<Box> boxes(const render::SheetLayout& l)
+{
+    std::vector<Box> out;
+    for (const auto& t : l.texts)
+        out.push_back({t.x, t.y, t.x + io::text_width(t.text, t.scale), t.y + io::text_height(t.scale),
+                       "text '" + t.text + "'"});
+    for (const auto& i : l.images)
+        out.push_back({i.x, i.y, i.x + l.cell, i.y + l.cell, "image " + std::to_string(i.result)});
+    return out;
+}
+
+std::vector<render::Result> sized_results(std::uint32_t size, bool pixels)
+{
+    std::vector<render::Result> results;
+    for (const Method m : all_methods)
+        for (const render::View v : {render::View::side, render::View::below}) {
+            render::Result r{};
+            r.method = m;
+            r.view = v;
+            r.shaded.width = r.shaded.height = r.tangent.width = r.tangent.height = size;
+            if (pixels) r.shaded.rgb = r.tangent.rgb = std::vector<std::uint8_t>(std::size_t(size) * size * 3, 90);
+            r.seam.centre = 1.732; // the widest figures: 5 characters each
+            r.seam.elsewhere = 0.5;
+            results.push_back(std::move(r));
+        }
+    return results;
+}
+
+TEST(Sheet, TextNeverOverlapsAndStaysOnTheSheetAtEverySize)
+{
+    for (const std::uint32_t size : {16u, 64u, 128u, 256u, 512u, 2048u}) {
+        SCOPED_TRACE("--size " + std::to_string(size));
+        const render::SheetLayout l = render::sheet_layout(sized_results(size, false));
+        EXPECT_EQ(l.cell, size / 2);
+        const auto all = boxes(l);
+        EXPECT_EQ(l.images.size(), 7 * 2 * 2u);
+        EXPECT_GE(l.texts.size(), 7 * 2 + 7 + 2 * 4 + 2u); // seams, names, row labels, the legend's lines
+        for (std::size_t i = 0; i < all.size(); ++i) {
+            EXPECT_TRUE(all[i].x1 <= l.width && all[i].y1 <= l.height) << all[i].what << " leaves the sheet";
+            for (std::size_t j = i + 1; j < all.size(); ++j)
+                EXPECT_FALSE(overlap(all[i], all[j])) << all[i].what << " overlaps " << all[j].what;
+        }
+    }
+}
+
+TEST(Sheet, TheDrawnSheetHasTheLayoutsSize)
+{
+    const auto results = sized_results(64, true);
+    const render::SheetLayout l = render::sheet_layout(results);
+    const io::RgbImage sheet = render::contact_sheet(results);
+    EXPECT_EQ(sheet.width, l.width);
+    EXPECT_EQ(sheet.height, l.height);
+    EXPECT_EQ(sheet.rgb.size(), std::size_t(l.width) * l.height * 3);
 }
 
 } // namespace

@@ -137,6 +137,28 @@ std::vector<std::uint32_t> pack_sphere_frames(Method reference);
 VertexCheck check_decoded(Method reference, const std::vector<std::uint32_t>& words,
                           const std::vector<float>& decoded, bool exact_required);
 
+// Where the contact sheet puts each text (top left corner, io/compose.hpp's
+// font at `scale`) and each half-size image (results[result], its shaded or
+// its tangent image), in pixels. The labels' scale and the columns' width
+// follow the cell size, so no text overlaps another or an image, and none
+// leaves the sheet (tests/test_render.cpp, Sheet.*).
+struct SheetText {
+    std::uint32_t x = 0, y = 0;
+    std::string text;
+    int scale = 1;
+};
+struct SheetImage {
+    std::uint32_t x = 0, y = 0;
+    std::size_t result = 0;
+    bool tangent = false;
+};
+struct SheetLayout {
+    std::uint32_t width = 0, height = 0, cell = 0; // cell: a half-size image's side
+    std::vector<SheetText> texts;
+    std::vector<SheetImage> images;
+};
+SheetLayout sheet_layout(const std::vector<Result>& results);
+
 // One image of all results: a column per method; per view a row of shaded
 // spheres and a row of tangent fields, at half size, labelled.
 io::RgbImage contact_sheet(const std::vector<Result>& results);

@@ -1,91 +1,23 @@
 // render_sheet.cpp — `onb render`'s contact sheet: a column per method, and
 // per view a row of shaded spheres and a row of tangent fields, each cell
-// the image at half size, labelled with a built-in 5x7 pixel font (so no font
-// library is needed).
+// the image at half size, labelled in io/compose.hpp's pixel font (so no font
+// library is needed). The layout is computed first (sheet_layout), then
+// drawn, so the tests can check it.
 #include <algorithm>
 #include <cstdio>
-#include <array>
-#include <map>
 #include <string>
 
+#include "io/compose.hpp"
 #include "study/render.hpp"
 
 namespace onb::render {
 namespace {
 
-// 5x7 glyphs, one byte per row (bit 4 = leftmost column).
-const std::map<char, std::array<std::uint8_t, 7>>& glyphs()
-{
-    static const std::map<char, std::array<std::uint8_t, 7>> g = {
-        {'a', {0x00, 0x00, 0x0e, 0x01, 0x0f, 0x11, 0x0f}}, {'b', {0x10, 0x10, 0x16, 0x19, 0x11, 0x11, 0x1e}},
-        {'c', {0x00, 0x00, 0x0e, 0x10, 0x10, 0x11, 0x0e}}, {'d', {0x01, 0x01, 0x0d, 0x13, 0x11, 0x11, 0x0f}},
-        {'e', {0x00, 0x00, 0x0e, 0x11, 0x1f, 0x10, 0x0e}}, {'f', {0x06, 0x09, 0x08, 0x1c, 0x08, 0x08, 0x08}},
-        {'g', {0x00, 0x00, 0x0f, 0x11, 0x0f, 0x01, 0x0e}}, {'h', {0x10, 0x10, 0x16, 0x19, 0x11, 0x11, 0x11}},
-        {'i', {0x04, 0x00, 0x0c, 0x04, 0x04, 0x04, 0x0e}}, {'j', {0x02, 0x00, 0x06, 0x02, 0x02, 0x12, 0x0c}},
-        {'k', {0x10, 0x10, 0x12, 0x14, 0x18, 0x14, 0x12}}, {'l', {0x0c, 0x04, 0x04, 0x04, 0x04, 0x04, 0x0e}},
-        {'m', {0x00, 0x00, 0x1a, 0x15, 0x15, 0x11, 0x11}}, {'n', {0x00, 0x00, 0x16, 0x19, 0x11, 0x11, 0x11}},
-        {'o', {0x00, 0x00, 0x0e, 0x11, 0x11, 0x11, 0x0e}}, {'p', {0x00, 0x00, 0x1e, 0x11, 0x1e, 0x10, 0x10}},
-        {'q', {0x00, 0x00, 0x0d, 0x13, 0x0f, 0x01, 0x01}}, {'r', {0x00, 0x00, 0x16, 0x19, 0x10, 0x10, 0x10}},
-        {'s', {0x00, 0x00, 0x0e, 0x10, 0x0e, 0x01, 0x1e}}, {'t', {0x08, 0x08, 0x1c, 0x08, 0x08, 0x09, 0x06}},
-        {'u', {0x00, 0x00, 0x11, 0x11, 0x11, 0x13, 0x0d}}, {'v', {0x00, 0x00, 0x11, 0x11, 0x11, 0x0a, 0x04}},
-        {'w', {0x00, 0x00, 0x11, 0x11, 0x15, 0x15, 0x0a}}, {'x', {0x00, 0x00, 0x11, 0x0a, 0x04, 0x0a, 0x11}},
-        {'y', {0x00, 0x00, 0x11, 0x11, 0x0f, 0x01, 0x0e}}, {'z', {0x00, 0x00, 0x1f, 0x02, 0x04, 0x08, 0x1f}},
-        {'0', {0x0e, 0x11, 0x13, 0x15, 0x19, 0x11, 0x0e}}, {'1', {0x04, 0x0c, 0x04, 0x04, 0x04, 0x04, 0x0e}},
-        {'2', {0x0e, 0x11, 0x01, 0x02, 0x04, 0x08, 0x1f}}, {'3', {0x1f, 0x02, 0x04, 0x02, 0x01, 0x11, 0x0e}},
-        {'4', {0x02, 0x06, 0x0a, 0x12, 0x1f, 0x02, 0x02}}, {'5', {0x1f, 0x10, 0x1e, 0x01, 0x01, 0x11, 0x0e}},
-        {'6', {0x06, 0x08, 0x10, 0x1e, 0x11, 0x11, 0x0e}}, {'7', {0x1f, 0x01, 0x02, 0x04, 0x08, 0x08, 0x08}},
-        {'8', {0x0e, 0x11, 0x11, 0x0e, 0x11, 0x11, 0x0e}}, {'9', {0x0e, 0x11, 0x11, 0x0f, 0x01, 0x02, 0x0c}},
-        {'-', {0x00, 0x00, 0x00, 0x1f, 0x00, 0x00, 0x00}}, {'.', {0x00, 0x00, 0x00, 0x00, 0x00, 0x0c, 0x0c}},
-        {'/', {0x01, 0x01, 0x02, 0x04, 0x08, 0x10, 0x10}}, {':', {0x00, 0x0c, 0x0c, 0x00, 0x0c, 0x0c, 0x00}},
-        {'(', {0x02, 0x04, 0x08, 0x08, 0x08, 0x04, 0x02}}, {')', {0x08, 0x04, 0x02, 0x02, 0x02, 0x04, 0x08}},
-        {',', {0x00, 0x00, 0x00, 0x00, 0x0c, 0x04, 0x08}}, {'+', {0x00, 0x04, 0x04, 0x1f, 0x04, 0x04, 0x00}},
-        {'=', {0x00, 0x00, 0x1f, 0x00, 0x1f, 0x00, 0x00}}, {';', {0x00, 0x0c, 0x0c, 0x00, 0x0c, 0x04, 0x08}},
-        {' ', {0, 0, 0, 0, 0, 0, 0}},
-    };
-    return g;
-}
-
-// Labels at 3x (legible when a README shows the sheet at half size), the
-// legend at 2x.
-constexpr int glyph_scale = 3, legend_scale = 2;
-constexpr std::uint32_t line = 7 * glyph_scale + 10;  // one line of labels with its spacing
-constexpr std::uint32_t margin = 7 * 6 * glyph_scale; // the row labels' column
-
-void put_text(io::RgbImage& img, std::uint32_t x0, std::uint32_t y0, const std::string& text,
-              int scale = glyph_scale)
-{
-    const auto& g = glyphs();
-    std::uint32_t x = x0;
-    for (char ch : text) {
-        const auto it = g.find(ch);
-        if (it != g.end())
-            for (int r = 0; r < 7; ++r)
-                for (int c = 0; c < 5; ++c)
-                    if (it->second[r] & (0x10 >> c))
-                        for (int dy = 0; dy < scale; ++dy)
-                            for (int dx = 0; dx < scale; ++dx) {
-                                const std::uint32_t px = x + c * scale + dx, py = y0 + r * scale + dy;
-                                if (px < img.width && py < img.height)
-                                    std::fill_n(&img.rgb[3 * (std::size_t(py) * img.width + px)], 3, 235);
-                            }
-        x += 6 * scale;
-    }
-}
-
-// `src` halved (2x2 box average) into `dst` at (x0, y0).
-void put_half(io::RgbImage& dst, std::uint32_t x0, std::uint32_t y0, const io::RgbImage& src)
-{
-    for (std::uint32_t y = 0; y < src.height / 2; ++y)
-        for (std::uint32_t x = 0; x < src.width / 2; ++x)
-            for (int c = 0; c < 3; ++c) {
-                int sum = 0;
-                for (int d = 0; d < 4; ++d)
-                    sum += src.rgb[3 * (std::size_t(2 * y + d / 2) * src.width + 2 * x + d % 2) + c];
-                dst.rgb[3 * (std::size_t(y0 + y) * dst.width + x0 + x) + c] = std::uint8_t((sum + 2) / 4);
-            }
-}
-
-} // namespace
+const char* const caption[] = {
+    "b1 rows: colour = 0.5 + 0.5 b1. seam: largest colour jump between vertically adjacent pixels, "
+    "across the centre row / anywhere else",
+    "(centre row - side: the equator z = 0; below: through -z)",
+};
 
 // Three decimals: the seam figures as `onb render` prints them.
 std::string fixed3(double v)
@@ -95,42 +27,110 @@ std::string fixed3(double v)
     return buf;
 }
 
-io::RgbImage contact_sheet(const std::vector<Result>& results)
+std::string seam_text(const Result& r)
+{
+    return fixed3(r.seam.centre) + " / " + fixed3(r.seam.elsewhere);
+}
+
+template <class T>
+std::uint32_t index_of(const std::vector<T>& v, T x)
+{
+    return std::uint32_t(std::find(v.begin(), v.end(), x) - v.begin());
+}
+
+// Sizes in pixels. Labels are at 3x where they fit a cell (legible when a
+// README shows the sheet at half size), smaller for small cells; a column
+// widens beyond its cell only where even 1x does not fit. The legend is one
+// step smaller than the labels.
+struct Metrics {
+    int scale = 3, legend = 2;
+    std::uint32_t cell = 0, column = 0, row = 0; // a row holds one image and its labels
+    std::uint32_t line = 0, margin = 0, band = 0; // band: one view's two rows and seam line
+};
+
+Metrics metrics_of(const std::vector<Result>& results, const std::vector<Method>& methods)
+{
+    std::vector<std::string> in_columns;
+    for (const Method m : methods) in_columns.emplace_back(name(m));
+    for (const auto& r : results) in_columns.push_back(seam_text(r));
+    auto widest = [&](const std::vector<std::string>& texts, int scale) {
+        std::uint32_t w = 0;
+        for (const auto& t : texts) w = std::max(w, io::text_width(t, scale));
+        return w;
+    };
+    Metrics m;
+    m.cell = results.front().shaded.width / 2;
+    while (m.scale > 1 && widest(in_columns, m.scale) + 8 > m.cell) --m.scale;
+    m.legend = std::max(1, m.scale - 1);
+    m.column = std::max(m.cell, widest(in_columns, m.scale) + 8);
+    m.line = io::text_height(m.scale) + 10;
+    std::vector<std::string> row_labels{"seam", "b1"};
+    for (const auto& r : results) row_labels.emplace_back(name(r.view));
+    m.margin = std::max(7 * 6 * std::uint32_t(m.scale), widest(row_labels, m.scale) + 8);
+    // The tangent row's two labels, one pitch apart, with 2 px above and below.
+    const std::uint32_t pitch = io::text_height(m.scale) + 7;
+    m.row = std::max(m.cell, pitch + io::text_height(m.scale) + 4);
+    m.band = 2 * m.row + 2 * m.line;
+    return m;
+}
+
+// The labels left of one view's rows, centred on each row.
+void add_row_labels(SheetLayout& l, const Metrics& m, View view, std::uint32_t y)
+{
+    const std::uint32_t h = io::text_height(m.scale), pitch = h + 7;
+    const std::uint32_t shaded_mid = y + m.row / 2, tangent_top = y + m.row + m.row / 2 - pitch / 2;
+    l.texts.push_back({4, shaded_mid - h / 2, std::string(name(view)), m.scale});
+    l.texts.push_back({4, tangent_top, std::string(name(view)), m.scale});
+    l.texts.push_back({4, tangent_top + pitch, "b1", m.scale});
+    l.texts.push_back({4, y + 2 * m.row + 4, "seam", m.scale});
+}
+
+} // namespace
+
+SheetLayout sheet_layout(const std::vector<Result>& results)
 {
     std::vector<Method> methods;
     std::vector<View> views;
     for (const auto& r : results) {
-        if (std::find(methods.begin(), methods.end(), r.method) == methods.end()) methods.push_back(r.method);
-        if (std::find(views.begin(), views.end(), r.view) == views.end()) views.push_back(r.view);
+        if (index_of(methods, r.method) == methods.size()) methods.push_back(r.method);
+        if (index_of(views, r.view) == views.size()) views.push_back(r.view);
     }
-    // Per view: shaded row, tangent row, the seam figures' line, a gap.
-    const std::uint32_t cell = results.front().shaded.width / 2, band = 2 * cell + 2 * line;
+    const Metrics m = metrics_of(results, methods);
+    SheetLayout l;
+    l.cell = m.cell;
+    l.width = m.margin + m.column * std::uint32_t(methods.size());
+    std::vector<std::string> legend;
+    for (const char* paragraph : caption)
+        for (auto& line : io::wrap_text(paragraph, m.legend, l.width - 8)) legend.push_back(std::move(line));
+    const std::uint32_t legend_top = m.line + m.band * std::uint32_t(views.size());
+    l.height = legend_top + m.line * std::uint32_t(legend.size());
+    for (std::size_t i = 0; i < methods.size(); ++i)
+        l.texts.push_back({m.margin + std::uint32_t(i) * m.column + 4, 4, std::string(name(methods[i])), m.scale});
+    for (std::size_t i = 0; i < results.size(); ++i) {
+        const Result& r = results[i];
+        const std::uint32_t x = m.margin + index_of(methods, r.method) * m.column;
+        const std::uint32_t y = m.line + index_of(views, r.view) * m.band;
+        l.images.push_back({x, y, i, false});
+        l.images.push_back({x, y + m.row, i, true});
+        l.texts.push_back({x + 4, y + 2 * m.row + 4, seam_text(r), m.scale});
+        if (r.method == methods.front()) add_row_labels(l, m, r.view, y);
+    }
+    // The legend's lines are a little closer than the labels' lines.
+    for (std::size_t i = 0; i < legend.size(); ++i)
+        l.texts.push_back({4, legend_top + 6 + std::uint32_t(i) * (m.line - 2), legend[i], m.legend});
+    return l;
+}
+
+io::RgbImage contact_sheet(const std::vector<Result>& results)
+{
+    const SheetLayout l = sheet_layout(results);
     io::RgbImage sheet;
-    sheet.width = margin + cell * std::uint32_t(methods.size());
-    sheet.height = line + band * std::uint32_t(views.size()) + 2 * line;
+    sheet.width = l.width;
+    sheet.height = l.height;
     sheet.rgb.assign(std::size_t(sheet.width) * sheet.height * 3, 20);
-    for (std::size_t m = 0; m < methods.size(); ++m)
-        put_text(sheet, margin + std::uint32_t(m) * cell + 4, 4, std::string(name(methods[m])));
-    for (const auto& r : results) {
-        const auto m = std::uint32_t(std::find(methods.begin(), methods.end(), r.method) - methods.begin());
-        const auto v = std::uint32_t(std::find(views.begin(), views.end(), r.view) - views.begin());
-        const std::uint32_t x = margin + m * cell, y = line + v * band;
-        put_half(sheet, x, y, r.shaded);
-        put_half(sheet, x, y + cell, r.tangent);
-        put_text(sheet, x + 4, y + 2 * cell + 4, fixed3(r.seam.centre) + " / " + fixed3(r.seam.elsewhere));
-        if (m == 0) {
-            put_text(sheet, 4, y + cell / 2 - 10, std::string(name(r.view)));
-            put_text(sheet, 4, y + cell + cell / 2 - 14, std::string(name(r.view)));
-            put_text(sheet, 4, y + cell + cell / 2 + 14, "b1");
-            put_text(sheet, 4, y + 2 * cell + 4, "seam");
-        }
-    }
-    put_text(sheet, 4, sheet.height - 2 * line + 6,
-             "b1 rows: colour = 0.5 + 0.5 b1. seam: largest colour jump between vertically adjacent pixels, "
-             "across the centre row / anywhere else",
-             legend_scale);
-    put_text(sheet, 4, sheet.height - line + 4,
-             "(centre row - side: the equator z = 0; below: through -z)", legend_scale);
+    for (const SheetImage& i : l.images)
+        io::put_half(sheet, i.x, i.y, i.tangent ? results[i.result].tangent : results[i.result].shaded);
+    for (const SheetText& t : l.texts) io::put_text(sheet, t.x, t.y, t.text, t.scale);
     return sheet;
 }
 
