@@ -140,6 +140,30 @@ Method method_from(const std::string& flag, const std::string& s)
     throw UsageError(flag + ": unknown method '" + s + "' (known: " + known + ")");
 }
 
+namespace {
+std::vector<std::string>& choice_errors()
+{
+    static std::vector<std::string> errors;
+    return errors;
+}
+} // namespace
+
+std::string choice_error(const std::string& message)
+{
+    choice_errors().push_back(message);
+    return message;
+}
+
+bool is_choice_error(const std::string& what)
+{
+    // CLI11 prefixes the flag's name: "--view: " + message.
+    for (const auto& m : choice_errors())
+        if (what.size() > m.size() && what.compare(what.size() - m.size(), m.size(), m) == 0 &&
+            what.compare(what.size() - m.size() - 2, 2, ": ") == 0)
+            return true;
+    return false;
+}
+
 App build_app()
 {
     App a;
@@ -171,6 +195,7 @@ std::string parse_error_message(const App& a, const CLI::ParseError& e)
     // name the typo.
     const bool may_be_typo = dynamic_cast<const CLI::RequiredError*>(&e) || dynamic_cast<const CLI::ExtrasError*>(&e);
     if (std::string typo = may_be_typo ? unknown_argument(*a.app) : ""; !typo.empty()) return typo;
+    if (dynamic_cast<const CLI::ValidationError*>(&e) && is_choice_error(e.what())) return e.what();
     return std::string(e.what()) + " (see 'onb --help')";
 }
 

@@ -115,19 +115,27 @@ void print_table(std::ostream& out, const AccuracyResult& r, const AccuracyOptio
 Action register_accuracy(CLI::App& app)
 {
     struct Flags {
-        std::string samples = "1e9", method = "paper", generator = "double", json, device, reduction = "auto";
+        std::string samples = "1e9", method = "paper", json, device;
+        Generator generator = Generator::double_rounded;
+        Reduction reduction = Reduction::automatic;
         std::uint32_t seed = 1;
     };
     auto f = std::make_shared<Flags>();
     auto* sub = app.add_subcommand("accuracy", "the paper's RMS and largest error over N random unit vectors");
     sub->add_option("--samples", f->samples, "unit vectors per method (1e9, 2^24, 1000)")->capture_default_str();
     sub->add_option("--method", f->method, "a method, 'paper' (the four of Table 1) or 'all'")->capture_default_str();
-    sub->add_option("--generator", f->generator,
-                    "double (drawn in double, rounded), float-angles (z and phi in float), gaussian (normalised "
-                    "float Gaussian)")
-        ->capture_default_str();
+    std::vector<std::pair<std::string, Generator>> generators;
+    for (Generator g : {Generator::double_rounded, Generator::float_angles, Generator::gaussian})
+        generators.emplace_back(name(g), g);
+    add_choice(sub, "--generator", f->generator, generators,
+               [](const std::string& s) { return "unknown generator '" + s + "' (double, float-angles, gaussian)"; },
+               "double (drawn in double, rounded), float-angles (z and phi in float), gaussian (normalised "
+               "float Gaussian)");
     sub->add_option("--seed", f->seed, "generator seed")->capture_default_str();
-    sub->add_option("--reduction", f->reduction, "auto, device (needs shaderFloat64) or cpu")->capture_default_str();
+    add_choice(sub, "--reduction", f->reduction,
+               {{"auto", Reduction::automatic}, {"device", Reduction::device}, {"cpu", Reduction::cpu}},
+               [](const std::string& s) { return "unknown '" + s + "' (auto, device, cpu)"; },
+               "auto, device (needs shaderFloat64) or cpu");
     sub->add_option("--json", f->json, "also write the results as JSON to this file");
     add_device_option(sub, f->device);
     return [sub, f] {
@@ -136,24 +144,14 @@ Action register_accuracy(CLI::App& app)
         o.samples = parse_count("--samples", f->samples);
         o.methods = methods_from(f->method);
         o.seed = f->seed;
-        if (auto g = parse_generator(f->generator))
-            o.generator = *g;
-        else
-            throw UsageError("--generator: unknown generator '" + f->generator + "' (double, float-angles, gaussian)");
-        if (f->reduction == "auto")
-            o.reduction = Reduction::automatic;
-        else if (f->reduction == "device")
-            o.reduction = Reduction::device;
-        else if (f->reduction == "cpu")
-            o.reduction = Reduction::cpu;
-        else
-            throw UsageError("--reduction: unknown '" + f->reduction + "' (auto, device, cpu)");
+        o.generator = f->generator;
+        o.reduction = f->reduction;
         // Ctrl-C from here on stops the run between batches. Its handler is
         // in place before the output's temporary file exists (the cleanup
         // handlers first, which would otherwise replace it), so no signal can
         // land between the two: tests/signal_test.sh signals as soon as the
         // file appears.
-        detail::install_cleanup_handlers();
+        install_output_cleanup_handlers();
         o.stop = &interrupted;
         struct RestoreSigint {
             void (*previous)(int);

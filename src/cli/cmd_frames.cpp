@@ -19,12 +19,23 @@
 namespace onb::cli {
 
 namespace {
-// `--language glsl|hlsl`, and `all` (both, GLSL first) where `all_allowed`.
-std::vector<Language> languages_from(const std::string& flag, const std::string& s, bool all_allowed)
+// `--language glsl|hlsl`, and `all` (both, GLSL first) where `all_allowed`:
+// the value is an index into all_languages, or -1 for all.
+CLI::Option* add_language(CLI::App* sub, int& language, bool all_allowed, const std::string& help)
 {
-    if (all_allowed && s == "all") return {all_languages.begin(), all_languages.end()};
-    if (auto l = parse_language(s)) return {*l};
-    throw UsageError(flag + ": unknown language '" + s + "' (known: glsl, hlsl" + (all_allowed ? ", all)" : ")"));
+    std::vector<std::pair<std::string, int>> choices;
+    for (std::size_t i = 0; i < all_languages.size(); ++i) choices.emplace_back(name(all_languages[i]), int(i));
+    if (all_allowed) choices.emplace_back("all", -1);
+    const std::string known = all_allowed ? "glsl, hlsl, all" : "glsl, hlsl";
+    return add_choice(sub, "--language", language, choices,
+                      [known](const std::string& s) { return "unknown language '" + s + "' (known: " + known + ")"; },
+                      help);
+}
+
+std::vector<Language> languages_of(int language)
+{
+    if (language < 0) return {all_languages.begin(), all_languages.end()};
+    return {all_languages[std::size_t(language)]};
 }
 } // namespace
 
@@ -49,14 +60,12 @@ Action register_devices(CLI::App& app)
 
 namespace {
 
-enum class FileFormat { text, npy };
+enum class FileFormat { by_extension, text, npy };
 
 // --format, or else the file's extension: ".npy" is NumPy, anything else text.
-FileFormat format_of(const std::string& path, const std::string& forced)
+FileFormat format_of(const std::string& path, FileFormat forced)
 {
-    if (forced == "npy") return FileFormat::npy;
-    if (forced == "text") return FileFormat::text;
-    if (!forced.empty()) throw UsageError("--format: unknown format '" + forced + "' (text, npy)");
+    if (forced != FileFormat::by_extension) return forced;
     return path.size() >= 4 && path.compare(path.size() - 4, 4, ".npy") == 0 ? FileFormat::npy : FileFormat::text;
 }
 
@@ -92,23 +101,27 @@ static_assert(sizeof(Basis<float>) == 6 * sizeof(float), "frames are written as 
 Action register_frames(CLI::App& app)
 {
     struct Flags {
-        std::string method = "branchless", language = "glsl", input, output, device, format;
+        std::string method = "branchless", input, output, device;
+        int language = 0; // glsl
+        FileFormat format = FileFormat::by_extension;
     };
     auto f = std::make_shared<Flags>();
     auto* sub = app.add_subcommand("frames", "compute frames on the device for a file of vectors");
     sub->add_option("--method", f->method, "branchless, revised, frisvad, hughes-moller, frisvad-max, stark, continuous")
         ->capture_default_str();
-    sub->add_option("--language", f->language, "kernel: glsl (onb.glsl) or hlsl (onb.hlsl)")->capture_default_str();
+    add_language(sub, f->language, false, "kernel: glsl (onb.glsl) or hlsl (onb.hlsl)");
     sub->add_option("--input", f->input, "vectors: text, one per line, three numbers; or float32 (N, 3) .npy")
         ->required();
     sub->add_option("--output", f->output, "frames: text, six numbers per line (b1, b2); or float32 (N, 2, 3) .npy")
         ->required();
-    sub->add_option("--format", f->format, "text or npy for both files (default: .npy files are npy, others text)");
+    add_choice(sub, "--format", f->format, {{"text", FileFormat::text}, {"npy", FileFormat::npy}},
+               [](const std::string& s) { return "unknown format '" + s + "' (text, npy)"; },
+               "text or npy for both files (default: .npy files are npy, others text)", false);
     add_device_option(sub, f->device);
     return [sub, f] {
         if (!*sub) return -1;
         const Method method = method_from("--method", f->method);
-        const Language language = languages_from("--language", f->language, false).front();
+        const Language language = languages_of(f->language).front();
         const FileFormat out_format = format_of(f->output, f->format);
         refuse_overwrite({{"--input", f->input}}, {{"--output", f->output}});
         FrameInput input(f->input, format_of(f->input, f->format)); // opens (or fails) before the device starts
@@ -145,7 +158,8 @@ Action register_frames(CLI::App& app)
 Action register_check(CLI::App& app)
 {
     struct Flags {
-        std::string device, language = "all";
+        std::string device;
+        int language = -1; // all
         std::size_t count = std::size_t(1) << 20;
         std::uint32_t seed = 1;
         bool validation = false;
@@ -157,13 +171,12 @@ Action register_check(CLI::App& app)
         ->transform(count_notation())
         ->check(CLI::Range(std::size_t(1), std::size_t(1) << 30));
     sub->add_option("--seed", f->seed, "seed of the random set")->capture_default_str();
-    sub->add_option("--language", f->language, "kernels to check: glsl (onb.glsl), hlsl (onb.hlsl) or all")
-        ->capture_default_str();
+    add_language(sub, f->language, true, "kernels to check: glsl (onb.glsl), hlsl (onb.hlsl) or all");
     sub->add_flag("--validation", f->validation, "run with the Vulkan validation layer; any message fails");
     add_device_option(sub, f->device);
     return [sub, f] {
         if (!*sub) return -1;
-        const auto languages = languages_from("--language", f->language, true);
+        const auto languages = languages_of(f->language);
         auto device = gpu::Device::open({f->device, f->validation});
         CheckOptions options;
         options.uniform_count = f->count;

@@ -22,11 +22,13 @@ namespace {
 
 constexpr std::size_t chunk_frames = std::size_t(1) << 20;
 
-int layout_from(const std::string& s)
+// --layout: 32 or 64 bits, and 0 for all where `all_allowed`.
+CLI::Option* add_layout(CLI::App* sub, int& bits, bool all_allowed, const std::string& help)
 {
-    if (s == "32") return 32;
-    if (s == "64") return 64;
-    throw UsageError("--layout: '" + s + "' is not a layout (32 or 64)");
+    std::vector<std::pair<std::string, int>> choices{{"32", 32}, {"64", 64}};
+    if (all_allowed) choices.emplace_back("all", 0);
+    return add_choice(sub, "--layout", bits, choices,
+                      [](const std::string& s) { return "'" + s + "' is not a layout (32 or 64)"; }, help);
 }
 
 TangentLayout layout_of(int bits) { return bits == 64 ? tangent_layout64 : tangent_layout32; }
@@ -50,19 +52,20 @@ void add_reference_option(CLI::App* sub, std::string& reference)
 Action register_pack(CLI::App& app)
 {
     struct Flags {
-        std::string reference = std::string(name(default_tangent_reference)), layout = "32", input, output, device;
+        std::string reference = std::string(name(default_tangent_reference)), input, output, device;
+        int layout = 32;
     };
     auto f = std::make_shared<Flags>();
     auto* sub = app.add_subcommand("pack", "pack tangent frames on the device (onb_pack_tangent_frame)");
     add_reference_option(sub, f->reference);
-    sub->add_option("--layout", f->layout, "32 (10:10:11:1) or 64 (21:21:21:1) bits")->capture_default_str();
+    add_layout(sub, f->layout, false, "32 (10:10:11:1) or 64 (21:21:21:1) bits");
     sub->add_option("--input", f->input, "text file: one frame per line, nx ny nz tx ty tz w")->required();
     sub->add_option("--output", f->output, "text file: one word per line, 0x%08x (0x%016x for 64)")->required();
     add_device_option(sub, f->device);
     return [sub, f] {
         if (!*sub) return -1;
         const Method reference = method_from("--reference", f->reference);
-        const int bits = layout_from(f->layout);
+        const int bits = f->layout;
         refuse_overwrite({{"--input", f->input}}, {{"--output", f->output}});
         VectorReader reader(f->input); // opens (or fails) before the device starts
         auto device = gpu::Device::open({f->device, false});
@@ -84,19 +87,20 @@ Action register_pack(CLI::App& app)
 Action register_unpack(CLI::App& app)
 {
     struct Flags {
-        std::string reference = std::string(name(default_tangent_reference)), layout = "32", input, output, device;
+        std::string reference = std::string(name(default_tangent_reference)), input, output, device;
+        int layout = 32;
     };
     auto f = std::make_shared<Flags>();
     auto* sub = app.add_subcommand("unpack", "unpack tangent frames on the device (onb_unpack_tangent_frame)");
     add_reference_option(sub, f->reference);
-    sub->add_option("--layout", f->layout, "32 or 64 bits")->capture_default_str();
+    add_layout(sub, f->layout, false, "32 or 64 bits");
     sub->add_option("--input", f->input, "text file: one word per line (0x... hex or decimal)")->required();
     sub->add_option("--output", f->output, "text file: nx ny nz tx ty tz w per line, %.9g")->required();
     add_device_option(sub, f->device);
     return [sub, f] {
         if (!*sub) return -1;
         const Method reference = method_from("--reference", f->reference);
-        const int bits = layout_from(f->layout);
+        const int bits = f->layout;
         refuse_overwrite({{"--input", f->input}}, {{"--output", f->output}});
         VectorReader reader(f->input);
         auto device = gpu::Device::open({f->device, false});
@@ -201,7 +205,8 @@ Action register_pack_accuracy(CLI::App& app)
 {
     struct Flags {
         std::size_t samples = 1000000;
-        std::string layout = "all", reference = "all", json, device;
+        std::string reference = "all", json, device;
+        int layout = 0; // all
         std::uint32_t seed = 1, stride = 1;
         bool exhaustive = false, peers = false;
     };
@@ -211,7 +216,7 @@ Action register_pack_accuracy(CLI::App& app)
         ->capture_default_str()
         ->transform(count_notation())
         ->check(CLI::Range(std::size_t(1), std::size_t(1) << 30));
-    sub->add_option("--layout", f->layout, "32, 64 or all")->capture_default_str();
+    add_layout(sub, f->layout, true, "32, 64 or all");
     sub->add_option("--reference", f->reference, "a method or all")->capture_default_str();
     sub->add_option("--seed", f->seed, "seed of the random frames")->capture_default_str();
     sub->add_flag("--exhaustive", f->exhaustive, "also decode all 2^32 words of the 32-bit layout on the device");
@@ -224,7 +229,7 @@ Action register_pack_accuracy(CLI::App& app)
     add_device_option(sub, f->device);
     return [sub, f] {
         if (!*sub) return -1;
-        std::vector<int> layouts = f->layout == "all" ? std::vector<int>{32, 64} : std::vector<int>{layout_from(f->layout)};
+        std::vector<int> layouts = f->layout == 0 ? std::vector<int>{32, 64} : std::vector<int>{f->layout};
         std::vector<Method> refs{all_methods.begin(), all_methods.end()};
         if (f->reference != "all") refs = {method_from("--reference", f->reference)};
         std::unique_ptr<AtomicOutput> json;

@@ -12,12 +12,13 @@
 namespace onb::cli {
 namespace {
 
-std::vector<render::View> views_from(const std::string& s)
+// --view: one view or both.
+enum class Views { side, below, both };
+
+std::vector<render::View> views_of(Views v)
 {
-    if (s == "side") return {render::View::side};
-    if (s == "below") return {render::View::below};
-    if (s == "both") return {render::View::side, render::View::below};
-    throw UsageError("--view: unknown view '" + s + "' (known: side, below, both)");
+    if (v == Views::both) return {render::View::side, render::View::below};
+    return {v == Views::side ? render::View::side : render::View::below};
 }
 
 // Makes --out (and its parents) before any work, so a bad path fails first.
@@ -35,7 +36,8 @@ void make_output_dir(const std::string& dir)
 Action register_render(CLI::App& app)
 {
     struct Flags {
-        std::string method = "all", view = "both", frames = "per-pixel", device, out, json;
+        std::string method = "all", frames = "per-pixel", device, out, json;
+        Views view = Views::both;
         std::uint32_t size = 512;
         bool validation = false;
     };
@@ -44,7 +46,9 @@ Action register_render(CLI::App& app)
                                              "(offscreen): shaded and tangent-field PNGs, a contact sheet, "
                                              "frames checked against the reference, seam figures");
     sub->add_option("--method", f->method, "a method, or all")->capture_default_str();
-    sub->add_option("--view", f->view, "side (along y, z up), below (from -z), or both")->capture_default_str();
+    add_choice(sub, "--view", f->view, {{"side", Views::side}, {"below", Views::below}, {"both", Views::both}},
+               [](const std::string& s) { return "unknown view '" + s + "' (known: side, below, both)"; },
+               "side (along y, z up), below (from -z), or both");
     sub->add_option("--frames", f->frames,
                     "per-pixel (built in the fragment shader from the interpolated normal) or packed (32 bits per "
                     "vertex, onb_tangent.glsl, decoded in the vertex shader; the method is the reference basis)")
@@ -62,7 +66,7 @@ Action register_render(CLI::App& app)
         if (!*sub) return -1;
         render::Options o;
         if (f->method != "all") o.methods = {method_from("--method", f->method)};
-        o.views = views_from(f->view);
+        o.views = views_of(f->view);
         o.frames = f->frames == "packed" ? render::FrameSource::packed : render::FrameSource::per_pixel;
         if (f->size % 2) throw UsageError("--size " + std::to_string(f->size) + ": must be even");
         o.size = f->size;

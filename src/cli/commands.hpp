@@ -8,6 +8,8 @@
 #include <functional>
 #include <stdexcept>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "onb/method.hpp"
 
@@ -37,6 +39,41 @@ void add_device_option(CLI::App* sub, std::string& selector);
 CLI::Validator count_notation();
 // Parses a method name or throws UsageError naming the flag.
 Method method_from(const std::string& flag, const std::string& s);
+
+// A parse error already of the form "--flag: what (the choices)", which
+// needs no "see --help" hint: an enum flag's unknown value (add_choice).
+bool is_choice_error(const std::string& what);
+std::string choice_error(const std::string& message); // records and returns it
+
+// Adds `flag`, whose value is one of `choices` (the names, each with the
+// value it sets): CLI11 checks it with IsMember and maps it with
+// CheckedTransformer while parsing, so a bad value fails before any work,
+// with the one line "FLAG: " + unknown(typed). The help shows the flag as
+// TEXT and the current value's name as its default (unless show_default is
+// false: a flag whose absence means something else).
+template <class T>
+CLI::Option* add_choice(CLI::App* sub, const std::string& flag, T& value,
+                        const std::vector<std::pair<std::string, T>>& choices,
+                        std::function<std::string(const std::string&)> unknown, const std::string& help,
+                        bool show_default = true)
+{
+    std::vector<std::string> names;
+    std::string current;
+    for (const auto& [n, v] : choices) {
+        names.push_back(n);
+        if (v == value) current = n;
+    }
+    const CLI::Validator member = CLI::IsMember(names); // as Validators: IsMember's copy is ambiguous
+    const CLI::Validator to_value = CLI::CheckedTransformer(choices);
+    auto check = [member, to_value, unknown](std::string& s) -> std::string {
+        std::string probe = s; // IsMember may rewrite its argument
+        if (!member(probe).empty()) return choice_error(unknown(s));
+        return to_value(s); // the name becomes its value, which CLI11 then converts
+    };
+    CLI::Option* o = sub->add_option(flag, value, help)->type_name("TEXT")->transform(CLI::Validator(check, ""));
+    if (show_default) o->default_str(current);
+    return o;
+}
 
 // Registrations (one per cmd_*.cpp).
 // cmd_frames.cpp

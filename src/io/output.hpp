@@ -71,6 +71,15 @@ inline void release_pending(int slot)
 }
 } // namespace detail
 
+// Installs the signal handlers (SIGINT, SIGTERM, SIGHUP) that remove
+// AtomicOutput's temporary files when a signal ends the process. Each
+// AtomicOutput installs them itself; a command that sets its own SIGINT
+// handler calls this first, so that a later AtomicOutput does not replace it.
+inline void install_output_cleanup_handlers()
+{
+    detail::install_cleanup_handlers();
+}
+
 // Writes to `path` through a temporary file beside it, renamed over `path`
 // when complete, so a failure leaves no partial output.
 class AtomicOutput {
