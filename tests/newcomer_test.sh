@@ -9,28 +9,9 @@
 # Usage: newcomer_test.sh <path to onb>
 set -u
 onb=$1
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-cd "$work" || exit 1
-passed=0
-failed=0
-ok() { passed=$((passed + 1)); }
-bad() { failed=$((failed + 1)); echo "FAIL: $*"; }
-
-# expect_error <name> <exit> <stderr pattern> -- <args...>: one line on
-# stderr, nothing on stdout, no temporary file left.
-expect_error() {
-    local name=$1 code=$2 pattern=$3
-    shift 4
-    "$onb" "$@" >stdout.txt 2>stderr.txt
-    local rc=$?
-    if [ "$rc" -ne "$code" ]; then bad "$name: exit $rc, expected $code ($(head -c 300 stderr.txt))"; return; fi
-    if ! grep -qF -- "$pattern" stderr.txt; then bad "$name: stderr '$(head -c 300 stderr.txt)' lacks '$pattern'"; return; fi
-    if [ "$(wc -l <stderr.txt)" -ne 1 ]; then bad "$name: $(wc -l <stderr.txt) lines on stderr, expected one"; return; fi
-    if [ -s stdout.txt ]; then bad "$name: wrote to stdout"; return; fi
-    if ls ./*.onb-partial >/dev/null 2>&1; then bad "$name: left a temporary file"; return; fi
-    ok
-}
+# shellcheck source=lib.sh
+. "$(dirname "$0")/lib.sh"
+lib_init newcomer
 
 # unchanged <name> <file> <copy>: the file still has its bytes.
 unchanged() {
@@ -168,5 +149,4 @@ if "$onb" bench --quick --count 4096 --reps 1 --cpubench "$work/none" --json ben
     bad "bench without cpubench: stderr '$(grep -i cpu stderr.txt | head -3)'"
 fi
 
-echo "newcomer: $passed passed, $failed failed"
-[ "$failed" -eq 0 ]
+lib_summary

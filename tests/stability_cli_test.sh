@@ -8,13 +8,9 @@ set -u
 onb=$1
 python=$2
 charts=$3
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-cd "$work" || exit 1
-passed=0
-failed=0
-ok() { passed=$((passed + 1)); }
-bad() { failed=$((failed + 1)); echo "FAIL: $*"; }
+# shellcheck source=lib.sh
+. "$(dirname "$0")/lib.sh"
+lib_init "stability cli"
 
 mkdir results
 if "$onb" disc --side 48 --figure2-points 64 --json results/disc.json --grid results/disc.npy >disc.txt 2>&1; then ok; else bad "disc: $(cat disc.txt)"; fi
@@ -36,24 +32,12 @@ assert json.load(open("results/disc.json"))["order"][0] == "branchless"
 PY
 then ok; else bad "npy shapes"; fi
 
-# expect_error <name> <stderr pattern> <file that must not appear> -- <args...>
-expect_error() {
-    local name=$1 pattern=$2 file=$3
-    shift 4
-    "$onb" "$@" >stdout.txt 2>stderr.txt
-    local rc=$?
-    if [ "$rc" -ne 2 ]; then bad "$name: exit $rc, expected 2 ($(cat stderr.txt))"; return; fi
-    if ! grep -q -- "$pattern" stderr.txt; then bad "$name: stderr '$(cat stderr.txt)' lacks '$pattern'"; return; fi
-    if [ "$(wc -l <stderr.txt)" -ne 1 ]; then bad "$name: more than one line on stderr"; return; fi
-    if [ -e "$file" ] || ls ./*.onb-partial >/dev/null 2>&1; then bad "$name: left an output file"; return; fi
-    ok
-}
 mkdir adir
-expect_error "unknown method" "unknown method 'nope'" x.json -- disc --method nope --json x.json
-expect_error "json is a folder" "adir: is a directory" x.npy -- seams --json adir --map x.npy --width 8 --height 5
-expect_error "unwritable markdown" "cannot write output" x.json -- bad-inputs --json x.json --markdown no/such/dir/t.md
-expect_error "side too small" "side" x.json -- disc --side 1 --json x.json
-expect_error "delta out of range" "delta" x.json -- seams --delta 2 --json x.json
+expect_error "unknown method" 2 "unknown method 'nope'" --absent x.json -- disc --method nope --json x.json
+expect_error "json is a folder" 2 "adir: is a directory" --absent x.npy -- seams --json adir --map x.npy --width 8 --height 5
+expect_error "unwritable markdown" 2 "cannot write output" --absent x.json -- bad-inputs --json x.json --markdown no/such/dir/t.md
+expect_error "side too small" 2 "side" --absent x.json -- disc --side 1 --json x.json
+expect_error "delta out of range" 2 "delta" --absent x.json -- seams --delta 2 --json x.json
 
 # Charts from those results and a made-up accuracy run.
 cat >results/accuracy-double.json <<'JSON'
@@ -95,5 +79,4 @@ if "$python" "$charts" --results no-such-folder --out charts2 >/dev/null 2>&1; t
 mkdir empty
 if "$python" "$charts" --results empty --out charts3 >/dev/null 2>&1 && [ -z "$(ls charts3)" ]; then ok; else bad "charts.py on an empty folder"; fi
 
-echo "stability cli: $passed passed, $failed failed"
-[ "$failed" -eq 0 ]
+lib_summary
