@@ -6,12 +6,9 @@
 set -u
 onb=$1
 py=$2
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-cd "$work"
-fails=0
-ok() { :; }
-bad() { echo "FAIL: $*"; fails=$((fails + 1)); }
+# shellcheck source=lib.sh
+. "$(dirname "$0")/lib.sh"
+lib_init npy
 
 "$py" - <<'PY' || bad "numpy could not write the inputs"
 import numpy as np
@@ -59,23 +56,22 @@ assert np.abs(np.linalg.norm(b1, axis=1) - 1).max() < 1e-6
 PY
 done
 
-expect_error() { # name, file, message fragment
-    out=$("$onb" frames --input "$2" --output out.npy 2>&1)
-    rc=$?
-    if [ $rc -ne 2 ]; then bad "$1: exit $rc, expected 2"; fi
-    if [ "$(printf '%s\n' "$out" | wc -l)" -ne 1 ]; then bad "$1: not one line: $out"; fi
-    case "$out" in *"$2"*"$3"*) ;; *) bad "$1: message '$out' lacks '$2' ... '$3'" ;; esac
-    if [ -e out.npy ] || ls out.npy.* >/dev/null 2>&1; then bad "$1: left output"; rm -f out.npy out.npy.*; fi
+# bad_file <name> <file> <message fragment>: frames refuses the file with one
+# line naming it, then the fragment.
+bad_file() {
+    expect_error "$1" 2 "$3" --absent out.npy -- frames --input "$2" --output out.npy
+    case "$(cat stderr.txt)" in *"$2"*"$3"*) ;; *) bad "$1: message '$(cat stderr.txt)' lacks '$2' ... '$3'" ;; esac
+    if ls out.npy.* >/dev/null 2>&1; then bad "$1: left output"; fi
+    rm -f out.npy out.npy.*
 }
-expect_error "float64" f8.npy "dtype '<f8', expected '<f4'"
-expect_error "shape" shape.npy "shape (70001, 2), expected (N, 3)"
-expect_error "big-endian" big_endian.npy "dtype '>f4'"
-expect_error "empty" empty.npy "no vectors"
-expect_error "truncated" truncated.npy "truncated"
-expect_error "nan in header" nan_header.npy "not a whole number"
+bad_file "float64" f8.npy "dtype '<f8', expected '<f4'"
+bad_file "shape" shape.npy "shape (70001, 2), expected (N, 3)"
+bad_file "big-endian" big_endian.npy "dtype '>f4'"
+bad_file "empty" empty.npy "no vectors"
+bad_file "truncated" truncated.npy "truncated"
+bad_file "nan in header" nan_header.npy "not a whole number"
 
 cp in.txt text.npy
-expect_error "text named .npy" text.npy "not a .npy file"
+bad_file "text named .npy" text.npy "not a .npy file"
 
-if [ $fails -ne 0 ]; then echo "$fails failure(s)"; exit 1; fi
-echo "npy: all passed"
+lib_summary

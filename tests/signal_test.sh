@@ -13,13 +13,9 @@
 # Usage: signal_test.sh <path to onb>
 set -u
 onb=$1
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-cd "$work" || exit 1
-passed=0
-failed=0
-ok() { passed=$((passed + 1)); }
-bad() { failed=$((failed + 1)); echo "FAIL: $*"; }
+# shellcheck source=lib.sh
+. "$(dirname "$0")/lib.sh"
+lib_init signals
 
 # Whether process $1 is still running (not ended, nor ended and unreaped).
 running() {
@@ -94,5 +90,4 @@ signal_run "frames SIGINT" INT 130 f.txt "" -- "${fg[@]}" "$onb" frames --input 
 feed=""
 signal_run "bench SIGTERM" TERM 143 b.json "" -- "$onb" bench --no-cpu --json b.json
 
-echo "signals: $passed passed, $failed failed"
-[ "$failed" -eq 0 ]
+lib_summary
