@@ -5,18 +5,24 @@
 set -u
 onb=$1
 python=$2
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-fail() { echo "FAIL: $*"; exit 1; }
+# shellcheck source=lib.sh
+. "$(dirname "$0")/lib.sh"
+lib_init "render cli"
+# A failed render leaves nothing for the checks after it: stop there.
+fail() {
+    bad "$*"
+    lib_summary
+    exit 1
+}
 
 "$onb" render --size 64 --method branchless --view side --out "$work/out" --json "$work/r.json" --validation \
     >"$work/stdout" 2>"$work/stderr" || fail "render exited $? ($(cat "$work/stderr"))"
-[ -s "$work/stderr" ] && fail "render wrote to stderr: $(cat "$work/stderr")"
+if [ -s "$work/stderr" ]; then bad "render wrote to stderr: $(cat "$work/stderr")"; else ok; fi
 for f in branchless_side.png branchless_side_b1.png sheet.png; do
-    [ -s "$work/out/$f" ] || fail "no $f"
+    if [ -s "$work/out/$f" ]; then ok; else bad "no $f"; fi
 done
-[ "$(ls "$work/out" | wc -l)" -eq 3 ] || fail "unexpected files: $(ls "$work/out")"
-"$python" - "$work/r.json" <<'PY' || fail "JSON"
+if [ "$(ls "$work/out" | wc -l)" -eq 3 ]; then ok; else bad "unexpected files: $(ls "$work/out")"; fi
+if "$python" - "$work/r.json" <<'PY'; then ok; else bad "JSON"; fi
 import json, sys
 j = json.load(open(sys.argv[1]))
 assert j["size"] == 64 and j["frames"] == "per-pixel", j
@@ -29,12 +35,12 @@ assert j["validation_messages"] == 0, j
 PY
 # PNG header: IHDR width and height (big-endian at bytes 16..23).
 size=$(od -An -tx1 -j16 -N8 "$work/out/branchless_side.png" | tr -d ' \n')
-[ "$size" = "0000004000000040" ] || fail "PNG size field $size, not 64x64"
+if [ "$size" = "0000004000000040" ]; then ok; else bad "PNG size field $size, not 64x64"; fi
 
 # --frames packed: the vertex stage's decoded frames in the JSON.
 "$onb" render --size 64 --frames packed --method continuous --view below --out "$work/packed" \
     --json "$work/p.json" --validation >"$work/stdout" 2>"$work/stderr" || fail "packed render exited $?"
-"$python" - "$work/p.json" <<'PY' || fail "packed JSON"
+if "$python" - "$work/p.json" <<'PY'; then ok; else bad "packed JSON"; fi
 import json, sys
 j = json.load(open(sys.argv[1]))
 assert j["frames"] == "packed", j
@@ -46,13 +52,8 @@ PY
 
 usage() { # <what> <args...>: exit 2, one line on stderr, no --out folder, no JSON
     local what=$1; shift
-    "$onb" render "$@" >"$work/stdout" 2>"$work/stderr"
-    local rc=$?
-    [ $rc -eq 2 ] || fail "$what: exit $rc, not 2"
-    [ "$(wc -l <"$work/stderr")" -eq 1 ] || fail "$what: stderr not one line: $(cat "$work/stderr")"
-    [ -e "$work/bad" ] && fail "$what: made the --out folder"
-    ls "$work" | grep -q '^bad.json' && fail "$what: left a JSON file"
-    return 0
+    expect_error "$what" 2 "" --absent "$work/bad" -- render "$@"
+    if ls "$work" | grep -q '^bad.json'; then bad "$what: left a JSON file"; fi
 }
 usage "bad view" --view up --out "$work/bad" --json "$work/bad.json"
 usage "bad method" --method nope --out "$work/bad" --json "$work/bad.json"
@@ -63,6 +64,6 @@ usage "no --out" --size 64
 usage "json in a missing folder" --out "$work/bad" --json "$work/none/bad.json"
 touch "$work/file"
 "$onb" render --size 64 --out "$work/file/sub" >"$work/stdout" 2>"$work/stderr"
-[ $? -eq 2 ] || fail "--out under a file: not exit 2"
-grep -q -- "--out" "$work/stderr" || fail "--out under a file: message does not name the flag"
-echo "render cli: ok"
+if [ $? -eq 2 ]; then ok; else bad "--out under a file: not exit 2"; fi
+if grep -q -- "--out" "$work/stderr"; then ok; else bad "--out under a file: message does not name the flag"; fi
+lib_summary
