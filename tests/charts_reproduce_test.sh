@@ -8,22 +8,25 @@
 set -u
 repo=$1
 python=$2
-out=$(mktemp -d)
-trap 'rm -rf "$out"' EXIT
-failed=0
-"$python" "$repo/tools/charts.py" --results "$repo/docs/results" --out "$out" >"$out/written.txt" 2>"$out/stderr.txt" ||
-    { echo "FAIL: charts.py: $(cat "$out/stderr.txt")"; exit 1; }
+# shellcheck source=lib.sh
+. "$(dirname "$0")/lib.sh"
+lib_init charts_reproduce
+out=$work/charts
+mkdir "$out"
+if ! "$python" "$repo/tools/charts.py" --results "$repo/docs/results" --out "$out" >written.txt 2>stderr.txt; then
+    bad "charts.py: $(cat stderr.txt)"
+    lib_summary
+    exit 1
+fi
 n=0
 for f in "$out"/*; do
     name=$(basename "$f")
-    case $name in stderr.txt | written.txt) continue ;; esac
     n=$((n + 1))
-    if ! cmp -s "$f" "$repo/docs/charts/$name"; then echo "FAIL: docs/charts/$name differs from what charts.py draws"; failed=1; fi
+    if cmp -s "$f" "$repo/docs/charts/$name"; then ok; else bad "docs/charts/$name differs from what charts.py draws"; fi
 done
-[ "$n" -ge 5 ] || { echo "FAIL: charts.py drew only $n files"; failed=1; }
-if ! grep -q "no inputs in .*tools/make_results.sh writes them" "$out/stderr.txt"; then
-    echo "FAIL: charts.py does not say what makes the missing inputs: $(cat "$out/stderr.txt")"
-    failed=1
+if [ "$n" -ge 5 ]; then ok; else bad "charts.py drew only $n files"; fi
+if grep -q "no inputs in .*tools/make_results.sh writes them" stderr.txt; then ok; else
+    bad "charts.py does not say what makes the missing inputs: $(cat stderr.txt)"
 fi
 echo "charts_reproduce: $n files compared"
-exit $failed
+lib_summary
