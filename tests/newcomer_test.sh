@@ -114,6 +114,13 @@ expect_error "check --count 1e" 2 "--count" -- check --count 1e
 "$onb" check --language glsl --count 100 >digits.txt 2>&1
 if [ -s e.txt ] && cmp -s e.txt digits.txt; then ok; else bad "check --count 1e2 differs from --count 100: $(diff e.txt digits.txt | head -5)"; fi
 
+# A flag that takes a name takes only its names: CLI11's CheckedTransformer
+# alone would also take the values they map to (--language 1 for hlsl).
+expect_error "frames --language 1" 2 "--language: unknown language '1' (known: glsl, hlsl)" --absent out.txt -- \
+    frames --language 1 --input vectors.txt --output out.txt
+expect_error "unpack --layout 0" 2 "--layout: '0' is not a layout (32 or 64)" --absent out.txt -- \
+    unpack --layout 0 --input words.txt --output out.txt
+
 # --- Text inputs from other editors.
 printf '\xef\xbb\xbf0 0 1\n1 0 0\n' >bom.txt
 if "$onb" frames --input bom.txt --output bom-out.txt 2>stderr.txt && cmp -s bom-out.txt frames.txt; then ok; else
