@@ -110,6 +110,25 @@ void print_table(std::ostream& out, const AccuracyResult& r, const AccuracyOptio
     }
 }
 
+void add_generator(CLI::App* sub, Generator& generator)
+{
+    std::vector<std::pair<std::string, Generator>> generators;
+    for (Generator g : {Generator::double_rounded, Generator::float_angles, Generator::gaussian})
+        generators.emplace_back(name(g), g);
+    add_choice(sub, "--generator", generator, generators,
+               [](const std::string& s) { return "unknown generator '" + s + "' (double, float-angles, gaussian)"; },
+               "double (drawn in double, rounded), float-angles (z and phi in float), gaussian (normalised "
+               "float Gaussian)");
+}
+
+void add_reduction(CLI::App* sub, Reduction& reduction)
+{
+    add_choice(sub, "--reduction", reduction,
+               {{"auto", Reduction::automatic}, {"device", Reduction::device}, {"cpu", Reduction::cpu}},
+               [](const std::string& s) { return "unknown '" + s + "' (auto, device, cpu)"; },
+               "auto, device (needs shaderFloat64) or cpu");
+}
+
 } // namespace
 
 Action register_accuracy(CLI::App& app)
@@ -124,18 +143,9 @@ Action register_accuracy(CLI::App& app)
     auto* sub = app.add_subcommand("accuracy", "the paper's RMS and largest error over N random unit vectors");
     sub->add_option("--samples", f->samples, "unit vectors per method (1e9, 2^24, 1000)")->capture_default_str();
     sub->add_option("--method", f->method, "a method, 'paper' (the four of Table 1) or 'all'")->capture_default_str();
-    std::vector<std::pair<std::string, Generator>> generators;
-    for (Generator g : {Generator::double_rounded, Generator::float_angles, Generator::gaussian})
-        generators.emplace_back(name(g), g);
-    add_choice(sub, "--generator", f->generator, generators,
-               [](const std::string& s) { return "unknown generator '" + s + "' (double, float-angles, gaussian)"; },
-               "double (drawn in double, rounded), float-angles (z and phi in float), gaussian (normalised "
-               "float Gaussian)");
+    add_generator(sub, f->generator);
     sub->add_option("--seed", f->seed, "generator seed")->capture_default_str();
-    add_choice(sub, "--reduction", f->reduction,
-               {{"auto", Reduction::automatic}, {"device", Reduction::device}, {"cpu", Reduction::cpu}},
-               [](const std::string& s) { return "unknown '" + s + "' (auto, device, cpu)"; },
-               "auto, device (needs shaderFloat64) or cpu");
+    add_reduction(sub, f->reduction);
     sub->add_option("--json", f->json, "also write the results as JSON to this file");
     add_device_option(sub, f->device);
     return [sub, f] {
