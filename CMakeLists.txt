@@ -133,11 +133,11 @@ add_library(onb_vectors STATIC src/vectors/sets.cpp)
 target_include_directories(onb_vectors PUBLIC src)
 target_link_libraries(onb_vectors PUBLIC onb::onb onb_flags)
 
-add_library(onb_io STATIC src/io/text.cpp src/io/npy.cpp)
+add_library(onb_io STATIC src/io/text.cpp src/io/float_format.cpp src/io/npy.cpp)
 target_link_libraries(onb_io PUBLIC onb_vectors)
 # PNG images for `onb render` (Debian's libpng-dev).
 find_package(PNG REQUIRED)
-target_sources(onb_io PRIVATE src/io/png.cpp)
+target_sources(onb_io PRIVATE src/io/png.cpp src/io/compose.cpp)
 target_link_libraries(onb_io PRIVATE PNG::PNG)
 
 add_library(onb_gpu STATIC src/gpu/device.cpp src/gpu/runner.cpp src/gpu/tangent_runner.cpp ${gen}/gpu/spirv.cpp)
@@ -181,7 +181,7 @@ target_compile_definitions(onb_study PRIVATE ONB_CPUBENCH_DIR="${ONB_CPUBENCH_DI
 add_executable(onb_cli
   src/cli/main.cpp
   src/cli/app.cpp
-  src/cli/cmd_basic.cpp
+  src/cli/cmd_frames.cpp
   src/cli/cmd_accuracy.cpp
   src/cli/cmd_stability.cpp
   src/cli/cmd_bench.cpp

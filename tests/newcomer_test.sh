@@ -9,28 +9,9 @@
 # Usage: newcomer_test.sh <path to onb>
 set -u
 onb=$1
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-cd "$work" || exit 1
-passed=0
-failed=0
-ok() { passed=$((passed + 1)); }
-bad() { failed=$((failed + 1)); echo "FAIL: $*"; }
-
-# expect_error <name> <exit> <stderr pattern> -- <args...>: one line on
-# stderr, nothing on stdout, no temporary file left.
-expect_error() {
-    local name=$1 code=$2 pattern=$3
-    shift 4
-    "$onb" "$@" >stdout.txt 2>stderr.txt
-    local rc=$?
-    if [ "$rc" -ne "$code" ]; then bad "$name: exit $rc, expected $code ($(head -c 300 stderr.txt))"; return; fi
-    if ! grep -qF -- "$pattern" stderr.txt; then bad "$name: stderr '$(head -c 300 stderr.txt)' lacks '$pattern'"; return; fi
-    if [ "$(wc -l <stderr.txt)" -ne 1 ]; then bad "$name: $(wc -l <stderr.txt) lines on stderr, expected one"; return; fi
-    if [ -s stdout.txt ]; then bad "$name: wrote to stdout"; return; fi
-    if ls ./*.onb-partial >/dev/null 2>&1; then bad "$name: left a temporary file"; return; fi
-    ok
-}
+# shellcheck source=lib.sh
+. "$(dirname "$0")/lib.sh"
+lib_init newcomer
 
 # unchanged <name> <file> <copy>: the file still has its bytes.
 unchanged() {
@@ -133,6 +114,13 @@ expect_error "check --count 1e" 2 "--count" -- check --count 1e
 "$onb" check --language glsl --count 100 >digits.txt 2>&1
 if [ -s e.txt ] && cmp -s e.txt digits.txt; then ok; else bad "check --count 1e2 differs from --count 100: $(diff e.txt digits.txt | head -5)"; fi
 
+# A flag that takes a name takes only its names: CLI11's CheckedTransformer
+# alone would also take the values they map to (--language 1 for hlsl).
+expect_error "frames --language 1" 2 "--language: unknown language '1' (known: glsl, hlsl)" --absent out.txt -- \
+    frames --language 1 --input vectors.txt --output out.txt
+expect_error "unpack --layout 0" 2 "--layout: '0' is not a layout (32 or 64)" --absent out.txt -- \
+    unpack --layout 0 --input words.txt --output out.txt
+
 # --- Text inputs from other editors.
 printf '\xef\xbb\xbf0 0 1\n1 0 0\n' >bom.txt
 if "$onb" frames --input bom.txt --output bom-out.txt 2>stderr.txt && cmp -s bom-out.txt frames.txt; then ok; else
@@ -168,5 +156,4 @@ if "$onb" bench --quick --count 4096 --reps 1 --cpubench "$work/none" --json ben
     bad "bench without cpubench: stderr '$(grep -i cpu stderr.txt | head -3)'"
 fi
 
-echo "newcomer: $passed passed, $failed failed"
-[ "$failed" -eq 0 ]
+lib_summary

@@ -72,6 +72,6 @@ stage "asan build + tests" $t
 t=$SECONDS
 cmake --preset fuzz
 cmake --build --preset fuzz
-tests/fuzz/run_fuzz.sh build-fuzz 30
-stage "fuzz build + 2 x 30 s run" $t
+tests/fuzz/run_fuzz.sh build-fuzz 20
+stage "fuzz build + 3 x 20 s run" $t
 echo "bootstrap: test mode took $SECONDS s in all"

@@ -1,26 +1,22 @@
 // text.hpp — the text format of vector files (`onb frames` input and
-// output): a bounded, streaming reader and the round-trip float format.
+// output): a bounded, streaming reader; the round-trip float format is
+// io/float_format.hpp (included).
 #pragma once
 
 #include <cstddef>
 #include <cstdint>
 #include <cstdio>
-#include <stdexcept>
 #include <string>
 #include <vector>
 
 #include <glm/vec3.hpp>
 
+#include "io/float_format.hpp" // the output side of the format
+#include "io/input_error.hpp"
 #include "onb/tangent.hpp"
 #include "vectors/sets.hpp"
 
 namespace onb {
-
-// A malformed input: the message names the file and line.
-class InputError : public std::runtime_error {
-public:
-    using std::runtime_error::runtime_error;
-};
 
 // Reads the text format in chunks, so memory stays bounded whatever the
 // file's size: one vector per line, three numbers separated by white space
@@ -95,17 +91,5 @@ bool parse_vector_line(const std::string& line, const std::string& where, glm::v
 
 // Reads a whole file (for small sets).
 Normals read_vectors(const std::string& path);
-
-// "%.9g" of v (printf's bytes, without printf: exact integer rounding for
-// 2^-33 <= |v| < 2^24, snprintf elsewhere); writes at most 16 bytes, returns
-// the end. Round-trips float32 exactly.
-char* format_float(char* out, float v);
-
-// "%.9g" of each component, space separated: round-trips float32 exactly.
-std::string format_floats(const float* values, std::size_t count);
-
-// Appends `rows` lines of `width` floats each (format_float, space
-// separated), formatted on two threads when there are many.
-void format_rows(const float* values, std::size_t rows, std::size_t width, std::string& out);
 
 } // namespace onb
