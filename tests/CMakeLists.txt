@@ -251,6 +251,9 @@ endif()
 # tools/gpu-results.sh --quick on lavapipe (issue 13).
 add_test(NAME gpu_results_quick COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/gpu_results_test.sh ${PROJECT_SOURCE_DIR}
                                         $<TARGET_FILE:onb_cli> ${ONB_SYSTEM_PYTHON3})
+# The bench refuses figures that noise made impossible (issue 19), so the runs
+# that time for real get the machine to themselves.
+set_tests_properties(bench_quick gpu_results_quick PROPERTIES RUN_SERIAL ON)
 # onb accuracy's progress bar ends its line before the report (issue 13).
 add_test(NAME progress_tty COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/progress_test.sh $<TARGET_FILE:onb_cli>)
 # ===== onb render (issue 12): files, JSON, usage errors of the command. =====

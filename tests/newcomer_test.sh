@@ -150,10 +150,19 @@ expect_error "too wide for 64 bits: no hint" 2 "does not fit in 64 bits" -- \
 if grep -q -- "--layout 64" stderr.txt; then bad "64-bit layout suggests itself"; else ok; fi
 
 # --- bench without the CPU benchmarks says so on stderr (an installed onb
-# has no build folder); the JSON says "not built".
-if "$onb" bench --quick --count 4096 --reps 1 --cpubench "$work/none" --json bench.json >/dev/null 2>stderr.txt &&
-    grep -q "4 of 4 CPU benchmarks not built in $work/none" stderr.txt && grep -q '"not built: ' bench.json; then ok; else
+# has no build folder); the JSON says "not built". A run this small may also
+# be refused by the bench's guard (exit 3: its figures are noise); the message
+# must come either way, and the JSON whenever the run is not refused.
+"$onb" bench --quick --count 4096 --reps 1 --cpubench "$work/none" --json bench.json >/dev/null 2>stderr.txt
+rc=$?
+if ! grep -q "4 of 4 CPU benchmarks not built in $work/none" stderr.txt; then
     bad "bench without cpubench: stderr '$(grep -i cpu stderr.txt | head -3)'"
+elif [ "$rc" -eq 0 ]; then
+    if grep -q '"not built: ' bench.json; then ok; else bad "bench without cpubench: the JSON does not say 'not built'"; fi
+elif [ "$rc" -eq 3 ] && grep -q "physically impossible" stderr.txt && [ ! -e bench.json ]; then
+    ok
+else
+    bad "bench without cpubench: exit $rc ($(tail -1 stderr.txt))"
 fi
 
 lib_summary
