@@ -38,7 +38,7 @@ for target in vectors npy cli; do
     cov=$( (grep -o 'cov: [0-9]*' "$log" || true) | tail -1 | cut -d' ' -f2)
     units=$(find "$corpus" -type f | wc -l)
     elapsed=$(awk -v a="$start" -v b="$end" 'BEGIN { print b - a }')
-    rate=$(awk -v n="${execs:-0}" -v t="$elapsed" 'BEGIN { printf "%.0f", t > 0 ? n / t : 0 }')
+    rate=$(awk -v n="${execs:-0}" -v t="$elapsed" 'BEGIN { printf "%.0f", (t > 0 ? n / t : 0) }')
     printf 'fuzz_%s: %s executions in %.1f s (%s per second), coverage %s edges, corpus %s seeds -> %s inputs, peak RSS %s MB, exit %s\n' \
         "$target" "${execs:-?}" "$elapsed" "$rate" "${cov:-?}" "$seeds" "$units" "${rss:-?}" "$rc"
     if [ "$rc" -ne 0 ] || grep -qE 'ERROR: (AddressSanitizer|LeakSanitizer|libFuzzer)|runtime error:' "$log"; then
