@@ -31,31 +31,11 @@ namespace {
 const float inf = std::numeric_limits<float>::infinity();
 const float nan = std::numeric_limits<float>::quiet_NaN();
 
-// Every combination of awkward normals, tangents and w (bad input and the
-// cases next to it).
-std::vector<TangentFrame> bad_input_frames()
-{
-    const std::vector<glm::vec3> vectors = {
-        {0, 0, 0}, {-0.0f, -0.0f, -0.0f}, {nan, 0, 1}, {0, inf, 0}, {-inf, 1, 1}, {inf, inf, inf},
-        {1e38f, 1e38f, 1e38f}, {1e-40f, 0, 0}, {1e-40f, 1e-40f, -1e-40f}, {1e-30f, 0, 0}, {0, 0, -1},
-        {0, 0, 1}, {-0.0f, 0.0f, -1.0f}, {1, 0, -0.0f}, {0, -1, 0}, {3, 4, 12}, {0.6f, 0.8f, -0.0f}, {1, 1, 1}};
-    std::vector<TangentFrame> out;
-    for (const glm::vec3& n : vectors) {
-        std::vector<glm::vec3> tangents = vectors;
-        tangents.push_back(n);         // parallel
-        tangents.push_back(-2.0f * n); // antiparallel, not unit
-        tangents.push_back(n + glm::vec3(1e-3f, 0, 0));
-        for (const glm::vec3& t : tangents)
-            for (const float w : {1.0f, -1.0f, 0.0f, -0.0f, nan, 2.0f, -0.5f, -inf}) out.push_back({n, t, w});
-    }
-    return out;
-}
-
 std::vector<TangentFrame> all_test_frames(std::size_t random_count)
 {
     std::vector<TangentFrame> frames = study::random_frames(random_count, 7);
     for (const auto& set : study::stress_frame_sets(7)) frames.insert(frames.end(), set.frames.begin(), set.frames.end());
-    const auto bad = bad_input_frames();
+    const auto bad = study::bad_input_frames();
     frames.insert(frames.end(), bad.begin(), bad.end());
     return frames;
 }

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include <glm/geometric.hpp>
 
@@ -118,6 +119,26 @@ FrameInputs random_frames(std::size_t count, std::uint32_t seed)
             out.push_back(frame_from(dvec3(a * r, b * r, 1 - 2 * s), std::uint32_t(i), seed));
             break;
         }
+    }
+    return out;
+}
+
+FrameInputs bad_input_frames()
+{
+    const float inf = std::numeric_limits<float>::infinity();
+    const float nan = std::numeric_limits<float>::quiet_NaN();
+    const std::vector<glm::vec3> vectors = {
+        {0, 0, 0}, {-0.0f, -0.0f, -0.0f}, {nan, 0, 1}, {0, inf, 0}, {-inf, 1, 1}, {inf, inf, inf},
+        {1e38f, 1e38f, 1e38f}, {1e-40f, 0, 0}, {1e-40f, 1e-40f, -1e-40f}, {1e-30f, 0, 0}, {0, 0, -1},
+        {0, 0, 1}, {-0.0f, 0.0f, -1.0f}, {1, 0, -0.0f}, {0, -1, 0}, {3, 4, 12}, {0.6f, 0.8f, -0.0f}, {1, 1, 1}};
+    FrameInputs out;
+    for (const glm::vec3& n : vectors) {
+        std::vector<glm::vec3> tangents = vectors;
+        tangents.push_back(n);         // parallel
+        tangents.push_back(-2.0f * n); // antiparallel, not unit
+        tangents.push_back(n + glm::vec3(1e-3f, 0, 0));
+        for (const glm::vec3& t : tangents)
+            for (const float w : {1.0f, -1.0f, 0.0f, -0.0f, nan, 2.0f, -0.5f, -inf}) out.push_back({n, t, w});
     }
     return out;
 }

@@ -37,6 +37,11 @@ FrameInputs random_frames(std::size_t count, std::uint32_t seed);
 // equal (stark), near -z (frisvad, continuous), with random tangents.
 std::vector<FrameSet> stress_frame_sets(std::uint32_t seed);
 
+// Bad input and its neighbours: every combination of awkward normals and
+// tangents (zero, +-0, NaN, +-inf, huge, denormal, the poles, parallel and
+// antiparallel tangents) with awkward w (+-1, +-0, NaN, 2, -0.5, -inf).
+FrameInputs bad_input_frames();
+
 // The round trip's errors over a set, in degrees, computed in double against
 // the input frame made orthonormal (n normalised, t by Gram-Schmidt).
 struct PackStats {

@@ -104,31 +104,12 @@ std::vector<NamedSet> all_sets(std::size_t count, std::uint32_t seed)
 const float inf = std::numeric_limits<float>::infinity();
 const float nan = std::numeric_limits<float>::quiet_NaN();
 
-// tests/test_tangent.cpp's awkward frames: bad input and its neighbours.
-std::vector<TangentFrame> bad_tangent_frames()
-{
-    const std::vector<glm::vec3> vectors = {
-        {0, 0, 0}, {-0.0f, -0.0f, -0.0f}, {nan, 0, 1}, {0, inf, 0}, {-inf, 1, 1}, {inf, inf, inf},
-        {1e38f, 1e38f, 1e38f}, {1e-40f, 0, 0}, {1e-40f, 1e-40f, -1e-40f}, {1e-30f, 0, 0}, {0, 0, -1},
-        {0, 0, 1}, {-0.0f, 0.0f, -1.0f}, {1, 0, -0.0f}, {0, -1, 0}, {3, 4, 12}, {0.6f, 0.8f, -0.0f}, {1, 1, 1}};
-    std::vector<TangentFrame> out;
-    for (const glm::vec3& n : vectors) {
-        std::vector<glm::vec3> tangents = vectors;
-        tangents.push_back(n);
-        tangents.push_back(-2.0f * n);
-        tangents.push_back(n + glm::vec3(1e-3f, 0, 0));
-        for (const glm::vec3& t : tangents)
-            for (const float w : {1.0f, -1.0f, 0.0f, -0.0f, nan, 2.0f, -0.5f, -inf}) out.push_back({n, t, w});
-    }
-    return out;
-}
-
 std::vector<TangentFrame> tangent_frames(std::uint32_t seed)
 {
     std::vector<TangentFrame> frames = study::random_frames(20000, seed);
     for (const auto& set : study::stress_frame_sets(seed))
         frames.insert(frames.end(), set.frames.begin(), set.frames.end());
-    const auto bad = bad_tangent_frames();
+    const auto bad = study::bad_input_frames();
     frames.insert(frames.end(), bad.begin(), bad.end());
     return frames;
 }
