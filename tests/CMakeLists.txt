@@ -262,8 +262,8 @@ add_test(NAME render_cli
 # ===== end onb render =====
 # ===== docs that cannot rot (issue 25): README.md, CONTRIBUTING.md and docs/**/*.md. =====
 # Every relative link and anchor resolves; every glsl/hlsl block compiles with the project's includes
-# and validates; every wgsl block passes naga with shaders/onb.wgsl prepended (skipped, with the reason,
-# where naga or onb.wgsl is missing); every `onb ...` line shown runs (tiny sizes) or, as a synopsis or
+# and validates; every wgsl block compiles with shaders/onb.wgsl prepended (naga-cli, else wgpu from .venv;
+# skipped with the reason where neither is there, unless ONB_WGSL_REQUIRED=1); every `onb ...` line shown runs (tiny sizes) or, as a synopsis or
 # a mention in prose, names only flags that `onb COMMAND --help` lists.
 find_program(ONB_NAGA naga)
 set(onb_naga_arg "")
