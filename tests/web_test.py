@@ -17,16 +17,14 @@ import http.server
 import os
 import pathlib
 import shutil
-import signal
-import subprocess
 import sys
 import tempfile
 import threading
 import time
 
-FLAGS = ["--headless=new", "--no-sandbox", "--enable-unsafe-webgpu", "--enable-features=Vulkan",
-         "--use-webgpu-adapter=swiftshader", "--enable-logging=stderr", "--v=0", "--no-first-run",
-         "--no-default-browser-check", "--disable-extensions"]
+sys.path.insert(0, str(pathlib.Path(__file__).resolve().parents[1] / "tools" / "wgsl"))
+import headless  # noqa: E402 (tools/wgsl/headless.py)
+
 
 
 class Handler(http.server.SimpleHTTPRequestHandler):
@@ -67,9 +65,7 @@ def main():
     start = time.monotonic()
     found, lines, also = None, [], {}
     with tempfile.TemporaryDirectory(prefix="onb-web-") as profile:
-        browser = subprocess.Popen(["chromium", *FLAGS, f"--user-data-dir={profile}", url],
-                                   stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True,
-                                   errors="replace", start_new_session=True)
+        browser = headless.start(url, profile)
         done = threading.Event()
 
         def read():
@@ -88,12 +84,7 @@ def main():
 
         threading.Thread(target=read, daemon=True).start()
         done.wait(args.timeout)
-        os.killpg(browser.pid, signal.SIGTERM)  # the group this script started
-        try:
-            browser.wait(10)
-        except subprocess.TimeoutExpired:
-            os.killpg(browser.pid, signal.SIGKILL)
-            browser.wait()
+        headless.stop(browser)
     server.shutdown()
     took = time.monotonic() - start
     if found is None:

@@ -17,18 +17,15 @@ import json
 import os
 import pathlib
 import re
-import signal
-import subprocess
 import sys
 import tempfile
 import threading
 import time
 
+import headless  # beside this file
+
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 RESULT = re.compile(r"^/result/((frames|pack|unpack)_[0-6]\.bin)$")
-FLAGS = ["--headless=new", "--no-sandbox", "--enable-unsafe-webgpu", "--enable-features=Vulkan",
-         "--use-webgpu-adapter=swiftshader", "--enable-logging=stderr", "--v=0", "--no-first-run",
-         "--no-default-browser-check", "--disable-extensions"]
 TYPES = {".html": "text/html", ".js": "text/javascript", ".wgsl": "text/plain", ".json": "application/json"}
 
 
@@ -89,20 +86,13 @@ def main():
     url = f"http://127.0.0.1:{server.server_address[1]}/page.html"
     start = time.monotonic()
     with tempfile.TemporaryDirectory(prefix="onb-chromium-") as profile:
-        browser = subprocess.Popen([args.chromium, *FLAGS, f"--user-data-dir={profile}", url],
-                                   stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True,
-                                   errors="replace", start_new_session=True)
+        browser = headless.start(url, profile, args.chromium)
         console = []
         reader = threading.Thread(target=lambda: console.extend(l for l in browser.stderr if "CONSOLE" in l),
                                   daemon=True)
         reader.start()
         finished = state["done"].wait(args.timeout)
-        os.killpg(browser.pid, signal.SIGTERM)  # the group this script started
-        try:
-            browser.wait(10)
-        except subprocess.TimeoutExpired:
-            os.killpg(browser.pid, signal.SIGKILL)
-            browser.wait()
+        headless.stop(browser)
         reader.join(5)
     server.shutdown()
     report = state["report"] or {}
