@@ -7,45 +7,13 @@
 //   beyond bound  a component outside that bound: the check fails.
 import { METHODS, basis, tolerance, floatBits } from "./onb_ref.js";
 import { builtinSets } from "./sets.js";
+import { compileModule, dispatch } from "./webgpu.js";
 
 const WORKGROUP = 64;
 
-async function source(device) {
-  const parts = await Promise.all(["../shaders/onb.wgsl", "check.wgsl"].map(async (u) => {
-    const r = await fetch(u);
-    if (!r.ok) throw new Error(`${u}: HTTP ${r.status}`);
-    return r.text();
-  }));
-  const module = device.createShaderModule({ code: parts.join("") });
-  const errors = (await module.getCompilationInfo()).messages.filter((m) => m.type === "error");
-  if (errors.length) throw new Error("onb.wgsl: " + errors.map((m) => `${m.lineNum}:${m.linePos} ${m.message}`).join("; "));
-  return module;
-}
-
 async function frames(device, module, method, input, count) {
-  const pipeline = await device.createComputePipelineAsync({
-    layout: "auto", compute: { module, entryPoint: "onb_check_frames", constants: { ONB_CHECK_METHOD: method } } });
-  const src = device.createBuffer({ size: input.byteLength, usage: GPUBufferUsage.STORAGE | GPUBufferUsage.COPY_DST });
-  device.queue.writeBuffer(src, 0, input);
-  const size = 24 * count;
-  const out = device.createBuffer({ size, usage: GPUBufferUsage.STORAGE | GPUBufferUsage.COPY_SRC });
-  const read = device.createBuffer({ size, usage: GPUBufferUsage.MAP_READ | GPUBufferUsage.COPY_DST });
-  const group = device.createBindGroup({ layout: pipeline.getBindGroupLayout(0), entries: [
-    { binding: 0, resource: { buffer: src } }, { binding: 1, resource: { buffer: out } }] });
-  const groups = Math.ceil(count / WORKGROUP), x = Math.min(groups, 65535);
-  const enc = device.createCommandEncoder();
-  const pass = enc.beginComputePass();
-  pass.setPipeline(pipeline);
-  pass.setBindGroup(0, group);
-  pass.dispatchWorkgroups(x, Math.ceil(groups / x));
-  pass.end();
-  enc.copyBufferToBuffer(out, 0, read, 0, size);
-  device.queue.submit([enc.finish()]);
-  await read.mapAsync(GPUMapMode.READ);
-  const result = new Float32Array(read.getMappedRange().slice(0));
-  read.unmap();
-  [src, out, read].forEach((b) => b.destroy());
-  return result;
+  return new Float32Array(await dispatch(device, module, { entry: "onb_check_frames", constants: { ONB_CHECK_METHOD: method },
+    input, count, bytesPerItem: 24, workgroup: WORKGROUP }));
 }
 
 // One method on one set: counts of components differing and beyond the bound.
@@ -76,7 +44,7 @@ export async function runCheck({ uniformCount = 65536, plant = false, onRow = ()
   const adapter = await navigator.gpu.requestAdapter();
   if (!adapter) throw new Error("no WebGPU adapter");
   const device = await adapter.requestDevice();
-  const module = await source(device);
+  const module = await compileModule(device, ["../shaders/onb.wgsl", "check.wgsl"], "onb.wgsl");
   const rows = [];
   for (const set of builtinSets(uniformCount)) {
     const input = new Float32Array(set.normals.flat());

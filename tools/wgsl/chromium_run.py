@@ -33,6 +33,7 @@ def make_handler(data_dir, state):
     files = {
         "/page.html": ROOT / "tools/wgsl/page.html",
         "/page.js": ROOT / "tools/wgsl/page.js",
+        "/web/webgpu.js": ROOT / "web/webgpu.js",
         "/shaders/onb.wgsl": ROOT / "shaders/onb.wgsl",
         "/shaders/onb_tangent.wgsl": ROOT / "shaders/onb_tangent.wgsl",
         "/tools/wgsl/harness.wgsl": ROOT / "tools/wgsl/harness.wgsl",
