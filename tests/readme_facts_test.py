@@ -8,7 +8,9 @@
 - a bad-input NaN count stated in the docs is the committed run's
   (docs/results/bad-inputs.json);
 - paper_variants is said to print the methods tools/paper_variants.cpp has;
-- no `onb render` command shown writes into the tree.
+- no `onb render` command shown writes into the tree;
+- docs/stability.md's disc table (RMS and max per method) is the committed
+  run's (docs/results/disc.json), to the digits it prints.
 
 Usage: readme_facts_test.py <repo> <onb>
 """
@@ -131,6 +133,29 @@ def render_writes_outside(repo, readme):
             check(path.startswith("/"), f"README's `{line.strip()}` writes {flag} {path} into the tree")
 
 
+def sig3(x):
+    return f"{x:.2e}".replace("e-0", "e-")
+
+
+def disc_table_is_the_runs(repo):
+    methods = json.loads((repo / "docs/results/disc.json").read_text())["methods"]
+    doc = (repo / "docs/stability.md").read_text()
+    start = doc.index("## 1. Precision over the Figure 1 disc")
+    doc = doc[start:doc.index("\n## ", start + 1)]
+    rows = re.findall(r"^\| ([a-z, -]+) \| ([0-9.e-]+) \| ([0-9.e-]+)", doc, re.M)
+    check(rows, "docs/stability.md has no disc table")
+    seen = set()
+    for names, rms, worst in rows:
+        for name in names.split(", "):
+            m = methods.get(name)
+            check(m is not None, f"docs/stability.md's disc table names {name}, not in disc.json")
+            if m:
+                seen.add(name)
+                check((rms, worst) == (sig3(m["rms"]), sig3(m["max"])),
+                      f"docs/stability.md's disc row {name}: {rms} {worst}, disc.json: {sig3(m['rms'])} {sig3(m['max'])}")
+    check(seen == set(methods), f"docs/stability.md's disc table lacks {sorted(set(methods) - seen)}")
+
+
 def main():
     repo, onb = pathlib.Path(sys.argv[1]), sys.argv[2]
     pages = [repo / "README.md", repo / "CONTRIBUTING.md"] + sorted((repo / "docs").glob("*.md"))
@@ -140,6 +165,7 @@ def main():
     nan_count_is_the_runs(repo, readme)
     paper_variants_described(repo, readme)
     render_writes_outside(repo, readme)
+    disc_table_is_the_runs(repo)
     for f in failures:
         print("FAIL:", f)
     print(f"readme_facts: {len(failures)} failures")
