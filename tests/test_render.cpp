@@ -197,17 +197,10 @@ TEST(RenderPacked, VertexFramesMatchTheDecoder)
         SCOPED_TRACE(std::string(name(r.method)) + " " + std::string(render::name(r.view)));
         EXPECT_EQ(r.vertex.points, std::size_t(render::sphere_rings + 1) * render::sphere_segments);
         EXPECT_EQ(r.vertex.unwritten, 0u);
-        if (test::device().info().is_swiftshader()) {
-            // Measured: SwiftShader shades about a dozen of the packed
-            // sphere's ~2600 pixels other than once (the per-pixel pass
-            // is exact); said, and held to 1%.
-            std::printf("SwiftShader, packed %s: %llu of %llu pixels shaded other than once\n",
-                        std::string(name(r.method)).c_str(), (unsigned long long)r.check.miscounted,
-                        (unsigned long long)r.check.covered);
-            EXPECT_LE(100 * r.check.miscounted, r.check.covered);
-        } else {
-            EXPECT_EQ(r.check.miscounted, 0u);
-        }
+        // Each covered pixel shaded once on every driver (SwiftShader's 4
+        // sub-pixel bits shaded rim pixels up to 7 times while the positions
+        // were the decoded normals; onb_render.vert).
+        EXPECT_EQ(r.check.miscounted, 0u) << "pixels shaded other than exactly once";
         if (lavapipe) {
             EXPECT_EQ(r.vertex.differing, 0u) << "not bit for bit on lavapipe";
         }

@@ -7,9 +7,14 @@
 // With PACKED (`--frames packed`) each grid point instead has a 32-bit
 // tangent frame (onb_tangent.glsl, the angle around the method's reference
 // basis, ONB_TANGENT_REFERENCE = METHOD) packed on the host from the sphere's
-// normal and d/dphi. The vertex decodes it, takes the decoded normal as its
-// position, passes the tangent on, and stores the decoded frame (7 floats:
-// n, t, w) for the host to compare with the C++ decoder.
+// normal and d/dphi. The vertex decodes it, passes the decoded normal and
+// tangent on, and stores the decoded frame (7 floats: n, t, w) for the host to
+// compare with the C++ decoder. The position is the exact grid point in both
+// modes, as an engine's position attribute would be: positions made from the
+// 10:10 decoded normals (up to 0.16 deg off) dent the silhouette, and with
+// Vulkan's minimum 4 sub-pixel bits (SwiftShader's) the snapped, edge-on
+// triangles there turn front-facing and shade rim pixels up to 7 times
+// (docs/drivers.md).
 #version 450
 #extension GL_GOOGLE_include_directive : require
 #include "onb.glsl"
@@ -50,26 +55,27 @@ void main()
     uint quad = uint(gl_VertexIndex) / 6u;
     uint c = uint(gl_VertexIndex) % 6u;
     uint i = quad / SEGMENTS + corner_i[c], j = (quad % SEGMENTS + corner_j[c]) % SEGMENTS;
-    vec3 p;
+    vec3 p = sphere_point(i, j);
     if (PACKED) {
         uint g = i * SEGMENTS + j;
+        vec3 n;
         float w;
-        onb_unpack_tangent_frame(words[g], p, v_tangent, w);
+        onb_unpack_tangent_frame(words[g], n, v_tangent, w);
+        v_normal = n;
         v_w = w;
         // Every vertex of the grid point writes the same values.
-        decoded[7u * g + 0u] = p.x;
-        decoded[7u * g + 1u] = p.y;
-        decoded[7u * g + 2u] = p.z;
+        decoded[7u * g + 0u] = n.x;
+        decoded[7u * g + 1u] = n.y;
+        decoded[7u * g + 2u] = n.z;
         decoded[7u * g + 3u] = v_tangent.x;
         decoded[7u * g + 4u] = v_tangent.y;
         decoded[7u * g + 5u] = v_tangent.z;
         decoded[7u * g + 6u] = w;
     } else {
-        p = sphere_point(i, j);
+        v_normal = p;
         v_tangent = vec3(0.0);
         v_w = 1.0;
     }
-    v_normal = p;
     float s = view.right.w;
     // Orthographic: image x along `right`, image up along `up` (negated for
     // Vulkan's downward y); depth from the near side (0) to the far side (1).

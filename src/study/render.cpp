@@ -188,11 +188,9 @@ Result Renderer::render(Method method, View view)
         r.vertex = check_decoded(method, words, decoded, device_.info().is_exact_cpu_driver());
         r.check.agreement = {};
         r.check.exact_required = false;
-        // SwiftShader shades a few of this finer mesh's pixels other than
-        // once (measured: 12 and 4 of 2608 at 64 x 64; its rasterizer, not
-        // onb's frames, which are bit-exact): printed, held to 1%.
-        const bool few = device_.info().is_swiftshader() && 100 * r.check.miscounted <= r.check.covered;
-        r.check.pass = r.check.covered > 0 && (r.check.miscounted == 0 || few) && r.vertex.pass;
+        // Every covered pixel once on both drivers, as per pixel: the
+        // geometry is the exact sphere (onb_render.vert says why).
+        r.check.pass = r.check.covered > 0 && r.check.miscounted == 0 && r.vertex.pass;
     }
     r.seam = seam_measure(tangent, size_, size_);
     return r;
