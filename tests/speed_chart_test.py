@@ -1,10 +1,17 @@
 """The speed-against-accuracy chart from the committed results: a PNG of the
-size the README shows readably (small multiples, one column per device or
-CPU build), not blank, with every method's colour in it.
+size the README shows readably (small multiples, one group of panels per
+machine and driver), not blank, with every method's colour in it; a group
+for SwiftShader beside lavapipe's; and a second machine folder (a fixture
+made here from the committed run) gives a second band of panels, captioned
+with its CPU. Planted: grouping by machine alone (the driver dropped from
+the key) fails the SwiftShader check.
 
 Usage: speed_chart_test.py SOURCE_DIR"""
 
+import glob
+import json
 import os
+import shutil
 import struct
 import sys
 import tempfile
@@ -18,21 +25,88 @@ matplotlib.use("Agg")
 import matplotlib.image as image  # noqa: E402
 import numpy as np  # noqa: E402
 
-with tempfile.TemporaryDirectory() as out:
-    written = speed.render(os.path.join(sys.argv[1], "docs", "results"), out)
+RESULTS = os.path.join(sys.argv[1], "docs", "results")
+
+
+def draw(results, out):
+    """(width, height, pixels) of the chart drawn from RESULTS."""
+    written = speed.render(results, out)
     png = os.path.join(out, "speed_accuracy.png")
     assert png in written, written
     with open(png, "rb") as f:
         head = f.read(24)
     assert head[:8] == b"\x89PNG\r\n\x1a\n", "not a PNG"
     width, height = struct.unpack(">II", head[16:24])
+    return width, height, image.imread(png)[:, :, :3]
+
+
+def drivers(groups, cpu):
+    """The drivers of the groups on the machine CPU, from their captions."""
+    return [run[0].split(":")[0] for c, run, _, _ in groups if c == cpu]
+
+
+with tempfile.TemporaryDirectory() as tmp:
+    width, height, pixels = draw(RESULTS, os.path.join(tmp, "committed"))
     # Wide enough for one panel per series at a readable size, not a poster.
     assert 900 <= width <= 2400 and 400 <= height <= 1200, (width, height)
-    pixels = image.imread(png)[:, :, :3]
     ink = (pixels < 0.9).any(axis=2).mean()
     assert 0.02 < ink < 0.6, "blank or solid: %.3f of the pixels are not white" % ink
     for method, colour in speed.COLOURS.items():
         rgb = np.array([int(colour[i:i + 2], 16) / 255 for i in (1, 3, 5)])
         near = (np.abs(pixels - rgb) < 0.02).all(axis=2).sum()
         assert near >= 20, "%s's colour %s is missing (%d pixels)" % (method, colour, near)
-print("speed chart: %dx%d, %.1f%% ink, every method's colour present" % (width, height, 100 * ink))
+
+    # A SwiftShader run beside lavapipe's on one machine: two groups, each
+    # captioned with the CPU (model, ISA, cores) and its driver. The
+    # committed one where it exists; else a fixture made here from the
+    # committed lavapipe run (its device renamed, its CPU loops dropped, as
+    # make_results.sh's --no-cpu run), since on a loaded machine the bench
+    # may refuse SwiftShader's ALU nets as noise (docs/bench.md).
+    lavapipe_run = sorted(glob.glob(os.path.join(RESULTS, "*", "bench-lavapipe.json")))[0]
+    with open(lavapipe_run) as f:
+        cpu = speed.cpu_words(json.load(f))
+    assert "CPUs" in cpu and "?" not in cpu, cpu
+    assert drivers(speed.panel_groups(RESULTS), cpu)[0] == "lavapipe", speed.panel_groups(RESULTS)
+    both = os.path.join(tmp, "with-swiftshader")
+    shutil.copytree(RESULTS, both)
+    planted = os.path.join(both, os.path.basename(os.path.dirname(lavapipe_run)), "bench-swiftshader.json")
+    if not os.path.exists(planted):
+        with open(lavapipe_run) as f:
+            ss = json.load(f)
+        ss.update(device="SwiftShader Device (Subzero)", driver="SwiftShader driver (test fixture)", cpu={})
+        with open(planted, "w") as f:
+            json.dump(ss, f)
+    groups = speed.panel_groups(both)
+    assert sorted(drivers(groups, cpu)) == ["lavapipe", "swiftshader"], [(c, r[0]) for c, r, _, _ in groups]
+    ss_group = [g for g in groups if g[1][0].startswith("swiftshader")][0]
+    assert [label for label, _ in ss_group[2]] == ["SwiftShader Device (Subzero) (ALU net)"], ss_group[2]
+
+    # Without the SwiftShader run its group (one panel wide) is gone.
+    bare = os.path.join(tmp, "no-swiftshader")
+    shutil.copytree(both, bare)
+    os.remove(os.path.join(bare, os.path.relpath(planted, both)))
+    assert drivers(speed.panel_groups(bare), cpu) == ["lavapipe"], drivers(speed.panel_groups(bare), cpu)
+    w_ss, h_ss, _ = draw(both, os.path.join(tmp, "both-out"))
+    committed_has_ss = "swiftshader" in drivers(speed.panel_groups(RESULTS), cpu)
+    w_bare = draw(bare, os.path.join(tmp, "bare-out"))[0] if committed_has_ss else width
+    assert w_bare < w_ss <= 2400, ("the SwiftShader group adds no column", w_bare, w_ss)
+
+    # A second machine folder: a second band, captioned with that machine.
+    two = os.path.join(tmp, "two-machines")
+    shutil.copytree(RESULTS, two)
+    with open(lavapipe_run) as f:
+        other = json.load(f)
+    other["machine"].update(cpu_model="AMD EPYC 7B13 (test fixture)", isa="AVX2", cores=2,
+                            slug="amd-epyc-7b13-avx2-2cpu-fixture")
+    os.makedirs(os.path.join(two, "amd-epyc-7b13-avx2-2cpu-fixture"))
+    with open(os.path.join(two, "amd-epyc-7b13-avx2-2cpu-fixture", "bench-lavapipe.json"), "w") as f:
+        json.dump(other, f)
+    groups2 = speed.panel_groups(two)
+    assert len(groups2) == len(speed.panel_groups(RESULTS)) + 1, (len(groups2), len(speed.panel_groups(RESULTS)))
+    assert drivers(groups2, "AMD EPYC 7B13 (test fixture), AVX2, 2 CPUs") == ["lavapipe"], \
+        [(c, r[0]) for c, r, _, _ in groups2]
+    w_two, h_two, _ = draw(two, os.path.join(tmp, "two-out"))
+    assert h_two > 1.6 * height, ("no second band for the second machine", h_two, height)
+print("speed chart: %dx%d, %.1f%% ink, every method's colour present; a SwiftShader run adds a group "
+      "(%d -> %d px wide); a second machine adds a band (%d -> %d px high)"
+      % (width, height, 100 * ink, w_bare, w_ss, height, h_two))

@@ -159,17 +159,77 @@ def _short(label):
     if label.startswith("CPU "):
         build, _, compiler = label[4:].partition(", 1 thread")
         label = "CPU " + build + ", 1 thread" + ("\n" + compiler.strip(" ()") if compiler.strip(" ()") else "")
-    return label.replace("llvmpipe (LLVM", "lavapipe (LLVM")
+    label = label.replace("llvmpipe (LLVM", "lavapipe (LLVM")
+    return label.replace("SwiftShader Device (Subzero)", "SwiftShader (Subzero)")
 
 
-def _small_multiples(plt, series, machines=()):
-    """Two rows (RMS, largest error) by one column per device or CPU build,
-    shared log axes; each method one colour everywhere; each panel's Pareto
-    front a line. No text labels on points: the legend names the colours."""
-    series = [(label, [p for p in pts if p[1] > 0]) for label, pts in series]
-    series = [(label, pts) for label, pts in series if pts]
+def driver(b):
+    """The Vulkan driver a bench JSON ran on, by its --device name ("lavapipe",
+    "swiftshader"), else the device's own name."""
+    device = b.get("device", "")
+    for word, name in (("llvmpipe", "lavapipe"), ("swiftshader", "swiftshader")):
+        if word in device.lower():
+            return name
+    return device or "device"
+
+
+def cpu_words(b):
+    """The machine in words: CPU model, vector ISA and CPU count."""
+    m = b.get("machine")
+    if not isinstance(m, dict):
+        return "machine not recorded"
+    return "%s, %s, %s CPUs" % (m.get("cpu_model", "?"), m.get("isa", "?"), m.get("cores", "?"))
+
+
+def _run_words(b):
+    """The driver and the run's conditions, for a group's caption."""
+    m = b.get("machine") if isinstance(b.get("machine"), dict) else {}
+    words = [driver(b) + ": " + b.get("driver", b.get("device", "?"))]
+    if m.get("lavapipe_vector_bits") and driver(b) == "lavapipe":
+        words.append("%s-bit vectors" % m["lavapipe_vector_bits"])
+    if "load_average_at_start" in m:
+        words.append("load average %.1f to %.1f" % (m["load_average_at_start"], m.get("load_average_at_end", -1)))
+    n = b.get("n", 0)
+    size = "2^%d" % round(math.log2(n)) if n > 0 and n & (n - 1) == 0 else str(n)
+    words.append("%s%s normals; clock: %s" % ("--quick, " if b.get("quick") else "", size, clocks(b)))
+    return words
+
+
+def _loaded(b):
+    """Whether other work shared the CPUs (load average above the CPU count)."""
+    m = b.get("machine") if isinstance(b.get("machine"), dict) else {}
+    cores = m.get("cores") or 1
+    return max(m.get("load_average_at_start", 0), m.get("load_average_at_end", 0)) > cores
+
+
+def panel_groups(results_dir):
+    """[(machine words, run words, series, bench JSON)], one per (machine, driver): the
+    runs in the machine folders (RESULTS/<slug>/bench*.json, as
+    tools/make_results.sh writes them) first, then a top-level bench*.json
+    of a (machine, driver) not seen yet (a flat folder such as
+    tools/gpu-results.sh's). The first run of each pair is drawn."""
+    accuracies = _load(os.path.join(results_dir, "accuracy*.json"))
+    runs = _load(os.path.join(results_dir, "*", "bench*.json")) + _load(os.path.join(results_dir, "bench*.json"))
+    groups, seen = [], set()
+    for _, b in runs:
+        m = b.get("machine") if isinstance(b.get("machine"), dict) else {}
+        key = (m.get("slug", cpu_words(b)), driver(b))
+        if key in seen:
+            continue
+        series = [(label, [p for p in pts if p[1] > 0]) for label, pts in _series([(None, b)], accuracies)]
+        series = [(label, pts) for label, pts in series if pts]
+        if series:
+            seen.add(key)
+            groups.append((cpu_words(b), _run_words(b), series, b))
+    return groups
+
+
+def _panels(fig, series, first):
+    """Two rows (RMS, largest error) by one column per series in FIG (a
+    subfigure); shared log axes within it; each panel's Pareto front a
+    dashed line through ringed points."""
     cols = len(series)
-    fig, axes = plt.subplots(2, cols, figsize=(2.6 * cols + 0.9, 6.2), sharex=True, sharey="row", squeeze=False)
+    axes = fig.subplots(2, cols, sharex=True, sharey="row", squeeze=False)
     for row, (key, title) in enumerate(((2, "RMS error"), (3, "largest error"))):
         for col, (label, pts) in enumerate(series):
             ax = axes[row][col]
@@ -184,35 +244,77 @@ def _small_multiples(plt, series, machines=()):
             ax.set_yscale("log")
             ax.grid(True, which="major", alpha=0.35)
             if row == 0:
-                ax.set_title(_short(label), fontsize=10.5)
-            if col == 0:
-                ax.set_ylabel(title, fontsize=12)
+                ax.set_title(_short(label), fontsize=10)
+            if col == 0 and first:
+                ax.set_ylabel(title, fontsize=11)
             if row == 1:
-                ax.set_xlabel("ns per frame", fontsize=11)
-            ax.tick_params(labelsize=10)
-    handles, labels = {}, []
-    for ax in axes.flat:
-        for h, l in zip(*ax.get_legend_handles_labels()):
-            if l not in handles:
-                handles[l] = h
-                labels.append(l)
-    order = [m for m in METHODS if m in handles] + [l for l in labels if l not in METHODS]
-    fig.legend([handles[l] for l in order], order, loc="lower center", ncol=len(order), fontsize=11,
-               frameon=False)
-    fig.suptitle("Speed against accuracy: lower left is better (device: ALU-bound net cost; CPU: the GLM loop)"
-                 + ("\n" + "; ".join(machines) if machines else ""), fontsize=12.5)
-    fig.tight_layout(rect=(0, 0.07, 1, 0.93 if machines else 0.97))
+                ax.set_xlabel("ns per frame", fontsize=10)
+            ax.tick_params(labelsize=9)
+    return axes
+
+
+def _wrap(words, width):
+    """Words joined by "; ", broken into lines of at most WIDTH characters."""
+    import textwrap
+    return "\n".join(textwrap.wrap("; ".join(words), width, break_on_hyphens=False))
+
+
+def _decade(ax):
+    """At least one decade of x, and only the decades labelled: a panel whose
+    points span less than that gets ticks that fit."""
+    from matplotlib.ticker import LogLocator, NullFormatter
+    lo, hi = ax.get_xlim()
+    if hi / lo < 10:
+        mid = math.sqrt(lo * hi)
+        ax.set_xlim(mid / math.sqrt(10) / 1.2, mid * math.sqrt(10) * 1.2)
+    ax.xaxis.set_major_locator(LogLocator(base=10))
+    ax.xaxis.set_minor_formatter(NullFormatter())
+
+
+def _small_multiples(plt, groups):
+    """One band per machine (captioned with its CPU), in it one group of
+    panels per driver (captioned with the driver and the run): each method
+    one colour everywhere. No text labels on points: the legend names them."""
+    machines = {}  # CPU words -> [(run words, series)], in the groups' order
+    for cpu, run, series, _ in groups:
+        machines.setdefault(cpu, []).append((_wrap(run, 30 * len(series)), series))
+    machines = list(machines.items())
+    cols = max(sum(len(s) for _, s in g) for _, g in machines)
+    band_h = 6.0
+    fig = plt.figure(figsize=(2.55 * cols + 0.9, band_h * len(machines) + 1.2), layout="constrained")
+    rows = fig.subfigures(len(machines) + 1, 1, height_ratios=[band_h] * len(machines) + [0.5])
+    handles = {}
+    for band, (cpu, runs) in zip(rows, machines):
+        loaded = any(_loaded(b) for c, _, _, b in groups if c == cpu)
+        band.suptitle("Machine: " + cpu + (" (loaded: compare within a panel, not across)" if loaded else ""),
+                      fontsize=12, fontweight="bold")
+        lines = max(run.count("\n") for run, _ in runs)  # captions padded alike: the panels line up
+        widths = [len(s) for _, s in runs] + ([cols - sum(len(s) for _, s in runs)] if
+                                              sum(len(s) for _, s in runs) < cols else [])
+        subs = band.subfigures(1, len(widths), width_ratios=widths, squeeze=False)[0]
+        for i, (run, series) in enumerate(runs):
+            subs[i].suptitle("\n" * (lines - run.count("\n")) + run, fontsize=9.5)
+            axes = _panels(subs[i], series, i == 0)
+            _decade(axes[0][0])  # x is shared within the group
+            for ax in axes.flat:
+                for h, l in zip(*ax.get_legend_handles_labels()):
+                    handles.setdefault(l, h)
+    order = [m for m in METHODS if m in handles] + [l for l in handles if l not in METHODS]
+    rows[-1].legend([handles[l] for l in order], order, loc="center", ncol=len(order), fontsize=11, frameon=False)
+    fig.suptitle("Speed against accuracy: lower left is better (device: ALU-bound net cost; CPU: the GLM loop)",
+                 fontsize=12.5)
+    return fig
 
 
 def render(results_dir: str, out_dir: str) -> list[str]:
     """Writes speed_accuracy.png (when accuracy JSON is there) and
     speed_table.md into out_dir; returns their paths."""
-    # The chart draws the top-level bench files (the README's); the table also
-    # takes those of each machine folder (tools/make_results.sh writes them).
+    # The table lists every bench file, top-level and per machine folder; the
+    # chart draws one group per (machine, driver) (panel_groups).
     benches = _load(os.path.join(results_dir, "bench*.json"))
     per_machine = _load(os.path.join(results_dir, "*", "bench*.json"))
     accuracies = _load(os.path.join(results_dir, "accuracy*.json"))
-    if not benches:
+    if not benches and not per_machine:
         return []
     os.makedirs(out_dir, exist_ok=True)
     written = []
@@ -222,14 +324,14 @@ def render(results_dir: str, out_dir: str) -> list[str]:
         f.write(_table(benches + per_machine, accuracies))
     written.append(table)
 
-    series = _series(benches, accuracies)
-    if not any(pts for _, pts in series):
+    groups = panel_groups(results_dir)
+    if not groups:
         return written
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    _small_multiples(plt, series, sorted({"Device figures: " + machine(b) for _, b in benches}))
+    _small_multiples(plt, groups)
     chart = os.path.join(out_dir, "speed_accuracy.png")
     plt.savefig(chart, dpi=100)
     plt.close("all")
