@@ -8,7 +8,9 @@
 - a bad-input NaN count stated in the docs is the committed run's
   (docs/results/bad-inputs.json);
 - paper_variants is said to print the methods tools/paper_variants.cpp has;
-- no `onb render` command shown writes into the tree.
+- no `onb render` command shown writes into the tree;
+- the README's per-driver table gives the committed runs' figures
+  (docs/results/<machine>/bench-<driver>.json, as docs/charts/drivers.md).
 
 Usage: readme_facts_test.py <repo> <onb>
 """
@@ -131,6 +133,36 @@ def render_writes_outside(repo, readme):
             check(path.startswith("/"), f"README's `{line.strip()}` writes {flag} {path} into the tree")
 
 
+def driver_table_is_the_runs(repo, readme_md):
+    """README's per-driver table: each row's figures are the committed run's of
+    its driver on the machine its caption names (docs/results/<machine>/),
+    as tools/onbcharts/drivers.py formats them (docs/charts/drivers.md)."""
+    sys.path.insert(0, str(repo / "tools"))
+    from onbcharts import drivers
+    start = readme_md.find("| driver (`--device`) |")
+    check(start >= 0, "README has no per-driver table")
+    if start < 0:
+        return
+    block = readme_md[start:readme_md.find("\n\n", readme_md.find("\n\n", start) + 2)]
+    m = re.search(r"docs/results/([a-z0-9-]+)/", block)
+    check(m, "the per-driver table's caption names no docs/results/<machine>/ folder")
+    if not m:
+        return
+    runs = dict(drivers.machines(repo / "docs" / "results").get(m.group(1), []))
+    check("docs/charts/drivers.md" in block, "the per-driver table does not point to docs/charts/drivers.md")
+    rows = re.findall(r"^\| `([a-z]+)`[^|]*\|[^|]*\| ([^|]*) \| ([^|]*) \|$", block, re.M)
+    check(runs and set(runs) <= {name for name, _, _ in rows},
+          f"docs/results/{m.group(1)}/ has runs of {sorted(runs)}; README's per-driver table rows: "
+          f"{[name for name, _, _ in rows]}")
+    for name, stream, frag in rows:
+        f = drivers.figures(runs.get(name, {}))  # a driver without a run: dashes
+        want = (f"{f['streaming']}, {f['continuous_vs_branchless']}",
+                f"{f['fragment_branchless']}, {f['fragment_continuous']}")
+        check((stream.strip(), frag.strip()) == want,
+              f"README's {name} row says {stream.strip()} | {frag.strip()}; docs/results/{m.group(1)}/ "
+              f"gives {want[0]} | {want[1]}")
+
+
 def main():
     repo, onb = pathlib.Path(sys.argv[1]), sys.argv[2]
     pages = [repo / "README.md", repo / "CONTRIBUTING.md"] + sorted((repo / "docs").glob("*.md"))
@@ -140,6 +172,7 @@ def main():
     nan_count_is_the_runs(repo, readme)
     paper_variants_described(repo, readme)
     render_writes_outside(repo, readme)
+    driver_table_is_the_runs(repo, (repo / "README.md").read_text())
     for f in failures:
         print("FAIL:", f)
     print(f"readme_facts: {len(failures)} failures")
