@@ -17,6 +17,8 @@
 // multiply-add of the formula is contracted instead.
 #pragma once
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <vector>
@@ -318,6 +320,164 @@ inline Worst worst_case(Method m, const vec3<float>& n, int k, int dir, bool fus
 inline Basis<float> worst_frame(Method m, const vec3<float>& n, int k, int dir, bool fuse)
 {
     return worst_case(m, n, k, dir, fuse).frame;
+}
+
+// The first-order bound at one input: for each component, the sum over the
+// formula's operations (onb.glsl's order, no contraction: contraction only
+// removes roundings) of |d component / d operation| times the most the
+// device and the reference may err there together. Each allowance is taken
+// from the binade of that operation's exact result, not from 2u times its
+// value (docs/tolerance.md):
+//   + - *  device: one spacing of the result's binade (either neighbour);
+//          reference: half a spacing (nearest);
+//   /      device 2.5 ULP (spec_ulp); reference half a spacing;
+//   inversesqrt  device 2 ULP; reference 1/sqrt(d) rounded twice: half a
+//          spacing of sqrt(d), carried to r relatively, plus half of r's.
+// The reference rounds exactly these operands, so it errs only where their
+// result is not a float. The device's operands may differ from them: a
+// forward pass carries each node's range over every conforming device
+// (interval arithmetic on the exact results, widened by the allowance), and
+// the device's allowance is the spacing (ULP) at the largest exact result
+// that range allows; it is 0 only where exactness does not depend on the
+// operands (a product with a constant power of two or 0, a sum with an exact
+// zero, an exact operation on inputs and constants). Absolute: divide by u
+// times the component's magnitude for a count.
+inline double spacing(double v)
+{
+    return std::ldexp(1.0, std::max(std::ilogb(v), -126) - 23);
+}
+
+struct Allowance {
+    std::vector<double> device, reference;
+};
+
+struct Range {
+    double lo, hi;
+    double mag() const { return std::max(std::abs(lo), std::abs(hi)); }
+};
+
+// The exact result's range from the operands' ranges (outward by 2^-50).
+inline Range exact_range(Op op, const Range& a, const Range& b)
+{
+    double c[4];
+    switch (op) {
+    case Op::add: c[0] = a.lo + b.lo, c[1] = a.hi + b.hi, c[2] = c[0], c[3] = c[1]; break;
+    case Op::sub: c[0] = a.lo - b.hi, c[1] = a.hi - b.lo, c[2] = c[0], c[3] = c[1]; break;
+    case Op::mul: c[0] = a.lo * b.lo, c[1] = a.lo * b.hi, c[2] = a.hi * b.lo, c[3] = a.hi * b.hi; break;
+    case Op::div:
+        if (b.lo <= 0 && b.hi >= 0) return {-INFINITY, INFINITY};
+        c[0] = a.lo / b.lo, c[1] = a.lo / b.hi, c[2] = a.hi / b.lo, c[3] = a.hi / b.hi;
+        break;
+    default: // rsqrt
+        if (a.lo <= 0) return {0, INFINITY};
+        c[0] = 1 / std::sqrt(a.hi), c[1] = 1 / std::sqrt(a.lo), c[2] = c[0], c[3] = c[1];
+    }
+    Range r{*std::min_element(c, c + 4), *std::max_element(c, c + 4)};
+    r.lo -= std::abs(r.lo) * 0x1p-50, r.hi += std::abs(r.hi) * 0x1p-50;
+    return r;
+}
+
+// The float next to x in direction dir, or x when it is a float.
+inline double outward(double x, int dir)
+{
+    float f = float(x);
+    if (dir < 0 && double(f) > x) f = std::nextafter(f, -INFINITY);
+    if (dir > 0 && double(f) < x) f = std::nextafter(f, INFINITY);
+    return f;
+}
+
+inline Allowance allowances(const std::vector<Node>& t)
+{
+    const std::size_t n = t.size();
+    Allowance e{std::vector<double>(n), std::vector<double>(n)};
+    // same: the node has the same value in every evaluation; zero: it is 0 in every one.
+    std::vector<char> same(n), zero(n);
+    std::vector<Range> range(n);
+    auto v = [&](int k) { return double(t[k].v); };
+    auto pow2_const = [&](int k) {
+        int ex = 0;
+        return t[k].op == Op::value && (t[k].v == 0 || std::abs(std::frexp(t[k].v, &ex)) == 0.5f);
+    };
+    for (std::size_t i = 0; i < n; ++i) {
+        const Node& d = t[i];
+        double hi = 0, lo = 0;
+        bool exact_dev = false;
+        switch (d.op) {
+        case Op::value: same[i] = 1, zero[i] = d.v == 0, range[i] = {v(int(i)), v(int(i))}; continue;
+        case Op::copy: same[i] = same[d.a], zero[i] = zero[d.a], range[i] = range[d.a]; continue;
+        case Op::add:
+        case Op::sub:
+            two_sum(v(d.a), d.op == Op::add ? v(d.b) : -v(d.b), hi, lo);
+            exact_dev = zero[d.a] || zero[d.b];
+            zero[i] = zero[d.a] && zero[d.b];
+            break;
+        case Op::mul:
+            hi = v(d.a) * v(d.b); // exact in double
+            exact_dev = pow2_const(d.a) || pow2_const(d.b) || zero[d.a] || zero[d.b];
+            zero[i] = zero[d.a] || zero[d.b];
+            break;
+        case Op::div: {
+            const double q = v(d.a) / v(d.b);
+            range[i] = exact_range(d.op, range[d.a], range[d.b]);
+            if (q == 0 || !std::isfinite(q)) continue;
+            e.device[i] = 2.5 * spec_ulp(range[i].mag());
+            e.reference[i] = double(float(q)) == q ? 0 : 0.5 * spacing(q);
+            range[i].lo -= e.device[i], range[i].hi += e.device[i];
+            continue;
+        }
+        case Op::rsqrt: {
+            const double s = std::sqrt(v(d.a)), r = 1 / s;
+            range[i] = exact_range(d.op, range[d.a], range[d.a]);
+            if (!std::isfinite(r) || r == 0) continue;
+            e.device[i] = 2 * spec_ulp(range[i].mag());
+            e.reference[i] = (double(float(s)) == s ? 0 : 0.5 * spacing(s) / s * r) + 0.5 * spacing(r);
+            range[i].lo -= e.device[i], range[i].hi += e.device[i];
+            continue;
+        }
+        default: continue; // fma: the bound is taken without contraction
+        }
+        const bool exact = lo == 0 && double(float(hi)) == hi;
+        const bool operands_same = same[d.a] && same[d.b];
+        same[i] = operands_same && exact;
+        zero[i] = zero[i] || (same[i] && hi == 0);
+        if (!exact) e.reference[i] = 0.5 * spacing(hi);
+        if (same[i]) {
+            range[i] = {hi, hi};
+        } else if (operands_same) {
+            // Inputs and constants only: the device picks one of the two
+            // floats around this exact result (1 + z next to a pole is a
+            // float or a midpoint: half a spacing at most).
+            double dn = outward(hi, -1), up = outward(hi, 1);
+            if (dn == hi && lo < 0) dn = std::nextafter(float(hi), -INFINITY);
+            if (up == hi && lo > 0) up = std::nextafter(float(hi), INFINITY);
+            e.device[i] = std::max((hi - dn) + lo, (up - hi) - lo);
+            range[i] = {dn, up};
+        } else if (zero[d.a] || zero[d.b]) {
+            range[i] = zero[i] ? Range{0, 0} : zero[d.b] ? range[d.a] : d.op == Op::sub ? Range{-range[d.b].hi, -range[d.b].lo} : range[d.b];
+        } else {
+            range[i] = exact_range(d.op, range[d.a], range[d.b]);
+            if (!exact_dev) e.device[i] = spacing(range[i].mag());
+            // Either float neighbour of the exact result.
+            range[i] = {outward(range[i].lo, -1), outward(range[i].hi, 1)};
+        }
+    }
+    return e;
+}
+
+// With `reference` false, the device's part only: the bound on
+// |device - exact| that docs/tolerance.md takes the supremum of.
+inline std::array<double, 6> first_order_bound(Method m, const vec3<float>& n, bool reference = true)
+{
+    Tape t;
+    t.start(nullptr, false);
+    const Out o = model(m, t, n);
+    const Allowance e = allowances(t.nodes());
+    std::array<double, 6> out{};
+    for (int k = 0; k < 6; ++k) {
+        const std::vector<double> g = t.adjoints(o.c[k].id);
+        for (std::size_t i = 0; i < g.size(); ++i) out[k] += std::abs(g[i]) * (e.device[i] + (reference ? e.reference[i] : 0));
+    }
+    return out;
 }
 
 } // namespace onb::adversarial

@@ -9,7 +9,9 @@
 #include <cmath>
 
 #include <algorithm>
+#include <array>
 #include <cstdio>
+#include <vector>
 
 #include "adversarial_driver.hpp"
 #include "study/check.hpp"
@@ -162,39 +164,60 @@ TEST(Tolerance, EveryMethodModelledAsAConformingDriver)
 // The adversarial models of adversarial_driver.hpp: every rounding of the
 // formula pushed towards one component's error (each of the six components,
 // up and down, with and without contraction: 24 conforming drivers per
-// method). Every frame of every one passes onb check's bound; the largest
-// error they reach, in u times the component's magnitude, is printed and
-// must be over half the derived count (docs/tolerance.md): the models do
-// push the error outward.
+// method). Every frame of every one passes onb check's bound. Their largest
+// distance from the exact frame, in u times the component's magnitude, must
+// stay within the method's derived count and reach the stated fraction of it
+// (docs/tolerance.md), and at every input it stays within the first-order
+// bound that adversarial::first_order_bound adds up there, whose largest
+// value over the set must come within 5 % of the count.
 struct Reach {
-    double ratio = 0;
-    std::size_t frame = 0;
+    double ratio = 0;       // the models' largest |device - exact| / (u M)
+    double bound = 0;       // the largest first-order bound / (u M)
+    double over_bound = -1; // the models' largest excess over that bound
+    std::size_t frame = 0, bound_frame = 0;
     int component = 0;
 };
+
+double component(const Basis<double>& b, int k) { return k < 3 ? b.b1[k] : b.b2[k - 3]; }
+double component(const Basis<float>& b, int k) { return k < 3 ? b.b1[k] : b.b2[k - 3]; }
 
 Reach adversarial_reach(Method m, const Normals& n, std::uint64_t& beyond)
 {
     const Frames ref = reference_frames(m, n);
     Reach worst;
+    std::vector<std::array<double, 6>> mag(n.size()), bound(n.size());
+    std::vector<Basis<double>> exact(n.size());
+    for (std::size_t i = 0; i < n.size(); ++i) {
+        mag[i] = component_magnitude(m, n[i], ref[i]);
+        bound[i] = adversarial::first_order_bound(m, n[i], false);
+        exact[i] = exact_frame(m, n[i]);
+        for (int k = 0; k < 6; ++k)
+            if (mag[i][k] > 0x1p-100 && bound[i][k] / (float_u * mag[i][k]) > worst.bound)
+                worst.bound = bound[i][k] / (float_u * mag[i][k]), worst.bound_frame = i;
+    }
     for (int k = 0; k < 6; ++k)
         for (int dir : {-1, 1})
             for (bool fuse : {false, true}) {
                 Frames f(n.size());
                 for (std::size_t i = 0; i < n.size(); ++i) {
                     f[i] = adversarial::worst_frame(m, n[i], k, dir, fuse);
-                    const double mag = component_magnitude(m, n[i], ref[i])[k];
-                    const float dev = k < 3 ? f[i].b1[k] : f[i].b2[k - 3];
-                    const float r = k < 3 ? ref[i].b1[k] : ref[i].b2[k - 3];
-                    const double ratio = mag > 0 ? std::abs(double(dev) - r) / (float_u * mag) : 0;
-                    if (ratio > worst.ratio) worst = {ratio, i, k};
+                    // Results next to the denormal range err absolutely, not
+                    // relatively: not covered (docs/tolerance.md).
+                    if (!(mag[i][k] > 0x1p-100)) continue;
+                    const double um = float_u * mag[i][k];
+                    const double ratio = std::abs(component(f[i], k) - component(exact[i], k)) / um;
+                    if (ratio > worst.ratio) worst.ratio = ratio, worst.frame = i, worst.component = k;
+                    // Second-order terms: far below 1e-3 u M.
+                    worst.over_bound = std::max(worst.over_bound, ratio - bound[i][k] / um * (1 + 1e-4) - 1e-3);
                 }
                 beyond += compare(m, n, f, ToleranceMode::vulkan_rules).beyond_tolerance;
             }
     return worst;
 }
 
-// Where the counts peak: continuous's south just below the equator with
-// x^2 ~ y^2, the cross products' same-sign components.
+// Where the counts peak: the poles and just south of the equator for the
+// Frisvad family and continuous, the same-sign cross-product components
+// next to an axis for hughes-moller and stark.
 Normals adversarial_set()
 {
     Normals all = uniform_set(2000, 17);
@@ -205,14 +228,35 @@ Normals adversarial_set()
         const double r = std::sqrt(1.0 - double(z) * z);
         all.push_back(V(float(r * std::cos(phi)), float(r * std::sin(phi)), z));
     }
-    // Found by a random search of 1.8e7 inputs just south of the equator
-    // (|y| < 0.4, z in [-1e-2, -1e-6]): continuous's b1x reaches 16.2 u*M
-    // there, beyond the 16 u*M it was allowed before.
-    for (const V& v : {V(0x1.fdc7b2p-1f, -0x1.7d032ap-4f, -0x1.46f6fcp-18f),
-                       V(-0x1.fdc9d8p-1f, 0x1.7c4ac4p-4f, -0x1.9d8842p-16f),
-                       V(-0x1.fee498p-1f, 0x1.0d3566p-4f, -0x1.9738c8p-18f)})
+    // Found by a random search then a local one (docs/tolerance.md, "The
+    // search"), each a float rounding of a unit vector: where the models come
+    // closest to the counts, and where the first-order bound peaks.
+    for (const V& v : {
+             V(0x1.0efc1ep-12f, -0x1.e3b0acp-13f, 0x1.fffffep-1f),   // branchless, revised b: 9.50
+             V(0x1.8e38fp-10f, -0x1.49249ap-10f, -0x1.ffffbep-1f),   // the same at the south pole
+             V(0x1.ee8412p-1f, -0x1.0950aep-2f, -0x1.bcdc4ep-30f),   // frisvad, frisvad-max b: 9.95
+             V(-0x1.b8e558p-1f, -0x1.02326p-1f, -0x1.080852p-4f),    // hughes-moller b1y: 8.72
+             V(-0x1.0446f4p-5f, -0x1.eecfe4p-1f, -0x1.0513dcp-2f),   // stark b2z: 8.70
+             V(-0x1.fef60cp-1f, -0x1.04cb86p-4f, -0x1.fb8002p-22f),  // continuous b1x: 14.59
+             V(-0x1.01d0d4p-4f, 0x1.fefc1ap-1f, -0x1.0bfffep-22f),   // continuous b2y: 14.47
+             V(-0x1.814fbp-7f, 0x1.5502c2p-8f, -0x1.fff52ap-1f),     // bound peaks: branchless 9.46
+             V(-0x1.00466ep-10f, 0x1.fffffp-1f, -0x1.7df48ap-16f),   // frisvad 9.94
+             V(0x1.000e9cp-11f, 0x1.fffffcp-1f, -0x1.0583cep-15f),   // frisvad-max 9.97
+             V(-0x1.df1f34p-12f, 0x1.fffffcp-1f, 0x1.016fcep-12f),   // hughes-moller 11.5
+             V(-0x1.fffffcp-1f, 0x1.fa27bap-13f, -0x1.def26ep-12f),  // stark 11.5
+             V(0x1.ffbfd4p-1f, 0x1.00500ep-5f, -0x1.badcd6p-24f),    // continuous 15.98
+         })
         all.push_back(v);
     return all;
+}
+
+// The fraction of its count that each method's models must reach
+// (docs/tolerance.md): the five whose count the models come within 10 % of,
+// and hughes-moller and stark, whose count 12 is a coarse bound the models
+// and the first-order bound at every input do not close (8.7 and 11.5).
+double reach_fraction(Method m)
+{
+    return m == Method::hughes_moller || m == Method::stark ? 0.7 : 0.9;
 }
 
 TEST(Tolerance, AdversarialDriversStayWithinTheBound)
@@ -221,17 +265,17 @@ TEST(Tolerance, AdversarialDriversStayWithinTheBound)
     for (Method m : all_methods) {
         std::uint64_t beyond = 0;
         const Reach r = adversarial_reach(m, n, beyond);
-        std::printf("%-14s adversarial drivers reach %5.2f u*M (bound %g u*M, derived count %g), component %d of "
-                    "(%a, %a, %a)\n",
-                    std::string(name(m)).c_str(), r.ratio, tolerance_factor(m), derived_count(m), r.component,
-                    n[r.frame].x, n[r.frame].y, n[r.frame].z);
+        std::printf("%-14s models reach %5.2f u*M off the exact frame (%3.0f %% of the count %g), component %d of "
+                    "(%a, %a, %a); first-order bound up to %5.2f\n",
+                    std::string(name(m)).c_str(), r.ratio, 100 * r.ratio / derived_count(m), derived_count(m),
+                    r.component, n[r.frame].x, n[r.frame].y, n[r.frame].z, r.bound);
         EXPECT_EQ(beyond, 0u) << name(m) << ": an adversarial conforming driver fails the bound";
         EXPECT_LE(r.ratio, derived_count(m)) << name(m) << ": beyond the derivation's count";
-        EXPECT_GT(r.ratio, derived_count(m) / 2) << name(m) << ": the model does not push the error outward";
-        if (m == Method::continuous) {
-            // The southern case decided: a conforming driver exceeds 16 u*M.
-            EXPECT_GT(r.ratio, 16.0);
-        }
+        EXPECT_GE(r.ratio, reach_fraction(m) * derived_count(m)) << name(m) << ": the models fall short of the count";
+        EXPECT_LE(r.over_bound, 0) << name(m) << ": a model beyond the first-order bound at its input";
+        EXPECT_LE(r.bound, derived_count(m)) << name(m) << ": the first-order bound beyond the count at (" << n[r.bound_frame].x
+                                             << ", " << n[r.bound_frame].y << ", " << n[r.bound_frame].z << ")";
+        EXPECT_GE(r.bound, 0.95 * derived_count(m)) << name(m) << ": the count is not where the bound peaks";
     }
 }
 

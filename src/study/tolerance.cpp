@@ -63,25 +63,48 @@ std::array<double, 6> component_magnitude(Method m, const vec3<float>& nf, const
     return {};
 }
 
+Basis<double> exact_frame(Method m, const vec3<float>& nf)
+{
+    const vec3<double> n(nf);
+    if (m != Method::continuous) return compute(m, n);
+    // continuous, with the float formula's decisions (onb.hpp's continuous).
+    const bool south = nf.z < 0;
+    const float dfloat = south ? nf.x * nf.x + nf.y * nf.y : 1.0f + nf.z;
+    const double xx = n.x * n.x, yy = n.y * n.y;
+    const double d = south ? xx + yy : 1 + n.z;
+    const double a = dfloat < 7.88860905e-31f ? 0 : (south ? n.z - 1 : -1) / d;
+    const double b = n.x * n.y * a;
+    const bool xbig = nf.x * nf.x > nf.y * nf.y;
+    const double r = 1 + (xbig ? yy : xx) * a;
+    const double o = south ? n.z - (xbig ? yy : xx) * a : 1 + (xbig ? xx : yy) * a;
+    return {{xbig ? o : r, b, -n.x}, {b, xbig ? r : o, -n.y}};
+}
+
 double derived_count(Method m)
 {
     switch (m) {
     case Method::hughes_moller:
-    case Method::stark: return 18; // the cross product of a normalised vector
-    case Method::continuous: return 24; // z - t a in the south, next to the equator
-    default: return 15; // the product x y a
+    case Method::stark: return 12; // the cross product of a normalised vector
+    case Method::continuous: return 16; // z - t a in the south, next to the equator
+    case Method::frisvad:
+    case Method::frisvad_max: return 10; // the product x y a, 1 + z just below 1
+    default: return 9.5; // the product x y a next to the poles
     }
 }
 
 double tolerance_factor(Method m)
 {
-    return derived_count(m) + 1;
+    return derived_count(m) + 0.01;
 }
 
 std::array<double, 6> vulkan_tolerance(Method m, const vec3<float>& n, const Basis<float>& ref)
 {
     auto t = component_magnitude(m, n, ref);
-    for (double& v : t) v *= tolerance_factor(m) * float_u;
+    const Basis<double> exact = exact_frame(m, n);
+    for (int k = 0; k < 6; ++k) {
+        const double r = k < 3 ? ref.b1[k] : ref.b2[k - 3], e = k < 3 ? exact.b1[k] : exact.b2[k - 3];
+        t[k] = t[k] * tolerance_factor(m) * float_u + std::abs(r - e);
+    }
     return t;
 }
 
