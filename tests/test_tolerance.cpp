@@ -228,23 +228,25 @@ Normals adversarial_set()
         const double r = std::sqrt(1.0 - double(z) * z);
         all.push_back(V(float(r * std::cos(phi)), float(r * std::sin(phi)), z));
     }
-    // Found by a random search then a local one (docs/tolerance.md, "The
-    // search"), each a float rounding of a unit vector: where the models come
-    // closest to the counts, and where the first-order bound peaks.
+    // The vectors tests/tolerance_search.cpp prints (a random search, then a
+    // local one; docs/tolerance.md): where the models come closest to each
+    // count, and where the first-order bound peaks. Each is a float rounding
+    // of a unit vector.
     for (const V& v : {
-             V(0x1.0efc1ep-12f, -0x1.e3b0acp-13f, 0x1.fffffep-1f),   // branchless, revised b: 9.50
-             V(0x1.8e38fp-10f, -0x1.49249ap-10f, -0x1.ffffbep-1f),   // the same at the south pole
-             V(0x1.ee8412p-1f, -0x1.0950aep-2f, -0x1.bcdc4ep-30f),   // frisvad, frisvad-max b: 9.95
-             V(-0x1.b8e558p-1f, -0x1.02326p-1f, -0x1.080852p-4f),    // hughes-moller b1y: 8.72
-             V(-0x1.0446f4p-5f, -0x1.eecfe4p-1f, -0x1.0513dcp-2f),   // stark b2z: 8.70
-             V(-0x1.fef60cp-1f, -0x1.04cb86p-4f, -0x1.fb8002p-22f),  // continuous b1x: 14.59
-             V(-0x1.01d0d4p-4f, 0x1.fefc1ap-1f, -0x1.0bfffep-22f),   // continuous b2y: 14.47
-             V(-0x1.814fbp-7f, 0x1.5502c2p-8f, -0x1.fff52ap-1f),     // bound peaks: branchless 9.46
-             V(-0x1.00466ep-10f, 0x1.fffffp-1f, -0x1.7df48ap-16f),   // frisvad 9.94
-             V(0x1.000e9cp-11f, 0x1.fffffcp-1f, -0x1.0583cep-15f),   // frisvad-max 9.97
-             V(-0x1.df1f34p-12f, 0x1.fffffcp-1f, 0x1.016fcep-12f),   // hughes-moller 11.5
-             V(-0x1.fffffcp-1f, 0x1.fa27bap-13f, -0x1.def26ep-12f),  // stark 11.5
-             V(0x1.ffbfd4p-1f, 0x1.00500ep-5f, -0x1.badcd6p-24f),    // continuous 15.98
+             V(-0x1.e4fae8p-13f, -0x1.0e4388p-10f, 0x1.ffffeep-1f), // branchless b, north: models 9.50
+             V(0x1.c0239ep-11f, -0x1.247c36p-10f, -0x1.ffffdep-1f), // branchless b, south: models 9.50
+             V(-0x1.090878p-2f, 0x1.ee8dcp-1f, -0x1.4d259p-30f), // frisvad b: models 9.98
+             V(-0x1.fa787p-3f, -0x1.fb1ebcp-2f, -0x1.aa671ap-1f), // hughes-moller b1y: models 8.79
+             V(0x1.06266ep-4f, -0x1.fde0ep-1f, 0x1.08a1cp-4f), // stark b2z: models 8.68
+             V(-0x1.fefe28p-1f, -0x1.00cbacp-4f, -0x1.b7fffep-26f), // continuous b1x: models 14.35
+             V(0x1.08706ap-4f, -0x1.feee8ep-1f, -0x1.f40002p-22f), // continuous b2y: models 14.36
+             V(0x1.fdfd0ep-1f, 0x1.6ab916p-4f, -0x1.3ffffep-26f), // continuous b1x: models 14.54
+             V(-0x1.6ab916p-4f, 0x1.fdfd0ep-1f, -0x1.0ffffep-26f), // continuous b2y: models 14.59
+             V(0x1.15c26ap-13f, 0x1.d7ea3ep-10f, -0x1.ffffcap-1f), // branchless b: bound 9.50
+             V(-0x1.ee864ep-1f, -0x1.093fcap-2f, -0x1.3c37fep-11f), // frisvad b: bound 9.99
+             V(-0x1.e3af34p-13f, 0x1.deef88p-12f, 0x1.fffffcp-1f), // hughes-moller bound 11.50
+             V(0x1.28482ep-12f, 0x1.deef88p-12f, 0x1.fffffcp-1f), // stark bound 11.50
+             V(-0x1.f7dd0cp-1f, 0x1.6ba962p-3f, -0x1.3ffffep-21f), // continuous b1x: bound 15.88
          })
         all.push_back(v);
     return all;
@@ -253,7 +255,7 @@ Normals adversarial_set()
 // The fraction of its count that each method's models must reach
 // (docs/tolerance.md): the five whose count the models come within 10 % of,
 // and hughes-moller and stark, whose count 12 is a coarse bound the models
-// and the first-order bound at every input do not close (8.7 and 11.5).
+// and the first-order bound at every input do not close (8.8 and 11.5).
 double reach_fraction(Method m)
 {
     return m == Method::hughes_moller || m == Method::stark ? 0.7 : 0.9;
@@ -265,7 +267,7 @@ TEST(Tolerance, AdversarialDriversStayWithinTheBound)
     for (Method m : all_methods) {
         std::uint64_t beyond = 0;
         const Reach r = adversarial_reach(m, n, beyond);
-        std::printf("%-14s models reach %5.2f u*M off the exact frame (%3.0f %% of the count %g), component %d of "
+        std::printf("%-14s models reach %5.2f u*M off the exact frame (%5.1f %% of the count %g), component %d of "
                     "(%a, %a, %a); first-order bound up to %5.2f\n",
                     std::string(name(m)).c_str(), r.ratio, 100 * r.ratio / derived_count(m), derived_count(m),
                     r.component, n[r.frame].x, n[r.frame].y, n[r.frame].z, r.bound);
