@@ -254,11 +254,11 @@ Normals adversarial_set()
 
 // The fraction of its count that each method's models must reach
 // (docs/tolerance.md): the five whose count the models come within 10 % of,
-// and hughes-moller and stark, whose count 12 is a coarse bound the models
-// and the first-order bound at every input do not close (8.8 and 11.5).
+// and hughes-moller and stark, whose count 11.5 the first-order bound at an
+// input reaches but the models do not (8.8).
 double reach_fraction(Method m)
 {
-    return m == Method::hughes_moller || m == Method::stark ? 0.7 : 0.9;
+    return m == Method::hughes_moller || m == Method::stark ? 0.75 : 0.9;
 }
 
 TEST(Tolerance, AdversarialDriversStayWithinTheBound)
@@ -275,7 +275,9 @@ TEST(Tolerance, AdversarialDriversStayWithinTheBound)
         EXPECT_LE(r.ratio, derived_count(m)) << name(m) << ": beyond the derivation's count";
         EXPECT_GE(r.ratio, reach_fraction(m) * derived_count(m)) << name(m) << ": the models fall short of the count";
         EXPECT_LE(r.over_bound, 0) << name(m) << ": a model beyond the first-order bound at its input";
-        EXPECT_LE(r.bound, derived_count(m)) << name(m) << ": the first-order bound beyond the count at (" << n[r.bound_frame].x
+        // The count is attained at a power of two; the bound's own outward
+        // widening (2^-50) and M's evaluation in double may exceed it by 1e-9.
+        EXPECT_LE(r.bound, derived_count(m) * (1 + 1e-6)) << name(m) << ": the first-order bound beyond the count at (" << n[r.bound_frame].x
                                              << ", " << n[r.bound_frame].y << ", " << n[r.bound_frame].z << ")";
         EXPECT_GE(r.bound, 0.95 * derived_count(m)) << name(m) << ": the count is not where the bound peaks";
     }

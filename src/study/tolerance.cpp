@@ -84,7 +84,7 @@ double derived_count(Method m)
 {
     switch (m) {
     case Method::hughes_moller:
-    case Method::stark: return 12; // the cross product of a normalised vector
+    case Method::stark: return 11.5; // the cross product of a normalised vector
     case Method::continuous: return 16; // z - t a in the south, next to the equator
     case Method::frisvad:
     case Method::frisvad_max: return 10; // the product x y a, 1 + z just below 1
