@@ -429,8 +429,8 @@ int run_verify(const std::string& dir, const std::string& implementation, const 
     std::printf(mode == ToleranceMode::bit_exact_where_possible
                     ? "tolerance: 0 ULP (IEEE division, no contraction); hughes-moller and stark within the Vulkan "
                       "inversesqrt bound\n"
-                    : "tolerance: Vulkan precision rules, 16u x component magnitude (docs/tolerance.md); "
-                      "none for NaN and Inf input\n");
+                    : "tolerance: Vulkan precision rules, 9.5u to 16u x component magnitude off the exact frame "
+                      "(docs/tolerance.md); none for NaN and Inf input\n");
     Tally tally;
     const Denormals denormals = denormal_rule == "preserve" ? Denormals::preserve : Denormals::either;
     std::printf(denormals == Denormals::preserve
