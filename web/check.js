@@ -22,6 +22,7 @@ function compare(method, normals, device, plant) {
   for (let i = 0; i < normals.length; ++i) {
     const [x, y, z] = normals[i];
     const ref = basis(method, x, y, z);
+    const bound = tolerance(method, x, y, z, ref); // from the true reference, before any plant
     if (plant && i === 0) ref[0] = -ref[0] || 1; // the self-test: a wrong reference
     for (let c = 0; c < 6; ++c) {
       const d = device[6 * i + c], r = ref[c];
@@ -29,7 +30,7 @@ function compare(method, normals, device, plant) {
       row.differ++;
       // A device may round otherwise (fma, a 2.5 ULP division): within the
       // bound; "exact" is for rows without a differing bit.
-      if (!(Math.abs(d - r) <= tolerance(method, x, y, z, ref)[c])) {
+      if (!(Math.abs(d - r) <= bound[c])) {
         if (row.beyond++ === 0) row.firstBeyond = i;
       }
     }

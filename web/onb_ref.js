@@ -6,7 +6,6 @@
 // (src/onb/onb.hpp, -ffp-contract=off) operation for operation. Also the
 // Vulkan-rule bound of src/study/tolerance.cpp, for devices that round
 // otherwise (a fused multiply-add, a 2.5 ULP division).
-const f = Math.fround;
 const bits = new Uint32Array(1);
 const word = new Float32Array(bits.buffer);
 
@@ -25,14 +24,17 @@ export const METHODS = ["branchless", "revised", "frisvad", "hughes-moller", "fr
 // The ONB_METHOD_* ids of onb.wgsl are the indices above.
 export const EXACT = [true, true, true, false, true, false, true]; // no inverseSqrt
 
-function branchless(x, y, z) {
+// Each method takes the rounding `f` after every operation: Math.fround for
+// the float32 reference, the identity for the exact frame (double along the
+// float formula's own branches, tolerance.cpp's exact_frame).
+function branchless(f, x, y, z) {
   const s = signBit(z) ? -1 : 1;
   const a = f(-1 / f(s + z));
   const b = f(f(x * y) * a);
   return [f(1 + f(f(f(s * x) * x) * a)), f(s * b), f(-s * x), b, f(s + f(f(y * y) * a)), -y];
 }
 
-function revised(x, y, z) {
+function revised(f, x, y, z) {
   if (z < 0) {
     const a = f(1 / f(1 - z));
     const b = f(f(x * y) * a);
@@ -43,62 +45,69 @@ function revised(x, y, z) {
   return [f(1 - f(f(x * x) * a)), b, -x, b, f(1 - f(f(y * y) * a)), -y];
 }
 
-function frisvadThreshold(x, y, z, t) {
+function frisvadThreshold(f, x, y, z, t) {
   if (z < t) return [0, -1, 0, -1, 0, 0];
   const a = f(1 / f(1 + z));
   const b = f(f(-x * y) * a);
   return [f(1 - f(f(x * x) * a)), b, -x, b, f(1 - f(f(y * y) * a)), -y];
 }
 
-const dot = (p, q) => f(f(f(p[0] * q[0]) + f(p[1] * q[1])) + f(p[2] * q[2]));
-const cross = (p, q) => [f(f(p[1] * q[2]) - f(q[1] * p[2])), f(f(p[2] * q[0]) - f(q[2] * p[0])),
+const dot = (f, p, q) => f(f(f(p[0] * q[0]) + f(p[1] * q[1])) + f(p[2] * q[2]));
+const cross = (f, p, q) => [f(f(p[1] * q[2]) - f(q[1] * p[2])), f(f(p[2] * q[0]) - f(q[2] * p[0])),
   f(f(p[0] * q[1]) - f(q[0] * p[1]))];
-const rsqrt = (v) => f(1 / f(Math.sqrt(v)));
+const rsqrt = (f, v) => f(1 / f(Math.sqrt(v)));
 
-function hughesMoller(x, y, z) {
+function hughesMoller(f, x, y, z) {
   let b2 = Math.abs(x) > Math.abs(z) ? [-y, x, 0] : [0, -z, y];
-  const r = rsqrt(dot(b2, b2));
+  const r = rsqrt(f, dot(f, b2, b2));
   b2 = b2.map((c) => f(c * r));
-  return [...cross(b2, [x, y, z]), ...b2];
+  return [...cross(f, b2, [x, y, z]), ...b2];
 }
 
-function stark(x, y, z) {
+function stark(f, x, y, z) {
   const mx = Math.abs(x), my = Math.abs(y), mz = Math.abs(z);
   const xs = mx < my && mx < mz;
   const ys = !xs && my < mz;
   const e = [xs ? 1 : 0, ys ? 1 : 0, xs || ys ? 0 : 1];
-  const v = cross([x, y, z], e);
-  const r = rsqrt(dot(v, v));
+  const v = cross(f, [x, y, z], e);
+  const r = rsqrt(f, dot(f, v, v));
   const b1 = v.map((c) => f(c * r));
-  return [...b1, ...cross([x, y, z], b1)];
+  return [...b1, ...cross(f, [x, y, z], b1)];
 }
 
-function continuous(x, y, z) {
-  const south = z < 0;
+// Its two decisions (a tiny d, which square is bigger) are the float ones
+// whatever `f` is, as in exact_frame.
+function continuous(f, x, y, z) {
+  const F = Math.fround, south = z < 0;
   const xx = f(x * x), yy = f(y * y);
   const d = south ? f(xx + yy) : f(1 + z);
+  const dFloat = south ? F(F(x * x) + F(y * y)) : F(1 + z);
   const m = south ? f(z - 1) : -1;
-  const a = d < 7.888609052210118e-31 ? 0 : f(m / d);
+  const a = dFloat < 7.888609052210118e-31 ? 0 : f(m / d);
   const b = f(f(x * y) * a);
-  const xbig = xx > yy;
+  const xbig = F(x * x) > F(y * y);
   const v = f((xbig ? yy : xx) * a);
   const r = f(1 + v);
   const o = south ? f(z - v) : f(1 + f((xbig ? xx : yy) * a));
   return [xbig ? o : r, b, -x, b, xbig ? r : o, -y];
 }
 
-const T_FRISVAD = f(-0.9999999), T_MAX = f(-0.99998796);
-const FUNCS = [branchless, revised, (x, y, z) => frisvadThreshold(x, y, z, T_FRISVAD), hughesMoller,
-  (x, y, z) => frisvadThreshold(x, y, z, T_MAX), stark, continuous];
+const T_FRISVAD = Math.fround(-0.9999999), T_MAX = Math.fround(-0.99998796);
+const FUNCS = [branchless, revised, (f, x, y, z) => frisvadThreshold(f, x, y, z, T_FRISVAD), hughesMoller,
+  (f, x, y, z) => frisvadThreshold(f, x, y, z, T_MAX), stark, continuous];
+const exactly = (v) => v;
 
 // b1, b2 of method id `m` for float n = (x, y, z): six floats.
 export function basis(m, x, y, z) {
-  return FUNCS[m](x, y, z);
+  return FUNCS[m](Math.fround, x, y, z);
 }
 
-// ---- The Vulkan-rule bound (src/study/tolerance.cpp): 16 u per unit of
-// each component's magnitude, the formula with every operand made positive.
-const U16 = 16 * 2 ** -24;
+// ---- The Vulkan-rule bound (src/study/tolerance.cpp): the method's count
+// (derived_count, docs/tolerance.md) plus 0.01, in u per unit of each
+// component's magnitude (the formula with every operand made positive), off
+// the exact frame; plus the reference's own distance from that frame.
+const COUNTS = [9.5, 9.5, 10, 11.5, 10, 11.5, 16]; // in METHODS' order
+const U = 2 ** -24;
 
 function frisvadShape(x, y, a) {
   const A = Math.abs(a);
@@ -118,9 +127,9 @@ function magnitude(m, x, y, z, ref) {
     case 5: return [...ref.slice(0, 3).map(Math.abs), ...crossMagnitude([x, y, z], ref.slice(0, 3))];
     default: {
       const rho2 = x * x + y * y;
-      if (z < 0 && f(rho2) < 7.888609052210118e-31) return [0, 0, 0, 0, 0, 0];
+      if (z < 0 && Math.fround(rho2) < 7.888609052210118e-31) return [0, 0, 0, 0, 0, 0];
       const A = z < 0 ? (1 - z) / rho2 : 1 / (1 + z);
-      const xbig = f(x * x) > f(y * y);
+      const xbig = Math.fround(x * x) > Math.fround(y * y);
       const v = Math.min(x * x, y * y) * A, r = 1 + v;
       const o = z < 0 ? Math.abs(z) + v : 1 + Math.max(x * x, y * y) * A;
       const b = Math.abs(x * y) * A;
@@ -131,5 +140,6 @@ function magnitude(m, x, y, z, ref) {
 
 // The largest |device - reference| per component that Vulkan's rules allow.
 export function tolerance(m, x, y, z, ref) {
-  return magnitude(m, x, y, z, ref).map((v) => v * U16);
+  const exact = FUNCS[m](exactly, x, y, z);
+  return magnitude(m, x, y, z, ref).map((v, c) => v * (COUNTS[m] + 0.01) * U + Math.abs(ref[c] - exact[c]));
 }
