@@ -156,6 +156,7 @@ target_compile_definitions(onb_gpu PRIVATE VULKAN_HPP_DISPATCH_LOADER_DYNAMIC=1)
 
 add_library(onb_study STATIC
   src/study/tolerance.cpp
+  src/study/compare.cpp
   src/study/check.cpp
   src/study/accuracy.cpp
   src/study/arith.cpp

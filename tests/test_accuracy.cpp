@@ -8,7 +8,7 @@
 #include <map>
 
 #include "study/accuracy.hpp"
-#include "study/check.hpp"
+#include "study/compare.hpp"
 #include "gpu/device.hpp"
 #include "test_support.hpp"
 #include "vectors/random.hpp"

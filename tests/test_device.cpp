@@ -6,7 +6,7 @@
 #include <cstdlib>
 #include <cstring>
 
-#include "study/check.hpp"
+#include "study/compare.hpp"
 #include "gpu/device.hpp"
 #include "test_support.hpp"
 #include "gpu/runner.hpp"

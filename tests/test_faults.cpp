@@ -15,7 +15,7 @@
 #include "faulty_device.hpp"
 #include "gpu/runner.hpp"
 #include "study/accuracy.hpp"
-#include "study/check.hpp"
+#include "study/compare.hpp"
 #include "vectors/sets.hpp"
 
 using namespace onb;

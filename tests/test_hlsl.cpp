@@ -20,7 +20,7 @@
 #include "gpu/spirv.hpp"
 #include "onb/tangent.hpp"
 #include "study/bad_inputs.hpp"
-#include "study/check.hpp"
+#include "study/compare.hpp"
 #include "tangent_golden.hpp"
 #include "test_support.hpp"
 #include "vectors/sets.hpp"

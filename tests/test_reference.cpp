@@ -6,7 +6,7 @@
 #include <cstring>
 #include <map>
 
-#include "study/check.hpp"
+#include "study/compare.hpp"
 #include "test_support.hpp"
 #include "onb/metrics.hpp"
 #include "onb/method.hpp"

@@ -9,7 +9,7 @@
 #include <cstdlib>
 #include <numbers>
 
-#include "study/check.hpp"
+#include "study/compare.hpp"
 #include "gpu/device.hpp"
 #include "test_support.hpp"
 #include "gpu/runner.hpp"

@@ -18,7 +18,7 @@
 
 #include "gpu/tangent_runner.hpp"
 #include "onb/tangent.hpp"
-#include "study/check.hpp"
+#include "study/compare.hpp"
 #include "study/pack_accuracy.hpp"
 #include "study/pack_peers.hpp"
 #include "tangent_golden.hpp"

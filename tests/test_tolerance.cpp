@@ -12,7 +12,7 @@
 #include <cstdio>
 
 #include "adversarial_driver.hpp"
-#include "study/check.hpp"
+#include "study/compare.hpp"
 #include "study/tolerance.hpp"
 #include "vectors/sets.hpp"
 

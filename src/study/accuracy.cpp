@@ -9,7 +9,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "study/check.hpp"
+#include "study/compare.hpp"
 #include "onb/metrics.hpp"
 #include "gpu/runner.hpp"
 #include "io/text.hpp"

@@ -10,7 +10,7 @@
 #include "gpu/spirv.hpp"
 #include "onb/method.hpp"
 #include "study/bench_common.hpp"
-#include "study/check.hpp"
+#include "study/compare.hpp"
 #include "vectors/random.hpp"
 
 namespace onb::bench {

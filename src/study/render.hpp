@@ -20,7 +20,7 @@
 #include "gpu/graphics.hpp"
 #include "io/png.hpp"
 #include "onb/method.hpp"
-#include "study/check.hpp"
+#include "study/compare.hpp"
 
 namespace onb::render {
 

@@ -12,7 +12,7 @@
 
 #include "gpu/runner.hpp"
 #include "onb/onb.hpp"
-#include "study/check.hpp"
+#include "study/compare.hpp"
 
 namespace onb::stability {
 

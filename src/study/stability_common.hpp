@@ -15,7 +15,7 @@
 #include <nlohmann/json.hpp>
 
 #include "gpu/device.hpp"
-#include "study/check.hpp"
+#include "study/compare.hpp"
 
 namespace onb::stability {
 

@@ -1,7 +1,7 @@
 // onb_wgsl — the C++ side of the WGSL check (tools/wgsl-check.sh): writes the
 // inputs a WebGPU harness runs shaders/onb.wgsl and onb_tangent.wgsl on, then
 // compares what the harness wrote back with the C++ reference, with
-// `onb check`'s sets, bad inputs, ±0 and NaN rules (study/check.hpp compare()).
+// `onb check`'s sets, bad inputs, ±0 and NaN rules (study/compare.hpp compare()).
 //
 //   onb_wgsl export DIR [--count N] [--seed S]
 //   onb_wgsl reference DIR       (the C++ reference's results, for the verifier's test)
@@ -43,7 +43,7 @@
 
 #include "onb/tangent.hpp"
 #include "study/bad_inputs.hpp"
-#include "study/check.hpp"
+#include "study/compare.hpp"
 #include "study/pack_accuracy.hpp"
 #include "study/tolerance.hpp"
 #include "vectors/sets.hpp"
