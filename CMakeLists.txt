@@ -165,6 +165,7 @@ add_library(onb_study STATIC
   src/study/bad_inputs.cpp
   src/study/bench.cpp
   src/study/bench_stream.cpp
+  src/study/bench_timing.cpp
   src/study/bench_alu.cpp
   src/study/bench_tangent.cpp
   src/study/bench_cpu.cpp
