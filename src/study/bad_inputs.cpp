@@ -160,6 +160,41 @@ Frames reference_for(Method m, const Normals& normals, bool flushed)
 #endif
     return reference_frames(m, normals);
 }
+
+// The device's frames against the CPU's bit for bit, and their error and
+// handedness, into `row`.
+void score_frames(BadInputRow& row, const Normals& normals, const Frames& dev, const Frames& cpu, bool cpu_flushed)
+{
+    double max_error = -1;
+    for (std::size_t i = 0; i < dev.size(); ++i) {
+        const float* d = &dev[i].b1.x;
+        const float* c = &cpu[i].b1.x;
+        for (int k = 0; k < 6; ++k) {
+            if (bits(d[k]) == bits(c[k])) continue;
+            // A flushing device may also flush what the CPU only
+            // copies (a negated denormal): zero and denormal agree.
+            if (cpu_flushed && std::abs(d[k]) < FLT_MIN && std::abs(c[k]) < FLT_MIN) continue;
+            row.differing_bits++;
+            if (std::isnan(d[k]) && std::isnan(c[k])) {
+                row.nan_payload_only++;
+                if ((bits(d[k]) & 0x7fffffffu) == (bits(c[k]) & 0x7fffffffu)) row.nan_sign_only++;
+            }
+        }
+        if (!all_finite(dev[i].b1) || !all_finite(dev[i].b2)) continue;
+        row.finite_frames++;
+        const FrameQuality q = quality(normals[i], dev[i]);
+        max_error = std::max(max_error, q.error);
+        if (std::isnan(q.det))
+            row.undefined_handedness++;
+        else if (q.det > degenerate_det)
+            row.right_handed++;
+        else if (q.det < -degenerate_det)
+            row.left_handed++;
+        else
+            row.degenerate++;
+    }
+    row.max_error = max_error < 0 ? std::numeric_limits<double>::quiet_NaN() : max_error;
+}
 } // namespace
 
 BadInputReport run_bad_inputs(FrameRunner& runner, gpu::Device& device, const std::vector<Method>& methods,
@@ -184,35 +219,7 @@ BadInputReport run_bad_inputs(FrameRunner& runner, gpu::Device& device, const st
             row.beyond_tolerance = a.beyond_tolerance;
             row.first_input = cls.normals.front();
             row.first_frame = dev.front();
-            double max_error = -1;
-            for (std::size_t i = 0; i < dev.size(); ++i) {
-                const float* d = &dev[i].b1.x;
-                const float* c = &cpu[i].b1.x;
-                for (int k = 0; k < 6; ++k) {
-                    if (bits(d[k]) == bits(c[k])) continue;
-                    // A flushing device may also flush what the CPU only
-                    // copies (a negated denormal): zero and denormal agree.
-                    if (report.cpu_flushed && std::abs(d[k]) < FLT_MIN && std::abs(c[k]) < FLT_MIN) continue;
-                    row.differing_bits++;
-                    if (std::isnan(d[k]) && std::isnan(c[k])) {
-                        row.nan_payload_only++;
-                        if ((bits(d[k]) & 0x7fffffffu) == (bits(c[k]) & 0x7fffffffu)) row.nan_sign_only++;
-                    }
-                }
-                if (!all_finite(dev[i].b1) || !all_finite(dev[i].b2)) continue;
-                row.finite_frames++;
-                const FrameQuality q = quality(cls.normals[i], dev[i]);
-                max_error = std::max(max_error, q.error);
-                if (std::isnan(q.det))
-                    row.undefined_handedness++;
-                else if (q.det > degenerate_det)
-                    row.right_handed++;
-                else if (q.det < -degenerate_det)
-                    row.left_handed++;
-                else
-                    row.degenerate++;
-            }
-            row.max_error = max_error < 0 ? std::numeric_limits<double>::quiet_NaN() : max_error;
+            score_frames(row, cls.normals, dev, cpu, report.cpu_flushed);
             bool finite_inputs = true;
             for (const auto& n : cls.normals) finite_inputs = finite_inputs && all_finite(n);
             // Against the flushed reference every method is held bit for
