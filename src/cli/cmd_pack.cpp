@@ -5,8 +5,6 @@
 #include <iostream>
 #include <memory>
 
-#include <nlohmann/json.hpp>
-
 #include "cli/commands.hpp"
 #include "gpu/device.hpp"
 #include "gpu/tangent_runner.hpp"
@@ -14,7 +12,6 @@
 #include "io/text.hpp"
 #include "onb/tangent.hpp"
 #include "study/pack_accuracy.hpp"
-#include "study/pack_peers.hpp"
 
 namespace onb::cli {
 
@@ -29,15 +26,6 @@ CLI::Option* add_layout(CLI::App* sub, int& bits, bool all_allowed, const std::s
     if (all_allowed) choices.emplace_back("all", 0);
     return add_choice(sub, "--layout", bits, choices,
                       [](const std::string& s) { return "'" + s + "' is not a layout (32 or 64)"; }, help);
-}
-
-TangentLayout layout_of(int bits) { return bits == 64 ? tangent_layout64 : tangent_layout32; }
-
-std::string layout_name(int bits)
-{
-    const TangentLayout l = layout_of(bits);
-    return std::to_string(l.normal_bits) + ":" + std::to_string(l.normal_bits) + ":" + std::to_string(l.angle_bits) +
-           ":1";
 }
 
 void add_reference_option(CLI::App* sub, std::string& reference)
@@ -119,88 +107,6 @@ Action register_unpack(CLI::App& app)
     };
 }
 
-namespace {
-
-nlohmann::json to_json(const study::PackStats& s)
-{
-    return {{"frames", s.frames},
-            {"normal_rms_deg", s.normal_rms},
-            {"normal_max_deg", s.normal_max},
-            {"tangent_rms_deg", s.tangent_rms},
-            {"tangent_max_deg", s.tangent_max},
-            {"rotation_rms_deg", s.rotation_rms},
-            {"rotation_max_deg", s.rotation_max},
-            {"over_one_degree", s.over_one_degree},
-            {"handedness_errors", s.handedness_errors},
-            {"naive_failures", s.naive_failures},
-            {"perturbed_flips", s.perturbed_flips},
-            {"perturbed_flips_absolute", s.perturbed_flips_absolute}};
-}
-
-void print_header(std::ostream& out)
-{
-    out << "layout      reference      set                   frames  normal rms / max deg   tangent rms / max deg  "
-           "rotation rms / max deg  >1deg  hand  naive  flips  flips-abs\n";
-}
-
-void print_row(std::ostream& out, int bits, Method m, const std::string& set, const study::PackStats& s)
-{
-    char line[320];
-    std::snprintf(line, sizeof line,
-                  "%-11s %-14s %-19s %8zu  %9.3e %9.3e    %9.3e %9.3e    %9.3e %9.3e    %5zu %5zu %6zu %6zu %9zu\n",
-                  layout_name(bits).c_str(), std::string(name(m)).c_str(), set.c_str(), s.frames, s.normal_rms,
-                  s.normal_max, s.tangent_rms, s.tangent_max, s.rotation_rms, s.rotation_max, s.over_one_degree,
-                  s.handedness_errors, s.naive_failures, s.perturbed_flips, s.perturbed_flips_absolute);
-    out << line;
-}
-
-nlohmann::json run_peers(std::size_t samples, std::uint32_t seed)
-{
-    const auto peers = study::measure_peers(study::random_frames(samples, seed));
-    std::printf("\npeers at their own bits per vertex, %zu random frames (degrees)\n", samples);
-    std::printf("%-22s %4s  %10s %10s  %10s %10s  %s\n", "scheme", "bits", "normal rms", "max", "frame rms", "max",
-                "hand");
-    nlohmann::json rows = nlohmann::json::array();
-    for (const auto& p : peers) {
-        std::printf("%-22s %4d  %10.3e %10.3e  %10.3e %10.3e  %zu\n", p.name.c_str(), p.bits, p.normal_rms, p.normal_max,
-                    p.rotation_rms, p.rotation_max, p.handedness_errors);
-        rows.push_back({{"name", p.name}, {"bits", p.bits}, {"source", p.source}, {"frames", p.frames},
-                        {"normal_rms_deg", p.normal_rms}, {"normal_max_deg", p.normal_max},
-                        {"rotation_rms_deg", p.rotation_rms}, {"rotation_max_deg", p.rotation_max},
-                        {"handedness_errors", p.handedness_errors}});
-    }
-    return rows;
-}
-
-// Every 32-bit word (or every stride-th) decoded on the device; false when
-// one is not finite, has w != +-1, or deviates from orthonormal by more than
-// 1e-5 (float's rounding is ~6e-7 here; a broken reference is far above).
-bool run_exhaustive(const std::string& selector, const std::vector<Method>& refs, std::uint32_t stride,
-                    nlohmann::json& out)
-{
-    auto device = gpu::Device::open({selector, false});
-    TangentRunner runner(*device, 256);
-    const std::uint64_t count = ((std::uint64_t(1) << 32) + stride - 1) / stride;
-    bool ok = true;
-    const std::string which = stride == 1 ? "every word" : "every " + std::to_string(stride) + "th word";
-    std::printf("\ndecode of %" PRIu64 " words (%s) on %s\n", count, which.c_str(), device->info().name.c_str());
-    for (const Method m : refs) {
-        const UnpackAllResult r = runner.unpack_all(m, 0, stride, count);
-        const bool pass = r.nonfinite == 0 && r.bad_handedness == 0 && r.largest_deviation <= 1e-5f;
-        ok = ok && pass;
-        std::printf("%-14s non-finite %" PRIu64 ", w not +-1 %" PRIu64 ", largest deviation from orthonormal %.3e  %s\n",
-                    std::string(name(m)).c_str(), r.nonfinite, r.bad_handedness, double(r.largest_deviation),
-                    pass ? "ok" : "FAIL");
-        std::fflush(stdout); // minutes per reference: show each as it ends
-        out.push_back({{"reference", name(m)}, {"words", r.words}, {"stride", stride}, {"nonfinite", r.nonfinite},
-                       {"bad_handedness", r.bad_handedness}, {"largest_deviation", r.largest_deviation},
-                       {"device", device->info().name}, {"pass", pass}});
-    }
-    return ok;
-}
-
-} // namespace
-
 Action register_pack_accuracy(CLI::App& app)
 {
     struct Flags {
@@ -229,42 +135,23 @@ Action register_pack_accuracy(CLI::App& app)
     add_device_option(sub, f->device);
     return [sub, f] {
         if (!*sub) return -1;
-        std::vector<int> layouts = f->layout == 0 ? std::vector<int>{32, 64} : std::vector<int>{f->layout};
-        std::vector<Method> refs{all_methods.begin(), all_methods.end()};
-        if (f->reference != "all") refs = {method_from("--reference", f->reference)};
+        study::PackAccuracyOptions options{f->samples, f->seed};
+        if (f->layout != 0) options.layouts = {f->layout};
+        if (f->reference != "all") options.references = {method_from("--reference", f->reference)};
+        options.peers = f->peers;
         std::unique_ptr<AtomicOutput> json;
         if (!f->json.empty()) json = std::make_unique<AtomicOutput>(f->json); // fail before the run
-        nlohmann::json doc{{"samples", f->samples}, {"seed", f->seed}, {"rows", nlohmann::json::array()}};
-        std::vector<study::FrameSet> sets{{"random", "uniform normal, uniform angle, random w",
-                                           study::random_frames(f->samples, f->seed)}};
-        for (auto& s : study::stress_frame_sets(f->seed)) sets.push_back(std::move(s));
-        std::printf("onb pack-accuracy: errors in degrees of the frame unpacked from pack (C++ twin = device bits on "
-                    "lavapipe)\n");
-        print_header(std::cout);
-        for (const int bits : layouts)
-            for (const Method m : refs)
-                for (const auto& set : sets) {
-                    const study::PackStats s = study::measure_pack(m, layout_of(bits), set.frames);
-                    print_row(std::cout, bits, m, set.name, s);
-                    nlohmann::json row = to_json(s);
-                    row["layout"] = layout_name(bits);
-                    row["bits"] = bits;
-                    row["reference"] = name(m);
-                    row["set"] = set.name;
-                    doc["rows"].push_back(row);
-                }
-        std::cout.flush();
-        if (f->peers) doc["peers"] = run_peers(f->samples, f->seed);
-        bool ok = true;
+        study::PackAccuracyReport report = study::run_pack_accuracy(options, std::cout);
         if (f->exhaustive) {
-            doc["exhaustive"] = nlohmann::json::array();
-            ok = run_exhaustive(f->device, refs, f->stride, doc["exhaustive"]);
+            auto device = gpu::Device::open({f->device, false});
+            TangentRunner runner(*device, 256);
+            study::run_exhaustive_decode(runner, device->info().name, f->stride, report, std::cout);
         }
         if (json) {
-            json->stream() << doc.dump(1) << '\n';
+            json->stream() << study::pack_accuracy_json(report);
             json->commit();
         }
-        return ok ? 0 : exit_mismatch;
+        return study::pack_accuracy_pass(report) ? 0 : exit_mismatch;
     };
 }
 

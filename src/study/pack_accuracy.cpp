@@ -1,10 +1,14 @@
 #include "study/pack_accuracy.hpp"
 
 #include <algorithm>
+#include <cinttypes>
 #include <cmath>
+#include <cstdio>
 #include <limits>
+#include <ostream>
 
 #include <glm/geometric.hpp>
+#include <nlohmann/json.hpp>
 
 #include "vectors/random.hpp"
 
@@ -238,6 +242,163 @@ PackStats measure_pack(Method ref, TangentLayout layout, const FrameInputs& fram
         s.rotation_rms = std::sqrt(sr / double(s.frames));
     }
     return s;
+}
+
+TangentLayout layout_of(int bits) { return bits == 64 ? tangent_layout64 : tangent_layout32; }
+
+std::string layout_name(int bits)
+{
+    const TangentLayout l = layout_of(bits);
+    return std::to_string(l.normal_bits) + ":" + std::to_string(l.normal_bits) + ":" + std::to_string(l.angle_bits) +
+           ":1";
+}
+
+namespace {
+
+void print_header(std::ostream& out)
+{
+    out << "layout      reference      set                   frames  normal rms / max deg   tangent rms / max deg  "
+           "rotation rms / max deg  >1deg  hand  naive  flips  flips-abs\n";
+}
+
+void print_row(std::ostream& out, const PackRow& r)
+{
+    const PackStats& s = r.stats;
+    char line[320];
+    std::snprintf(line, sizeof line,
+                  "%-11s %-14s %-19s %8zu  %9.3e %9.3e    %9.3e %9.3e    %9.3e %9.3e    %5zu %5zu %6zu %6zu %9zu\n",
+                  layout_name(r.bits).c_str(), std::string(name(r.reference)).c_str(), r.set.c_str(), s.frames,
+                  s.normal_rms, s.normal_max, s.tangent_rms, s.tangent_max, s.rotation_rms, s.rotation_max,
+                  s.over_one_degree, s.handedness_errors, s.naive_failures, s.perturbed_flips,
+                  s.perturbed_flips_absolute);
+    out << line;
+}
+
+void print_peers(std::ostream& out, std::size_t samples, const std::vector<PeerStats>& peers)
+{
+    char line[320];
+    std::snprintf(line, sizeof line, "\npeers at their own bits per vertex, %zu random frames (degrees)\n", samples);
+    out << line;
+    std::snprintf(line, sizeof line, "%-22s %4s  %10s %10s  %10s %10s  %s\n", "scheme", "bits", "normal rms", "max",
+                  "frame rms", "max", "hand");
+    out << line;
+    for (const auto& p : peers) {
+        std::snprintf(line, sizeof line, "%-22s %4d  %10.3e %10.3e  %10.3e %10.3e  %zu\n", p.name.c_str(), p.bits,
+                      p.normal_rms, p.normal_max, p.rotation_rms, p.rotation_max, p.handedness_errors);
+        out << line;
+    }
+}
+
+nlohmann::json to_json(const PackRow& r)
+{
+    const PackStats& s = r.stats;
+    return {{"frames", s.frames},
+            {"normal_rms_deg", s.normal_rms},
+            {"normal_max_deg", s.normal_max},
+            {"tangent_rms_deg", s.tangent_rms},
+            {"tangent_max_deg", s.tangent_max},
+            {"rotation_rms_deg", s.rotation_rms},
+            {"rotation_max_deg", s.rotation_max},
+            {"over_one_degree", s.over_one_degree},
+            {"handedness_errors", s.handedness_errors},
+            {"naive_failures", s.naive_failures},
+            {"perturbed_flips", s.perturbed_flips},
+            {"perturbed_flips_absolute", s.perturbed_flips_absolute},
+            {"layout", layout_name(r.bits)},
+            {"bits", r.bits},
+            {"reference", name(r.reference)},
+            {"set", r.set}};
+}
+
+nlohmann::json to_json(const PeerStats& p)
+{
+    return {{"name", p.name}, {"bits", p.bits}, {"source", p.source}, {"frames", p.frames},
+            {"normal_rms_deg", p.normal_rms}, {"normal_max_deg", p.normal_max},
+            {"rotation_rms_deg", p.rotation_rms}, {"rotation_max_deg", p.rotation_max},
+            {"handedness_errors", p.handedness_errors}};
+}
+
+nlohmann::json to_json(const DecodeRow& d, std::uint32_t stride, const std::string& device)
+{
+    const UnpackAllResult& r = d.result;
+    return {{"reference", name(d.reference)}, {"words", r.words}, {"stride", stride}, {"nonfinite", r.nonfinite},
+            {"bad_handedness", r.bad_handedness}, {"largest_deviation", r.largest_deviation},
+            {"device", device}, {"pass", d.pass}};
+}
+
+} // namespace
+
+PackAccuracyReport run_pack_accuracy(const PackAccuracyOptions& options, std::ostream& out)
+{
+    PackAccuracyReport report;
+    report.options = options;
+    std::vector<FrameSet> sets{
+        {"random", "uniform normal, uniform angle, random w", random_frames(options.samples, options.seed)}};
+    for (auto& s : stress_frame_sets(options.seed)) sets.push_back(std::move(s));
+    out << "onb pack-accuracy: errors in degrees of the frame unpacked from pack (C++ twin = device bits on "
+           "lavapipe)\n";
+    print_header(out);
+    for (const int bits : options.layouts)
+        for (const Method m : options.references)
+            for (const auto& set : sets) {
+                report.rows.push_back({bits, m, set.name, measure_pack(m, layout_of(bits), set.frames)});
+                print_row(out, report.rows.back());
+            }
+    out.flush();
+    if (options.peers) {
+        report.peers = measure_peers(random_frames(options.samples, options.seed));
+        print_peers(out, options.samples, report.peers);
+    }
+    return report;
+}
+
+bool decode_pass(const UnpackAllResult& r)
+{
+    return r.nonfinite == 0 && r.bad_handedness == 0 && r.largest_deviation <= 1e-5f;
+}
+
+void run_exhaustive_decode(TangentRunner& runner, const std::string& device_name, std::uint32_t stride,
+                           PackAccuracyReport& report, std::ostream& out)
+{
+    report.exhaustive = true;
+    report.stride = stride;
+    report.device = device_name;
+    const std::uint64_t count = ((std::uint64_t(1) << 32) + stride - 1) / stride;
+    const std::string which = stride == 1 ? "every word" : "every " + std::to_string(stride) + "th word";
+    char line[320];
+    std::snprintf(line, sizeof line, "\ndecode of %" PRIu64 " words (%s) on %s\n", count, which.c_str(),
+                  device_name.c_str());
+    out << line;
+    for (const Method m : report.options.references) {
+        const UnpackAllResult r = runner.unpack_all(m, 0, stride, count);
+        report.decodes.push_back({m, r, decode_pass(r)});
+        std::snprintf(line, sizeof line,
+                      "%-14s non-finite %" PRIu64 ", w not +-1 %" PRIu64 ", largest deviation from orthonormal %.3e  %s\n",
+                      std::string(name(m)).c_str(), r.nonfinite, r.bad_handedness, double(r.largest_deviation),
+                      report.decodes.back().pass ? "ok" : "FAIL");
+        out << line << std::flush; // minutes per reference: show each as it ends
+    }
+}
+
+bool pack_accuracy_pass(const PackAccuracyReport& report)
+{
+    return std::all_of(report.decodes.begin(), report.decodes.end(), [](const DecodeRow& d) { return d.pass; });
+}
+
+std::string pack_accuracy_json(const PackAccuracyReport& report)
+{
+    nlohmann::json doc{
+        {"samples", report.options.samples}, {"seed", report.options.seed}, {"rows", nlohmann::json::array()}};
+    for (const auto& r : report.rows) doc["rows"].push_back(to_json(r));
+    if (report.options.peers) {
+        doc["peers"] = nlohmann::json::array();
+        for (const auto& p : report.peers) doc["peers"].push_back(to_json(p));
+    }
+    if (report.exhaustive) {
+        doc["exhaustive"] = nlohmann::json::array();
+        for (const auto& d : report.decodes) doc["exhaustive"].push_back(to_json(d, report.stride, report.device));
+    }
+    return doc.dump(1) + "\n";
 }
 
 } // namespace onb::study

@@ -1,11 +1,12 @@
 // pack_accuracy.hpp — how well a packed tangent frame (onb/tangent.hpp)
 // comes back: the errors of `onb pack-accuracy`, the failures of the naive
-// encoder, and the frames that flip when a decoder's normal is rounded
-// differently.
+// encoder, the frames that flip when a decoder's normal is rounded
+// differently; and the command's run, table, JSON and pass rule.
 #pragma once
 
 #include <cstddef>
 #include <cstdint>
+#include <iosfwd>
 #include <string>
 #include <vector>
 
@@ -13,6 +14,8 @@
 
 #include "onb/method.hpp"
 #include "onb/tangent.hpp"
+#include "gpu/tangent_runner.hpp"
+#include "study/pack_peers.hpp"
 
 namespace onb::study {
 
@@ -74,5 +77,63 @@ PackStats measure_pack(Method reference, TangentLayout layout, const FrameInputs
 
 // The rotation angle (radians) between two frames given as (t, b, n).
 double rotation_angle(const glm::dvec3 (&a)[3], const glm::dvec3 (&b)[3]);
+
+// The word format of `onb pack --layout BITS` (32 or 64), and its name
+// ("10:10:11:1").
+TangentLayout layout_of(int bits);
+std::string layout_name(int bits);
+
+// `onb pack-accuracy`: measure_pack() over the random set and the stress
+// sets for every layout and reference, optionally the peers over the random
+// set, and the exhaustive decode on the device.
+struct PackAccuracyOptions {
+    std::size_t samples = 1000000; // random frames per layout and reference
+    std::uint32_t seed = 1;
+    std::vector<int> layouts{32, 64};
+    std::vector<Method> references{all_methods.begin(), all_methods.end()};
+    bool peers = false;
+};
+
+struct PackRow {
+    int bits = 32;
+    Method reference{};
+    std::string set;
+    PackStats stats;
+};
+
+// One reference's decode of every stride-th 32-bit word.
+struct DecodeRow {
+    Method reference{};
+    UnpackAllResult result;
+    bool pass = false;
+};
+
+struct PackAccuracyReport {
+    PackAccuracyOptions options;
+    std::vector<PackRow> rows;
+    std::vector<PeerStats> peers; // with options.peers
+    bool exhaustive = false;      // run_exhaustive_decode() ran
+    std::uint32_t stride = 1;
+    std::string device;           // the device's name, when exhaustive
+    std::vector<DecodeRow> decodes;
+};
+
+// The rows (and the peers), each printed to `out` as it ends.
+PackAccuracyReport run_pack_accuracy(const PackAccuracyOptions& options, std::ostream& out);
+
+// Every 32-bit word (or every stride-th) decoded on the device for each of
+// the report's references, each line printed to `out` as it ends (minutes
+// per reference on lavapipe).
+void run_exhaustive_decode(TangentRunner& runner, const std::string& device_name, std::uint32_t stride,
+                           PackAccuracyReport& report, std::ostream& out);
+
+// The exhaustive pass rule: no word decodes to a non-finite frame or to
+// w != +-1, and none deviates from orthonormal by more than 1e-5 (float's
+// rounding is ~6e-7 here; a broken reference is far above).
+bool decode_pass(const UnpackAllResult& r);
+// False when a decode failed (the rows have no pass rule: they are figures).
+bool pack_accuracy_pass(const PackAccuracyReport& report);
+
+std::string pack_accuracy_json(const PackAccuracyReport& report);
 
 } // namespace onb::study

@@ -12,6 +12,8 @@
 
 #include <glm/geometric.hpp>
 
+#include "study/pack_accuracy.hpp"
+
 namespace onb::study {
 
 namespace {

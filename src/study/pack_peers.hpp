@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "study/pack_accuracy.hpp"
+#include "onb/tangent.hpp"
 
 namespace onb::study {
 
@@ -23,6 +23,6 @@ struct PeerStats {
 };
 
 // Every peer and onb's two layouts (continuous reference) over `frames`.
-std::vector<PeerStats> measure_peers(const FrameInputs& frames);
+std::vector<PeerStats> measure_peers(const std::vector<TangentFrame>& frames);
 
 } // namespace onb::study
