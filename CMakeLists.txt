@@ -159,7 +159,7 @@ add_library(onb_study STATIC
   src/study/compare.cpp
   src/study/check.cpp
   src/study/accuracy.cpp
-  src/study/arith.cpp
+  src/study/float_ops.cpp
   src/study/disc.cpp
   src/study/seams.cpp
   src/study/bad_inputs.cpp

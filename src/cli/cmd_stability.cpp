@@ -12,7 +12,7 @@
 #include "io/output.hpp"
 #include "gpu/runner.hpp"
 #include "io/npy.hpp"
-#include "study/arith.hpp"
+#include "study/float_ops.hpp"
 #include "study/bad_inputs.hpp"
 #include "study/disc.hpp"
 #include "study/seams.hpp"

@@ -22,7 +22,7 @@
 #include "gpu/spirv.hpp"
 #include "io/text.hpp"
 #include "study/stability_common.hpp"
-#include "study/arith.hpp"
+#include "study/float_ops.hpp"
 
 namespace onb::stability {
 
@@ -108,8 +108,8 @@ DenormalBehaviour probe_denormals(gpu::Device& device)
         {-d, d},            // -d + d = +0; -d / d = -1 unless flushed (0 / 0 = NaN)
         {1.4e-45f, 0.5f},   // the smallest denormal halved: rounds to 0 or 1.4e-45
     };
-    const auto dev = device_arith(device, pairs);
-    const auto cpu = cpu_arith(pairs);
+    const auto dev = float_ops_on_device(device, pairs);
+    const auto cpu = float_ops_on_cpu(pairs);
     DenormalBehaviour b;
     b.inputs_preserved = bits(dev[0].product) == bits(d);
     b.results_preserved = bits(dev[1].product) == bits(cpu[1].product) && dev[1].product != 0.0f;

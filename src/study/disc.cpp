@@ -16,7 +16,7 @@
 
 #include "gpu/spirv.hpp"
 #include "study/stability_common.hpp"
-#include "study/arith.hpp"
+#include "study/float_ops.hpp"
 
 namespace onb::stability {
 
@@ -61,8 +61,8 @@ Figure2 run_figure2(gpu::Device& device, std::size_t points)
         f.dbl.push_back(1.0 / (1.0 + z));
         pairs.emplace_back(1.0f, float(z));
     }
-    const auto dev = device_arith(device, pairs);
-    const auto cpu = cpu_arith(pairs);
+    const auto dev = float_ops_on_device(device, pairs);
+    const auto cpu = float_ops_on_cpu(pairs);
     f.allowed_ulp = device.info().is_exact_cpu_driver() ? 0 : 3;
     for (std::size_t i = 0; i < points; ++i) {
         f.single.push_back(dev[i].reciprocal_of_sum);

@@ -1,4 +1,4 @@
-#include "study/arith.hpp"
+#include "study/float_ops.hpp"
 
 #include <algorithm>
 #include <bit>
@@ -19,7 +19,7 @@
 
 namespace onb::stability {
 
-std::vector<ArithResult> device_arith(gpu::Device& device, const std::vector<std::pair<float, float>>& pairs)
+std::vector<FloatOps> float_ops_on_device(gpu::Device& device, const std::vector<std::pair<float, float>>& pairs)
 {
     if (pairs.empty()) return {};
     constexpr std::uint32_t local = 64;
@@ -40,7 +40,7 @@ std::vector<ArithResult> device_arith(gpu::Device& device, const std::vector<std
     const gpu::Dispatch d{kernel.get(), {in_buf.get(), out_buf.get()}, {std::uint32_t(pairs.size())}, groups};
     device.run({&d, 1});
     out_buf->read(out.data(), out.size() * 4);
-    std::vector<ArithResult> r(pairs.size());
+    std::vector<FloatOps> r(pairs.size());
     for (std::size_t i = 0; i < pairs.size(); ++i) {
         const std::uint32_t* w = &out[5 * i];
         for (int k = 0; k < 5; ++k)
@@ -50,9 +50,9 @@ std::vector<ArithResult> device_arith(gpu::Device& device, const std::vector<std
     return r;
 }
 
-std::vector<ArithResult> cpu_arith(const std::vector<std::pair<float, float>>& pairs)
+std::vector<FloatOps> float_ops_on_cpu(const std::vector<std::pair<float, float>>& pairs)
 {
-    std::vector<ArithResult> r;
+    std::vector<FloatOps> r;
     for (const auto& [a, b] : pairs) {
         const float s = a + b;
         r.push_back({a * b, s, a / b, 1.0f / s, a});
