@@ -117,7 +117,7 @@ inline bool same_bits(const TangentFrame& a, const TangentFrame& b)
 
 // The twin tests' tolerance where bits may differ: inversesqrt (hughes-moller,
 // stark; Vulkan allows 2 ULP) may move the angle by one code ...
-inline bool within_one_angle_code(std::uint64_t got, std::uint64_t want, TangentLayout l)
+inline bool within_one_angle_code(std::uint64_t got, std::uint64_t want, TangentBits l)
 {
     const std::uint64_t angle_mask = ((std::uint64_t(1) << l.angle_bits) - 1) << (2 * l.normal_bits);
     const auto a = [&](std::uint64_t p) { return std::int64_t((p & angle_mask) >> (2 * l.normal_bits)); };

@@ -249,11 +249,11 @@ std::array<std::uint32_t, twin_out_words> twin_expected(Method m, const TwinInpu
     const auto put = [&](std::size_t at, const float* v, int count) {
         for (int k = 0; k < count; ++k) o[at + k] = bits(v[k]);
     };
-    const TangentFrame u = unpack_tangent_frame(m, tangent_layout32, e.p);
-    const TangentFrame u64 = unpack_tangent_frame(m, tangent_layout64, e.q);
+    const TangentFrame u = unpack_tangent_frame(m, tangent_bits32, e.p);
+    const TangentFrame u64 = unpack_tangent_frame(m, tangent_bits64, e.q);
     put(0, &u.n.x, 7);
-    o[7] = std::uint32_t(pack_tangent_frame(m, tangent_layout32, e.f.n, e.f.t, e.f.w));
-    const std::uint64_t p64 = pack_tangent_frame(m, tangent_layout64, e.f.n, e.f.t, e.f.w);
+    o[7] = std::uint32_t(pack_tangent_frame(m, tangent_bits32, e.f.n, e.f.t, e.f.w));
+    const std::uint64_t p64 = pack_tangent_frame(m, tangent_bits64, e.f.n, e.f.t, e.f.w);
     o[8] = std::uint32_t(p64);
     o[9] = std::uint32_t(p64 >> 32);
     put(10, &u64.n.x, 7);
@@ -281,7 +281,7 @@ TEST_F(Hlsl, TangentTwinGivesTheGlslAndCppBitsForEveryReference)
             in.push_back({x, 0, {}});
         }
         for (TwinInput& e : in) {
-            const TangentFrame u = unpack_tangent_frame(m, tangent_layout32, e.p);
+            const TangentFrame u = unpack_tangent_frame(m, tangent_bits32, e.p);
             e.q = (std::uint64_t(e.p) << 32) | std::uint32_t(e.p * 2654435761u);
             e.f = {u.n * 1.5f + glm::vec3(1e-3f, 0.0f, -2e-3f), u.t + u.n * 0.25f, -u.w};
         }
@@ -331,7 +331,7 @@ TEST_F(Hlsl, TangentTwinsGiveTheGoldenBits)
                 const test::GoldenLine& g = *lines[i];
                 SCOPED_TRACE(std::string(spirv) + ", tangent_golden.txt:" + std::to_string(g.line));
                 const std::uint32_t* o = &out[twin_out_words * i];
-                const TangentLayout l = g.layout == 64 ? tangent_layout64 : tangent_layout32;
+                const TangentBits l = g.layout == 64 ? tangent_bits64 : tangent_bits32;
                 if (g.pack) {
                     const std::uint64_t word = g.layout == 64 ? o[8] | (std::uint64_t(o[9]) << 32) : o[7];
                     EXPECT_TRUE(exact ? word == g.word : test::within_one_angle_code(word, g.word, l));

@@ -226,7 +226,7 @@ TEST(RenderPacked, DecodedCheckSeesADifferenceAndAGap)
     const auto words = render::pack_sphere_frames(Method::continuous);
     std::vector<float> decoded;
     for (auto w : words) {
-        const auto f = unpack_tangent_frame(Method::continuous, tangent_layout32, w);
+        const auto f = unpack_tangent_frame(Method::continuous, tangent_bits32, w);
         decoded.insert(decoded.end(), {f.n.x, f.n.y, f.n.z, f.t.x, f.t.y, f.t.z, f.w});
     }
     EXPECT_TRUE(render::check_decoded(Method::continuous, words, decoded, true).pass);
@@ -261,7 +261,7 @@ bool overlap(const Box& a, const Box& b)
     return a.x0 < b.x1 && b.x0 < a.x1 && a.y0 < b.y1 && b.y0 < a.y1;
 }
 
-std::vector<Box> boxes(const render::SheetLayout& l)
+std::vector<Box> boxes(const render::SheetPlacement& l)
 {
     std::vector<Box> out;
     for (const auto& t : l.texts)
@@ -293,7 +293,7 @@ TEST(Sheet, TextNeverOverlapsAndStaysOnTheSheetAtEverySize)
 {
     for (const std::uint32_t size : {16u, 64u, 128u, 256u, 512u, 2048u}) {
         SCOPED_TRACE("--size " + std::to_string(size));
-        const render::SheetLayout l = render::sheet_layout(sized_results(size, false));
+        const render::SheetPlacement l = render::sheet_placement(sized_results(size, false));
         EXPECT_EQ(l.cell, size / 2);
         const auto all = boxes(l);
         EXPECT_EQ(l.images.size(), 7 * 2 * 2u);
@@ -309,7 +309,7 @@ TEST(Sheet, TextNeverOverlapsAndStaysOnTheSheetAtEverySize)
 TEST(Sheet, TheDrawnSheetHasTheLayoutsSize)
 {
     const auto results = sized_results(64, true);
-    const render::SheetLayout l = render::sheet_layout(results);
+    const render::SheetPlacement l = render::sheet_placement(results);
     const io::RgbImage sheet = render::contact_sheet(results);
     EXPECT_EQ(sheet.width, l.width);
     EXPECT_EQ(sheet.height, l.height);

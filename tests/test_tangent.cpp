@@ -56,7 +56,7 @@ TEST(Tangent, RoundTripWithinBoundsOnRandomAndStressSets)
     std::vector<study::FrameSet> sets = study::stress_frame_sets(3);
     sets.push_back({"random", "", study::random_frames(200000, 3)});
     for (const auto& set : sets) {
-        const study::PackStats s = study::measure_pack(default_tangent_reference, tangent_layout32, set.frames);
+        const study::PackStats s = study::measure_pack(default_tangent_reference, tangent_bits32, set.frames);
         SCOPED_TRACE(set.name);
         EXPECT_LE(s.normal_max, 0.1667);
         EXPECT_LE(s.rotation_max, 0.2);
@@ -76,7 +76,7 @@ TEST(Tangent, RoundTripWithinBoundsOnRandomAndStressSets)
             unpack_tangent_frame(pack_tangent_frame(f.n, f.t, f.w), n, t, w);
             if (n != glm::vec3(0, 0, -1)) away_from_south.push_back(f);
         }
-        EXPECT_EQ(study::measure_pack(default_tangent_reference, tangent_layout32, away_from_south).perturbed_flips_absolute,
+        EXPECT_EQ(study::measure_pack(default_tangent_reference, tangent_bits32, away_from_south).perturbed_flips_absolute,
                   0u);
     }
 }
@@ -88,7 +88,7 @@ TEST(Tangent, RoundTripWithinBoundsOnRandomAndStressSets)
 TEST(Tangent, SixtyFourBitLayoutIsNearFloat)
 {
     const study::PackStats s =
-        study::measure_pack(default_tangent_reference, tangent_layout64, study::random_frames(100000, 5));
+        study::measure_pack(default_tangent_reference, tangent_bits64, study::random_frames(100000, 5));
     EXPECT_LE(s.normal_max, 8.6e-5);
     EXPECT_LE(s.rotation_max, 1.32e-4);
     EXPECT_EQ(s.handedness_errors, 0u);
@@ -100,10 +100,10 @@ TEST(Tangent, SixtyFourBitLayoutIsNearFloat)
 TEST(Tangent, NaiveEncoderFailsWhereTheDecodedOneDoesNot)
 {
     const auto sets = study::stress_frame_sets(3);
-    const study::PackStats eq = study::measure_pack(Method::branchless, tangent_layout32, sets[1].frames);
+    const study::PackStats eq = study::measure_pack(Method::branchless, tangent_bits32, sets[1].frames);
     EXPECT_GT(eq.naive_failures, sets[1].frames.size() / 4);
     EXPECT_EQ(eq.over_one_degree, 0u);
-    const study::PackStats hm = study::measure_pack(Method::hughes_moller, tangent_layout32, sets[2].frames);
+    const study::PackStats hm = study::measure_pack(Method::hughes_moller, tangent_bits32, sets[2].frames);
     EXPECT_GT(hm.naive_failures, 0u);
     EXPECT_GT(hm.perturbed_flips, 0u); // ties |x| = |z| break under perturbation
 }
@@ -157,7 +157,7 @@ TEST(Tangent, SampledWordsDecodeToOrthonormalFrames)
         float worst = 0;
         for (std::uint64_t k = 0; k < (1u << 16); ++k) {
             const std::uint32_t p = std::uint32_t(k * 65521u + (k >> 8) * 0x80000000u);
-            const TangentFrame f = unpack_tangent_frame(m, tangent_layout32, p);
+            const TangentFrame f = unpack_tangent_frame(m, tangent_bits32, p);
             ASSERT_TRUE(finite(f.n) && finite(f.t)) << name(m) << " word " << p;
             ASSERT_TRUE(f.w == 1.0f || f.w == -1.0f);
             const glm::mat3 tbn_m = tbn(f);
@@ -170,7 +170,7 @@ TEST(Tangent, SampledWordsDecodeToOrthonormalFrames)
         // The 64-bit layout cannot be decoded exhaustively: 2^16 scattered words.
         for (std::uint64_t k = 0; k < (1u << 16); ++k) {
             const std::uint64_t p = k * 0x9e3779b97f4a7c15ull;
-            const TangentFrame f = unpack_tangent_frame(m, tangent_layout64, p);
+            const TangentFrame f = unpack_tangent_frame(m, tangent_bits64, p);
             ASSERT_TRUE(finite(f.n) && finite(f.t) && (f.w == 1.0f || f.w == -1.0f)) << name(m) << " word " << p;
             ASSERT_LT(std::abs(glm::dot(f.n, f.t)), bound) << name(m) << " word " << p;
         }
@@ -293,7 +293,7 @@ TEST(TangentGolden, CppTwinGivesTheGoldenBits)
     std::size_t lines = 0;
     for (const auto& g : test::read_golden().lines) {
         SCOPED_TRACE("tangent_golden.txt:" + std::to_string(g.line));
-        const TangentLayout l = g.layout == 64 ? tangent_layout64 : tangent_layout32;
+        const TangentBits l = g.layout == 64 ? tangent_bits64 : tangent_bits32;
         const TangentFrame& f = g.frame;
         const bool templates = g.reference == default_tangent_reference;
         if (g.pack) {
@@ -325,7 +325,7 @@ TEST(TangentGolden, TopOctahedralCodeDecodesAsTheOneBelow)
 {
     for (const auto& g : test::read_golden().lines) {
         if (g.pack) continue;
-        const TangentLayout l = g.layout == 64 ? tangent_layout64 : tangent_layout32;
+        const TangentBits l = g.layout == 64 ? tangent_bits64 : tangent_bits32;
         const std::uint64_t top = (std::uint64_t(1) << l.normal_bits) - 1;
         for (const int shift : {0, l.normal_bits}) {
             const std::uint64_t field = top << shift;
@@ -354,7 +354,7 @@ TEST_F(DeviceTangent, PackEqualsTheTwinBitForBit)
     const auto frames = all_test_frames(20000);
     for (const int bits : {32, 64})
         for (const Method m : all_methods) {
-            const TangentLayout l = bits == 64 ? tangent_layout64 : tangent_layout32;
+            const TangentBits l = bits == 64 ? tangent_bits64 : tangent_bits32;
             const auto words = runner.pack(m, bits, frames);
             ASSERT_EQ(words.size(), frames.size());
             std::size_t differ = 0, beyond = 0;
@@ -383,7 +383,7 @@ TEST_F(DeviceTangent, UnpackEqualsTheTwinBitForBit)
     for (const auto& f : all_test_frames(2000)) words.push_back(pack_tangent_frame(f.n, f.t, f.w));
     for (const int bits : {32, 64})
         for (const Method m : all_methods) {
-            const TangentLayout l = bits == 64 ? tangent_layout64 : tangent_layout32;
+            const TangentBits l = bits == 64 ? tangent_bits64 : tangent_bits32;
             std::vector<std::uint64_t> in = words;
             if (bits == 32)
                 for (auto& p : in) p &= 0xffffffffu;
@@ -412,7 +412,7 @@ TEST_F(DeviceTangent, GoldenWordsAndFramesOnTheDevice)
     std::size_t checked = 0;
     for (const int bits : {32, 64})
         for (const Method m : all_methods) {
-            const TangentLayout l = bits == 64 ? tangent_layout64 : tangent_layout32;
+            const TangentBits l = bits == 64 ? tangent_bits64 : tangent_bits32;
             std::vector<const test::GoldenLine*> packs, unpacks;
             std::vector<TangentFrame> frames;
             std::vector<std::uint64_t> words;
@@ -481,7 +481,7 @@ UnpackAllResult twin_unpack_all(Method m, std::uint32_t base, std::uint32_t stri
     r.words = count;
     const auto dot = [](const glm::vec3& a, const glm::vec3& b) { return a.x * b.x + a.y * b.y + a.z * b.z; };
     for (std::uint32_t k = 0; k < count; ++k) {
-        const TangentFrame f = unpack_tangent_frame(m, tangent_layout32, std::uint32_t(base + k * stride));
+        const TangentFrame f = unpack_tangent_frame(m, tangent_bits32, std::uint32_t(base + k * stride));
         const glm::vec3 b = f.w * glm::cross(f.n, f.t);
         if (!finite(f.n) || !finite(f.t) || !finite(b)) {
             r.nonfinite++;

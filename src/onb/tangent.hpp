@@ -32,12 +32,12 @@ inline constexpr int tangent_format_version = 1;
 
 // Bits of one octahedral axis and of the angle; one more bit holds the
 // handedness. 2 * normal_bits + angle_bits + 1 is the word's size.
-struct TangentLayout {
+struct TangentBits {
     int normal_bits;
     int angle_bits;
 };
-inline constexpr TangentLayout tangent_layout32{10, 11};
-inline constexpr TangentLayout tangent_layout64{21, 21};
+inline constexpr TangentBits tangent_bits32{10, 11};
+inline constexpr TangentBits tangent_bits64{21, 21};
 
 struct TangentFrame {
     glm::vec3 n, t;
@@ -170,7 +170,7 @@ struct Codes {
     bool negative_w;
 };
 
-inline std::uint64_t assemble(const Codes& c, TangentLayout l)
+inline std::uint64_t assemble(const Codes& c, TangentBits l)
 {
     const int m = (1 << (l.normal_bits - 1)) - 1;
     const std::uint64_t x = std::uint64_t(c.kx + m), y = std::uint64_t(c.ky + m);
@@ -179,7 +179,7 @@ inline std::uint64_t assemble(const Codes& c, TangentLayout l)
            (std::uint64_t(c.negative_w ? 1 : 0) << (ao + l.angle_bits));
 }
 
-inline Codes split(std::uint64_t p, TangentLayout l)
+inline Codes split(std::uint64_t p, TangentBits l)
 {
     const int m = (1 << (l.normal_bits - 1)) - 1;
     const std::uint64_t nmask = (std::uint64_t(1) << l.normal_bits) - 1;
@@ -197,7 +197,7 @@ inline Codes split(std::uint64_t p, TangentLayout l)
 
 // Packs (n, t, w) with reference method `ref` in layout `l`. Any input gives
 // a word: see docs/tangent.md for zero, non-finite and parallel input.
-inline std::uint64_t pack_tangent_frame(Method ref, TangentLayout l, const glm::vec3& n,
+inline std::uint64_t pack_tangent_frame(Method ref, TangentBits l, const glm::vec3& n,
                                         const glm::vec3& t, float w)
 {
     using namespace tangent_detail;
@@ -221,7 +221,7 @@ inline std::uint64_t pack_tangent_frame(Method ref, TangentLayout l, const glm::
     return assemble(c, l);
 }
 
-inline TangentFrame unpack_tangent_frame(Method ref, TangentLayout l, std::uint64_t p)
+inline TangentFrame unpack_tangent_frame(Method ref, TangentBits l, std::uint64_t p)
 {
     using namespace tangent_detail;
     const int m = (1 << (l.normal_bits - 1)) - 1;
@@ -240,13 +240,13 @@ inline TangentFrame unpack_tangent_frame(Method ref, TangentLayout l, std::uint6
 template <Method R = default_tangent_reference>
 std::uint32_t pack_tangent_frame(const glm::vec3& n, const glm::vec3& t, float w)
 {
-    return std::uint32_t(pack_tangent_frame(R, tangent_layout32, n, t, w));
+    return std::uint32_t(pack_tangent_frame(R, tangent_bits32, n, t, w));
 }
 
 template <Method R = default_tangent_reference>
 void unpack_tangent_frame(std::uint32_t p, glm::vec3& n, glm::vec3& t, float& w)
 {
-    const TangentFrame f = unpack_tangent_frame(R, tangent_layout32, p);
+    const TangentFrame f = unpack_tangent_frame(R, tangent_bits32, p);
     n = f.n;
     t = f.t;
     w = f.w;
@@ -261,7 +261,7 @@ inline glm::mat3 tbn(const TangentFrame& f)
 template <Method R = default_tangent_reference>
 glm::mat3 unpack_tbn(std::uint32_t p)
 {
-    return tbn(unpack_tangent_frame(R, tangent_layout32, p));
+    return tbn(unpack_tangent_frame(R, tangent_bits32, p));
 }
 
 // The 64-bit layout (onb_pack_tangent_frame64 in GLSL, a uvec2 there with
@@ -269,13 +269,13 @@ glm::mat3 unpack_tbn(std::uint32_t p)
 template <Method R = default_tangent_reference>
 std::uint64_t pack_tangent_frame64(const glm::vec3& n, const glm::vec3& t, float w)
 {
-    return pack_tangent_frame(R, tangent_layout64, n, t, w);
+    return pack_tangent_frame(R, tangent_bits64, n, t, w);
 }
 
 template <Method R = default_tangent_reference>
 void unpack_tangent_frame64(std::uint64_t p, glm::vec3& n, glm::vec3& t, float& w)
 {
-    const TangentFrame f = unpack_tangent_frame(R, tangent_layout64, p);
+    const TangentFrame f = unpack_tangent_frame(R, tangent_bits64, p);
     n = f.n;
     t = f.t;
     w = f.w;
@@ -284,7 +284,7 @@ void unpack_tangent_frame64(std::uint64_t p, glm::vec3& n, glm::vec3& t, float& 
 template <Method R = default_tangent_reference>
 glm::mat3 unpack_tbn64(std::uint64_t p)
 {
-    return tbn(unpack_tangent_frame(R, tangent_layout64, p));
+    return tbn(unpack_tangent_frame(R, tangent_bits64, p));
 }
 
 } // namespace onb

@@ -13,14 +13,14 @@
 
 namespace onb::bench {
 
-const char* name(Layout l)
+const char* name(BufferLayout l)
 {
     switch (l) {
-    case Layout::packed: return "packed";
-    case Layout::vec4: return "vec4";
-    case Layout::packed4: return "packed4";
-    case Layout::soa: return "soa";
-    case Layout::packed8: return "packed8";
+    case BufferLayout::packed: return "packed";
+    case BufferLayout::vec4: return "vec4";
+    case BufferLayout::packed4: return "packed4";
+    case BufferLayout::soa: return "soa";
+    case BufferLayout::packed8: return "packed8";
     }
     return "?";
 }
@@ -104,12 +104,13 @@ json run(const Options& o, std::ostream& log)
     std::vector<std::uint32_t> sizes;
     for (std::uint32_t l : local_sizes)
         if (l <= info.max_local_size_x) sizes.push_back(l);
-    const Shape shape{default_layout,
+    const Shape shape{default_buffer_layout,
                       default_local_size <= info.max_local_size_x ? default_local_size : sizes.back()};
     log << "onb bench on '" << info.name << "': " << N << " normals, " << reps << " repetitions\n" << std::flush;
 
     json verified;
-    for (Layout l : {Layout::packed, Layout::vec4, Layout::packed4, Layout::packed8, Layout::soa})
+    for (BufferLayout l : {BufferLayout::packed, BufferLayout::vec4, BufferLayout::packed4, BufferLayout::packed8,
+                           BufferLayout::soa})
         for (int m : {-1, int(Method::branchless)}) rig.verify(l, m, 32, verified, log); // 32: the most dispatches
     for (int m = -1; m < int(all_methods.size()); ++m) rig.verify(shape.layout, m, shape.local, verified, log);
 

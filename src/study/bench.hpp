@@ -15,12 +15,12 @@
 namespace onb::bench {
 
 // Buffer layouts of shaders/kernels/onb_bench_stream.comp (its LAYOUT constant).
-enum class Layout : std::uint32_t { packed = 0, vec4 = 1, packed4 = 2, soa = 3, packed8 = 4 };
-const char* name(Layout l);
+enum class BufferLayout : std::uint32_t { packed = 0, vec4 = 1, packed4 = 2, soa = 3, packed8 = 4 };
+const char* name(BufferLayout l);
 
 // The defaults the sweep chose on lavapipe (docs/bench.md says why): packed
 // float triples, four per invocation as vec4 loads and stores.
-inline constexpr Layout default_layout = Layout::packed4;
+inline constexpr BufferLayout default_buffer_layout = BufferLayout::packed4;
 inline constexpr std::uint32_t default_local_size = 256;
 
 struct Options {

@@ -56,7 +56,7 @@ std::vector<std::uint32_t> first_chunk(gpu::Device& device, gpu::Buffer& out, st
 json verify_bda(gpu::Device& device, StreamRig& rig, int m, std::uint32_t local, const gpu::Kernel& k,
                 std::ostream& log)
 {
-    const auto ref_ds = rig.all(Layout::packed4, m, local);
+    const auto ref_ds = rig.all(BufferLayout::packed4, m, local);
     gpu::Buffer& out = *ref_ds.front().buffers[1];
     const std::size_t n = rig.chunk(), words = 6 * n;
     const auto ref = first_chunk(device, out, words, ref_ds);
@@ -93,12 +93,12 @@ json bda_section(gpu::Device& device, StreamRig& rig, Timer& timer, Shape shape,
     verified[at + "copy"] = verify_bda(device, rig, -1, shape.local, *copy_k, log);
     verified[at + "branchless"] = verify_bda(device, rig, branchless, shape.local, *frame_k, log);
 
-    const auto copy_d = rig.all(Layout::packed4, -1, shape.local);
-    const auto frame_d = rig.all(Layout::packed4, branchless, shape.local);
+    const auto copy_d = rig.all(BufferLayout::packed4, -1, shape.local);
+    const auto frame_d = rig.all(BufferLayout::packed4, branchless, shape.local);
     const auto ns = timer.interleaved({copy_d, by_address(copy_d, *copy_k), frame_d, by_address(frame_d, *frame_k)},
                                       reps);
     s["clock"] = timer.clock_json();
-    const std::size_t bpf = in_bytes(Layout::packed4) + out_bytes(Layout::packed4);
+    const std::size_t bpf = in_bytes(BufferLayout::packed4) + out_bytes(BufferLayout::packed4);
     s["bytes_per_frame"] = bpf;
     s["packed4_copy"] = frame_json(ns[0], rig.count(), bpf);
     s["copy"] = frame_json(ns[1], rig.count(), bpf);

@@ -23,9 +23,9 @@ namespace onb::bench {
 using nlohmann::json;
 
 // Bytes read and written per frame in a layout, and frames per invocation.
-std::size_t in_bytes(Layout l);
-std::size_t out_bytes(Layout l);
-std::uint32_t per_invocation(Layout l);
+std::size_t in_bytes(BufferLayout l);
+std::size_t out_bytes(BufferLayout l);
+std::uint32_t per_invocation(BufferLayout l);
 
 // The streaming benchmark's state: N normals split into buffers of `chunk`
 // elements (so the largest layout fits one binding and one allocation), one
@@ -39,23 +39,23 @@ public:
     std::size_t chunk() const { return chunk_; }
     const std::vector<glm::vec3>& normals() const { return normals_; }
 
-    const gpu::Kernel& kernel(Layout l, int method, std::uint32_t local);
-    std::vector<gpu::Dispatch> dispatches(Layout l, int method, std::uint32_t local, gpu::Buffer* src,
+    const gpu::Kernel& kernel(BufferLayout l, int method, std::uint32_t local);
+    std::vector<gpu::Dispatch> dispatches(BufferLayout l, int method, std::uint32_t local, gpu::Buffer* src,
                                           gpu::Buffer* dst, std::size_t count);
     // All N elements: every chunk's dispatches, timed as one kernel.
-    std::vector<gpu::Dispatch> all(Layout l, int method, std::uint32_t local);
+    std::vector<gpu::Dispatch> all(BufferLayout l, int method, std::uint32_t local);
     // Runs one shape and compares its first buffer with the GLM reference
     // under onb check's rule (or the copy with its input); the result goes to
     // `verified`, and a warning to `log` when anything differs.
-    void verify(Layout l, int method, std::uint32_t local, json& verified, std::ostream& log);
+    void verify(BufferLayout l, int method, std::uint32_t local, json& verified, std::ostream& log);
 
 private:
-    gpu::Buffer* input(Layout l, std::size_t c);
+    gpu::Buffer* input(BufferLayout l, std::size_t c);
 
     gpu::Device& device_;
     std::size_t n_ = 0, chunk_ = 0, chunks_ = 0;
     std::vector<glm::vec3> normals_;
-    std::map<Layout, std::vector<std::unique_ptr<gpu::Buffer>>> ins_;
+    std::map<BufferLayout, std::vector<std::unique_ptr<gpu::Buffer>>> ins_;
     std::vector<std::unique_ptr<gpu::Buffer>> outs_;
     std::map<std::tuple<int, int, std::uint32_t>, std::unique_ptr<gpu::Kernel>> kernels_;
 };
@@ -69,11 +69,11 @@ double load_average(); // 1 minute, /proc/loadavg
 double alu_floor_ns(const json& j);
 
 // Normals in a layout, as 32-bit words.
-std::vector<float> layout_words(Layout l, const std::vector<glm::vec3>& n);
+std::vector<float> buffer_words(BufferLayout l, const std::vector<glm::vec3>& n);
 
 // The sections, each adding its part of the JSON document.
 struct Shape {
-    Layout layout = default_layout;
+    BufferLayout layout = default_buffer_layout;
     std::uint32_t local = default_local_size;
 };
 json sweep_section(StreamRig& rig, Timer& timer, const std::vector<std::uint32_t>& sizes, int reps, json& fastest,

@@ -113,7 +113,7 @@ json run_cpubench(const std::filesystem::path& exe, std::size_t count, std::uint
 // written per frame, same footprint), GB/s counted the same way.
 json memcpy_section(std::size_t n, int reps)
 {
-    const std::size_t bytes = n * in_bytes(Layout::packed);
+    const std::size_t bytes = n * in_bytes(BufferLayout::packed);
     const unsigned all = std::max(1u, std::thread::hardware_concurrency());
     json m;
     m["bytes_read"] = bytes;

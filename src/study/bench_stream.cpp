@@ -14,21 +14,22 @@
 namespace onb::bench {
 
 namespace {
-constexpr Layout all_layouts[] = {Layout::packed, Layout::vec4, Layout::packed4, Layout::packed8, Layout::soa};
+constexpr BufferLayout all_buffer_layouts[] = {BufferLayout::packed, BufferLayout::vec4, BufferLayout::packed4,
+                                               BufferLayout::packed8, BufferLayout::soa};
 } // namespace
 
-std::size_t in_bytes(Layout l) { return l == Layout::vec4 ? 16 : 12; }
-std::size_t out_bytes(Layout l) { return l == Layout::vec4 ? 32 : 24; }
-std::uint32_t per_invocation(Layout l) { return l == Layout::packed4 ? 4 : l == Layout::packed8 ? 8 : 1; }
+std::size_t in_bytes(BufferLayout l) { return l == BufferLayout::vec4 ? 16 : 12; }
+std::size_t out_bytes(BufferLayout l) { return l == BufferLayout::vec4 ? 32 : 24; }
+std::uint32_t per_invocation(BufferLayout l) { return l == BufferLayout::packed4 ? 4 : l == BufferLayout::packed8 ? 8 : 1; }
 
-std::vector<float> layout_words(Layout l, const std::vector<glm::vec3>& n)
+std::vector<float> buffer_words(BufferLayout l, const std::vector<glm::vec3>& n)
 {
     const std::size_t N = n.size();
     std::vector<float> w(N * in_bytes(l) / 4, 0.0f);
     for (std::size_t i = 0; i < N; ++i)
         for (int c = 0; c < 3; ++c) {
-            if (l == Layout::vec4) w[4 * i + c] = n[i][c];
-            else if (l == Layout::soa) w[c * N + i] = n[i][c];
+            if (l == BufferLayout::vec4) w[4 * i + c] = n[i][c];
+            else if (l == BufferLayout::soa) w[c * N + i] = n[i][c];
             else w[3 * i + c] = n[i][c];
         }
     return w;
@@ -52,21 +53,21 @@ StreamRig::StreamRig(gpu::Device& device, std::size_t n, std::uint32_t seed) : d
     // One input per format (packed4 and packed8 read the packed one), loaded
     // once, so the sweep can interleave every layout in each round.
     for (std::size_t c = 0; c < chunks_; ++c) outs_.push_back(device.make_buffer(chunk_ * 32));
-    for (Layout l : {Layout::packed, Layout::vec4, Layout::soa})
+    for (BufferLayout l : {BufferLayout::packed, BufferLayout::vec4, BufferLayout::soa})
         for (std::size_t c = 0; c < chunks_; ++c) {
             const std::vector<glm::vec3> part(normals_.begin() + c * chunk_, normals_.begin() + (c + 1) * chunk_);
-            const auto words = layout_words(l, part);
+            const auto words = buffer_words(l, part);
             ins_[l].push_back(device.make_buffer(words.size() * 4));
             ins_[l].back()->write(words.data(), words.size() * 4);
         }
 }
 
-gpu::Buffer* StreamRig::input(Layout l, std::size_t c)
+gpu::Buffer* StreamRig::input(BufferLayout l, std::size_t c)
 {
-    return ins_[l == Layout::packed4 || l == Layout::packed8 ? Layout::packed : l][c].get();
+    return ins_[l == BufferLayout::packed4 || l == BufferLayout::packed8 ? BufferLayout::packed : l][c].get();
 }
 
-const gpu::Kernel& StreamRig::kernel(Layout l, int method, std::uint32_t local)
+const gpu::Kernel& StreamRig::kernel(BufferLayout l, int method, std::uint32_t local)
 {
     auto& k = kernels_[{int(l), method, local}];
     if (!k) {
@@ -81,14 +82,14 @@ const gpu::Kernel& StreamRig::kernel(Layout l, int method, std::uint32_t local)
 
 // Push words: first invocation, count; split where the device's group-count
 // limit requires.
-std::vector<gpu::Dispatch> StreamRig::dispatches(Layout l, int method, std::uint32_t local, gpu::Buffer* src,
+std::vector<gpu::Dispatch> StreamRig::dispatches(BufferLayout l, int method, std::uint32_t local, gpu::Buffer* src,
                                                  gpu::Buffer* dst, std::size_t count)
 {
     return gpu::split_dispatches(kernel(l, method, local), {src, dst}, count / per_invocation(l), local,
                                  device_.info().max_group_count_x, {std::uint32_t(count)});
 }
 
-std::vector<gpu::Dispatch> StreamRig::all(Layout l, int method, std::uint32_t local)
+std::vector<gpu::Dispatch> StreamRig::all(BufferLayout l, int method, std::uint32_t local)
 {
     std::vector<gpu::Dispatch> all;
     for (std::size_t c = 0; c < chunks_; ++c) {
@@ -100,10 +101,10 @@ std::vector<gpu::Dispatch> StreamRig::all(Layout l, int method, std::uint32_t lo
 
 namespace {
 // Components of frame i in a layout's output words.
-float output_component(Layout l, const std::vector<float>& got, std::size_t chunk, std::size_t i, std::size_t c)
+float output_component(BufferLayout l, const std::vector<float>& got, std::size_t chunk, std::size_t i, std::size_t c)
 {
-    return l == Layout::vec4  ? got[8 * i + c + (c >= 3)]
-           : l == Layout::soa ? got[c * chunk + i]
+    return l == BufferLayout::vec4  ? got[8 * i + c + (c >= 3)]
+           : l == BufferLayout::soa ? got[c * chunk + i]
                               : got[6 * i + c];
 }
 } // namespace
@@ -112,7 +113,7 @@ float output_component(Layout l, const std::vector<float>& got, std::size_t chun
 // first buffer and compares it with the GLM reference under onb check's rule
 // (bit for bit where the driver must match it, else the Vulkan bound), or
 // the copy with its input.
-void StreamRig::verify(Layout l, int m, std::uint32_t local, json& verified, std::ostream& log)
+void StreamRig::verify(BufferLayout l, int m, std::uint32_t local, json& verified, std::ostream& log)
 {
     // Poisoned first, so a kernel that writes nothing cannot pass on what the
     // one before it left.
@@ -151,13 +152,13 @@ void StreamRig::verify(Layout l, int m, std::uint32_t local, json& verified, std
             << (exact ? " components" : " frames") << " of " << chunk_ << " frames differ from the reference\n";
 }
 
-// Layout x workgroup size: copy and branchless, all interleaved in each
+// BufferLayout x workgroup size: copy and branchless, all interleaved in each
 // round, so load that changes over time hits every shape alike.
 json sweep_section(StreamRig& rig, Timer& timer, const std::vector<std::uint32_t>& sizes, int reps, json& fastest,
                    json& clock)
 {
     std::vector<std::vector<gpu::Dispatch>> ks;
-    for (Layout l : all_layouts)
+    for (BufferLayout l : all_buffer_layouts)
         for (std::uint32_t local : sizes)
             for (int m : {-1, int(Method::branchless)}) ks.push_back(rig.all(l, m, local));
     const auto ns = timer.interleaved(ks, reps);
@@ -165,7 +166,7 @@ json sweep_section(StreamRig& rig, Timer& timer, const std::vector<std::uint32_t
     json sweep = json::array();
     std::size_t k = 0;
     double best = 0;
-    for (Layout l : all_layouts)
+    for (BufferLayout l : all_buffer_layouts)
         for (std::uint32_t local : sizes) {
             const std::size_t b = in_bytes(l) + out_bytes(l);
             json row = {{"layout", name(l)}, {"local_size", local}, {"per_invocation", per_invocation(l)},
@@ -209,7 +210,7 @@ json scene_section(gpu::Device& device, StreamRig& rig, Timer& timer, Shape shap
     for (std::size_t i = scene.size(); i < S; ++i) scene.push_back(normals[i % N]);
     auto sin = device.make_buffer(S * in_bytes(shape.layout));
     auto sout = device.make_buffer(S * out_bytes(shape.layout));
-    const auto words = layout_words(shape.layout, scene);
+    const auto words = buffer_words(shape.layout, scene);
     sin->write(words.data(), words.size() * 4);
     const auto ns = timer.interleaved(
         {rig.dispatches(shape.layout, int(Method::branchless), shape.local, sin.get(), sout.get(), S)},

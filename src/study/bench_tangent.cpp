@@ -47,13 +47,13 @@ void make_rig(gpu::Device& device, TangentRig& r, std::size_t n, std::uint32_t s
     for (Method m : all_methods) {
         std::vector<std::uint32_t> w(n);
         for (std::size_t i = 0; i < n; ++i)
-            w[i] = std::uint32_t(pack_tangent_frame(m, tangent_layout32, frames[i].n, frames[i].t, frames[i].w));
+            w[i] = std::uint32_t(pack_tangent_frame(m, tangent_bits32, frames[i].n, frames[i].t, frames[i].w));
         r.words.push_back(std::move(w));
     }
     r.floats.resize(7 * n);
     const auto& ref_words = r.words[method_index(default_tangent_reference)];
     for (std::size_t i = 0; i < n; ++i) {
-        const TangentFrame f = unpack_tangent_frame(default_tangent_reference, tangent_layout32, ref_words[i]);
+        const TangentFrame f = unpack_tangent_frame(default_tangent_reference, tangent_bits32, ref_words[i]);
         const float v[7] = {f.n.x, f.n.y, f.n.z, f.t.x, f.t.y, f.t.z, f.w};
         std::copy(v, v + 7, r.floats.begin() + std::ptrdiff_t(7 * i));
     }
@@ -96,7 +96,7 @@ json verify(gpu::Device& device, TangentRig& r, std::size_t k, Method m, std::os
     const auto& words = r.words[method_index(m)];
     std::size_t bad = 0;
     for (std::size_t i = 0; i < r.n; ++i) {
-        const glm::mat3 want = tbn(unpack_tangent_frame(m, tangent_layout32, words[i]));
+        const glm::mat3 want = tbn(unpack_tangent_frame(m, tangent_bits32, words[i]));
         if (std::memcmp(&want[0][0], &got[out_floats * i], out_floats * 4) != 0) ++bad;
     }
     const std::string what = k == 1 ? std::string("float") : std::string(name(m));

@@ -58,7 +58,7 @@ void ideal_frame(const FrameInput& f, dvec3 (&out)[3])
 
 // The encoder that builds the reference from the exact normal (not the
 // decoded one): the mistake the format avoids. Otherwise pack_tangent_frame.
-std::uint64_t naive_pack(Method ref, TangentLayout l, const FrameInput& f)
+std::uint64_t naive_pack(Method ref, TangentBits l, const FrameInput& f)
 {
     using namespace tangent_detail;
     const int m = (1 << (l.normal_bits - 1)) - 1;
@@ -77,7 +77,7 @@ std::uint64_t naive_pack(Method ref, TangentLayout l, const FrameInput& f)
 
 // True when some sign pattern of a perturbation_ulp change (relative, or
 // absolute in units of 2^-24) of the decoded normal's components moves the decoded tangent by over 1 degree.
-bool flips_when_perturbed(Method ref, TangentLayout l, std::uint64_t word, const TangentFrame& decoded,
+bool flips_when_perturbed(Method ref, TangentBits l, std::uint64_t word, const TangentFrame& decoded,
                           bool absolute)
 {
     using namespace tangent_detail;
@@ -207,7 +207,7 @@ double rotation_angle(const dvec3 (&a)[3], const dvec3 (&b)[3])
     return 2.0 * std::asin(std::min(1.0, std::sqrt(sum / 8.0)));
 }
 
-PackStats measure_pack(Method ref, TangentLayout layout, const FrameInputs& frames)
+PackStats measure_pack(Method ref, TangentBits layout, const FrameInputs& frames)
 {
     PackStats s;
     double sn = 0, st = 0, sr = 0;
@@ -244,11 +244,11 @@ PackStats measure_pack(Method ref, TangentLayout layout, const FrameInputs& fram
     return s;
 }
 
-TangentLayout layout_of(int bits) { return bits == 64 ? tangent_layout64 : tangent_layout32; }
+TangentBits tangent_bits(int bits) { return bits == 64 ? tangent_bits64 : tangent_bits32; }
 
-std::string layout_name(int bits)
+std::string tangent_bits_name(int bits)
 {
-    const TangentLayout l = layout_of(bits);
+    const TangentBits l = tangent_bits(bits);
     return std::to_string(l.normal_bits) + ":" + std::to_string(l.normal_bits) + ":" + std::to_string(l.angle_bits) +
            ":1";
 }
@@ -267,7 +267,7 @@ void print_row(std::ostream& out, const PackRow& r)
     char line[320];
     std::snprintf(line, sizeof line,
                   "%-11s %-14s %-19s %8zu  %9.3e %9.3e    %9.3e %9.3e    %9.3e %9.3e    %5zu %5zu %6zu %6zu %9zu\n",
-                  layout_name(r.bits).c_str(), std::string(name(r.reference)).c_str(), r.set.c_str(), s.frames,
+                  tangent_bits_name(r.bits).c_str(), std::string(name(r.reference)).c_str(), r.set.c_str(), s.frames,
                   s.normal_rms, s.normal_max, s.tangent_rms, s.tangent_max, s.rotation_rms, s.rotation_max,
                   s.over_one_degree, s.handedness_errors, s.naive_failures, s.perturbed_flips,
                   s.perturbed_flips_absolute);
@@ -304,7 +304,7 @@ nlohmann::json to_json(const PackRow& r)
             {"naive_failures", s.naive_failures},
             {"perturbed_flips", s.perturbed_flips},
             {"perturbed_flips_absolute", s.perturbed_flips_absolute},
-            {"layout", layout_name(r.bits)},
+            {"layout", tangent_bits_name(r.bits)},
             {"bits", r.bits},
             {"reference", name(r.reference)},
             {"set", r.set}};
@@ -341,7 +341,7 @@ PackAccuracyReport run_pack_accuracy(const PackAccuracyOptions& options, std::os
     for (const int bits : options.layouts)
         for (const Method m : options.references)
             for (const auto& set : sets) {
-                report.rows.push_back({bits, m, set.name, measure_pack(m, layout_of(bits), set.frames)});
+                report.rows.push_back({bits, m, set.name, measure_pack(m, tangent_bits(bits), set.frames)});
                 print_row(out, report.rows.back());
             }
     out.flush();

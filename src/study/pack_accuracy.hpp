@@ -73,15 +73,15 @@ struct PackStats {
 // the division by it (2.5 ULP) add to 7 ULP; 8 is used.
 inline constexpr double perturbation_ulp = 8.0;
 
-PackStats measure_pack(Method reference, TangentLayout layout, const FrameInputs& frames);
+PackStats measure_pack(Method reference, TangentBits bits, const FrameInputs& frames);
 
 // The rotation angle (radians) between two frames given as (t, b, n).
 double rotation_angle(const glm::dvec3 (&a)[3], const glm::dvec3 (&b)[3]);
 
-// The word format of `onb pack --layout BITS` (32 or 64), and its name
+// The bit split of the word of `onb pack --layout BITS` (32 or 64), and its name
 // ("10:10:11:1").
-TangentLayout layout_of(int bits);
-std::string layout_name(int bits);
+TangentBits tangent_bits(int bits);
+std::string tangent_bits_name(int bits);
 
 // `onb pack-accuracy`: measure_pack() over the random set and the stress
 // sets for every layout and reference, optionally the peers over the random

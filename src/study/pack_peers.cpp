@@ -200,7 +200,7 @@ struct Peer {
 
 std::vector<Peer> peers()
 {
-    const auto ours = [](TangentLayout l) {
+    const auto ours = [](TangentBits l) {
         return [l](const FrameInput& f, const Frame&, Frame& out) {
             const TangentFrame d = unpack_tangent_frame(default_tangent_reference, l,
                                                         pack_tangent_frame(default_tangent_reference, l, f.n, f.t, f.w));
@@ -210,8 +210,8 @@ std::vector<Peer> peers()
         };
     };
     return {
-        {"onb 10:10:11:1", 32, "this project (float twin, continuous reference)", ours(tangent_layout32)},
-        {"onb 21:21:21:1", 64, "this project, 64-bit layout", ours(tangent_layout64)},
+        {"onb 10:10:11:1", 32, "this project (float twin, continuous reference)", ours(tangent_bits32)},
+        {"onb 21:21:21:1", 64, "this project, 64-bit layout", ours(tangent_bits64)},
         {"QTangent 4x16", 64, "CryEngine, SIGGRAPH 2011: quaternion, w >= bias, sign = handedness",
          [](const FrameInput& f, const Frame& in, Frame& out) { qtangent(in, f.w, 16, out); }},
         {"QTangent 4x8", 32, "the same in 4 x 8 bits",

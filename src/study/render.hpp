@@ -152,12 +152,12 @@ struct SheetImage {
     std::size_t result = 0;
     bool tangent = false;
 };
-struct SheetLayout {
+struct SheetPlacement {
     std::uint32_t width = 0, height = 0, cell = 0; // cell: a half-size image's side
     std::vector<SheetText> texts;
     std::vector<SheetImage> images;
 };
-SheetLayout sheet_layout(const std::vector<Result>& results);
+SheetPlacement sheet_placement(const std::vector<Result>& results);
 
 // One image of all results: a column per method; per view a row of shaded
 // spheres and a row of tangent fields, at half size, labelled.

@@ -23,7 +23,7 @@ std::vector<std::uint32_t> pack_sphere_frames(Method reference)
             const double lon = 2 * pi * (double(j) / sphere_segments);
             const glm::vec3 n(float(rho * std::cos(lon)), float(rho * std::sin(lon)), float(z));
             const glm::vec3 t(float(-std::sin(lon)), float(std::cos(lon)), 0.0f); // d/dphi, unit
-            words.push_back(std::uint32_t(pack_tangent_frame(reference, tangent_layout32, n, t, 1.0f)));
+            words.push_back(std::uint32_t(pack_tangent_frame(reference, tangent_bits32, n, t, 1.0f)));
         }
     }
     return words;
@@ -36,7 +36,7 @@ VertexCheck check_decoded(Method reference, const std::vector<std::uint32_t>& wo
     c.points = words.size();
     c.exact_required = exact_required;
     for (std::size_t g = 0; g < words.size(); ++g) {
-        const TangentFrame f = unpack_tangent_frame(reference, tangent_layout32, words[g]);
+        const TangentFrame f = unpack_tangent_frame(reference, tangent_bits32, words[g]);
         const float ref[7] = {f.n.x, f.n.y, f.n.z, f.t.x, f.t.y, f.t.z, f.w};
         const float* dev = &decoded[7 * g];
         std::uint32_t first;

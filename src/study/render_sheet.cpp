@@ -1,7 +1,7 @@
 // render_sheet.cpp — `onb render`'s contact sheet: a column per method, and
 // per view a row of shaded spheres and a row of tangent fields, each cell
 // the image at half size, labelled in io/compose.hpp's pixel font (so no font
-// library is needed). The layout is computed first (sheet_layout), then
+// library is needed). The placement is computed first (sheet_placement), then
 // drawn, so the tests can check it.
 #include <algorithm>
 #include <cstdio>
@@ -75,7 +75,7 @@ Metrics metrics_of(const std::vector<Result>& results, const std::vector<Method>
 }
 
 // The labels left of one view's rows, centred on each row.
-void add_row_labels(SheetLayout& l, const Metrics& m, View view, std::uint32_t y)
+void add_row_labels(SheetPlacement& l, const Metrics& m, View view, std::uint32_t y)
 {
     const std::uint32_t h = io::text_height(m.scale), pitch = h + 7;
     const std::uint32_t shaded_mid = y + m.row / 2, tangent_top = y + m.row + m.row / 2 - pitch / 2;
@@ -87,7 +87,7 @@ void add_row_labels(SheetLayout& l, const Metrics& m, View view, std::uint32_t y
 
 } // namespace
 
-SheetLayout sheet_layout(const std::vector<Result>& results)
+SheetPlacement sheet_placement(const std::vector<Result>& results)
 {
     std::vector<Method> methods;
     std::vector<View> views;
@@ -96,7 +96,7 @@ SheetLayout sheet_layout(const std::vector<Result>& results)
         if (index_of(views, r.view) == views.size()) views.push_back(r.view);
     }
     const Metrics m = metrics_of(results, methods);
-    SheetLayout l;
+    SheetPlacement l;
     l.cell = m.cell;
     l.width = m.margin + m.column * std::uint32_t(methods.size());
     std::vector<std::string> legend;
@@ -123,7 +123,7 @@ SheetLayout sheet_layout(const std::vector<Result>& results)
 
 io::RgbImage contact_sheet(const std::vector<Result>& results)
 {
-    const SheetLayout l = sheet_layout(results);
+    const SheetPlacement l = sheet_placement(results);
     io::RgbImage sheet;
     sheet.width = l.width;
     sheet.height = l.height;

@@ -200,15 +200,15 @@ int run_reference(const std::string& dir, std::size_t count, std::uint32_t seed)
         write_words(dir + "/frames_" + std::to_string(int(m)) + ".bin", frames.data(), 6 * frames.size());
         std::vector<std::uint32_t> packed;
         for (const auto& f : in.frames) {
-            const std::uint64_t p64 = pack_tangent_frame(m, tangent_layout64, f.n, f.t, f.w);
-            packed.insert(packed.end(), {std::uint32_t(pack_tangent_frame(m, tangent_layout32, f.n, f.t, f.w)),
+            const std::uint64_t p64 = pack_tangent_frame(m, tangent_bits64, f.n, f.t, f.w);
+            packed.insert(packed.end(), {std::uint32_t(pack_tangent_frame(m, tangent_bits32, f.n, f.t, f.w)),
                                          std::uint32_t(p64), std::uint32_t(p64 >> 32)});
         }
         write_words(dir + "/pack_" + std::to_string(int(m)) + ".bin", packed.data(), packed.size());
         std::vector<TangentFrame> unpacked;
         for (const std::uint64_t w : in.words) {
-            unpacked.push_back(unpack_tangent_frame(m, tangent_layout32, w & 0xffffffffu));
-            unpacked.push_back(unpack_tangent_frame(m, tangent_layout64, w));
+            unpacked.push_back(unpack_tangent_frame(m, tangent_bits32, w & 0xffffffffu));
+            unpacked.push_back(unpack_tangent_frame(m, tangent_bits64, w));
         }
         write_words(dir + "/unpack_" + std::to_string(int(m)) + ".bin", unpacked.data(), 7 * unpacked.size());
     }
@@ -342,7 +342,7 @@ void verify_frames(const std::string& dir, const Inputs& in, ToleranceMode mode,
 }
 
 // Only the angle code may move, by one, where inversesqrt may round otherwise.
-bool within_one_angle_code(std::uint64_t got, std::uint64_t want, TangentLayout l)
+bool within_one_angle_code(std::uint64_t got, std::uint64_t want, TangentBits l)
 {
     const std::uint64_t angle_mask = ((std::uint64_t(1) << l.angle_bits) - 1) << (2 * l.normal_bits);
     const auto a = [&](std::uint64_t p) { return std::int64_t((p & angle_mask) >> (2 * l.normal_bits)); };
@@ -363,13 +363,13 @@ void verify_pack(const std::string& dir, const Inputs& in, ToleranceMode mode, T
         std::size_t differ[2] = {}, beyond[2] = {};
         for (std::size_t i = 0; i < in.frames.size(); ++i) {
             const TangentFrame& f = in.frames[i];
-            const std::uint64_t want[2] = {pack_tangent_frame(ref, tangent_layout32, f.n, f.t, f.w),
-                                           pack_tangent_frame(ref, tangent_layout64, f.n, f.t, f.w)};
+            const std::uint64_t want[2] = {pack_tangent_frame(ref, tangent_bits32, f.n, f.t, f.w),
+                                           pack_tangent_frame(ref, tangent_bits64, f.n, f.t, f.w)};
             const std::uint64_t have[2] = {got[3 * i], got[3 * i + 1] | (std::uint64_t(got[3 * i + 2]) << 32)};
             for (int b = 0; b < 2; ++b) {
                 if (have[b] == want[b]) continue;
                 differ[b]++;
-                if (!within_one_angle_code(have[b], want[b], b ? tangent_layout64 : tangent_layout32)) beyond[b]++;
+                if (!within_one_angle_code(have[b], want[b], b ? tangent_bits64 : tangent_bits32)) beyond[b]++;
             }
         }
         for (int b = 0; b < 2; ++b) {
@@ -387,8 +387,8 @@ void verify_unpack(const std::string& dir, const Inputs& in, ToleranceMode mode,
         const auto got = read_words(dir + "/unpack_" + std::to_string(int(ref)) + ".bin", 14 * in.words.size());
         std::size_t differ[2] = {}, beyond[2] = {};
         for (std::size_t i = 0; i < in.words.size(); ++i) {
-            const TangentFrame want[2] = {unpack_tangent_frame(ref, tangent_layout32, in.words[i] & 0xffffffffu),
-                                          unpack_tangent_frame(ref, tangent_layout64, in.words[i])};
+            const TangentFrame want[2] = {unpack_tangent_frame(ref, tangent_bits32, in.words[i] & 0xffffffffu),
+                                          unpack_tangent_frame(ref, tangent_bits64, in.words[i])};
             for (int b = 0; b < 2; ++b) {
                 float have[7];
                 std::memcpy(have, got.data() + 14 * i + 7 * b, sizeof have);
