@@ -21,6 +21,7 @@
 #include "temp_dir.hpp"
 
 using namespace onb;
+using namespace onb::io;
 
 namespace {
 

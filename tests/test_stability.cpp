@@ -25,6 +25,7 @@
 #endif
 
 using namespace onb;
+using namespace onb::io;
 using namespace onb::stability;
 
 namespace {

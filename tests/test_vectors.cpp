@@ -24,6 +24,7 @@
 #include "temp_dir.hpp"
 
 using namespace onb;
+using namespace onb::io;
 
 namespace {
 

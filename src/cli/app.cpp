@@ -224,10 +224,10 @@ int run(App& a)
     } catch (const UsageError& e) {
         error_line(e.what());
         return exit_usage;
-    } catch (const onb::InputError& e) {
+    } catch (const onb::io::InputError& e) {
         error_line(e.what());
         return exit_usage;
-    } catch (const onb::OutputError& e) {
+    } catch (const onb::io::OutputError& e) {
         error_line(e.what());
         return exit_usage;
     } catch (const onb::gpu::Error& e) {

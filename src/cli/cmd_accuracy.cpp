@@ -97,7 +97,7 @@ void print_table(std::ostream& out, const AccuracyResult& r, const AccuracyOptio
                   "neg det", "nonfinite", "worst input", r.one_pass ? "" : "time");
     out << line;
     for (const auto& m : r.methods) {
-        const std::string worst = "(" + format_floats(&m.worst_input.x, 3) + ")";
+        const std::string worst = "(" + io::format_floats(&m.worst_input.x, 3) + ")";
         char time[32] = "";
         if (!r.one_pass) std::snprintf(time, sizeof time, "%7.2fs", m.seconds);
         std::snprintf(line, sizeof line, "%-14s %10.3e %13.3e %8" PRIu64 " %9" PRIu64 "  %-44s %8s\n",
@@ -163,14 +163,14 @@ Action register_accuracy(CLI::App& app)
         // handlers first, which would otherwise replace it), so no signal can
         // land between the two: tests/signal_test.sh signals as soon as the
         // file appears.
-        install_output_cleanup_handlers();
+        io::install_output_cleanup_handlers();
         o.stop = &interrupted;
         struct RestoreSigint {
             void (*previous)(int);
             ~RestoreSigint() { std::signal(SIGINT, previous); }
         } restore{std::signal(SIGINT, on_sigint)};
-        std::unique_ptr<AtomicOutput> json;
-        if (!f->json.empty()) json = std::make_unique<AtomicOutput>(f->json); // fail before the run
+        std::unique_ptr<io::AtomicOutput> json;
+        if (!f->json.empty()) json = std::make_unique<io::AtomicOutput>(f->json); // fail before the run
         auto device = gpu::Device::open({f->device, false});
 
         Progress progress;

@@ -16,13 +16,13 @@ namespace {
 int check_file(const std::string& path)
 {
     std::ifstream in(path);
-    if (!in) throw InputError(path + ": cannot read");
+    if (!in) throw io::InputError(path + ": cannot read");
     const auto j = nlohmann::json::parse(in, nullptr, false);
-    if (j.is_discarded() || !j.is_object()) throw InputError(path + ": not a JSON object");
+    if (j.is_discarded() || !j.is_object()) throw io::InputError(path + ": not a JSON object");
     try {
         bench::refuse_implausible(j);
     } catch (const nlohmann::json::exception& e) {
-        throw InputError(path + ": not an onb bench document (" + e.what() + ")");
+        throw io::InputError(path + ": not an onb bench document (" + e.what() + ")");
     }
     std::cout << path << ": no physically impossible figure\n";
     return 0;
@@ -60,8 +60,8 @@ Action register_bench(CLI::App& app)
         if (!*sub) return -1;
         if (!f->check.empty()) return check_file(f->check);
         // Open the output first: an unwritable path fails before minutes of work.
-        std::unique_ptr<AtomicOutput> out;
-        if (!f->json.empty()) out = std::make_unique<AtomicOutput>(f->json);
+        std::unique_ptr<io::AtomicOutput> out;
+        if (!f->json.empty()) out = std::make_unique<io::AtomicOutput>(f->json);
         bench::Options o;
         o.device = f->device;
         o.quick = f->quick;

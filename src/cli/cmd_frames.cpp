@@ -76,12 +76,12 @@ public:
     FrameInput(const std::string& path, FileFormat format)
     {
         if (format == FileFormat::npy)
-            npy_ = std::make_unique<NpyReader>(path, NpyType::float32, std::vector<std::size_t>{3});
+            npy_ = std::make_unique<io::NpyReader>(path, io::NpyType::float32, std::vector<std::size_t>{3});
         else
-            text_ = std::make_unique<VectorReader>(path);
+            text_ = std::make_unique<io::VectorReader>(path);
     }
     // The row count when the file says so up front (.npy).
-    std::size_t rows() const { return npy_ ? npy_->rows() : NpyWriter::unknown; }
+    std::size_t rows() const { return npy_ ? npy_->rows() : io::NpyWriter::unknown; }
     bool next(Normals& out, std::size_t max_count)
     {
         if (text_) return text_->next(out, max_count);
@@ -91,8 +91,8 @@ public:
     }
 
 private:
-    std::unique_ptr<VectorReader> text_;
-    std::unique_ptr<NpyReader> npy_;
+    std::unique_ptr<io::VectorReader> text_;
+    std::unique_ptr<io::NpyReader> npy_;
 };
 
 static_assert(sizeof(Basis<float>) == 6 * sizeof(float), "frames are written as six floats each");
@@ -124,14 +124,14 @@ Action register_frames(CLI::App& app)
         const Method method = method_from("--method", f->method);
         const Language language = languages_of(f->language).front();
         const FileFormat out_format = format_of(f->output, f->format);
-        refuse_overwrite({{"--input", f->input}}, {{"--output", f->output}});
+        io::refuse_overwrite({{"--input", f->input}}, {{"--output", f->output}});
         FrameInput input(f->input, format_of(f->input, f->format)); // opens (or fails) before the device starts
         auto device = gpu::Device::open({f->device, false});
         FrameRunner runner(*device, {}, language);
-        AtomicOutput out(f->output);
-        std::unique_ptr<NpyWriter> npy;
+        io::AtomicOutput out(f->output);
+        std::unique_ptr<io::NpyWriter> npy;
         if (out_format == FileFormat::npy)
-            npy = std::make_unique<NpyWriter>(out.stream(), NpyType::float32, std::vector<std::size_t>{2, 3},
+            npy = std::make_unique<io::NpyWriter>(out.stream(), io::NpyType::float32, std::vector<std::size_t>{2, 3},
                                               input.rows());
         Normals chunk;
         Frames frames;
@@ -146,7 +146,7 @@ Action register_frames(CLI::App& app)
             constexpr std::size_t block = std::size_t(1) << 17;
             for (std::size_t first = 0; first < frames.size(); first += block) {
                 text.clear();
-                format_rows(&frames[first].b1.x, std::min(block, frames.size() - first), 6, text);
+                io::format_rows(&frames[first].b1.x, std::min(block, frames.size() - first), 6, text);
                 out.stream().write(text.data(), std::streamsize(text.size()));
             }
         }

@@ -54,11 +54,11 @@ Action register_pack(CLI::App& app)
         if (!*sub) return -1;
         const Method reference = method_from("--reference", f->reference);
         const int bits = f->layout;
-        refuse_overwrite({{"--input", f->input}}, {{"--output", f->output}});
-        VectorReader reader(f->input); // opens (or fails) before the device starts
+        io::refuse_overwrite({{"--input", f->input}}, {{"--output", f->output}});
+        io::VectorReader reader(f->input); // opens (or fails) before the device starts
         auto device = gpu::Device::open({f->device, false});
         TangentRunner runner(*device);
-        AtomicOutput out(f->output);
+        io::AtomicOutput out(f->output);
         std::vector<TangentFrame> chunk;
         char line[24];
         while (reader.next_frames(chunk, chunk_frames))
@@ -89,16 +89,16 @@ Action register_unpack(CLI::App& app)
         if (!*sub) return -1;
         const Method reference = method_from("--reference", f->reference);
         const int bits = f->layout;
-        refuse_overwrite({{"--input", f->input}}, {{"--output", f->output}});
-        VectorReader reader(f->input);
+        io::refuse_overwrite({{"--input", f->input}}, {{"--output", f->output}});
+        io::VectorReader reader(f->input);
         auto device = gpu::Device::open({f->device, false});
         TangentRunner runner(*device);
-        AtomicOutput out(f->output);
+        io::AtomicOutput out(f->output);
         std::vector<std::uint64_t> chunk;
         std::string line;
         while (reader.next_words(chunk, chunk_frames, bits))
             for (const TangentFrame& frame : runner.unpack(reference, bits, chunk)) {
-                line = format_floats(&frame.n.x, 7);
+                line = io::format_floats(&frame.n.x, 7);
                 line += '\n';
                 out.stream() << line;
             }
@@ -139,8 +139,8 @@ Action register_pack_accuracy(CLI::App& app)
         if (f->layout != 0) options.layouts = {f->layout};
         if (f->reference != "all") options.references = {method_from("--reference", f->reference)};
         options.peers = f->peers;
-        std::unique_ptr<AtomicOutput> json;
-        if (!f->json.empty()) json = std::make_unique<AtomicOutput>(f->json); // fail before the run
+        std::unique_ptr<io::AtomicOutput> json;
+        if (!f->json.empty()) json = std::make_unique<io::AtomicOutput>(f->json); // fail before the run
         study::PackAccuracyReport report = study::run_pack_accuracy(options, std::cout);
         if (f->exhaustive) {
             auto device = gpu::Device::open({f->device, false});

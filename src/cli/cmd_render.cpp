@@ -70,8 +70,8 @@ Action register_render(CLI::App& app)
         o.frames = f->frames == "packed" ? render::FrameSource::packed : render::FrameSource::per_pixel;
         if (f->size % 2) throw UsageError("--size " + std::to_string(f->size) + ": must be even");
         o.size = f->size;
-        std::unique_ptr<AtomicOutput> json;
-        if (!f->json.empty()) json = std::make_unique<AtomicOutput>(f->json);
+        std::unique_ptr<io::AtomicOutput> json;
+        if (!f->json.empty()) json = std::make_unique<io::AtomicOutput>(f->json);
         make_output_dir(f->out);
 
         auto device = gpu::Device::open({f->device, f->validation});

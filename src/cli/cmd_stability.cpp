@@ -33,10 +33,10 @@ void add_method_option(CLI::App* sub, std::string& method)
 }
 
 // Opened before the device work, so a bad path fails fast and leaves nothing.
-std::optional<AtomicOutput> open_output(const std::string& path)
+std::optional<io::AtomicOutput> open_output(const std::string& path)
 {
     if (path.empty()) return std::nullopt;
-    return std::optional<AtomicOutput>(std::in_place, path);
+    return std::optional<io::AtomicOutput>(std::in_place, path);
 }
 
 } // namespace
@@ -64,7 +64,7 @@ Action register_disc(CLI::App& app)
     return [sub, f] {
         if (!*sub) return -1;
         const auto methods = methods_from(f->method);
-        refuse_overwrite({}, {{"--json", f->json}, {"--grid", f->grid}});
+        io::refuse_overwrite({}, {{"--json", f->json}, {"--grid", f->grid}});
         auto json = open_output(f->json);
         auto grid = open_output(f->grid);
         auto device = gpu::Device::open({f->device, false});
@@ -79,7 +79,7 @@ Action register_disc(CLI::App& app)
         if (grid) {
             std::vector<float> all;
             for (const auto& d : disc.methods) all.insert(all.end(), d.error.begin(), d.error.end());
-            grid->stream() << npy_float32({disc.methods.size(), disc.side, disc.side}, all);
+            grid->stream() << io::npy_float32({disc.methods.size(), disc.side, disc.side}, all);
             grid->commit();
         }
         bool pass = fig2.device_matches_cpu;
@@ -118,7 +118,7 @@ Action register_seams(CLI::App& app)
     return [sub, f] {
         if (!*sub) return -1;
         const auto methods = methods_from(f->method);
-        refuse_overwrite({}, {{"--json", f->json}, {"--map", f->map}});
+        io::refuse_overwrite({}, {{"--json", f->json}, {"--map", f->map}});
         auto json = open_output(f->json);
         auto map = open_output(f->map);
         auto device = gpu::Device::open({f->device, false});
@@ -135,7 +135,7 @@ Action register_seams(CLI::App& app)
                 all.insert(all.end(), s.turn.begin(), s.turn.end());
                 all.insert(all.end(), s.adjacent_turn.begin(), s.adjacent_turn.end());
             }
-            map->stream() << npy_float32({seams.methods.size(), 2, f->options.height, f->options.width},
+            map->stream() << io::npy_float32({seams.methods.size(), 2, f->options.height, f->options.width},
                                                     all);
             map->commit();
         }
@@ -164,7 +164,7 @@ Action register_bad_inputs(CLI::App& app)
     return [sub, f] {
         if (!*sub) return -1;
         const auto methods = methods_from(f->method);
-        refuse_overwrite({}, {{"--json", f->json}, {"--markdown", f->markdown}});
+        io::refuse_overwrite({}, {{"--json", f->json}, {"--markdown", f->markdown}});
         auto json = open_output(f->json);
         auto md = open_output(f->markdown);
         auto device = gpu::Device::open({f->device, false});

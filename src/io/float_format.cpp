@@ -7,7 +7,7 @@
 
 #include "io/run_two.hpp"
 
-namespace onb {
+namespace onb::io {
 
 namespace {
 char* format_float_slow(char* out, float v)
@@ -157,4 +157,4 @@ std::string format_floats(const float* values, std::size_t count)
     return s;
 }
 
-} // namespace onb
+} // namespace onb::io

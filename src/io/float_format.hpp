@@ -5,7 +5,7 @@
 #include <cstddef>
 #include <string>
 
-namespace onb {
+namespace onb::io {
 
 // "%.9g" of v (printf's bytes, without printf: exact integer rounding for
 // 2^-33 <= |v| < 2^24, snprintf elsewhere); writes at most 16 bytes, returns
@@ -19,4 +19,4 @@ std::string format_floats(const float* values, std::size_t count);
 // separated), formatted on two threads when there are many.
 void format_rows(const float* values, std::size_t rows, std::size_t width, std::string& out);
 
-} // namespace onb
+} // namespace onb::io

@@ -4,7 +4,7 @@
 
 #include <stdexcept>
 
-namespace onb {
+namespace onb::io {
 
 // A malformed input: the message names the file and line.
 class InputError : public std::runtime_error {
@@ -12,4 +12,4 @@ public:
     using std::runtime_error::runtime_error;
 };
 
-} // namespace onb
+} // namespace onb::io

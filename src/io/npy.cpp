@@ -9,7 +9,7 @@
 #include "io/output.hpp"
 #include "io/input_error.hpp"
 
-namespace onb {
+namespace onb::io {
 namespace {
 
 constexpr char magic[] = "\x93NUMPY";
@@ -293,4 +293,4 @@ void NpyWriter::finish()
     if (!out_) throw OutputError("npy: cannot seek back to write the header");
 }
 
-} // namespace onb
+} // namespace onb::io

@@ -14,7 +14,7 @@
 
 #include "io/input_error.hpp"
 
-namespace onb {
+namespace onb::io {
 
 static_assert(std::endian::native == std::endian::little, ".npy data is read and written as stored");
 
@@ -100,4 +100,4 @@ inline std::string npy_float32(const std::vector<std::size_t>& shape, const std:
     return out;
 }
 
-} // namespace onb
+} // namespace onb::io

@@ -14,7 +14,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
-namespace onb {
+namespace onb::io {
 
 // An output that cannot be written (a directory, no permission, a full disk):
 // the message names the file.
@@ -162,4 +162,4 @@ inline void refuse_overwrite(const std::vector<NamedPath>& inputs, const std::ve
     }
 }
 
-} // namespace onb
+} // namespace onb::io

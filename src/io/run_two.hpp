@@ -7,7 +7,7 @@
 #include <exception>
 #include <thread>
 
-namespace onb {
+namespace onb::io {
 
 // Runs `second` on a new thread and `first` on this one, waits for both,
 // then rethrows the first's exception if it threw, else the second's: the
@@ -35,4 +35,4 @@ void run_two(First&& first, Second&& second)
     if (second_error) std::rethrow_exception(second_error);
 }
 
-} // namespace onb
+} // namespace onb::io

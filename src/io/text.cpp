@@ -13,7 +13,7 @@
 
 #include "io/run_two.hpp"
 
-namespace onb {
+namespace onb::io {
 
 namespace {
 // A token as quoted in a message: at most 32 bytes, so a 4 KiB token does not
@@ -346,4 +346,4 @@ Normals read_vectors(const std::string& path)
     return all;
 }
 
-} // namespace onb
+} // namespace onb::io

@@ -16,7 +16,7 @@
 #include "onb/tangent.hpp"
 #include "vectors/sets.hpp"
 
-namespace onb {
+namespace onb::io {
 
 // Reads the text format in chunks, so memory stays bounded whatever the
 // file's size: one vector per line, three numbers separated by white space
@@ -92,4 +92,4 @@ bool parse_vector_line(const std::string& line, const std::string& where, glm::v
 // Reads a whole file (for small sets).
 Normals read_vectors(const std::string& path);
 
-} // namespace onb
+} // namespace onb::io

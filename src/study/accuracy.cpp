@@ -104,8 +104,8 @@ std::uint64_t verify_dumps(const std::vector<Dump>& dumps, std::size_t used, con
         const bool same = info.is_exact_cpu_driver() ? same_bits(&cpu.x, d.n, 3)
                                              : glm::all(glm::lessThanEqual(glm::abs(cpu - dev), glm::vec3(8 * 0x1p-24f)));
         if (!same)
-            throw gpu::Error("accuracy: the device generated (" + format_floats(d.n, 3) + ") for sample " +
-                             std::to_string(index) + ", the CPU (" + format_floats(&cpu.x, 3) + ")");
+            throw gpu::Error("accuracy: the device generated (" + io::format_floats(d.n, 3) + ") for sample " +
+                             std::to_string(index) + ", the CPU (" + io::format_floats(&cpu.x, 3) + ")");
         normals.push_back(dev);
         indices.push_back(index);
         frames.push_back({{d.b1[0], d.b1[1], d.b1[2]}, {d.b2[0], d.b2[1], d.b2[2]}});

@@ -300,8 +300,8 @@ std::string bad_inputs_json(const gpu::DeviceInfo& info, const BadInputReport& r
                         {"beyond_tolerance", r.beyond_tolerance},
                         {"agrees", r.agrees},
                         {"finite_unit", r.finite_unit},
-                        {"first_input", format_floats(&r.first_input.x, 3)},
-                        {"first_frame", format_floats(&f.b1.x, 6)}});
+                        {"first_input", io::format_floats(&r.first_input.x, 3)},
+                        {"first_frame", io::format_floats(&f.b1.x, 6)}});
     }
     j["rows"] = rows;
     return j.dump(1) + "\n";

@@ -212,7 +212,7 @@ std::vector<std::string> write_images(const std::vector<Result>& results, const 
     std::vector<std::string> files;
     const auto write = [&](const std::string& file, const io::RgbImage& image) {
         const auto bytes = io::encode_png(image);
-        AtomicOutput out((std::filesystem::path(dir) / file).string());
+        io::AtomicOutput out((std::filesystem::path(dir) / file).string());
         out.stream().write(reinterpret_cast<const char*>(bytes.data()), std::streamsize(bytes.size()));
         out.commit();
         files.push_back(file);

@@ -23,10 +23,10 @@ namespace {
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size)
 {
     try {
-        const onb::NpyHeader h = onb::parse_npy_header(reinterpret_cast<const char*>(data), size, "fuzz.npy");
+        const onb::io::NpyHeader h = onb::io::parse_npy_header(reinterpret_cast<const char*>(data), size, "fuzz.npy");
         if (h.data_offset > size) fail("data offset past the bytes", std::to_string(h.data_offset));
         if (h.shape.size() > 32) fail("too many dimensions", std::to_string(h.shape.size()));
-    } catch (const onb::InputError& e) {
+    } catch (const onb::io::InputError& e) {
         const std::string what = e.what();
         if (what.rfind("fuzz.npy: ", 0) != 0) fail("error does not name the file", what);
         if (what.find('\n') != std::string::npos) fail("error is more than one line", what);

@@ -23,7 +23,7 @@ namespace {
     std::abort();
 }
 
-void check_error(const onb::InputError& e, const char* name)
+void check_error(const onb::io::InputError& e, const char* name)
 {
     const std::string what = e.what();
     if (what.rfind(name, 0) != 0) fail("error does not name the file", what);
@@ -36,8 +36,8 @@ void check_error(const onb::InputError& e, const char* name)
 void check_round_trip(const glm::vec3& v)
 {
     glm::vec3 back;
-    const std::string line = onb::format_floats(&v.x, 3);
-    if (!onb::parse_vector_line(line, "round-trip", back)) fail("formatted vector parsed as empty", line);
+    const std::string line = onb::io::format_floats(&v.x, 3);
+    if (!onb::io::parse_vector_line(line, "round-trip", back)) fail("formatted vector parsed as empty", line);
     for (int c = 0; c < 3; ++c) {
         if (std::isnan(v[c]) ? !std::isnan(back[c]) : std::memcmp(&v[c], &back[c], sizeof(float)) != 0)
             fail("vector does not round-trip", line);
@@ -53,11 +53,11 @@ void read_rows(const std::uint8_t* data, std::size_t size, std::size_t chunk, co
     std::FILE* f = fmemopen(const_cast<std::uint8_t*>(data), size, "r");
     if (!f) return;
     try {
-        onb::VectorReader reader(f, "fuzz.txt");
+        onb::io::VectorReader reader(f, "fuzz.txt");
         std::vector<Row> out;
         while (next(reader, out, chunk))
             if (out.size() > chunk) fail("row chunk larger than asked", std::to_string(out.size()));
-    } catch (const onb::InputError& e) {
+    } catch (const onb::io::InputError& e) {
         check_error(e, "fuzz.txt");
     }
     std::fclose(f);
@@ -72,7 +72,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const std::size_t chunk = size ? 1 + data[0] % 8 : 1;
     if (std::FILE* f = fmemopen(const_cast<std::uint8_t*>(data), size, "r")) {
         try {
-            onb::VectorReader reader(f, "fuzz.txt");
+            onb::io::VectorReader reader(f, "fuzz.txt");
             onb::Normals out;
             std::size_t total = 0;
             while (reader.next(out, chunk)) {
@@ -81,16 +81,16 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
                 for (const auto& v : out) check_round_trip(v);
             }
             if (total != reader.vectors_read()) fail("vector count", std::to_string(total));
-        } catch (const onb::InputError& e) {
+        } catch (const onb::io::InputError& e) {
             check_error(e, "fuzz.txt");
         }
         std::fclose(f);
     }
-    read_rows<onb::TangentFrame>(data, size, chunk, [](onb::VectorReader& r, auto& out, std::size_t n) {
+    read_rows<onb::TangentFrame>(data, size, chunk, [](onb::io::VectorReader& r, auto& out, std::size_t n) {
         return r.next_frames(out, n);
     });
     for (const int bits : {32, 64})
-        read_rows<std::uint64_t>(data, size, chunk, [bits](onb::VectorReader& r, auto& out, std::size_t n) {
+        read_rows<std::uint64_t>(data, size, chunk, [bits](onb::io::VectorReader& r, auto& out, std::size_t n) {
             const bool more = r.next_words(out, n, bits);
             for (const std::uint64_t w : out)
                 if (bits == 32 && w >> 32) fail("32-bit word wider than 32 bits", std::to_string(w));
@@ -102,9 +102,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const auto* nl = static_cast<const char*>(std::memchr(text, '\n', size));
     glm::vec3 v;
     try {
-        if (onb::parse_vector_line(std::string(text, nl ? std::size_t(nl - text) : size), "line", v))
+        if (onb::io::parse_vector_line(std::string(text, nl ? std::size_t(nl - text) : size), "line", v))
             check_round_trip(v);
-    } catch (const onb::InputError& e) {
+    } catch (const onb::io::InputError& e) {
         check_error(e, "line");
     }
     return 0;
