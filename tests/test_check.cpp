@@ -21,6 +21,7 @@
 #include "vectors/sets.hpp"
 
 using namespace onb;
+using namespace onb::study;
 
 namespace {
 

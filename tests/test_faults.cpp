@@ -19,6 +19,7 @@
 #include "vectors/sets.hpp"
 
 using namespace onb;
+using namespace onb::study;
 
 namespace {
 

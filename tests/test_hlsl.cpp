@@ -26,6 +26,7 @@
 #include "vectors/sets.hpp"
 
 using namespace onb;
+using namespace onb::study;
 
 namespace {
 
@@ -117,7 +118,6 @@ TEST_F(Hlsl, SignedZeroPicksTheHemisphereLikeGlsl)
 // computed it: every count, error and first frame, NaN sign bits aside.
 TEST_F(Hlsl, BadInputTableIsTheSameForBothLanguages)
 {
-    using namespace stability;
     const std::vector<Method> every_method(all_methods.begin(), all_methods.end());
     FrameRunner glsl_runner(device(), {}, Language::glsl);
     FrameRunner hlsl_runner(device(), {}, Language::hlsl);
@@ -163,7 +163,7 @@ TEST_F(Hlsl, BadInputFramesMatchGlslBitForBit)
     if (!device().info().is_exact_cpu_driver()) GTEST_SKIP() << "kernel twins are bit-exact on lavapipe and SwiftShader";
     FrameRunner glsl(device(), {}, Language::glsl);
     FrameRunner hlsl(device(), {}, Language::hlsl);
-    for (const auto& cls : stability::bad_input_classes())
+    for (const auto& cls : study::bad_input_classes())
         for (Method m : all_methods)
             EXPECT_EQ(differing_components(hlsl.compute(m, cls.normals), glsl.compute(m, cls.normals), true), 0u)
                 << cls.name << " / " << name(m);

@@ -13,6 +13,7 @@
 #include "vectors/sets.hpp"
 
 using namespace onb;
+using namespace onb::study;
 
 namespace {
 

@@ -28,13 +28,13 @@ namespace {
 constexpr std::uint32_t ci_size = 64;
 
 // One render of every method and view, shared by the tests below.
-const std::vector<render::Result>& results()
+const std::vector<study::RenderResult>& results()
 {
-    static const std::vector<render::Result> r = render::render_all(test::device(), {.size = ci_size});
+    static const std::vector<study::RenderResult> r = study::render_all(test::device(), {.size = ci_size});
     return r;
 }
 
-const render::Result& find(Method m, render::View v)
+const study::RenderResult& find(Method m, study::View v)
 {
     for (const auto& r : results())
         if (r.method == m && r.view == v) return r;
@@ -49,7 +49,7 @@ TEST(Render, FragmentFramesMatchTheReference)
     const bool lavapipe = test::device().info().is_exact_cpu_driver();
     EXPECT_EQ(results().size(), 2 * all_methods.size());
     for (const auto& r : results()) {
-        SCOPED_TRACE(std::string(name(r.method)) + " " + std::string(render::name(r.view)));
+        SCOPED_TRACE(std::string(name(r.method)) + " " + std::string(study::name(r.view)));
         // The sphere covers about pi (0.9 * 32)^2 pixels.
         EXPECT_GT(r.check.covered, 2400u);
         EXPECT_LT(r.check.covered, 2800u);
@@ -68,7 +68,7 @@ TEST(Render, FragmentFramesMatchTheReference)
 
 TEST(Render, SeamOrderingSideView)
 {
-    using render::View;
+    using study::View;
     const auto& b = find(Method::branchless, View::side).seam;
     const auto& c = find(Method::continuous, View::side).seam;
     const auto& f = find(Method::frisvad, View::side).seam;
@@ -98,7 +98,7 @@ TEST(Render, SeamMeasureFindsAPlantedJump)
             if (x == 40 && y >= n / 2) p[1] = 200;
             if (x == 30 && y <= 20) p[2] = 151;
         }
-    const auto s = render::seam_measure(rgba, n, n);
+    const auto s = study::seam_measure(rgba, n, n);
     EXPECT_DOUBLE_EQ(s.centre, 100 / 255.0);
     EXPECT_EQ(s.centre_x, 40u);
     EXPECT_DOUBLE_EQ(s.elsewhere, 51 / 255.0);
@@ -106,7 +106,7 @@ TEST(Render, SeamMeasureFindsAPlantedJump)
     EXPECT_EQ(s.elsewhere_y, 20u);
     // Pixels off the sphere (alpha 0) do not count.
     for (std::uint32_t x = 0; x < n; ++x) rgba[4 * ((n / 2) * n + x) + 3] = 0;
-    EXPECT_EQ(render::seam_measure(rgba, n, n).centre, 0.0);
+    EXPECT_EQ(study::seam_measure(rgba, n, n).centre, 0.0);
 }
 
 std::size_t colours(const io::RgbImage& img)
@@ -121,7 +121,7 @@ TEST(Render, PngsHaveTheAskedSizeAndAreNotBlank)
 {
     const test::TempDir tmp;
     const auto& dir = tmp.path();
-    const auto files = render::write_images(results(), dir.string());
+    const auto files = study::write_images(results(), dir.string());
     ASSERT_EQ(files.size(), 2 * results().size() + 1);
     for (std::size_t i = 0; i < files.size(); ++i) {
         SCOPED_TRACE(files[i]);
@@ -157,13 +157,13 @@ TEST(Render, ValidationLayerSilent)
 {
     if (!std::getenv("ONB_TEST_VALIDATION")) GTEST_SKIP() << "validation layer off (ONB_TEST_VALIDATION unset)";
     (void)results();
-    (void)bench::fragment_section(test::device(), 1, 64, 32);
+    (void)study::fragment_section(test::device(), 1, 64, 32);
     EXPECT_EQ(test::device().validation_messages(), 0u);
 }
 
 TEST(Render, FragmentPassTimesEveryMethod)
 {
-    const auto j = bench::fragment_section(test::device(), 2, 64, 32);
+    const auto j = study::fragment_section(test::device(), 2, 64, 32);
     EXPECT_GT(j["without_frame"]["ms"].get<double>(), 0.0);
     for (Method m : all_methods) {
         const auto& e = j[std::string(name(m))];
@@ -184,18 +184,18 @@ namespace {
 // on lavapipe the C++ decoder's bits for every reference (the README's claim).
 TEST(RenderPacked, VertexFramesMatchTheDecoder)
 {
-    render::Options o;
+    study::RenderOptions o;
     o.size = ci_size;
-    o.frames = render::FrameSource::packed;
+    o.frames = study::FrameSource::packed;
     o.methods.assign(all_methods.begin(), all_methods.end());
-    const auto packed = render::render_all(test::device(), o);
+    const auto packed = study::render_all(test::device(), o);
     const bool lavapipe = test::device().info().is_exact_cpu_driver();
     std::set<Method> seen;
     for (const auto& r : packed) seen.insert(r.method);
     EXPECT_EQ(seen.size(), all_methods.size());
     for (const auto& r : packed) {
-        SCOPED_TRACE(std::string(name(r.method)) + " " + std::string(render::name(r.view)));
-        EXPECT_EQ(r.vertex.points, std::size_t(render::sphere_rings + 1) * render::sphere_segments);
+        SCOPED_TRACE(std::string(name(r.method)) + " " + std::string(study::name(r.view)));
+        EXPECT_EQ(r.vertex.points, std::size_t(study::sphere_rings + 1) * study::sphere_segments);
         EXPECT_EQ(r.vertex.unwritten, 0u);
         if (test::device().info().is_swiftshader()) {
             // Measured: SwiftShader shades about a dozen of the packed
@@ -215,7 +215,7 @@ TEST(RenderPacked, VertexFramesMatchTheDecoder)
     }
     // The stored tangent is d/dphi whatever the reference basis: no
     // equator seam, even with branchless as the reference.
-    EXPECT_LT(10 * packed[0].seam.centre, find(Method::branchless, render::View::side).seam.centre);
+    EXPECT_LT(10 * packed[0].seam.centre, find(Method::branchless, study::View::side).seam.centre);
     if (std::getenv("ONB_TEST_VALIDATION")) {
         EXPECT_EQ(test::device().validation_messages(), 0u);
     }
@@ -223,21 +223,21 @@ TEST(RenderPacked, VertexFramesMatchTheDecoder)
 
 TEST(RenderPacked, DecodedCheckSeesADifferenceAndAGap)
 {
-    const auto words = render::pack_sphere_frames(Method::continuous);
+    const auto words = study::pack_sphere_frames(Method::continuous);
     std::vector<float> decoded;
     for (auto w : words) {
         const auto f = unpack_tangent_frame(Method::continuous, tangent_bits32, w);
         decoded.insert(decoded.end(), {f.n.x, f.n.y, f.n.z, f.t.x, f.t.y, f.t.z, f.w});
     }
-    EXPECT_TRUE(render::check_decoded(Method::continuous, words, decoded, true).pass);
+    EXPECT_TRUE(study::check_decoded(Method::continuous, words, decoded, true).pass);
     decoded[7 * 5 + 3] = std::nextafter(decoded[7 * 5 + 3], 2.0f);
-    const auto one = render::check_decoded(Method::continuous, words, decoded, true);
+    const auto one = study::check_decoded(Method::continuous, words, decoded, true);
     EXPECT_EQ(one.differing, 1u);
     EXPECT_FALSE(one.pass);
-    EXPECT_TRUE(render::check_decoded(Method::continuous, words, decoded, false).pass); // within the bound
+    EXPECT_TRUE(study::check_decoded(Method::continuous, words, decoded, false).pass); // within the bound
     const std::uint32_t poison = 0x7fa5a5a5u;
     std::memcpy(&decoded[7 * 9], &poison, 4);
-    EXPECT_EQ(render::check_decoded(Method::continuous, words, decoded, false).unwritten, 1u);
+    EXPECT_EQ(study::check_decoded(Method::continuous, words, decoded, false).unwritten, 1u);
 }
 
 } // namespace
@@ -261,7 +261,7 @@ bool overlap(const Box& a, const Box& b)
     return a.x0 < b.x1 && b.x0 < a.x1 && a.y0 < b.y1 && b.y0 < a.y1;
 }
 
-std::vector<Box> boxes(const render::SheetPlacement& l)
+std::vector<Box> boxes(const study::SheetPlacement& l)
 {
     std::vector<Box> out;
     for (const auto& t : l.texts)
@@ -272,12 +272,12 @@ std::vector<Box> boxes(const render::SheetPlacement& l)
     return out;
 }
 
-std::vector<render::Result> sized_results(std::uint32_t size, bool pixels)
+std::vector<study::RenderResult> sized_results(std::uint32_t size, bool pixels)
 {
-    std::vector<render::Result> results;
+    std::vector<study::RenderResult> results;
     for (const Method m : all_methods)
-        for (const render::View v : {render::View::side, render::View::below}) {
-            render::Result r{};
+        for (const study::View v : {study::View::side, study::View::below}) {
+            study::RenderResult r{};
             r.method = m;
             r.view = v;
             r.shaded.width = r.shaded.height = r.tangent.width = r.tangent.height = size;
@@ -293,7 +293,7 @@ TEST(Sheet, TextNeverOverlapsAndStaysOnTheSheetAtEverySize)
 {
     for (const std::uint32_t size : {16u, 64u, 128u, 256u, 512u, 2048u}) {
         SCOPED_TRACE("--size " + std::to_string(size));
-        const render::SheetPlacement l = render::sheet_placement(sized_results(size, false));
+        const study::SheetPlacement l = study::sheet_placement(sized_results(size, false));
         EXPECT_EQ(l.cell, size / 2);
         const auto all = boxes(l);
         EXPECT_EQ(l.images.size(), 7 * 2 * 2u);
@@ -309,8 +309,8 @@ TEST(Sheet, TextNeverOverlapsAndStaysOnTheSheetAtEverySize)
 TEST(Sheet, TheDrawnSheetHasTheLayoutsSize)
 {
     const auto results = sized_results(64, true);
-    const render::SheetPlacement l = render::sheet_placement(results);
-    const io::RgbImage sheet = render::contact_sheet(results);
+    const study::SheetPlacement l = study::sheet_placement(results);
+    const io::RgbImage sheet = study::contact_sheet(results);
     EXPECT_EQ(sheet.width, l.width);
     EXPECT_EQ(sheet.height, l.height);
     EXPECT_EQ(sheet.rgb.size(), std::size_t(l.width) * l.height * 3);

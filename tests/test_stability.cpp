@@ -26,7 +26,7 @@
 
 using namespace onb;
 using namespace onb::io;
-using namespace onb::stability;
+using namespace onb::study;
 
 namespace {
 

@@ -25,6 +25,7 @@
 #include "test_support.hpp"
 
 using namespace onb;
+using namespace onb::study;
 
 namespace {
 

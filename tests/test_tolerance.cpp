@@ -17,6 +17,7 @@
 #include "vectors/sets.hpp"
 
 using namespace onb;
+using namespace onb::study;
 
 namespace {
 

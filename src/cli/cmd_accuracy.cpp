@@ -15,6 +15,9 @@
 #include "io/text.hpp"
 
 namespace onb::cli {
+
+using study::Reduction;
+
 namespace {
 
 std::atomic<bool> interrupted{false};
@@ -83,7 +86,7 @@ private:
     bool shown_ = false;
 };
 
-void print_table(std::ostream& out, const AccuracyResult& r, const AccuracyOptions& o)
+void print_table(std::ostream& out, const study::AccuracyResult& r, const study::AccuracyOptions& o)
 {
     char line[256];
     std::snprintf(line, sizeof line, "onb accuracy on %s: %" PRIu64 " samples per method, generator %s (seed %u), scored %s\n",
@@ -152,7 +155,7 @@ Action register_accuracy(CLI::App& app)
     add_device_option(sub, f->device);
     return [sub, f] {
         if (!*sub) return -1;
-        AccuracyOptions o;
+        study::AccuracyOptions o;
         o.samples = parse_count("--samples", f->samples);
         o.methods = methods_from(f->method);
         o.seed = f->seed;
@@ -175,7 +178,7 @@ Action register_accuracy(CLI::App& app)
 
         Progress progress;
         o.progress = [&progress](double x) { progress.update(x); };
-        const AccuracyResult r = run_accuracy(*device, o);
+        const study::AccuracyResult r = study::run_accuracy(*device, o);
         progress.finish();
         if (r.interrupted) {
             std::fprintf(stderr, "onb: accuracy interrupted; no results written\n");

@@ -20,7 +20,7 @@ int check_file(const std::string& path)
     const auto j = nlohmann::json::parse(in, nullptr, false);
     if (j.is_discarded() || !j.is_object()) throw io::InputError(path + ": not a JSON object");
     try {
-        bench::refuse_implausible(j);
+        study::refuse_implausible(j);
     } catch (const nlohmann::json::exception& e) {
         throw io::InputError(path + ": not an onb bench document (" + e.what() + ")");
     }
@@ -62,7 +62,7 @@ Action register_bench(CLI::App& app)
         // Open the output first: an unwritable path fails before minutes of work.
         std::unique_ptr<io::AtomicOutput> out;
         if (!f->json.empty()) out = std::make_unique<io::AtomicOutput>(f->json);
-        bench::Options o;
+        study::BenchOptions o;
         o.device = f->device;
         o.quick = f->quick;
         o.count = f->count;
@@ -70,7 +70,7 @@ Action register_bench(CLI::App& app)
         o.seed = f->seed;
         o.cpu = !f->no_cpu;
         o.cpubench_dir = f->cpubench;
-        const auto j = bench::run(o, out ? std::cout : std::cerr);
+        const auto j = study::run_bench(o, out ? std::cout : std::cerr);
         if (out) {
             out->stream() << j.dump(2) << '\n';
             out->commit();

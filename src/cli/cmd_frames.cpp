@@ -179,19 +179,19 @@ Action register_check(CLI::App& app)
         if (!*sub) return -1;
         const auto languages = languages_of(f->language);
         auto device = gpu::Device::open({f->device, f->validation});
-        CheckOptions options;
+        study::CheckOptions options;
         options.uniform_count = f->count;
         options.seed = f->seed;
-        std::vector<CheckRow> rows;
+        std::vector<study::CheckRow> rows;
         for (Language language : languages) {
             FrameRunner runner(*device, {}, language);
-            const auto some = run_check(runner, device->info(), options);
+            const auto some = study::run_check(runner, device->info(), options);
             rows.insert(rows.end(), some.begin(), some.end());
         }
-        print_check(std::cout, device->info(), tolerance_mode(device->info()), rows);
+        study::print_check(std::cout, device->info(), study::tolerance_mode(device->info()), rows);
         // tests/test_check.cpp runs this verdict on a device that disagrees.
         static_assert(exit_mismatch == 1);
-        return print_verdict(std::cout, rows, f->validation ? device->validation_messages() : 0);
+        return study::print_verdict(std::cout, rows, f->validation ? device->validation_messages() : 0);
     };
 }
 

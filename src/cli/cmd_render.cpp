@@ -15,10 +15,10 @@ namespace {
 // --view: one view or both.
 enum class Views { side, below, both };
 
-std::vector<render::View> views_of(Views v)
+std::vector<study::View> views_of(Views v)
 {
-    if (v == Views::both) return {render::View::side, render::View::below};
-    return {v == Views::side ? render::View::side : render::View::below};
+    if (v == Views::both) return {study::View::side, study::View::below};
+    return {v == Views::side ? study::View::side : study::View::below};
 }
 
 // Makes --out (and its parents) before any work, so a bad path fails first.
@@ -64,10 +64,10 @@ Action register_render(CLI::App& app)
     add_device_option(sub, f->device);
     return [sub, f] {
         if (!*sub) return -1;
-        render::Options o;
+        study::RenderOptions o;
         if (f->method != "all") o.methods = {method_from("--method", f->method)};
         o.views = views_of(f->view);
-        o.frames = f->frames == "packed" ? render::FrameSource::packed : render::FrameSource::per_pixel;
+        o.frames = f->frames == "packed" ? study::FrameSource::packed : study::FrameSource::per_pixel;
         if (f->size % 2) throw UsageError("--size " + std::to_string(f->size) + ": must be even");
         o.size = f->size;
         std::unique_ptr<io::AtomicOutput> json;
@@ -75,13 +75,13 @@ Action register_render(CLI::App& app)
         make_output_dir(f->out);
 
         auto device = gpu::Device::open({f->device, f->validation});
-        const auto results = render::render_all(*device, o);
-        const auto files = render::write_images(results, f->out);
-        render::print(std::cout, device->info(), results);
+        const auto results = study::render_all(*device, o);
+        const auto files = study::write_images(results, f->out);
+        study::print_render(std::cout, device->info(), results);
         std::size_t failed = 0;
         for (const auto& r : results) failed += !r.check.pass;
         if (json) {
-            auto j = render::to_json(device->info(), o, results, files);
+            auto j = study::to_json(device->info(), o, results, files);
             j["validation_messages"] = device->validation_messages();
             json->stream() << j.dump(2) << '\n';
             json->commit();

@@ -69,11 +69,11 @@ Action register_disc(CLI::App& app)
         auto grid = open_output(f->grid);
         auto device = gpu::Device::open({f->device, false});
         FrameRunner runner(*device);
-        const auto disc = stability::run_disc(runner, device->info(), methods, f->side);
-        const auto fig2 = stability::run_figure2(*device, f->figure2_points);
-        stability::print_disc(std::cout, disc, fig2);
+        const auto disc = study::run_disc(runner, device->info(), methods, f->side);
+        const auto fig2 = study::run_figure2(*device, f->figure2_points);
+        study::print_disc(std::cout, disc, fig2);
         if (json) {
-            json->stream() << stability::disc_json(device->info(), disc, fig2);
+            json->stream() << study::disc_json(device->info(), disc, fig2);
             json->commit();
         }
         if (grid) {
@@ -92,7 +92,7 @@ Action register_seams(CLI::App& app)
 {
     struct Flags {
         std::string method = "all", device, json, map;
-        stability::SeamOptions options;
+        study::SeamOptions options;
     };
     auto f = std::make_shared<Flags>();
     auto* sub = app.add_subcommand("seams", "how far each frame turns between neighbours delta apart, whole sphere");
@@ -123,10 +123,10 @@ Action register_seams(CLI::App& app)
         auto map = open_output(f->map);
         auto device = gpu::Device::open({f->device, false});
         FrameRunner runner(*device);
-        const auto seams = stability::run_seams(runner, device->info(), methods, f->options);
-        stability::print_seams(std::cout, seams);
+        const auto seams = study::run_seams(runner, device->info(), methods, f->options);
+        study::print_seams(std::cout, seams);
         if (json) {
-            json->stream() << stability::seams_json(device->info(), seams);
+            json->stream() << study::seams_json(device->info(), seams);
             json->commit();
         }
         if (map) {
@@ -169,14 +169,14 @@ Action register_bad_inputs(CLI::App& app)
         auto md = open_output(f->markdown);
         auto device = gpu::Device::open({f->device, false});
         FrameRunner runner(*device);
-        const auto report = stability::run_bad_inputs(runner, *device, methods, f->unit_count);
-        stability::print_bad_inputs(std::cout, report);
+        const auto report = study::run_bad_inputs(runner, *device, methods, f->unit_count);
+        study::print_bad_inputs(std::cout, report);
         if (json) {
-            json->stream() << stability::bad_inputs_json(device->info(), report);
+            json->stream() << study::bad_inputs_json(device->info(), report);
             json->commit();
         }
         if (md) {
-            md->stream() << stability::bad_inputs_markdown(device->info(), report);
+            md->stream() << study::bad_inputs_markdown(device->info(), report);
             md->commit();
         }
         return report.pass ? 0 : exit_mismatch;

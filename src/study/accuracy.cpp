@@ -15,7 +15,7 @@
 #include "io/text.hpp"
 #include "gpu/spirv.hpp"
 
-namespace onb {
+namespace onb::study {
 namespace {
 
 // Mirrors of the kernel's std430 structs.
@@ -292,4 +292,4 @@ std::string to_json(const AccuracyResult& r, const AccuracyOptions& o)
     return j.dump(2) + "\n";
 }
 
-} // namespace onb
+} // namespace onb::study

@@ -15,7 +15,7 @@
 #include "onb/method.hpp"
 #include "vectors/random.hpp"
 
-namespace onb {
+namespace onb::study {
 
 enum class Reduction {
     automatic, // on the device where shaderFloat64 exists, else on the CPU
@@ -61,4 +61,4 @@ AccuracyResult run_accuracy(gpu::Device& device, const AccuracyOptions& options)
 
 std::string to_json(const AccuracyResult& r, const AccuracyOptions& options);
 
-} // namespace onb
+} // namespace onb::study

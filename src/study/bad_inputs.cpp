@@ -24,7 +24,7 @@
 #include "study/stability_common.hpp"
 #include "study/float_ops.hpp"
 
-namespace onb::stability {
+namespace onb::study {
 
 std::vector<InputClass> bad_input_classes()
 {
@@ -267,7 +267,7 @@ std::string handedness(const BadInputRow& r)
 
 std::string bad_inputs_json(const gpu::DeviceInfo& info, const BadInputReport& report)
 {
-    json j;
+    ordered_json j;
     j["device"] = device_json(info);
     const auto& d = report.denormals;
     j["denormals"] = {{"inputs_preserved", d.inputs_preserved},
@@ -281,7 +281,7 @@ std::string bad_inputs_json(const gpu::DeviceInfo& info, const BadInputReport& r
     j["device_matches_cpu"] = report.device_matches_cpu;
     j["cpu_reference_flushed"] = report.cpu_flushed;
     j["pass"] = report.pass;
-    json rows = json::array();
+    ordered_json rows = ordered_json::array();
     for (const auto& r : report.rows) {
         const auto& f = r.first_frame;
         rows.push_back({{"class", r.input_class},
@@ -393,4 +393,4 @@ void print_bad_inputs(std::ostream& out, const BadInputReport& report)
                         : "bad inputs: FAIL\n");
 }
 
-} // namespace onb::stability
+} // namespace onb::study

@@ -15,7 +15,7 @@
 #include "onb/onb.hpp"
 #include "vectors/sets.hpp"
 
-namespace onb::stability {
+namespace onb::study {
 
 // ---- Bad inputs.
 
@@ -74,4 +74,4 @@ std::string bad_inputs_json(const gpu::DeviceInfo& info, const BadInputReport& r
 std::string bad_inputs_markdown(const gpu::DeviceInfo& info, const BadInputReport& report);
 void print_bad_inputs(std::ostream& out, const BadInputReport& report);
 
-} // namespace onb::stability
+} // namespace onb::study

@@ -11,7 +11,7 @@
 #include "study/bench_common.hpp"
 #include "study/bench_fragment.hpp"
 
-namespace onb::bench {
+namespace onb::study {
 
 const char* name(BufferLayout l)
 {
@@ -81,7 +81,7 @@ json clocks(const json& j)
 
 } // namespace
 
-json run(const Options& o, std::ostream& log)
+json run_bench(const BenchOptions& o, std::ostream& log)
 {
     const bool quick = o.quick;
     const int reps = o.reps > 0 ? o.reps : quick ? 3 : 10;
@@ -143,4 +143,4 @@ json run(const Options& o, std::ostream& log)
     return j;
 }
 
-} // namespace onb::bench
+} // namespace onb::study

@@ -12,7 +12,7 @@
 
 #include <nlohmann/json.hpp>
 
-namespace onb::bench {
+namespace onb::study {
 
 // Buffer layouts of shaders/kernels/onb_bench_stream.comp (its LAYOUT constant).
 enum class BufferLayout : std::uint32_t { packed = 0, vec4 = 1, packed4 = 2, soa = 3, packed8 = 4 };
@@ -23,7 +23,7 @@ const char* name(BufferLayout l);
 inline constexpr BufferLayout default_buffer_layout = BufferLayout::packed4;
 inline constexpr std::uint32_t default_local_size = 256;
 
-struct Options {
+struct BenchOptions {
     std::string device;        // --device selector
     bool quick = false;        // small sizes, few repetitions: seconds, for CI
     std::size_t count = 0;     // streaming normals (0: 2^24, quick 2^16)
@@ -35,7 +35,7 @@ struct Options {
 
 // Runs everything; progress lines go to `log`. Throws gpu::Error on device
 // failures.
-nlohmann::json run(const Options& options, std::ostream& log);
+nlohmann::json run_bench(const BenchOptions& options, std::ostream& log);
 
 // Figures of a bench document that no machine can produce (a null kernel
 // faster than the CPU's peak, a net cost whose block medians are not all
@@ -46,4 +46,4 @@ nlohmann::json run(const Options& options, std::ostream& log);
 std::vector<std::string> implausible(const nlohmann::json& j);
 void refuse_implausible(const nlohmann::json& j);
 
-} // namespace onb::bench
+} // namespace onb::study

@@ -8,7 +8,7 @@
 #include "onb/method.hpp"
 #include "study/bench_common.hpp"
 
-namespace onb::bench {
+namespace onb::study {
 
 namespace {
 
@@ -106,4 +106,4 @@ json alu_section(gpu::Device& device, Timer& timer, std::uint32_t seed, bool qui
     return a;
 }
 
-} // namespace onb::bench
+} // namespace onb::study

@@ -11,7 +11,7 @@
 #include "onb/method.hpp"
 #include "study/bench_common.hpp"
 
-namespace onb::bench {
+namespace onb::study {
 
 namespace {
 
@@ -122,4 +122,4 @@ json bda_section(gpu::Device& device, StreamRig& rig, Timer& timer, Shape shape,
     return s;
 }
 
-} // namespace onb::bench
+} // namespace onb::study

@@ -18,7 +18,7 @@
 #include "study/bench.hpp"
 #include "study/bench_timing.hpp"
 
-namespace onb::bench {
+namespace onb::study {
 
 using nlohmann::json;
 
@@ -82,10 +82,10 @@ json streaming_section(StreamRig& rig, Timer& timer, Shape shape, int reps);
 json scene_section(gpu::Device& device, StreamRig& rig, Timer& timer, Shape shape, int reps);
 json memcpy_section(std::size_t n, int reps);
 json alu_section(gpu::Device& device, Timer& timer, std::uint32_t seed, bool quick, int reps);
-json cpu_section(const Options& o, std::size_t n, std::ostream& log);
+json cpu_section(const BenchOptions& o, std::size_t n, std::ostream& log);
 // Vertex-shaped: packed tangent frames (4 B) against float ones (28 B).
 json tangent_section(gpu::Device& device, Timer& timer, std::uint32_t seed, bool quick, int reps, std::ostream& log);
 json bda_section(gpu::Device& device, StreamRig& rig, Timer& timer, Shape shape, int reps, const json& memcpy,
                  json& verified, std::ostream& log); // bench_bda.cpp
 
-} // namespace onb::bench
+} // namespace onb::study

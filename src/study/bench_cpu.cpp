@@ -19,7 +19,7 @@
 #define ONB_CPUBENCH_DIR ""
 #endif
 
-namespace onb::bench {
+namespace onb::study {
 
 namespace {
 
@@ -132,7 +132,7 @@ json memcpy_section(std::size_t n, int reps)
 
 // The GLM reference over the same normals (same seed and count), g++ and
 // clang, scalar and vectorised, one thread and all.
-json cpu_section(const Options& o, std::size_t n, std::ostream& log)
+json cpu_section(const BenchOptions& o, std::size_t n, std::ostream& log)
 {
     json cpu = json::object();
     if (!o.cpu) {
@@ -166,4 +166,4 @@ json cpu_section(const Options& o, std::size_t n, std::ostream& log)
     return cpu;
 }
 
-} // namespace onb::bench
+} // namespace onb::study

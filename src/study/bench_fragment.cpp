@@ -12,7 +12,7 @@
 #include "onb/method.hpp"
 #include "study/bench_common.hpp"
 
-namespace onb::bench {
+namespace onb::study {
 
 json fragment_section(gpu::Device& device, int rounds, std::uint32_t width, std::uint32_t height)
 {
@@ -70,4 +70,4 @@ json fragment_section(gpu::Device& device, int rounds, std::uint32_t width, std:
     return j;
 }
 
-} // namespace onb::bench
+} // namespace onb::study

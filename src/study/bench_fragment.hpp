@@ -10,7 +10,7 @@
 
 #include "gpu/device.hpp"
 
-namespace onb::bench {
+namespace onb::study {
 
 // `rounds` timed rounds after one warm-up, all passes interleaved in each
 // round (one submission per round, the starting pass rotated each round).
@@ -21,4 +21,4 @@ namespace onb::bench {
 nlohmann::json fragment_section(gpu::Device& device, int rounds, std::uint32_t width = 1920,
                                 std::uint32_t height = 1080);
 
-} // namespace onb::bench
+} // namespace onb::study

@@ -15,7 +15,7 @@
 #include "onb/method.hpp"
 #include "study/bench_common.hpp"
 
-namespace onb::bench {
+namespace onb::study {
 
 namespace {
 
@@ -182,4 +182,4 @@ void refuse_implausible(const json& j)
     throw gpu::Error(all);
 }
 
-} // namespace onb::bench
+} // namespace onb::study

@@ -11,7 +11,7 @@
 #include "study/compare.hpp"
 #include "vectors/random.hpp"
 
-namespace onb::bench {
+namespace onb::study {
 
 namespace {
 constexpr BufferLayout all_buffer_layouts[] = {BufferLayout::packed, BufferLayout::vec4, BufferLayout::packed4,
@@ -220,4 +220,4 @@ json scene_section(gpu::Device& device, StreamRig& rig, Timer& timer, Shape shap
             {"layout", name(shape.layout)}, {"ms", s.median / 1e6}, {"min", s.min / 1e6}, {"max", s.max / 1e6}};
 }
 
-} // namespace onb::bench
+} // namespace onb::study

@@ -15,7 +15,7 @@
 #include "study/bench_common.hpp"
 #include "study/pack_accuracy.hpp"
 
-namespace onb::bench {
+namespace onb::study {
 
 namespace {
 
@@ -150,4 +150,4 @@ json tangent_section(gpu::Device& device, Timer& timer, std::uint32_t seed, bool
     return t;
 }
 
-} // namespace onb::bench
+} // namespace onb::study

@@ -4,7 +4,7 @@
 #include <chrono>
 #include <span>
 
-namespace onb::bench {
+namespace onb::study {
 
 Stats stats(std::vector<double> v)
 {
@@ -131,4 +131,4 @@ json Timer::coverage_json() const
             {"what", "sum of GPU timestamp intervals over host wall time, per submission"}};
 }
 
-} // namespace onb::bench
+} // namespace onb::study

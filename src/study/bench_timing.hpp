@@ -10,7 +10,7 @@
 
 #include "gpu/device.hpp"
 
-namespace onb::bench {
+namespace onb::study {
 
 using nlohmann::json;
 
@@ -56,4 +56,4 @@ private:
 // Below this share of the host's wall time, timestamps did not cover the work.
 inline constexpr double min_coverage = 0.9;
 
-} // namespace onb::bench
+} // namespace onb::study

@@ -4,7 +4,7 @@
 #include <cstdio>
 #include <ostream>
 
-namespace onb {
+namespace onb::study {
 
 std::vector<CheckRow> run_check(FrameRunner& runner, const gpu::DeviceInfo& info, const CheckOptions& options)
 {
@@ -66,4 +66,4 @@ void print_check(std::ostream& out, const gpu::DeviceInfo& info, ToleranceMode m
     }
 }
 
-} // namespace onb
+} // namespace onb::study

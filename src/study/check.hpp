@@ -12,7 +12,7 @@
 #include "gpu/runner.hpp"
 #include "study/compare.hpp"
 
-namespace onb {
+namespace onb::study {
 
 struct CheckRow {
     Language language; // of the kernel that computed the frames
@@ -36,4 +36,4 @@ void print_check(std::ostream& out, const gpu::DeviceInfo& info, ToleranceMode m
 // messages (then their count is the line), else 0.
 int print_verdict(std::ostream& out, const std::vector<CheckRow>& rows, std::uint64_t validation_messages);
 
-} // namespace onb
+} // namespace onb::study

@@ -5,7 +5,7 @@
 
 #include "study/tolerance.hpp"
 
-namespace onb {
+namespace onb::study {
 
 Frames reference_frames(Method m, const Normals& normals)
 {
@@ -55,4 +55,4 @@ ToleranceMode tolerance_mode(const gpu::DeviceInfo& info)
     return info.is_exact_cpu_driver() ? ToleranceMode::bit_exact_where_possible : ToleranceMode::vulkan_rules;
 }
 
-} // namespace onb
+} // namespace onb::study

@@ -8,7 +8,7 @@
 #include "onb/metrics.hpp"
 #include "gpu/runner.hpp"
 
-namespace onb {
+namespace onb::study {
 
 // Device against reference, one method on one set.
 struct Agreement {
@@ -43,4 +43,4 @@ ErrorStats error_stats(const Normals& normals, const Frames& frames);
 
 ToleranceMode tolerance_mode(const gpu::DeviceInfo& info);
 
-} // namespace onb
+} // namespace onb::study

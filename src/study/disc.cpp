@@ -18,7 +18,7 @@
 #include "study/stability_common.hpp"
 #include "study/float_ops.hpp"
 
-namespace onb::stability {
+namespace onb::study {
 
 DiscReport run_disc(FrameRunner& runner, const gpu::DeviceInfo& info, const std::vector<Method>& methods,
                     std::size_t side)
@@ -75,13 +75,13 @@ Figure2 run_figure2(gpu::Device& device, std::size_t points)
 
 std::string disc_json(const gpu::DeviceInfo& info, const DiscReport& disc, const Figure2& fig2)
 {
-    json j;
+    ordered_json j;
     j["device"] = device_json(info);
     j["side"] = disc.side;
     j["grid"] = "x = 2 (j + 1/2) / side - 1, y = 1 - 2 (i + 1/2) / side, z = -sqrt(1 - x^2 - y^2); "
                 "row-major error[method][i][j], NaN outside the disc";
-    json methods = json::object();
-    json order = json::array();
+    ordered_json methods = ordered_json::object();
+    ordered_json order = ordered_json::array();
     for (const auto& d : disc.methods) {
         order.push_back(std::string(name(d.method)));
         methods[std::string(name(d.method))] = {
@@ -126,4 +126,4 @@ void print_disc(std::ostream& out, const DiscReport& disc, const Figure2& fig2)
         << (fig2.device_matches_cpu ? "" : " FAIL") << "\n";
 }
 
-} // namespace onb::stability
+} // namespace onb::study

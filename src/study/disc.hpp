@@ -14,7 +14,7 @@
 #include "onb/metrics.hpp"
 #include "study/compare.hpp"
 
-namespace onb::stability {
+namespace onb::study {
 
 // ---- Figure 1: the footnote-1 error over the disc of (x, y, -sqrt(1 - x^2 - y^2)).
 
@@ -56,4 +56,4 @@ Figure2 run_figure2(gpu::Device& device, std::size_t points);
 std::string disc_json(const gpu::DeviceInfo& info, const DiscReport& disc, const Figure2& fig2);
 void print_disc(std::ostream& out, const DiscReport& disc, const Figure2& fig2);
 
-} // namespace onb::stability
+} // namespace onb::study

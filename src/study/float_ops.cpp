@@ -17,7 +17,7 @@
 #include "gpu/spirv.hpp"
 #include "study/stability_common.hpp"
 
-namespace onb::stability {
+namespace onb::study {
 
 std::vector<FloatOps> float_ops_on_device(gpu::Device& device, const std::vector<std::pair<float, float>>& pairs)
 {
@@ -60,4 +60,4 @@ std::vector<FloatOps> float_ops_on_cpu(const std::vector<std::pair<float, float>
     return r;
 }
 
-} // namespace onb::stability
+} // namespace onb::study

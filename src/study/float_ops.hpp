@@ -14,7 +14,7 @@
 
 #include "gpu/device.hpp"
 
-namespace onb::stability {
+namespace onb::study {
 
 
 struct FloatOps {
@@ -30,4 +30,4 @@ inline bool same_bits(const FloatOps& a, const FloatOps& b)
     return std::memcmp(&a, &b, sizeof a) == 0;
 }
 
-} // namespace onb::stability
+} // namespace onb::study

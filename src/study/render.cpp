@@ -15,7 +15,7 @@
 #include "gpu/spirv.hpp"
 #include "io/output.hpp"
 
-namespace onb::render {
+namespace onb::study {
 namespace {
 
 constexpr std::uint32_t record_floats = 9;      // n, b1, b2 per pixel (onb_render.frag)
@@ -149,7 +149,7 @@ static FrameCheck check_frames(Method method, const gpu::DeviceInfo& info, const
     return fc;
 }
 
-Result Renderer::render(Method method, View view)
+RenderResult Renderer::render(Method method, View view)
 {
     const std::size_t pixels = std::size_t(size_) * size_;
     // Poison the records (a NaN no arithmetic makes) and zero the counts, so
@@ -178,7 +178,7 @@ Result Renderer::render(Method method, View view)
     std::vector<std::uint32_t> counts(pixels);
     counts_->read(counts.data(), counts.size() * 4);
 
-    Result r{method, view, composite(shaded, size_), composite(tangent, size_), {}, {}, {}};
+    RenderResult r{method, view, composite(shaded, size_), composite(tangent, size_), {}, {}, {}};
     r.check = check_frames(method, device_.info(), tangent, records, counts);
     if (frames_ == FrameSource::packed) {
         // The pixels' frames are the interpolated tangents, not a method's:
@@ -198,16 +198,16 @@ Result Renderer::render(Method method, View view)
     return r;
 }
 
-std::vector<Result> render_all(gpu::Device& device, const Options& options)
+std::vector<RenderResult> render_all(gpu::Device& device, const RenderOptions& options)
 {
     Renderer renderer(device, options.size, options.frames);
-    std::vector<Result> results;
+    std::vector<RenderResult> results;
     for (View v : options.views)
         for (Method m : options.methods) results.push_back(renderer.render(m, v));
     return results;
 }
 
-std::vector<std::string> write_images(const std::vector<Result>& results, const std::string& dir)
+std::vector<std::string> write_images(const std::vector<RenderResult>& results, const std::string& dir)
 {
     std::vector<std::string> files;
     const auto write = [&](const std::string& file, const io::RgbImage& image) {
@@ -226,7 +226,7 @@ std::vector<std::string> write_images(const std::vector<Result>& results, const 
     return files;
 }
 
-void print(std::ostream& out, const gpu::DeviceInfo& info, const std::vector<Result>& results)
+void print_render(std::ostream& out, const gpu::DeviceInfo& info, const std::vector<RenderResult>& results)
 {
     const bool packed = !results.empty() && results.front().vertex.points > 0;
     out << "onb render on device " << info.index << ": " << info.name << "\n";
@@ -265,8 +265,8 @@ void print(std::ostream& out, const gpu::DeviceInfo& info, const std::vector<Res
     }
 }
 
-nlohmann::json to_json(const gpu::DeviceInfo& info, const Options& options, const std::vector<Result>& results,
-                       const std::vector<std::string>& files)
+nlohmann::json to_json(const gpu::DeviceInfo& info, const RenderOptions& options,
+                       const std::vector<RenderResult>& results, const std::vector<std::string>& files)
 {
     nlohmann::json j;
     j["device"] = {{"index", info.index}, {"name", info.name}, {"driver", info.driver}};
@@ -302,4 +302,4 @@ nlohmann::json to_json(const gpu::DeviceInfo& info, const Options& options, cons
     return j;
 }
 
-} // namespace onb::render
+} // namespace onb::study

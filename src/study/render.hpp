@@ -22,7 +22,7 @@
 #include "onb/method.hpp"
 #include "study/compare.hpp"
 
-namespace onb::render {
+namespace onb::study {
 
 // `side` looks along +y with z up: the equator z = 0 is the horizontal line
 // through the image centre. `below` looks up from -z with y up: -z is at the
@@ -79,7 +79,7 @@ struct FrameCheck {
     bool pass = false;
 };
 
-struct Result {
+struct RenderResult {
     Method method;
     View view;
     io::RgbImage shaded, tangent; // composited over the background
@@ -93,7 +93,7 @@ class Renderer {
 public:
     Renderer(gpu::Device& device, std::uint32_t size, FrameSource frames = FrameSource::per_pixel);
     ~Renderer();
-    Result render(Method method, View view);
+    RenderResult render(Method method, View view);
 
 private:
     const gpu::GraphicsPipeline& pipeline(Method method);
@@ -106,7 +106,7 @@ private:
     std::unique_ptr<gpu::Buffer> records_, counts_, words_, decoded_;
 };
 
-struct Options {
+struct RenderOptions {
     std::vector<Method> methods{all_methods.begin(), all_methods.end()};
     std::vector<View> views{View::side, View::below};
     std::uint32_t size = 512; // even, so a pair of rows straddles the centre line
@@ -114,18 +114,18 @@ struct Options {
 };
 
 // Every method in every view, on one Renderer.
-std::vector<Result> render_all(gpu::Device& device, const Options& options);
+std::vector<RenderResult> render_all(gpu::Device& device, const RenderOptions& options);
 
 // Writes <method>_<view>.png (shaded), <method>_<view>_b1.png (tangent field)
 // and sheet.png (contact_sheet) into `dir`, each whole or not at all
 // (io/output.hpp). Returns the file names, in that order per result, then
 // the sheet. Throws OutputError naming the file.
-std::vector<std::string> write_images(const std::vector<Result>& results, const std::string& dir);
+std::vector<std::string> write_images(const std::vector<RenderResult>& results, const std::string& dir);
 
 // The table `onb render` prints, and its JSON (with the files written).
-void print(std::ostream& out, const gpu::DeviceInfo& info, const std::vector<Result>& results);
-nlohmann::json to_json(const gpu::DeviceInfo& info, const Options& options, const std::vector<Result>& results,
-                       const std::vector<std::string>& files);
+void print_render(std::ostream& out, const gpu::DeviceInfo& info, const std::vector<RenderResult>& results);
+nlohmann::json to_json(const gpu::DeviceInfo& info, const RenderOptions& options,
+                       const std::vector<RenderResult>& results, const std::vector<std::string>& files);
 
 // Packed frames: one word per grid point (i from +z, j around z, index
 // i * segments + j) from the normal and the tangent d/dphi in double
@@ -157,10 +157,10 @@ struct SheetPlacement {
     std::vector<SheetText> texts;
     std::vector<SheetImage> images;
 };
-SheetPlacement sheet_placement(const std::vector<Result>& results);
+SheetPlacement sheet_placement(const std::vector<RenderResult>& results);
 
 // One image of all results: a column per method; per view a row of shaded
 // spheres and a row of tangent fields, at half size, labelled.
-io::RgbImage contact_sheet(const std::vector<Result>& results);
+io::RgbImage contact_sheet(const std::vector<RenderResult>& results);
 
-} // namespace onb::render
+} // namespace onb::study

@@ -7,7 +7,7 @@
 #include "onb/tangent.hpp"
 #include "study/render.hpp"
 
-namespace onb::render {
+namespace onb::study {
 
 std::vector<std::uint32_t> pack_sphere_frames(Method reference)
 {
@@ -57,4 +57,4 @@ VertexCheck check_decoded(Method reference, const std::vector<std::uint32_t>& wo
     return c;
 }
 
-} // namespace onb::render
+} // namespace onb::study

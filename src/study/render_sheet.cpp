@@ -10,7 +10,7 @@
 #include "io/compose.hpp"
 #include "study/render.hpp"
 
-namespace onb::render {
+namespace onb::study {
 namespace {
 
 const char* const caption[] = {
@@ -27,7 +27,7 @@ std::string fixed3(double v)
     return buf;
 }
 
-std::string seam_text(const Result& r)
+std::string seam_text(const RenderResult& r)
 {
     return fixed3(r.seam.centre) + " / " + fixed3(r.seam.elsewhere);
 }
@@ -48,7 +48,7 @@ struct Metrics {
     std::uint32_t line = 0, margin = 0, band = 0; // band: one view's two rows and seam line
 };
 
-Metrics metrics_of(const std::vector<Result>& results, const std::vector<Method>& methods)
+Metrics metrics_of(const std::vector<RenderResult>& results, const std::vector<Method>& methods)
 {
     std::vector<std::string> in_columns;
     for (const Method m : methods) in_columns.emplace_back(name(m));
@@ -87,7 +87,7 @@ void add_row_labels(SheetPlacement& l, const Metrics& m, View view, std::uint32_
 
 } // namespace
 
-SheetPlacement sheet_placement(const std::vector<Result>& results)
+SheetPlacement sheet_placement(const std::vector<RenderResult>& results)
 {
     std::vector<Method> methods;
     std::vector<View> views;
@@ -107,7 +107,7 @@ SheetPlacement sheet_placement(const std::vector<Result>& results)
     for (std::size_t i = 0; i < methods.size(); ++i)
         l.texts.push_back({m.margin + std::uint32_t(i) * m.column + 4, 4, std::string(name(methods[i])), m.scale});
     for (std::size_t i = 0; i < results.size(); ++i) {
-        const Result& r = results[i];
+        const RenderResult& r = results[i];
         const std::uint32_t x = m.margin + index_of(methods, r.method) * m.column;
         const std::uint32_t y = m.line + index_of(views, r.view) * m.band;
         l.images.push_back({x, y, i, false});
@@ -121,7 +121,7 @@ SheetPlacement sheet_placement(const std::vector<Result>& results)
     return l;
 }
 
-io::RgbImage contact_sheet(const std::vector<Result>& results)
+io::RgbImage contact_sheet(const std::vector<RenderResult>& results)
 {
     const SheetPlacement l = sheet_placement(results);
     io::RgbImage sheet;
@@ -134,4 +134,4 @@ io::RgbImage contact_sheet(const std::vector<Result>& results)
     return sheet;
 }
 
-} // namespace onb::render
+} // namespace onb::study

@@ -17,7 +17,7 @@
 #include "gpu/spirv.hpp"
 #include "study/stability_common.hpp"
 
-namespace onb::stability {
+namespace onb::study {
 
 Singularity singularity(Method m)
 {
@@ -246,7 +246,7 @@ SeamReport run_seams(FrameRunner& runner, const gpu::DeviceInfo& info, const std
 std::string seams_json(const gpu::DeviceInfo& info, const SeamReport& seams)
 {
     const auto& o = seams.options;
-    json j;
+    ordered_json j;
     j["device"] = device_json(info);
     j["delta"] = o.delta;
     j["width"] = o.width;
@@ -257,12 +257,12 @@ std::string seams_json(const gpu::DeviceInfo& info, const SeamReport& seams)
                 "layer 1: max over the adjacent cells east and north";
     j["equator_law_tolerance"] = seams.equator_law_tolerance;
     j["smooth_law_tolerance"] = seams.smooth_law_tolerance;
-    json methods = json::object();
-    json order = json::array();
+    ordered_json methods = ordered_json::object();
+    ordered_json order = ordered_json::array();
     for (const auto& s : seams.methods) {
         const Singularity sing = singularity(s.method);
         order.push_back(std::string(name(s.method)));
-        json m = {{"singularity", describe(sing)},
+        ordered_json m = {{"singularity", describe(sing)},
                   {"max_turn", s.max_turn},
                   {"max_turn_at", vec_json(s.max_turn_at)},
                   {"max_outside_cap", s.max_outside_cap},
@@ -310,4 +310,4 @@ void print_seams(std::ostream& out, const SeamReport& seams)
         << sci(seams.equator_law_tolerance * deg) << " deg\n";
 }
 
-} // namespace onb::stability
+} // namespace onb::study

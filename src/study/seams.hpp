@@ -14,7 +14,7 @@
 #include "onb/onb.hpp"
 #include "study/compare.hpp"
 
-namespace onb::stability {
+namespace onb::study {
 
 // ---- Seams: the rotation between the frames at n and at neighbours n' at angle delta.
 
@@ -83,4 +83,4 @@ SeamReport run_seams(FrameRunner& runner, const gpu::DeviceInfo& info, const std
 std::string seams_json(const gpu::DeviceInfo& info, const SeamReport& seams);
 void print_seams(std::ostream& out, const SeamReport& seams);
 
-} // namespace onb::stability
+} // namespace onb::study

@@ -17,7 +17,7 @@
 #include "gpu/device.hpp"
 #include "study/compare.hpp"
 
-namespace onb::stability {
+namespace onb::study {
 
 constexpr double pi = std::numbers::pi;
 constexpr float nan_f = std::numeric_limits<float>::quiet_NaN();
@@ -42,23 +42,23 @@ inline bool agreement_ok(const Agreement& a, bool exact)
     return a.beyond_tolerance == 0 && (!exact || a.differing == 0);
 }
 
-using json = nlohmann::ordered_json;
+using nlohmann::ordered_json;
 
-inline json device_json(const gpu::DeviceInfo& info)
+inline ordered_json device_json(const gpu::DeviceInfo& info)
 {
     return info.name;
 }
 
-inline json vec_json(const glm::dvec3& v)
+inline ordered_json vec_json(const glm::dvec3& v)
 {
-    return json::array({v.x, v.y, v.z});
+    return ordered_json::array({v.x, v.y, v.z});
 }
 
-inline json agreement_json(const Agreement& a, bool exact)
+inline ordered_json agreement_json(const Agreement& a, bool exact)
 {
     return {{"components", a.components},
             {"differing", a.differing},
-            {"max_ulp", a.max_ulp == UINT64_MAX ? json(nullptr) : json(a.max_ulp)},
+            {"max_ulp", a.max_ulp == UINT64_MAX ? ordered_json(nullptr) : ordered_json(a.max_ulp)},
             {"beyond_tolerance", a.beyond_tolerance},
             {"bit_exact_required", exact}};
 }
@@ -70,4 +70,4 @@ inline std::string sci(double v)
     return b;
 }
 
-} // namespace onb::stability
+} // namespace onb::study

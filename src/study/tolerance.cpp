@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-namespace onb {
+namespace onb::study {
 
 namespace {
 // Frisvad-shaped frames: b1 = (1 -+ x^2 a, -+xya, -+x), b2 = (-+xya, +-1 -+ y^2 a, -y).
@@ -85,4 +85,4 @@ std::array<double, 6> vulkan_tolerance(Method m, const vec3<float>& n, const Bas
     return t;
 }
 
-} // namespace onb
+} // namespace onb::study

@@ -6,7 +6,7 @@
 
 #include "onb/method.hpp"
 
-namespace onb {
+namespace onb::study {
 
 // Unit roundoff of float.
 inline constexpr double float_u = 0x1p-24;
@@ -30,4 +30,4 @@ std::array<double, 6> component_magnitude(Method m, const vec3<float>& n, const 
 // rules allow: tolerance_factor(m) * u * magnitude.
 std::array<double, 6> vulkan_tolerance(Method m, const vec3<float>& n, const Basis<float>& reference);
 
-} // namespace onb
+} // namespace onb::study

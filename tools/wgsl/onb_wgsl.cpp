@@ -49,6 +49,7 @@
 #include "vectors/sets.hpp"
 
 using namespace onb;
+using namespace onb::study;
 
 namespace {
 
@@ -94,7 +95,7 @@ std::vector<NamedSet> all_sets(std::size_t count, std::uint32_t seed)
 {
     std::vector<NamedSet> out;
     for (auto& s : builtin_sets(count, seed)) out.push_back({s.name, std::move(s.normals), false, true});
-    for (auto& c : stability::bad_input_classes()) {
+    for (auto& c : study::bad_input_classes()) {
         const bool finite = finite_normals(c.normals);
         out.push_back({c.name, std::move(c.normals), true, finite});
     }
