@@ -156,14 +156,16 @@ target_compile_definitions(onb_gpu PRIVATE VULKAN_HPP_DISPATCH_LOADER_DYNAMIC=1)
 
 add_library(onb_study STATIC
   src/study/tolerance.cpp
+  src/study/compare.cpp
   src/study/check.cpp
   src/study/accuracy.cpp
-  src/study/arith.cpp
+  src/study/float_ops.cpp
   src/study/disc.cpp
   src/study/seams.cpp
   src/study/bad_inputs.cpp
   src/study/bench.cpp
   src/study/bench_stream.cpp
+  src/study/bench_timing.cpp
   src/study/bench_alu.cpp
   src/study/bench_tangent.cpp
   src/study/bench_cpu.cpp

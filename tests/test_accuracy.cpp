@@ -8,13 +8,14 @@
 #include <map>
 
 #include "study/accuracy.hpp"
-#include "study/check.hpp"
+#include "study/compare.hpp"
 #include "gpu/device.hpp"
 #include "test_support.hpp"
 #include "vectors/random.hpp"
 #include "vectors/sets.hpp"
 
 using namespace onb;
+using namespace onb::study;
 
 namespace {
 

@@ -6,7 +6,7 @@
 #include <cstdlib>
 #include <cstring>
 
-#include "study/check.hpp"
+#include "study/compare.hpp"
 #include "gpu/device.hpp"
 #include "test_support.hpp"
 #include "gpu/runner.hpp"
@@ -14,6 +14,7 @@
 #include "vectors/sets.hpp"
 
 using namespace onb;
+using namespace onb::study;
 
 namespace {
 

@@ -15,10 +15,11 @@
 #include "faulty_device.hpp"
 #include "gpu/runner.hpp"
 #include "study/accuracy.hpp"
-#include "study/check.hpp"
+#include "study/compare.hpp"
 #include "vectors/sets.hpp"
 
 using namespace onb;
+using namespace onb::study;
 
 namespace {
 

@@ -6,13 +6,14 @@
 #include <cstring>
 #include <map>
 
-#include "study/check.hpp"
+#include "study/compare.hpp"
 #include "test_support.hpp"
 #include "onb/metrics.hpp"
 #include "onb/method.hpp"
 #include "vectors/sets.hpp"
 
 using namespace onb;
+using namespace onb::study;
 
 namespace {
 

@@ -9,12 +9,12 @@
 #include <cstdlib>
 #include <numbers>
 
-#include "study/check.hpp"
+#include "study/compare.hpp"
 #include "gpu/device.hpp"
 #include "test_support.hpp"
 #include "gpu/runner.hpp"
 #include "io/npy.hpp"
-#include "study/arith.hpp"
+#include "study/float_ops.hpp"
 #include "study/bad_inputs.hpp"
 #include "study/disc.hpp"
 #include "study/seams.hpp"
@@ -25,7 +25,8 @@
 #endif
 
 using namespace onb;
-using namespace onb::stability;
+using namespace onb::io;
+using namespace onb::study;
 
 namespace {
 

@@ -14,11 +14,12 @@
 #include <vector>
 
 #include "adversarial_driver.hpp"
-#include "study/check.hpp"
+#include "study/compare.hpp"
 #include "study/tolerance.hpp"
 #include "vectors/sets.hpp"
 
 using namespace onb;
+using namespace onb::study;
 
 namespace {
 

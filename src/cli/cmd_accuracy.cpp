@@ -15,6 +15,9 @@
 #include "io/text.hpp"
 
 namespace onb::cli {
+
+using study::Reduction;
+
 namespace {
 
 std::atomic<bool> interrupted{false};
@@ -83,7 +86,7 @@ private:
     bool shown_ = false;
 };
 
-void print_table(std::ostream& out, const AccuracyResult& r, const AccuracyOptions& o)
+void print_table(std::ostream& out, const study::AccuracyResult& r, const study::AccuracyOptions& o)
 {
     char line[256];
     std::snprintf(line, sizeof line, "onb accuracy on %s: %" PRIu64 " samples per method, generator %s (seed %u), scored %s\n",
@@ -97,7 +100,7 @@ void print_table(std::ostream& out, const AccuracyResult& r, const AccuracyOptio
                   "neg det", "nonfinite", "worst input", r.one_pass ? "" : "time");
     out << line;
     for (const auto& m : r.methods) {
-        const std::string worst = "(" + format_floats(&m.worst_input.x, 3) + ")";
+        const std::string worst = "(" + io::format_floats(&m.worst_input.x, 3) + ")";
         char time[32] = "";
         if (!r.one_pass) std::snprintf(time, sizeof time, "%7.2fs", m.seconds);
         std::snprintf(line, sizeof line, "%-14s %10.3e %13.3e %8" PRIu64 " %9" PRIu64 "  %-44s %8s\n",
@@ -152,7 +155,7 @@ Action register_accuracy(CLI::App& app)
     add_device_option(sub, f->device);
     return [sub, f] {
         if (!*sub) return -1;
-        AccuracyOptions o;
+        study::AccuracyOptions o;
         o.samples = parse_count("--samples", f->samples);
         o.methods = methods_from(f->method);
         o.seed = f->seed;
@@ -163,19 +166,19 @@ Action register_accuracy(CLI::App& app)
         // handlers first, which would otherwise replace it), so no signal can
         // land between the two: tests/signal_test.sh signals as soon as the
         // file appears.
-        install_output_cleanup_handlers();
+        io::install_output_cleanup_handlers();
         o.stop = &interrupted;
         struct RestoreSigint {
             void (*previous)(int);
             ~RestoreSigint() { std::signal(SIGINT, previous); }
         } restore{std::signal(SIGINT, on_sigint)};
-        std::unique_ptr<AtomicOutput> json;
-        if (!f->json.empty()) json = std::make_unique<AtomicOutput>(f->json); // fail before the run
+        std::unique_ptr<io::AtomicOutput> json;
+        if (!f->json.empty()) json = std::make_unique<io::AtomicOutput>(f->json); // fail before the run
         auto device = gpu::Device::open({f->device, false});
 
         Progress progress;
         o.progress = [&progress](double x) { progress.update(x); };
-        const AccuracyResult r = run_accuracy(*device, o);
+        const study::AccuracyResult r = study::run_accuracy(*device, o);
         progress.finish();
         if (r.interrupted) {
             std::fprintf(stderr, "onb: accuracy interrupted; no results written\n");

@@ -12,7 +12,7 @@
 #include "io/output.hpp"
 #include "gpu/runner.hpp"
 #include "io/npy.hpp"
-#include "study/arith.hpp"
+#include "study/float_ops.hpp"
 #include "study/bad_inputs.hpp"
 #include "study/disc.hpp"
 #include "study/seams.hpp"
@@ -33,10 +33,10 @@ void add_method_option(CLI::App* sub, std::string& method)
 }
 
 // Opened before the device work, so a bad path fails fast and leaves nothing.
-std::optional<AtomicOutput> open_output(const std::string& path)
+std::optional<io::AtomicOutput> open_output(const std::string& path)
 {
     if (path.empty()) return std::nullopt;
-    return std::optional<AtomicOutput>(std::in_place, path);
+    return std::optional<io::AtomicOutput>(std::in_place, path);
 }
 
 } // namespace
@@ -64,22 +64,22 @@ Action register_disc(CLI::App& app)
     return [sub, f] {
         if (!*sub) return -1;
         const auto methods = methods_from(f->method);
-        refuse_overwrite({}, {{"--json", f->json}, {"--grid", f->grid}});
+        io::refuse_overwrite({}, {{"--json", f->json}, {"--grid", f->grid}});
         auto json = open_output(f->json);
         auto grid = open_output(f->grid);
         auto device = gpu::Device::open({f->device, false});
         FrameRunner runner(*device);
-        const auto disc = stability::run_disc(runner, device->info(), methods, f->side);
-        const auto fig2 = stability::run_figure2(*device, f->figure2_points);
-        stability::print_disc(std::cout, disc, fig2);
+        const auto disc = study::run_disc(runner, device->info(), methods, f->side);
+        const auto fig2 = study::run_figure2(*device, f->figure2_points);
+        study::print_disc(std::cout, disc, fig2);
         if (json) {
-            json->stream() << stability::disc_json(device->info(), disc, fig2);
+            json->stream() << study::disc_json(device->info(), disc, fig2);
             json->commit();
         }
         if (grid) {
             std::vector<float> all;
             for (const auto& d : disc.methods) all.insert(all.end(), d.error.begin(), d.error.end());
-            grid->stream() << npy_float32({disc.methods.size(), disc.side, disc.side}, all);
+            grid->stream() << io::npy_float32({disc.methods.size(), disc.side, disc.side}, all);
             grid->commit();
         }
         bool pass = fig2.device_matches_cpu;
@@ -92,7 +92,7 @@ Action register_seams(CLI::App& app)
 {
     struct Flags {
         std::string method = "all", device, json, map;
-        stability::SeamOptions options;
+        study::SeamOptions options;
     };
     auto f = std::make_shared<Flags>();
     auto* sub = app.add_subcommand("seams", "how far each frame turns between neighbours delta apart, whole sphere");
@@ -118,15 +118,15 @@ Action register_seams(CLI::App& app)
     return [sub, f] {
         if (!*sub) return -1;
         const auto methods = methods_from(f->method);
-        refuse_overwrite({}, {{"--json", f->json}, {"--map", f->map}});
+        io::refuse_overwrite({}, {{"--json", f->json}, {"--map", f->map}});
         auto json = open_output(f->json);
         auto map = open_output(f->map);
         auto device = gpu::Device::open({f->device, false});
         FrameRunner runner(*device);
-        const auto seams = stability::run_seams(runner, device->info(), methods, f->options);
-        stability::print_seams(std::cout, seams);
+        const auto seams = study::run_seams(runner, device->info(), methods, f->options);
+        study::print_seams(std::cout, seams);
         if (json) {
-            json->stream() << stability::seams_json(device->info(), seams);
+            json->stream() << study::seams_json(device->info(), seams);
             json->commit();
         }
         if (map) {
@@ -135,7 +135,7 @@ Action register_seams(CLI::App& app)
                 all.insert(all.end(), s.turn.begin(), s.turn.end());
                 all.insert(all.end(), s.adjacent_turn.begin(), s.adjacent_turn.end());
             }
-            map->stream() << npy_float32({seams.methods.size(), 2, f->options.height, f->options.width},
+            map->stream() << io::npy_float32({seams.methods.size(), 2, f->options.height, f->options.width},
                                                     all);
             map->commit();
         }
@@ -164,19 +164,19 @@ Action register_bad_inputs(CLI::App& app)
     return [sub, f] {
         if (!*sub) return -1;
         const auto methods = methods_from(f->method);
-        refuse_overwrite({}, {{"--json", f->json}, {"--markdown", f->markdown}});
+        io::refuse_overwrite({}, {{"--json", f->json}, {"--markdown", f->markdown}});
         auto json = open_output(f->json);
         auto md = open_output(f->markdown);
         auto device = gpu::Device::open({f->device, false});
         FrameRunner runner(*device);
-        const auto report = stability::run_bad_inputs(runner, *device, methods, f->unit_count);
-        stability::print_bad_inputs(std::cout, report);
+        const auto report = study::run_bad_inputs(runner, *device, methods, f->unit_count);
+        study::print_bad_inputs(std::cout, report);
         if (json) {
-            json->stream() << stability::bad_inputs_json(device->info(), report);
+            json->stream() << study::bad_inputs_json(device->info(), report);
             json->commit();
         }
         if (md) {
-            md->stream() << stability::bad_inputs_markdown(device->info(), report);
+            md->stream() << study::bad_inputs_markdown(device->info(), report);
             md->commit();
         }
         return report.pass ? 0 : exit_mismatch;

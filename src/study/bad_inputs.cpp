@@ -22,9 +22,9 @@
 #include "gpu/spirv.hpp"
 #include "io/text.hpp"
 #include "study/stability_common.hpp"
-#include "study/arith.hpp"
+#include "study/float_ops.hpp"
 
-namespace onb::stability {
+namespace onb::study {
 
 std::vector<InputClass> bad_input_classes()
 {
@@ -108,8 +108,8 @@ DenormalBehaviour probe_denormals(gpu::Device& device)
         {-d, d},            // -d + d = +0; -d / d = -1 unless flushed (0 / 0 = NaN)
         {1.4e-45f, 0.5f},   // the smallest denormal halved: rounds to 0 or 1.4e-45
     };
-    const auto dev = device_arith(device, pairs);
-    const auto cpu = cpu_arith(pairs);
+    const auto dev = float_ops_on_device(device, pairs);
+    const auto cpu = float_ops_on_cpu(pairs);
     DenormalBehaviour b;
     b.inputs_preserved = bits(dev[0].product) == bits(d);
     b.results_preserved = bits(dev[1].product) == bits(cpu[1].product) && dev[1].product != 0.0f;
@@ -160,6 +160,41 @@ Frames reference_for(Method m, const Normals& normals, bool flushed)
 #endif
     return reference_frames(m, normals);
 }
+
+// The device's frames against the CPU's bit for bit, and their error and
+// handedness, into `row`.
+void score_frames(BadInputRow& row, const Normals& normals, const Frames& dev, const Frames& cpu, bool cpu_flushed)
+{
+    double max_error = -1;
+    for (std::size_t i = 0; i < dev.size(); ++i) {
+        const float* d = &dev[i].b1.x;
+        const float* c = &cpu[i].b1.x;
+        for (int k = 0; k < 6; ++k) {
+            if (bits(d[k]) == bits(c[k])) continue;
+            // A flushing device may also flush what the CPU only
+            // copies (a negated denormal): zero and denormal agree.
+            if (cpu_flushed && std::abs(d[k]) < FLT_MIN && std::abs(c[k]) < FLT_MIN) continue;
+            row.differing_bits++;
+            if (std::isnan(d[k]) && std::isnan(c[k])) {
+                row.nan_payload_only++;
+                if ((bits(d[k]) & 0x7fffffffu) == (bits(c[k]) & 0x7fffffffu)) row.nan_sign_only++;
+            }
+        }
+        if (!all_finite(dev[i].b1) || !all_finite(dev[i].b2)) continue;
+        row.finite_frames++;
+        const FrameQuality q = quality(normals[i], dev[i]);
+        max_error = std::max(max_error, q.error);
+        if (std::isnan(q.det))
+            row.undefined_handedness++;
+        else if (q.det > degenerate_det)
+            row.right_handed++;
+        else if (q.det < -degenerate_det)
+            row.left_handed++;
+        else
+            row.degenerate++;
+    }
+    row.max_error = max_error < 0 ? std::numeric_limits<double>::quiet_NaN() : max_error;
+}
 } // namespace
 
 BadInputReport run_bad_inputs(FrameRunner& runner, gpu::Device& device, const std::vector<Method>& methods,
@@ -184,35 +219,7 @@ BadInputReport run_bad_inputs(FrameRunner& runner, gpu::Device& device, const st
             row.beyond_tolerance = a.beyond_tolerance;
             row.first_input = cls.normals.front();
             row.first_frame = dev.front();
-            double max_error = -1;
-            for (std::size_t i = 0; i < dev.size(); ++i) {
-                const float* d = &dev[i].b1.x;
-                const float* c = &cpu[i].b1.x;
-                for (int k = 0; k < 6; ++k) {
-                    if (bits(d[k]) == bits(c[k])) continue;
-                    // A flushing device may also flush what the CPU only
-                    // copies (a negated denormal): zero and denormal agree.
-                    if (report.cpu_flushed && std::abs(d[k]) < FLT_MIN && std::abs(c[k]) < FLT_MIN) continue;
-                    row.differing_bits++;
-                    if (std::isnan(d[k]) && std::isnan(c[k])) {
-                        row.nan_payload_only++;
-                        if ((bits(d[k]) & 0x7fffffffu) == (bits(c[k]) & 0x7fffffffu)) row.nan_sign_only++;
-                    }
-                }
-                if (!all_finite(dev[i].b1) || !all_finite(dev[i].b2)) continue;
-                row.finite_frames++;
-                const FrameQuality q = quality(cls.normals[i], dev[i]);
-                max_error = std::max(max_error, q.error);
-                if (std::isnan(q.det))
-                    row.undefined_handedness++;
-                else if (q.det > degenerate_det)
-                    row.right_handed++;
-                else if (q.det < -degenerate_det)
-                    row.left_handed++;
-                else
-                    row.degenerate++;
-            }
-            row.max_error = max_error < 0 ? std::numeric_limits<double>::quiet_NaN() : max_error;
+            score_frames(row, cls.normals, dev, cpu, report.cpu_flushed);
             bool finite_inputs = true;
             for (const auto& n : cls.normals) finite_inputs = finite_inputs && all_finite(n);
             // Against the flushed reference every method is held bit for
@@ -260,7 +267,7 @@ std::string handedness(const BadInputRow& r)
 
 std::string bad_inputs_json(const gpu::DeviceInfo& info, const BadInputReport& report)
 {
-    json j;
+    ordered_json j;
     j["device"] = device_json(info);
     const auto& d = report.denormals;
     j["denormals"] = {{"inputs_preserved", d.inputs_preserved},
@@ -274,7 +281,7 @@ std::string bad_inputs_json(const gpu::DeviceInfo& info, const BadInputReport& r
     j["device_matches_cpu"] = report.device_matches_cpu;
     j["cpu_reference_flushed"] = report.cpu_flushed;
     j["pass"] = report.pass;
-    json rows = json::array();
+    ordered_json rows = ordered_json::array();
     for (const auto& r : report.rows) {
         const auto& f = r.first_frame;
         rows.push_back({{"class", r.input_class},
@@ -293,8 +300,8 @@ std::string bad_inputs_json(const gpu::DeviceInfo& info, const BadInputReport& r
                         {"beyond_tolerance", r.beyond_tolerance},
                         {"agrees", r.agrees},
                         {"finite_unit", r.finite_unit},
-                        {"first_input", format_floats(&r.first_input.x, 3)},
-                        {"first_frame", format_floats(&f.b1.x, 6)}});
+                        {"first_input", io::format_floats(&r.first_input.x, 3)},
+                        {"first_frame", io::format_floats(&f.b1.x, 6)}});
     }
     j["rows"] = rows;
     return j.dump(1) + "\n";
@@ -386,4 +393,4 @@ void print_bad_inputs(std::ostream& out, const BadInputReport& report)
                         : "bad inputs: FAIL\n");
 }
 
-} // namespace onb::stability
+} // namespace onb::study

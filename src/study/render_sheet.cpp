@@ -1,7 +1,7 @@
 // render_sheet.cpp — `onb render`'s contact sheet: a column per method, and
 // per view a row of shaded spheres and a row of tangent fields, each cell
 // the image at half size, labelled in io/compose.hpp's pixel font (so no font
-// library is needed). The layout is computed first (sheet_layout), then
+// library is needed). The placement is computed first (sheet_placement), then
 // drawn, so the tests can check it.
 #include <algorithm>
 #include <cstdio>
@@ -10,7 +10,7 @@
 #include "io/compose.hpp"
 #include "study/render.hpp"
 
-namespace onb::render {
+namespace onb::study {
 namespace {
 
 const char* const caption[] = {
@@ -27,7 +27,7 @@ std::string fixed3(double v)
     return buf;
 }
 
-std::string seam_text(const Result& r)
+std::string seam_text(const RenderResult& r)
 {
     return fixed3(r.seam.centre) + " / " + fixed3(r.seam.elsewhere);
 }
@@ -48,7 +48,7 @@ struct Metrics {
     std::uint32_t line = 0, margin = 0, band = 0; // band: one view's two rows and seam line
 };
 
-Metrics metrics_of(const std::vector<Result>& results, const std::vector<Method>& methods)
+Metrics metrics_of(const std::vector<RenderResult>& results, const std::vector<Method>& methods)
 {
     std::vector<std::string> in_columns;
     for (const Method m : methods) in_columns.emplace_back(name(m));
@@ -75,7 +75,7 @@ Metrics metrics_of(const std::vector<Result>& results, const std::vector<Method>
 }
 
 // The labels left of one view's rows, centred on each row.
-void add_row_labels(SheetLayout& l, const Metrics& m, View view, std::uint32_t y)
+void add_row_labels(SheetPlacement& l, const Metrics& m, View view, std::uint32_t y)
 {
     const std::uint32_t h = io::text_height(m.scale), pitch = h + 7;
     const std::uint32_t shaded_mid = y + m.row / 2, tangent_top = y + m.row + m.row / 2 - pitch / 2;
@@ -87,7 +87,7 @@ void add_row_labels(SheetLayout& l, const Metrics& m, View view, std::uint32_t y
 
 } // namespace
 
-SheetLayout sheet_layout(const std::vector<Result>& results)
+SheetPlacement sheet_placement(const std::vector<RenderResult>& results)
 {
     std::vector<Method> methods;
     std::vector<View> views;
@@ -96,7 +96,7 @@ SheetLayout sheet_layout(const std::vector<Result>& results)
         if (index_of(views, r.view) == views.size()) views.push_back(r.view);
     }
     const Metrics m = metrics_of(results, methods);
-    SheetLayout l;
+    SheetPlacement l;
     l.cell = m.cell;
     l.width = m.margin + m.column * std::uint32_t(methods.size());
     std::vector<std::string> legend;
@@ -107,7 +107,7 @@ SheetLayout sheet_layout(const std::vector<Result>& results)
     for (std::size_t i = 0; i < methods.size(); ++i)
         l.texts.push_back({m.margin + std::uint32_t(i) * m.column + 4, 4, std::string(name(methods[i])), m.scale});
     for (std::size_t i = 0; i < results.size(); ++i) {
-        const Result& r = results[i];
+        const RenderResult& r = results[i];
         const std::uint32_t x = m.margin + index_of(methods, r.method) * m.column;
         const std::uint32_t y = m.line + index_of(views, r.view) * m.band;
         l.images.push_back({x, y, i, false});
@@ -121,9 +121,9 @@ SheetLayout sheet_layout(const std::vector<Result>& results)
     return l;
 }
 
-io::RgbImage contact_sheet(const std::vector<Result>& results)
+io::RgbImage contact_sheet(const std::vector<RenderResult>& results)
 {
-    const SheetLayout l = sheet_layout(results);
+    const SheetPlacement l = sheet_placement(results);
     io::RgbImage sheet;
     sheet.width = l.width;
     sheet.height = l.height;
@@ -134,4 +134,4 @@ io::RgbImage contact_sheet(const std::vector<Result>& results)
     return sheet;
 }
 
-} // namespace onb::render
+} // namespace onb::study

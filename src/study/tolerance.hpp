@@ -6,7 +6,7 @@
 
 #include "onb/method.hpp"
 
-namespace onb {
+namespace onb::study {
 
 // Unit roundoff of float.
 inline constexpr double float_u = 0x1p-24;
@@ -36,4 +36,4 @@ Basis<double> exact_frame(Method m, const vec3<float>& n);
 // the reference's own distance from it, |reference - exact_frame|.
 std::array<double, 6> vulkan_tolerance(Method m, const vec3<float>& n, const Basis<float>& reference);
 
-} // namespace onb
+} // namespace onb::study
