@@ -1,13 +1,16 @@
 # lib.sh — what the shell tests share. Source it, then:
-#   lib_init NAME        a fresh folder $work (removed on exit), cd'ed into;
-#                        counters for ok/bad; NAME starts the summary line
+#   lib_init NAME [DIR]  a fresh folder $work (removed on exit), cd'ed into;
+#                        counters for ok/bad; NAME starts the summary line.
+#                        With DIR, $work is DIR (made if missing, kept on
+#                        exit: a folder that a later test reads)
 #   ok                   one check passed
 #   bad MESSAGE          one check failed: "FAIL: MESSAGE"
 #   expect_error NAME CODE PATTERN [--absent FILE] -- ARGS...
 #                        runs "$onb" ARGS: exit CODE, one line on stderr that
 #                        contains PATTERN (a fixed string), nothing on stdout,
 #                        no temporary file (*.onb-partial) left, and FILE (if
-#                        given) not there; stdout.txt and stderr.txt stay for
+#                        given, removed before the run) not there; stdin is
+#                        the caller's; stdout.txt and stderr.txt stay for
 #                        further checks
 #   lib_summary          "NAME: P passed, F failed"; its status is 0 when none failed
 # The script sets $onb before calling expect_error.
@@ -16,8 +19,13 @@ lib_init() {
     lib_name=$1
     passed=0
     failed=0
-    work=$(mktemp -d)
-    trap 'rm -rf "$work"' EXIT
+    if [ -n "${2:-}" ]; then
+        work=$2
+        mkdir -p "$work" || exit 1
+    else
+        work=$(mktemp -d)
+        trap 'rm -rf "$work"' EXIT
+    fi
     cd "$work" || exit 1
 }
 
@@ -33,6 +41,7 @@ expect_error() {
     fi
     if [ "${1:-}" != "--" ]; then bad "$name: expect_error needs -- before the arguments"; return; fi
     shift
+    if [ -n "$absent" ]; then rm -f "$absent"; fi
     "$onb" "$@" >stdout.txt 2>stderr.txt
     local rc=$?
     if [ "$rc" -ne "$code" ]; then bad "$name: exit $rc, expected $code ($(head -c 300 stderr.txt))"; return; fi
