@@ -10,26 +10,8 @@
 set -u
 onb=$1
 golden=$(realpath "${2:-$(dirname "${BASH_SOURCE[0]}")/data/tangent_golden.txt}")
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-cd "$work" || exit 1
-passed=0
-failed=0
-ok() { passed=$((passed + 1)); }
-bad() { failed=$((failed + 1)); echo "FAIL: $*"; }
-
-expect_error() { # <name> <exit> <stderr pattern> -- <args...>
-    local name=$1 code=$2 pattern=$3
-    shift 4
-    rm -f out.txt
-    "$onb" "$@" >stdout.txt 2>stderr.txt
-    local rc=$?
-    if [ "$rc" -ne "$code" ]; then bad "$name: exit $rc, expected $code ($(head -c 300 stderr.txt))"; return; fi
-    if ! grep -q -- "$pattern" stderr.txt; then bad "$name: stderr '$(head -c 300 stderr.txt)' lacks '$pattern'"; return; fi
-    if [ "$(wc -l <stderr.txt)" -ne 1 ]; then bad "$name: more than one line on stderr"; return; fi
-    if [ -e out.txt ] || ls ./*.onb-partial >/dev/null 2>&1; then bad "$name: left an output file"; return; fi
-    ok
-}
+source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
+lib_init pack_cli_test
 
 cat >frames.txt <<'IN'
 # nx ny nz tx ty tz w
@@ -74,18 +56,18 @@ printf '# only a comment\n' >comments.txt
 printf '0x1ffffffff\n' >wide.txt
 printf '0xzz\n' >notword.txt
 printf '12 13\n' >twowords.txt
-expect_error "seven numbers" 2 "three.txt:1: expected seven numbers, found 3" -- pack --input three.txt --output out.txt
-expect_error "more than seven" 2 "eight.txt:1: more than seven numbers" -- pack --input eight.txt --output out.txt
-expect_error "not a number" 2 "nan.txt:1: 'x' is not a number" -- pack --input nan.txt --output out.txt
-expect_error "no frames" 2 "comments.txt:1: no frames" -- pack --input comments.txt --output out.txt
-expect_error "empty" 2 "empty.txt: empty file, no frames" -- pack --input empty.txt --output out.txt
-expect_error "missing file" 2 "missing.txt: cannot open" -- pack --input missing.txt --output out.txt
-expect_error "word too wide" 2 "wide.txt:1: word '0x1ffffffff' does not fit in 32 bits" -- unpack --input wide.txt --output out.txt
-expect_error "not a word" 2 "notword.txt:1: '0xzz' is not a word" -- unpack --input notword.txt --output out.txt
-expect_error "two words" 2 "twowords.txt:1: more than one word" -- unpack --input twowords.txt --output out.txt
-expect_error "no words" 2 "empty.txt: empty file, no words" -- unpack --input empty.txt --output out.txt
-expect_error "bad layout" 2 "--layout: '16' is not a layout" -- pack --layout 16 --input frames.txt --output out.txt
-expect_error "bad reference" 2 "--reference: unknown method 'x'" -- unpack --reference x --input wide.txt --output out.txt
+expect_error "seven numbers" 2 "three.txt:1: expected seven numbers, found 3" --absent out.txt -- pack --input three.txt --output out.txt
+expect_error "more than seven" 2 "eight.txt:1: more than seven numbers" --absent out.txt -- pack --input eight.txt --output out.txt
+expect_error "not a number" 2 "nan.txt:1: 'x' is not a number" --absent out.txt -- pack --input nan.txt --output out.txt
+expect_error "no frames" 2 "comments.txt:1: no frames" --absent out.txt -- pack --input comments.txt --output out.txt
+expect_error "empty" 2 "empty.txt: empty file, no frames" --absent out.txt -- pack --input empty.txt --output out.txt
+expect_error "missing file" 2 "missing.txt: cannot open" --absent out.txt -- pack --input missing.txt --output out.txt
+expect_error "word too wide" 2 "wide.txt:1: word '0x1ffffffff' does not fit in 32 bits" --absent out.txt -- unpack --input wide.txt --output out.txt
+expect_error "not a word" 2 "notword.txt:1: '0xzz' is not a word" --absent out.txt -- unpack --input notword.txt --output out.txt
+expect_error "two words" 2 "twowords.txt:1: more than one word" --absent out.txt -- unpack --input twowords.txt --output out.txt
+expect_error "no words" 2 "empty.txt: empty file, no words" --absent out.txt -- unpack --input empty.txt --output out.txt
+expect_error "bad layout" 2 "--layout: '16' is not a layout" --absent out.txt -- pack --layout 16 --input frames.txt --output out.txt
+expect_error "bad reference" 2 "--reference: unknown method 'x'" --absent out.txt -- unpack --reference x --input wide.txt --output out.txt
 # 64-bit words are accepted by the 64-bit layout.
 "$onb" unpack --layout 64 --input wide.txt --output wide_out.txt 2>/dev/null && ok || bad "64-bit word rejected"
 
@@ -118,5 +100,4 @@ done
 if "$onb" pack-accuracy --samples 100 --layout 32 --reference continuous --exhaustive --stride 65537 \
     --json acc.json >acc.txt 2>&1 && grep -q "continuous.*non-finite 0, w not +-1 0.*ok" acc.txt; then ok; else
     bad "strided exhaustive decode: $(tail -3 acc.txt)"; fi
-echo "pack_cli_test: $passed passed, $failed failed"
-[ "$failed" -eq 0 ]
+lib_summary
