@@ -7,9 +7,8 @@
 # Usage: arb_include_test.sh <glslangValidator> <glslc or empty> <spirv-val> <target env> <onb.glsl folder>
 set -u
 glslang=$1 glslc=$2 spirv_val=$3 env=$4 include=$5
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-cd "$work" || exit 1
+source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
+lib_init arb_include
 
 mkdir probe_include
 printf 'float probe_one() { return 1.0; }\n' >probe_include/probe.glsl
@@ -29,7 +28,6 @@ compile() { # <compiler> <include dir> <source> <output>
 }
 
 tested=0
-failed=0
 for compiler in "$glslang" "$glslc"; do
     [ -n "$compiler" ] && [ -x "$compiler" ] || continue
     if ! compile "$compiler" probe_include probe.comp probe.spv >probe.log 2>&1; then
@@ -39,13 +37,13 @@ for compiler in "$glslang" "$glslc"; do
     tested=$((tested + 1))
     if compile "$compiler" "$include" onb_arb.comp onb_arb.spv && "$spirv_val" --target-env "$env" onb_arb.spv; then
         echo "$(basename "$compiler"): onb.glsl compiles through GL_ARB_shading_language_include"
+        ok
     else
-        echo "FAIL: $(basename "$compiler") accepts GL_ARB_shading_language_include but not onb.glsl through it"
-        failed=$((failed + 1))
+        bad "$(basename "$compiler") accepts GL_ARB_shading_language_include but not onb.glsl through it"
     fi
 done
 if [ "$tested" -eq 0 ]; then
     echo "SKIP: no compiler here accepts GL_ARB_shading_language_include (Debian 12's glslang 12.0 refuses it; newer glslang accepts it)"
     exit 77
 fi
-[ "$failed" -eq 0 ]
+lib_summary

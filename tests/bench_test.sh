@@ -10,13 +10,13 @@
 set -u
 mode=$1
 py=/usr/bin/python3
-failed=0
-bad() { failed=$((failed + 1)); echo "FAIL: $*"; }
+source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
 
 if [ "$mode" = run ]; then
 onb=$2
 work=$3
 rm -rf "$work" && mkdir -p "$work/results" || exit 1
+lib_init bench_quick "$work"
 
 # The bench refuses figures no machine can produce; on a machine loaded far
 # beyond its cores a quick run's ALU nets can be noise enough for that
@@ -29,7 +29,7 @@ for attempt in 1 2 3; do
     echo "attempt $attempt refused its figures (machine too busy?): $(tail -1 "$work/log.txt")"
 done
 if [ "$rc" -eq 0 ]; then
-    "$py" - "$work/results/bench-quick.json" <<'PY' || bad "JSON structure (above)"
+    "$py" - "$work/results/bench-quick.json" <<'PY' && ok || bad "JSON structure (above)"
 import json, math, sys
 j = json.load(open(sys.argv[1]))
 methods = ["branchless", "revised", "frisvad", "hughes-moller", "frisvad-max", "stark", "continuous"]
@@ -163,16 +163,18 @@ PY
         if [ "$rc" -ne 3 ] || [ "$(wc -l <"$work/planted.err")" -ne 1 ] || ! grep -q "$3" "$work/planted.err" ||
             [ -s "$work/planted.out" ]; then
             bad "planted $1: exit $rc, stderr '$(cat "$work/planted.err")', stdout '$(cat "$work/planted.out")'"
+        else
+            ok
         fi
     }
     plant null-fast 'j["alu"]["null"]["ns_per_frame"] = 0.003' "alu.null.ns_per_frame"
     plant net-sign 'j["alu"]["frisvad"]["net_by_block"] = [0.2, -0.1]' "alu.frisvad"
     plant over-one 'j["timestamp_coverage"]["max"] = 1.3' "timestamp_coverage.max"
-    "$onb" bench --check "$work/results/bench-quick.json" >"$work/check.out" 2>&1 ||
+    "$onb" bench --check "$work/results/bench-quick.json" >"$work/check.out" 2>&1 && ok ||
         bad "the unplanted JSON fails --check: $(cat "$work/check.out")"
     "$onb" bench --check "$work/no-such.json" >/dev/null 2>"$work/err.txt"
     rc=$?
-    if [ "$rc" -ne 2 ] || [ "$(wc -l <"$work/err.txt")" -ne 1 ]; then bad "--check of a missing file: exit $rc"; fi
+    if [ "$rc" -ne 2 ] || [ "$(wc -l <"$work/err.txt")" -ne 1 ]; then bad "--check of a missing file: exit $rc"; else ok; fi
 else
     bad "onb bench --quick failed: $(tail -3 "$work/log.txt")"
 fi
@@ -182,6 +184,8 @@ fi
 rc=$?
 if [ "$rc" -ne 2 ] || [ "$(wc -l <"$work/err.txt")" -ne 1 ] || ls "$work/no" >/dev/null 2>&1; then
     bad "unwritable --json: exit $rc, stderr '$(cat "$work/err.txt")'"
+else
+    ok
 fi
 
 fi
@@ -190,22 +194,23 @@ fi
 if [ "$mode" = chart ]; then
     src=$2
     work=$3
+    lib_init bench_chart "$work"
     rm -rf "$work/charts" "$work/results/accuracy-fixture.json"
-    [ -f "$work/results/bench-quick.json" ] || bad "no bench JSON from the bench_quick test"
+    [ -f "$work/results/bench-quick.json" ] && ok || bad "no bench JSON from the bench_quick test"
     cp "$src/tests/data/accuracy-fixture.json" "$work/results/accuracy-fixture.json"
     if "$py" "$src/tools/onbcharts/speed.py" "$work/results" "$work/charts" >"$work/chart.txt" 2>&1; then
         for f in speed_accuracy.png speed_table.md; do
-            [ -s "$work/charts/$f" ] || bad "chart: $f missing or empty"
-            grep -qx "$work/charts/$f" "$work/chart.txt" || bad "chart: render() did not return $f"
+            [ -s "$work/charts/$f" ] && ok || bad "chart: $f missing or empty"
+            grep -qx "$work/charts/$f" "$work/chart.txt" && ok || bad "chart: render() did not return $f"
         done
-        grep -q "| branchless |" "$work/charts/speed_table.md" || bad "table lacks a branchless row"
-        grep -q "^Machine: .* CPUs" "$work/charts/speed_table.md" || bad "table does not name its machine"
-        grep -q "Clock: " "$work/charts/speed_table.md" || bad "table does not name its clock"
+        grep -q "| branchless |" "$work/charts/speed_table.md" && ok || bad "table lacks a branchless row"
+        grep -q "^Machine: .* CPUs" "$work/charts/speed_table.md" && ok || bad "table does not name its machine"
+        grep -q "Clock: " "$work/charts/speed_table.md" && ok || bad "table does not name its clock"
         "$py" -c "import sys; sys.exit(open(sys.argv[1],'rb').read(8) != b'\x89PNG\r\n\x1a\n')" \
-            "$work/charts/speed_accuracy.png" || bad "chart is not a PNG"
+            "$work/charts/speed_accuracy.png" && ok || bad "chart is not a PNG"
     else
         bad "speed.py failed: $(tail -3 "$work/chart.txt")"
     fi
 fi
 
-[ "$failed" -eq 0 ] && echo "bench test passed" || exit 1
+lib_summary

@@ -11,23 +11,22 @@
 #        <real libvulkan.so.1> <wrong_frames.comp.spv> <onb_frames.comp.spv>
 set -u
 onb=$1 loader_dir=$2 real=$3 wrong=$4 right=$5
-out=$(mktemp)
-trap 'rm -f "$out"' EXIT
-passed=0
-failed=0
+source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
+lib_init exit_status_test
+out=$work/out.txt
 expect() { # <name> <exit> <stdout pattern> -- <env and command...>
     local name=$1 code=$2 pattern=$3
     shift 4
     env "$@" >"$out" 2>&1
     local rc=$?
-    if [ "$rc" -ne "$code" ]; then failed=$((failed + 1)); echo "FAIL: $name: exit $rc, expected $code"; tail -5 "$out"; return; fi
-    if ! grep -q -- "$pattern" "$out"; then failed=$((failed + 1)); echo "FAIL: $name: no '$pattern'"; tail -5 "$out"; return; fi
-    passed=$((passed + 1))
+    if [ "$rc" -ne "$code" ]; then bad "$name: exit $rc, expected $code"; tail -5 "$out"; return; fi
+    if ! grep -q -- "$pattern" "$out"; then bad "$name: no '$pattern'"; tail -5 "$out"; return; fi
+    ok
 }
 check="$onb check --count 1000 --language glsl"
 fault_env=(LD_LIBRARY_PATH="$loader_dir" ONB_REAL_VULKAN="$real")
 expect "wrong kernel" 1 "rows disagree with the reference" -- "${fault_env[@]}" ONB_FAULT_SPIRV="$wrong" $check
-grep -q " FAIL" "$out" || { failed=$((failed + 1)); echo "FAIL: wrong kernel: no FAIL row"; }
+grep -q " FAIL" "$out" && ok || bad "wrong kernel: no FAIL row"
 expect "real kernel through the same loader" 0 "agree with the reference" -- "${fault_env[@]}" ONB_FAULT_SPIRV="$right" $check
 # In sanitizer builds the validation layer's own leak (tests/lsan.supp) cannot
 # be matched once the loader has unloaded it, so these two runs skip leak
@@ -36,5 +35,4 @@ no_leaks="ASAN_OPTIONS=${ASAN_OPTIONS:+$ASAN_OPTIONS:}detect_leaks=0"
 expect "validation message" 1 "validation layer: [1-9][0-9]* messages" -- "$no_leaks" \
     VK_LAYER_ENABLES=VK_VALIDATION_FEATURE_ENABLE_BEST_PRACTICES_EXT $check --validation
 expect "validation, no message" 0 "agree with the reference" -- "$no_leaks" $check --validation
-echo "exit_status_test: $passed passed, $failed failed"
-[ "$failed" -eq 0 ]
+lib_summary

@@ -11,18 +11,16 @@ if [ ! -x "$glslc" ]; then
     echo "SKIP: glslc not found (Debian package glslc)"
     exit 77
 fi
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-failed=0
+source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
+lib_init "glslc ($("$glslc" --version | head -1)), one check per shader"
 for shader in "$@"; do
     out=$work/$(basename "$shader").spv
     if ! "$glslc" --target-env="$env" -I"$include" "$shader" -o "$out"; then
-        echo "FAIL: glslc rejected $shader"
-        failed=$((failed + 1))
+        bad "glslc rejected $shader"
     elif ! "$spirv_val" --target-env "$env" "$out"; then
-        echo "FAIL: spirv-val rejected glslc's module for $shader"
-        failed=$((failed + 1))
+        bad "spirv-val rejected glslc's module for $shader"
+    else
+        ok
     fi
 done
-echo "glslc ($("$glslc" --version | head -1)): $# shaders, $failed failed"
-[ "$failed" -eq 0 ]
+lib_summary

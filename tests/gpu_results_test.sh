@@ -7,16 +7,17 @@
 # Usage: gpu_results_test.sh SOURCE_DIR ONB PYTHON3 [DEVICE]
 set -u
 src=$1 onb=$2 py=$3 device=${4:-lavapipe}
-out=$(mktemp -d)
-trap 'rm -rf "$out"' EXIT
-fails=0
-bad() { echo "FAIL: $*"; fails=$((fails + 1)); }
-"$src/tools/gpu-results.sh" --quick --device "$device" --onb "$onb" --out "$out/r" 2>"$out/log" || { cat "$out/log"; bad "exit $?"; }
+source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
+lib_init "gpu-results --quick"
+out=$work
+"$src/tools/gpu-results.sh" --quick --device "$device" --onb "$onb" --out "$out/r" 2>"$out/log"
+rc=$?
+[ $rc -eq 0 ] && ok || { cat "$out/log"; bad "exit $rc"; }
 for f in devices.txt check.txt accuracy-double.txt accuracy-double.json bench.json commands.txt \
          charts/speed_accuracy.png charts/speed_table.md; do
-    [ -s "$out/r/$f" ] || bad "missing or empty: $f"
+    [ -s "$out/r/$f" ] && ok || bad "missing or empty: $f"
 done
-"$py" - "$out/r" "$device" <<'PY' || bad "JSON contents"
+"$py" - "$out/r" "$device" <<'PY' && ok || bad "JSON contents"
 import json, sys
 d = sys.argv[1]
 want = {"lavapipe": "llvmpipe", "swiftshader": "SwiftShader"}.get(sys.argv[2], sys.argv[2])
@@ -26,8 +27,7 @@ b = json.load(open(d + "/bench.json"))
 assert b["device"] == a["device"], (b["device"], a["device"])
 assert want.lower() in a["device"].lower(), (want, a["device"])
 PY
-grep -q "accuracy --samples 1e6 --method all" "$out/r/commands.txt" || bad "commands.txt lacks the accuracy run"
+grep -q "accuracy --samples 1e6 --method all" "$out/r/commands.txt" && ok || bad "commands.txt lacks the accuracy run"
 "$src/tools/gpu-results.sh" --bogus >/dev/null 2>&1
-[ $? -eq 2 ] || bad "--bogus not refused with exit 2"
-if [ $fails -ne 0 ]; then echo "$fails failure(s)"; exit 1; fi
-echo "gpu-results --quick: all passed"
+[ $? -eq 2 ] && ok || bad "--bogus not refused with exit 2"
+lib_summary

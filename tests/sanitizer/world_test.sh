@@ -6,21 +6,19 @@
 # Usage: world_test.sh <unload_probe_plain> <unload_probe_kept> <held_block.so> <onb>
 set -u
 plain=$1 kept=$2 library=$3 onb=$4
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-failed=0
-bad() { failed=$((failed + 1)); echo "FAIL: $*"; }
+source "$(dirname "${BASH_SOURCE[0]}")/../lib.sh"
+lib_init "sanitizer world"
 
 if "$plain" "$library" >/dev/null 2>"$work/plain.txt"; then
     bad "the plain probe exited 0: LeakSanitizer did not see the unloaded library's block, so this test proves nothing"
 elif ! grep -q "detected memory leaks" "$work/plain.txt" || ! grep -q "128 byte" "$work/plain.txt"; then
     bad "the plain probe failed without the expected 128-byte report: $(head -3 "$work/plain.txt")"
+else
+    ok
 fi
-"$kept" "$library" >/dev/null 2>"$work/kept.txt" || bad "the probe with onb's runtime exited $?: $(head -3 "$work/kept.txt")"
-grep -q "LeakSanitizer" "$work/kept.txt" && bad "the probe with onb's runtime reported a leak"
+"$kept" "$library" >/dev/null 2>"$work/kept.txt" && ok || bad "the probe with onb's runtime exited $?: $(head -3 "$work/kept.txt")"
+grep -q "LeakSanitizer" "$work/kept.txt" && bad "the probe with onb's runtime reported a leak" || ok
 
-"$onb" devices >"$work/devices.txt" 2>&1 || bad "onb devices exited $? under the sanitizers: $(grep -m3 -E 'leak|ERROR' "$work/devices.txt")"
-grep -q "LeakSanitizer" "$work/devices.txt" && bad "onb devices reported a leak"
-
-echo "sanitizer world: $((4 - failed)) passed, $failed failed"
-[ "$failed" -eq 0 ]
+"$onb" devices >"$work/devices.txt" 2>&1 && ok || bad "onb devices exited $? under the sanitizers: $(grep -m3 -E 'leak|ERROR' "$work/devices.txt")"
+grep -q "LeakSanitizer" "$work/devices.txt" && bad "onb devices reported a leak" || ok
+lib_summary
