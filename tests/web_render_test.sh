@@ -20,8 +20,9 @@
 # Usage: web_render_test.sh <repo root> <onb> <python3>
 set -euo pipefail
 root=$1 onb=$2 py=$3
-dir=$(mktemp -d "${TMPDIR:-/tmp}/onb-web-render.XXXXXX")
-trap 'rm -rf "$dir"' EXIT
+source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
+lib_init web_render_test
+dir=$work
 command -v chromium >/dev/null || { echo "chromium: not installed" >&2; [ "${ONB_WGSL_REQUIRED:-0}" = 1 ] && exit 2; exit 77; }
 "$onb" render --method all --view both --size 256 --out "$dir/png" --json "$dir/render.json" >/dev/null
 "$py" "$root/tests/web_test.py" "$root" "seams&size=256&method=continuous" "onb seams: " "onb seams: " \

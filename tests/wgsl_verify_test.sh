@@ -8,9 +8,12 @@
 # Usage: wgsl_verify_test.sh <onb_wgsl> <python3>
 set -euo pipefail
 tool=$1 py=$2
-dir=$(mktemp -d "${TMPDIR:-/tmp}/onb-wgsl-verify.XXXXXX")
-trap 'rm -rf "$dir"' EXIT
-fail() { echo "FAIL: $*" >&2; exit 1; }
+source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
+lib_init wgsl_verify_test
+dir=$work
+# A failure stops the script: each later plan starts from the state the
+# earlier ones left.
+fail() { bad "$*" >&2; lib_summary; exit 1; }
 "$tool" export "$dir" --count 4096 >/dev/null
 "$tool" reference "$dir"
 fresh() { "$tool" reference "$dir"; }
@@ -21,6 +24,7 @@ expect() { # expect <exit status> <text in the output> [verify options]
     verify "$@" || got=$?
     [ "$got" = "$want" ] || { cat "$dir/out.txt"; fail "verify $* exited $got, expected $want ($text)"; }
     grep -q -- "$text" "$dir/out.txt" || { cat "$dir/out.txt"; fail "no '$text' in the output"; }
+    ok
 }
 # set_word FILE INDEX-EXPR: rewrites one u32 word of FILE chosen by a numpy
 # expression over the words `w` (and the normals `n`, as u32), new value `v`.
@@ -59,4 +63,4 @@ expect 1 "continuous .*denormal component .* FAIL" --denormals preserve
 expect 0 "continuous .*denormal component .* ok, 1 flushed" --denormals either
 rm "$dir/pack_2.bin"
 expect 2 "pack_2.bin: cannot open"
-echo "wgsl_verify_test: all planted errors caught"
+lib_summary
