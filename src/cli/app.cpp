@@ -64,7 +64,16 @@ std::string did_you_mean(const std::string& typed, const std::vector<std::string
     std::string best;
     std::size_t best_distance = 3;
     for (const auto& n : names) {
-        const std::size_t d = n.rfind(typed, 0) == 0 && typed.size() > 2 ? 1 : edit_distance(typed, n);
+        if (n.rfind(typed, 0) == 0 && typed.size() > 2) {
+            if (1 < best_distance) best = n, best_distance = 1;
+            continue;
+        }
+        // The distance is at least the difference in length: a name that
+        // cannot come nearer is not measured (a 4 KiB typo against every
+        // flag was 4096 x 20 steps each).
+        const std::size_t gap = typed.size() > n.size() ? typed.size() - n.size() : n.size() - typed.size();
+        if (gap >= best_distance) continue;
+        const std::size_t d = edit_distance(typed, n);
         if (d < best_distance) best = n, best_distance = d;
     }
     return best.empty() ? "" : " (did you mean '" + best + "'?)";
@@ -141,27 +150,29 @@ Method method_from(const std::string& flag, const std::string& s)
 }
 
 namespace {
-std::vector<std::string>& choice_errors()
+// The last enum flag's unknown value: CLI11 throws at the first failing
+// validator, so the error being reported is the last one recorded. One
+// string, not a list: a process that parses again and again (the flag
+// fuzzer) would otherwise grow it, and scan it, without bound.
+std::string& last_choice_error()
 {
-    static std::vector<std::string> errors;
-    return errors;
+    static std::string error;
+    return error;
 }
 } // namespace
 
 std::string choice_error(const std::string& message)
 {
-    choice_errors().push_back(message);
+    last_choice_error() = message;
     return message;
 }
 
 bool is_choice_error(const std::string& what)
 {
     // CLI11 prefixes the flag's name: "--view: " + message.
-    for (const auto& m : choice_errors())
-        if (what.size() > m.size() && what.compare(what.size() - m.size(), m.size(), m) == 0 &&
-            what.compare(what.size() - m.size() - 2, 2, ": ") == 0)
-            return true;
-    return false;
+    const std::string& m = last_choice_error();
+    return !m.empty() && what.size() > m.size() + 2 && what.compare(what.size() - m.size(), m.size(), m) == 0 &&
+           what.compare(what.size() - m.size() - 2, 2, ": ") == 0;
 }
 
 App build_app()
