@@ -16,6 +16,8 @@
 // What the reused app holds after a parse is cleared before the input ends,
 // and the history lives in a buffer allocated once: libFuzzer runs a leak
 // check (milliseconds) after every input that mallocs more than it frees.
+// (The variables the flags write keep earlier inputs' values where a later
+// input leaves a flag out; nothing here reads them, no subcommand runs.)
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
