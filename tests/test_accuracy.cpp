@@ -3,7 +3,10 @@
 // against the device one, and continuous against its targets.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <cstdlib>
 #include <map>
 
@@ -148,6 +151,62 @@ TEST(AccuracyReduction, DeviceAgreesWithCpuScoring)
         EXPECT_EQ(dev.worst_index, cpu.worst_index) << name(m);
         EXPECT_EQ(dev.negative_det, cpu.negative_det) << name(m);
         EXPECT_EQ(dev.samples, o.samples);
+    }
+    EXPECT_EQ(device().validation_messages(), 0u);
+}
+
+// The fused kernel scores revised by branchless's score wherever both run
+// (onb_accuracy.comp): their frames are the same bits for every finite n
+// but n.z = -0, which the kernel sends to its exact path. This is that
+// claim, on the reference (the device matches it bit for bit: test_device).
+TEST(AccuracyKernel, RevisedIsBranchlessButAtMinusZero)
+{
+    const auto same = [](const glm::vec3& n) {
+        const auto a = compute(Method::revised, n), b = compute(Method::branchless, n);
+        return std::memcmp(&a, &b, sizeof a) == 0;
+    };
+    std::uint64_t differ = 0, checked = 0;
+    for (Generator g : {Generator::double_rounded, Generator::float_angles, Generator::gaussian})
+        for (std::uint64_t i = 0; i < 100000; ++i, ++checked) differ += !same(generate(g, 7, i));
+    // Any finite bits as input: unit or not, the identity is the operations'.
+    std::uint32_t x = 12345;
+    for (int i = 0; i < 300000; ++i, ++checked) {
+        float c[3];
+        for (float& v : c) {
+            x = x * 1664525u + 1013904223u;
+            std::uint32_t bits = x;
+            std::memcpy(&v, &bits, 4);
+            if (!std::isfinite(v)) v = 0.5f;
+        }
+        differ += !same({c[0], c[1], c[2]});
+    }
+    for (float z : {0.0f, 1.0f, -1.0f, 1e-30f, -1e-30f, 0x1p-149f, -0x1p-149f}) differ += !same({0.6f, 0.8f, z});
+    EXPECT_EQ(differ, 0u) << "of " << checked;
+    EXPECT_FALSE(same({0.6f, 0.8f, -0.0f})); // -0: revised goes north, branchless south
+}
+
+// Each (sample, method) takes the kernel's fast or exact path by its own
+// frame, and revised shares branchless's score only where that is exact, so
+// a method's figures are the same bits whichever methods run with it.
+TEST(AccuracyKernel, AMethodsFiguresDoNotDependOnTheOthers)
+{
+    if (!device().info().float64) GTEST_SKIP() << "no shaderFloat64: the fused kernel does not run";
+    for (Generator g : {Generator::double_rounded, Generator::gaussian}) {
+        AccuracyOptions o;
+        o.samples = 200000;
+        o.generator = g;
+        o.methods = {all_methods.begin(), all_methods.end()};
+        const AccuracyResult all = run_accuracy(device(), o);
+        for (Method m : {Method::revised, Method::branchless, Method::frisvad}) {
+            o.methods = {m};
+            const MethodAccuracy alone = run_accuracy(device(), o).methods.at(0);
+            const auto& with = *std::find_if(all.methods.begin(), all.methods.end(),
+                                             [m](const MethodAccuracy& a) { return a.method == m; });
+            EXPECT_EQ(alone.rms, with.rms) << name(m) << ", " << name(g);
+            EXPECT_EQ(alone.max_error, with.max_error) << name(m) << ", " << name(g);
+            EXPECT_EQ(alone.worst_index, with.worst_index) << name(m) << ", " << name(g);
+            EXPECT_EQ(alone.negative_det, with.negative_det) << name(m) << ", " << name(g);
+        }
     }
     EXPECT_EQ(device().validation_messages(), 0u);
 }

@@ -8,10 +8,16 @@
 // Where the time goes on lavapipe (docs/bench.md has the measurements): the
 // hash is a chain of dependent 32-bit multiplies (10 cycles each on x86), so
 // samples are hashed in groups of GROUP, interleaved; the vector is made once
-// for all methods; the common case (first draw inside the disc, | |v|^2 - 1 |
-// < 1e-3) has no branch, no division and no double square root in its
-// scoring, and the rest (4.6% of samples, all non-finite frames) is done
-// again on the exact path, after each block of 32.
+// for all methods; the common case (first draw inside the disc, score below
+// FAST_LIMIT) has no branch, no division and no double square root in its
+// scoring. The rest is done after each block of 32: samples whose first draw
+// was rejected (4.6%) are drawn again and scored the same way, then the
+// (sample, method) pairs left (a tiny fraction: far from orthonormal,
+// left-handed, non-finite, n.z = -0) are scored exactly. Each pair's path
+// depends only on its own frame, so a method's figures do not depend on
+// which methods run with it. Without AVX-512 the double work spills
+// registers (8 doubles take two of AVX2's 16), which is why the fast path
+// keeps little per method: its score, and no per-method bool arrays.
 #version 450
 #extension GL_GOOGLE_include_directive : require
 #include "onb.glsl"
@@ -20,7 +26,7 @@
 
 layout(local_size_x_id = 0) in;
 layout(constant_id = 2) const int GENERATOR = ONB_GENERATOR_DOUBLE;
-layout(constant_id = 3) const uint ITEMS = 128u;      // samples per invocation, a multiple of 32
+layout(constant_id = 3) const uint ITEMS = 256u;      // samples per invocation, a multiple of 32
 layout(constant_id = 4) const uint DUMP_STRIDE = 65536u;
 layout(constant_id = 5) const uint METHOD_MASK = 1u;  // bit i: score method ONB_METHOD id i
 
@@ -59,7 +65,8 @@ layout(push_constant) uniform Job {
 struct Acc {
     double sum;       // six times footnote 1's squared error, summed
     double worst_err; // largest of those, -1 before the first
-    uint worst;       // its index in the dispatch
+    double worst;     // its index in the dispatch (a double, so that its
+                      // select takes the double compare's mask as it is)
     uint negative;
     uint nonfinite;
 };
@@ -130,9 +137,29 @@ void onb_first_directions(FirstHash h, uint lo, out vec3 n[GROUP], out bool vali
     for (uint j = 0u; j < GROUP; ++j) valid[j] = onb_first_direction(r[j], n[j]);
 }
 
+// The vector of a sample whose first draw was rejected: onb_generate, with
+// the double generator's loop started at its second draw.
+vec3 onb_redraw(uint lo)
+{
+    if (GENERATOR != ONB_GENERATOR_DOUBLE) return onb_generate(GENERATOR, job.seed, lo, job.base_hi);
+    for (uint k = 1u;; ++k) {
+        uvec4 r = onb_draw(job.seed, lo, job.base_hi, k, 0x6f6e62u);
+        dvec4 c = dvec4(ivec4(r >> 1u)) * (1.0LF / 1073741824.0LF) - 1.0LF;
+        double s1 = c.x * c.x + c.y * c.y;
+        double s2 = c.z * c.z + c.w * c.w;
+        bool first = s1 < 1.0LF && s1 > 0.0LF;
+        bool second = s2 < 1.0LF && s2 > 0.0LF;
+        if (first || second) {
+            double u = first ? c.x : c.z, v = first ? c.y : c.w, s = first ? s1 : s2;
+            double f = 2.0LF * sqrt(1.0LF - s);
+            return vec3(dvec3(u * f, v * f, 1.0LF - 2.0LF * s));
+        }
+    }
+}
+
 // |v| - 1 from e = |v|^2 - 1 (exact products, two roundings in double):
 // three terms of sqrt(1 + e) - 1, error below e^4 / 10 relative; only used
-// for |e| < 1e-3.
+// for |e| < 1e-3 (FAST_LIMIT below makes sure).
 double onb_series_minus_one(double e)
 {
     return e * (0.5LF + e * (-0.125LF + e * 0.0625LF));
@@ -145,23 +172,31 @@ double onb_exact_minus_one(dvec3 v)
     return (d - 1.0LF) / (sqrt(d) + 1.0LF);
 }
 
-// Six times footnote 1's squared error of a frame whose three lengths are
-// within 1e-3 of 1; `small` says whether they are (false for NaN), and
-// `negative` whether det[b1 b2 n] < 0. The determinant is taken in float:
-// with components below 1.001 its rounding error is below 1e-6, so its sign
-// is certain where |det| > 0.5; smaller ones take the exact path.
-double onb_score_fast(vec3 n, vec3 b1, vec3 b2, out bool small, out bool negative)
+// Fast-path scores at or above this (or NaN) are redone exactly. Below it,
+// every deviation is below sqrt(FAST_LIMIT) = 3.2e-4, so each |v|^2 - 1 is
+// below 6.4e-4 (the series is monotonic) and the frame is orthonormal to
+// 1e-3: its determinant is +-1 within 1e-2 and its sign in float is certain.
+const double FAST_LIMIT = 1.0e-7LF;
+
+// A value that sends a lane to the exact path: any score made from it is
+// at least 1 (a float 2 where a unit component is expected).
+const float POISON = 2.0;
+
+// Six times footnote 1's squared error of a frame, from en2 = (|n| - 1)^2
+// (the same for every method): at or above FAST_LIMIT where the frame must
+// be scored exactly (left-handed, too far from orthonormal, or not finite).
+// Same operations, in the same order, as onb_score_exact's double sums.
+double onb_score_fast(vec3 n, vec3 b1, vec3 b2, dvec3 N, double en2)
 {
-    dvec3 N = dvec3(n), U = dvec3(b1), V = dvec3(b2);
-    double qn = dot(N, N) - 1.0LF, qu = dot(U, U) - 1.0LF, qv = dot(V, V) - 1.0LF;
-    small = abs(qn) < 1.0e-3LF && abs(qu) < 1.0e-3LF && abs(qv) < 1.0e-3LF;
-    double en = onb_series_minus_one(qn), eu = onb_series_minus_one(qu), ev = onb_series_minus_one(qv);
+    // Left-handed (or NaN) frames are counted by the exact path.
+    // (Its sign is all that is used: fma, fused or not, is exact enough.)
+    vec3 c = vec3(fma(b1.y, b2.z, -b1.z * b2.y), fma(b1.z, b2.x, -b1.x * b2.z), fma(b1.x, b2.y, -b1.y * b2.x));
+    float det = fma(c.x, n.x, fma(c.y, n.y, c.z * n.z));
+    b1.x = det > 0.0 ? b1.x : POISON;
+    dvec3 U = dvec3(b1), V = dvec3(b2);
+    double eu = onb_series_minus_one(dot(U, U) - 1.0LF), ev = onb_series_minus_one(dot(V, V) - 1.0LF);
     double nu = dot(N, U), nv = dot(N, V), uv = dot(U, V);
-    double e2 = en * en + eu * eu + ev * ev + nu * nu + nv * nv + uv * uv;
-    float det = dot(cross(b1, b2), n);
-    small = small && abs(det) > 0.5;
-    negative = det < 0.0;
-    return e2;
+    return en2 + eu * eu + ev * ev + nu * nu + nv * nv + uv * uv;
 }
 
 // The same for any frame, all in double; the worst index breaks ties
@@ -177,44 +212,66 @@ void onb_score_exact(vec3 n, vec3 b1, vec3 b2, uint index, inout Acc a)
         return;
     }
     a.sum += e2;
-    if (e2 > a.worst_err || (e2 == a.worst_err && index < a.worst)) {
+    double i = double(index);
+    if (e2 > a.worst_err || (e2 == a.worst_err && i < a.worst)) {
         a.worst_err = e2;
-        a.worst = index;
+        a.worst = i;
     }
     a.negative += dot(cross(U, V), N) < 0.0LF ? 1u : 0u;
 }
 
-// One sample on the fast path for every method; false (and nothing added)
-// where any method needs the exact path.
-bool onb_add_fast(vec3 n, bool valid, uint index, inout Acc acc[MAX_METHODS])
+// Adds a fast-path score; false where the sample must be redone exactly
+// for this method (nothing added then). In index order a strictly larger
+// score wins; out of order (the redrawn samples, after their block), a tie
+// goes to the lower index, as everywhere else.
+bool onb_add_score(double e2, double index, bool in_order, inout Acc a)
 {
-    double e2[MAX_METHODS];
-    bool negative[MAX_METHODS];
-    bool ok = valid;
-    for (uint m = 0u; m < MAX_METHODS; ++m) {
-        if (!has_method(m)) continue;
-        vec3 b1, b2;
-        onb_method_id(int(m), n, b1, b2);
-        bool small;
-        e2[m] = onb_score_fast(n, b1, b2, small, negative[m]);
-        ok = ok && small;
-    }
-    for (uint m = 0u; m < MAX_METHODS; ++m) {
-        if (!has_method(m)) continue;
-        acc[m].sum += ok ? e2[m] : 0.0LF;
-        bool worse = ok && e2[m] > acc[m].worst_err;
-        acc[m].worst_err = worse ? e2[m] : acc[m].worst_err;
-        acc[m].worst = worse ? index : acc[m].worst;
-        acc[m].negative += (ok && negative[m]) ? 1u : 0u;
-    }
-    return ok;
+    bool fast = e2 < FAST_LIMIT;
+    double e2f = fast ? e2 : -1.0LF;
+    a.sum += max(e2f, 0.0LF);
+    bool worse = e2f > a.worst_err || (!in_order && e2f == a.worst_err && index < a.worst);
+    a.worst_err = worse ? e2f : a.worst_err;
+    a.worst = worse ? index : a.worst;
+    return fast;
 }
 
-void onb_add_exact(uint lo, uint index, inout Acc acc[MAX_METHODS])
+// One sample on the fast path for every method; redo[m] gets `bit` where
+// method m must score it exactly. A poisoned n (not ok: rejected by the
+// first draw, outside the block; or n.z = -0) goes to the exact path for
+// every method.
+//
+// revised's frames are branchless's, bit for bit, for every finite n but
+// n.z = -0 (the same float operations up to exact sign changes: see
+// onb.glsl and tests/test_accuracy.cpp), so where both are scored it takes
+// branchless's score; -0 is poisoned whichever methods run, so that a
+// method's figures do not depend on which others run with it.
+void onb_add_fast(vec3 n, bool ok, double index, uint bit, bool in_order, inout Acc acc[MAX_METHODS],
+                  inout uint redo[MAX_METHODS])
+{
+    ok = ok && floatBitsToUint(n.z) != 0x80000000u;
+    n.x = ok ? n.x : POISON;
+    dvec3 N = dvec3(n);
+    double en = onb_series_minus_one(dot(N, N) - 1.0LF);
+    double en2 = en * en;
+    double e2[MAX_METHODS];
+    for (uint m = 0u; m < MAX_METHODS; ++m) {
+        if (!has_method(m)) continue;
+        if (m == ONB_METHOD_REVISED && has_method(ONB_METHOD_BRANCHLESS)) {
+            e2[m] = e2[ONB_METHOD_BRANCHLESS];
+        } else {
+            vec3 b1, b2;
+            onb_method_id(int(m), n, b1, b2);
+            e2[m] = onb_score_fast(n, b1, b2, N, en2);
+        }
+        redo[m] |= onb_add_score(e2[m], index, in_order, acc[m]) ? 0u : bit;
+    }
+}
+
+void onb_add_exact(uint lo, uint index, uint bit, inout Acc acc[MAX_METHODS], uint redo[MAX_METHODS])
 {
     vec3 n = onb_generate(GENERATOR, job.seed, lo, job.base_hi);
     for (uint m = 0u; m < MAX_METHODS; ++m) {
-        if (!has_method(m)) continue;
+        if (!has_method(m) || (redo[m] & bit) == 0u) continue;
         vec3 b1, b2;
         onb_method_id(int(m), n, b1, b2);
         onb_score_exact(n, b1, b2, index, acc[m]);
@@ -222,11 +279,15 @@ void onb_add_exact(uint lo, uint index, inout Acc acc[MAX_METHODS])
 }
 
 // Samples [begin, end) of this invocation (at most 32): the fast path in
-// index order, then the exact path for those it left.
+// index order; then the samples whose first draw was rejected (4.6%),
+// drawn again by the full generator and scored on the fast path; then the
+// exact path for the (sample, method) pairs left.
 void onb_block(uint first, uint begin, uint end, FirstHash h, inout Acc acc[MAX_METHODS])
 {
     uint lo0 = job.base_lo + first;
-    uint redo = 0u;
+    uint redo[MAX_METHODS];
+    for (uint m = 0u; m < MAX_METHODS; ++m) redo[m] = 0u;
+    uint rejected = 0u;
     for (uint k = begin; k < end; k += GROUP) {
         vec3 n[GROUP];
         bool valid[GROUP];
@@ -239,15 +300,27 @@ void onb_block(uint first, uint begin, uint end, FirstHash h, inout Acc acc[MAX_
             }
         }
         for (uint j = 0u; j < GROUP; ++j) {
-            bool inside = k + j < end;
-            bool done = onb_add_fast(n[j], valid[j] && inside, first + k + j, acc);
-            redo |= (done || !inside) ? 0u : 1u << (k + j - begin);
+            uint bit = 1u << (k + j - begin);
+            rejected |= valid[j] ? 0u : bit;
+            onb_add_fast(n[j], valid[j] && k + j < end, double(first + k + j), bit, true, acc, redo);
         }
     }
-    while (redo != 0u) {
-        uint k = begin + uint(findLSB(redo));
-        redo &= redo - 1u;
-        onb_add_exact(lo0 + k, first + k, acc);
+    // Samples past the end are poisoned too, but never redone.
+    uint inside = end - begin == 32u ? 0xffffffffu : (1u << (end - begin)) - 1u;
+    rejected &= inside;
+    for (uint m = 0u; m < MAX_METHODS; ++m) redo[m] &= inside & ~rejected;
+    while (rejected != 0u) {
+        uint k = uint(findLSB(rejected));
+        rejected &= rejected - 1u;
+        vec3 n = onb_redraw(lo0 + begin + k);
+        onb_add_fast(n, true, double(first + begin + k), 1u << k, false, acc, redo);
+    }
+    uint any = 0u;
+    for (uint m = 0u; m < MAX_METHODS; ++m) any |= redo[m];
+    while (any != 0u) {
+        uint k = uint(findLSB(any));
+        any &= any - 1u;
+        onb_add_exact(lo0 + begin + k, first + begin + k, 1u << k, acc, redo);
     }
 }
 
@@ -255,7 +328,7 @@ void main()
 {
     uint first = gl_GlobalInvocationID.x * ITEMS;
     Acc acc[MAX_METHODS];
-    for (uint m = 0u; m < MAX_METHODS; ++m) acc[m] = Acc(0.0LF, -1.0LF, 0xffffffffu, 0u, 0u);
+    for (uint m = 0u; m < MAX_METHODS; ++m) acc[m] = Acc(0.0LF, -1.0LF, 4294967295.0LF, 0u, 0u);
     FirstHash h = onb_first_hash(job.seed, job.base_hi);
     uint limit = first < job.count ? min(ITEMS, job.count - first) : 0u;
     for (uint begin = 0u; begin < limit; begin += 32u) onb_block(first, begin, min(begin + 32u, limit), h, acc);
@@ -278,8 +351,8 @@ void main()
         Acc a = acc[m];
         vec4 worst_input = vec4(0.0);
         uint wlo = 0u;
-        if (a.worst != 0xffffffffu) {
-            wlo = job.base_lo + a.worst;
+        if (a.worst_err >= 0.0LF) {
+            wlo = job.base_lo + uint(a.worst);
             worst_input = vec4(onb_generate(GENERATOR, job.seed, wlo, job.base_hi), 0.0);
         }
         partials[slot + method_rank(m)] =

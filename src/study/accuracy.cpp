@@ -34,7 +34,7 @@ struct Dump {
 static_assert(sizeof(Dump) == 48);
 
 constexpr std::uint32_t local_size = 64;
-constexpr std::uint32_t items = 128;
+constexpr std::uint32_t items = 256;
 constexpr std::uint32_t dump_stride = 1u << 16;
 constexpr std::uint32_t groups_per_dispatch = 512;
 constexpr std::uint32_t dispatches_per_batch = 8;
