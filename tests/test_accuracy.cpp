@@ -155,10 +155,10 @@ TEST(AccuracyReduction, DeviceAgreesWithCpuScoring)
     EXPECT_EQ(device().validation_messages(), 0u);
 }
 
-// The fused kernel scores revised by branchless's score wherever both run
-// (onb_accuracy.comp): their frames are the same bits for every finite n
-// but n.z = -0, which the kernel sends to its exact path. This is that
-// claim, on the reference (the device matches it bit for bit: test_device).
+// The fused kernel scores branchless in revised's place on exact drivers
+// (shares() in onb_accuracy.comp): their frames are the same bits for every
+// finite n but n.z = -0, and there their scores are equal. This is that
+// claim, on the reference (lavapipe matches it bit for bit: test_device).
 TEST(AccuracyKernel, RevisedIsBranchlessButAtMinusZero)
 {
     const auto same = [](const glm::vec3& n) {
@@ -183,11 +183,23 @@ TEST(AccuracyKernel, RevisedIsBranchlessButAtMinusZero)
     for (float z : {0.0f, 1.0f, -1.0f, 1e-30f, -1e-30f, 0x1p-149f, -0x1p-149f}) differ += !same({0.6f, 0.8f, z});
     EXPECT_EQ(differ, 0u) << "of " << checked;
     EXPECT_FALSE(same({0.6f, 0.8f, -0.0f})); // -0: revised goes north, branchless south
+    // At -0 the frames differ but mirror each other: every deviation is
+    // plus or minus the other's, so the kernel may still take branchless's
+    // score for revised's. Unit and non-unit x, y, and the equator's worst.
+    std::uint64_t score_differs = 0;
+    for (int i = 0; i < 20000; ++i) {
+        const float t = float(i) * 0x1p-12f, r = i % 2 ? 1.0f : 1.0f + float(i % 7) * 1e-4f;
+        const glm::vec3 n(r * std::cos(t), r * std::sin(t), -0.0f);
+        const auto a = compute(Method::revised, n), b = compute(Method::branchless, n);
+        score_differs += squared_error(n, a.b1, a.b2) != squared_error(n, b.b1, b.b2) ||
+                         (determinant(n, a.b1, a.b2) < 0) != (determinant(n, b.b1, b.b2) < 0);
+    }
+    EXPECT_EQ(score_differs, 0u);
 }
 
 // Each (sample, method) takes the kernel's fast or exact path by its own
-// frame, and revised shares branchless's score only where that is exact, so
-// a method's figures are the same bits whichever methods run with it.
+// frame, so a method's figures are the same bits whichever methods run with
+// it (revised alone is scored as branchless too, where it is shared).
 TEST(AccuracyKernel, AMethodsFiguresDoNotDependOnTheOthers)
 {
     if (!device().info().float64) GTEST_SKIP() << "no shaderFloat64: the fused kernel does not run";

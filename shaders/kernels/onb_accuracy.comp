@@ -13,7 +13,7 @@
 // scoring. The rest is done after each block of 32: samples whose first draw
 // was rejected (4.6%) are drawn again and scored the same way, then the
 // (sample, method) pairs left (a tiny fraction: far from orthonormal,
-// left-handed, non-finite, n.z = -0) are scored exactly. Each pair's path
+// left-handed, non-finite) are scored exactly. Each pair's path
 // depends only on its own frame, so a method's figures do not depend on
 // which methods run with it. Without AVX-512 the double work spills
 // registers (8 doubles take two of AVX2's 16), which is why the fast path
@@ -29,6 +29,7 @@ layout(constant_id = 2) const int GENERATOR = ONB_GENERATOR_DOUBLE;
 layout(constant_id = 3) const uint ITEMS = 256u;      // samples per invocation, a multiple of 32
 layout(constant_id = 4) const uint DUMP_STRIDE = 65536u;
 layout(constant_id = 5) const uint METHOD_MASK = 1u;  // bit i: score method ONB_METHOD id i
+layout(constant_id = 6) const bool SHARE_REVISED = false; // see shares()
 
 const uint MAX_METHODS = 7u;
 const uint GROUP = 4u; // samples hashed together (more spills registers on AVX2/AVX-512)
@@ -74,6 +75,33 @@ struct Acc {
 bool has_method(uint id)
 {
     return (METHOD_MASK & (1u << id)) != 0u;
+}
+
+// revised's figures are branchless's, bit for bit, where the frames are the
+// reference's (SHARE_REVISED: the host sets it for exact CPU drivers). Their
+// frames are the same bits for every finite n but n.z = -0 (the same float
+// operations up to exact sign changes), and at n.z = -0 each of revised's six
+// deviations is minus or plus branchless's, rounded alike, so the scores and
+// determinant signs are equal too (tests/test_accuracy.cpp checks both on the
+// reference). So branchless is scored in revised's place: one frame fewer
+// per sample for --method paper. Elsewhere (a GPU may round the two
+// divisions differently) revised is scored itself.
+bool shares()
+{
+    return SHARE_REVISED && has_method(ONB_METHOD_REVISED);
+}
+
+// Whether method id's frames are made and scored.
+bool scores(uint id)
+{
+    if (shares() && id == ONB_METHOD_REVISED) return false;
+    return has_method(id) || (shares() && id == ONB_METHOD_BRANCHLESS);
+}
+
+// The accumulator that holds method id's figures.
+uint acc_of(uint id)
+{
+    return shares() && id == ONB_METHOD_REVISED ? uint(ONB_METHOD_BRANCHLESS) : id;
 }
 
 uint method_rank(uint id)
@@ -235,35 +263,23 @@ bool onb_add_score(double e2, double index, bool in_order, inout Acc a)
     return fast;
 }
 
-// One sample on the fast path for every method; redo[m] gets `bit` where
-// method m must score it exactly. A poisoned n (not ok: rejected by the
-// first draw, outside the block; or n.z = -0) goes to the exact path for
-// every method.
-//
-// revised's frames are branchless's, bit for bit, for every finite n but
-// n.z = -0 (the same float operations up to exact sign changes: see
-// onb.glsl and tests/test_accuracy.cpp), so where both are scored it takes
-// branchless's score; -0 is poisoned whichever methods run, so that a
-// method's figures do not depend on which others run with it.
+// One sample on the fast path for every scored method; redo[m] gets `bit`
+// where method m must score it exactly. A poisoned n (not ok: rejected by
+// the first draw, or outside the block) goes to the exact path for every
+// method.
 void onb_add_fast(vec3 n, bool ok, double index, uint bit, bool in_order, inout Acc acc[MAX_METHODS],
                   inout uint redo[MAX_METHODS])
 {
-    ok = ok && floatBitsToUint(n.z) != 0x80000000u;
     n.x = ok ? n.x : POISON;
     dvec3 N = dvec3(n);
     double en = onb_series_minus_one(dot(N, N) - 1.0LF);
     double en2 = en * en;
-    double e2[MAX_METHODS];
     for (uint m = 0u; m < MAX_METHODS; ++m) {
-        if (!has_method(m)) continue;
-        if (m == ONB_METHOD_REVISED && has_method(ONB_METHOD_BRANCHLESS)) {
-            e2[m] = e2[ONB_METHOD_BRANCHLESS];
-        } else {
-            vec3 b1, b2;
-            onb_method_id(int(m), n, b1, b2);
-            e2[m] = onb_score_fast(n, b1, b2, N, en2);
-        }
-        redo[m] |= onb_add_score(e2[m], index, in_order, acc[m]) ? 0u : bit;
+        if (!scores(m)) continue;
+        vec3 b1, b2;
+        onb_method_id(int(m), n, b1, b2);
+        double e2 = onb_score_fast(n, b1, b2, N, en2);
+        redo[m] |= onb_add_score(e2, index, in_order, acc[m]) ? 0u : bit;
     }
 }
 
@@ -271,7 +287,7 @@ void onb_add_exact(uint lo, uint index, uint bit, inout Acc acc[MAX_METHODS], ui
 {
     vec3 n = onb_generate(GENERATOR, job.seed, lo, job.base_hi);
     for (uint m = 0u; m < MAX_METHODS; ++m) {
-        if (!has_method(m) || (redo[m] & bit) == 0u) continue;
+        if (!scores(m) || (redo[m] & bit) == 0u) continue;
         vec3 b1, b2;
         onb_method_id(int(m), n, b1, b2);
         onb_score_exact(n, b1, b2, index, acc[m]);
@@ -348,7 +364,7 @@ void main()
         // One partial per invocation and method: no barrier and no shared
         // memory, which lavapipe serves by running the workgroup as
         // coroutines.
-        Acc a = acc[m];
+        Acc a = acc[acc_of(m)];
         vec4 worst_input = vec4(0.0);
         uint wlo = 0u;
         if (a.worst_err >= 0.0LF) {

@@ -142,8 +142,11 @@ void run_on_device(gpu::Device& device, const AccuracyOptions& o, std::vector<Me
 {
     const std::uint32_t mask = method_mask(o.methods);
     const auto methods = std::size_t(std::popcount(mask));
-    const gpu::SpecConstant constants[] = {{0, local_size},  {2, std::uint32_t(o.generator)}, {3, items},
-                                           {4, dump_stride}, {5, mask}};
+    // Where the device's frames are the reference's, revised's figures are
+    // branchless's (the kernel's shares() says why) and are not scored twice.
+    const std::uint32_t share_revised = device.info().is_exact_cpu_driver() ? 1 : 0;
+    const gpu::SpecConstant constants[] = {{0, local_size}, {2, std::uint32_t(o.generator)}, {3, items},
+                                           {4, dump_stride}, {5, mask},    {6, share_revised}};
     auto kernel = device.make_kernel(spirv::onb_accuracy_comp, 2, 6 * sizeof(std::uint32_t), constants);
     const std::size_t invocation_slots = std::size_t(groups_per_dispatch) * local_size * dispatches_per_batch;
     const std::size_t dump_points = (samples_per_dispatch / dump_stride + 1) * dispatches_per_batch;
