@@ -18,6 +18,7 @@
 #include "faulty_device.hpp"
 #include "gpu/runner.hpp"
 #include "study/check.hpp"
+#include "study/tolerance.hpp"
 #include "vectors/sets.hpp"
 
 using namespace onb;
@@ -76,6 +77,24 @@ TEST(Compare, SignOfZeroIsAMismatchInZeroUlpMode)
 // NaN against NaN agrees whatever the sign and payload (x86 makes the
 // default NaN negative; which operand's NaN propagates differs between
 // compilers); NaN against a number does not.
+// Off the exact drivers the table's header names the bounds the comparison
+// uses (it once said "16u to 25u" after the bounds had moved).
+TEST(CheckTable, NamesTheBoundsItApplies)
+{
+    gpu::DeviceInfo info;
+    info.name = "a GPU";
+    std::ostringstream out;
+    print_check(out, info, ToleranceMode::vulkan_rules, {});
+    char bounds[64];
+    std::snprintf(bounds, sizeof bounds, "%gu to %gu x component magnitude", tolerance_factor(Method::branchless),
+                  tolerance_factor(Method::continuous));
+    EXPECT_NE(out.str().find(bounds), std::string::npos) << out.str();
+    for (Method m : all_methods) {
+        EXPECT_GE(tolerance_factor(m), tolerance_factor(Method::branchless)) << name(m);
+        EXPECT_LE(tolerance_factor(m), tolerance_factor(Method::continuous)) << name(m);
+    }
+}
+
 TEST(Compare, NanSignAndPayloadAreTheOneException)
 {
     const Normals n{{std::nanf(""), 0.0f, 1.0f}, {0.0f, std::nanf(""), -1.0f}};

@@ -1,4 +1,5 @@
 #include "study/check.hpp"
+#include "study/tolerance.hpp"
 
 #include <cinttypes>
 #include <cstdio>
@@ -43,10 +44,16 @@ void print_check(std::ostream& out, const gpu::DeviceInfo& info, ToleranceMode m
     char line[256];
     out << "onb check on device " << info.index << ": " << info.name << " (" << info.type << ", " << info.driver
         << ")\n";
-    out << (mode == ToleranceMode::bit_exact_where_possible
-                ? "tolerance: 0 ULP (IEEE division, no contraction); hughes-moller and stark within the Vulkan "
-                  "inversesqrt bound\n"
-                : "tolerance: Vulkan precision rules, 16u to 25u x component magnitude by method (docs/tolerance.md)\n");
+    if (mode == ToleranceMode::bit_exact_where_possible) {
+        out << "tolerance: 0 ULP (IEEE division, no contraction); hughes-moller and stark within the Vulkan "
+               "inversesqrt bound\n";
+    } else {
+        std::snprintf(line, sizeof line,
+                      "tolerance: Vulkan precision rules, %gu to %gu x component magnitude off the exact frame by "
+                      "method, plus the reference's own error (docs/tolerance.md)\n",
+                      tolerance_factor(Method::branchless), tolerance_factor(Method::continuous));
+        out << line;
+    }
     std::snprintf(line, sizeof line, "%-4s %-14s %-11s %8s %8s %8s %9s %10s %10s %7s %9s  %s\n", "lang", "method", "set",
                   "frames", "differ", "max ulp", "beyond", "rms", "max err", "neg det", "nonfinite", "result");
     out << line;
