@@ -159,14 +159,25 @@ add_test(NAME hlsl_step
                  -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/consumer/shading_frames.comp.hlsl
                  -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/hlsl-step -P ${CMAKE_CURRENT_SOURCE_DIR}/hlsl_step_test.cmake)
 
+# SwiftShader's ICD (issue 20; Debian chromium-common): the consumer runs on it
+# too, and the swiftshader: reruns below use it. Absent, both are left out.
+find_file(ONB_SWIFTSHADER_ICD vk_swiftshader_icd.json PATHS /usr/lib/chromium NO_DEFAULT_PATH)
+if(NOT ONB_SWIFTSHADER_ICD)
+  execute_process(COMMAND dpkg -L chromium-common OUTPUT_VARIABLE onb_chromium_files ERROR_QUIET)
+  string(REGEX MATCH "[^\n]*/vk_swiftshader_icd\\.json" onb_swiftshader_icd "${onb_chromium_files}")
+  if(onb_swiftshader_icd)
+    set(ONB_SWIFTSHADER_ICD ${onb_swiftshader_icd} CACHE FILEPATH "SwiftShader's ICD manifest" FORCE)
+  endif()
+endif()
 # tests/consumer, built against the installed package and as a subproject,
-# then run on lavapipe with the validation layer on.
+# then run on lavapipe (and SwiftShader) with the validation layer on.
 foreach(via package subdirectory fetchcontent)
   add_test(NAME consumer_${via}
            COMMAND ${CMAKE_COMMAND} -DVIA=${via} -DCONSUMER_DIR=${CMAKE_CURRENT_SOURCE_DIR}/consumer
                    -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer-${via} "-DGENERATOR=${CMAKE_GENERATOR}"
                    -DCXX_COMPILER=${CMAKE_CXX_COMPILER} -DBUILD_TYPE=$<CONFIG> -DWERROR=${ONB_WERROR}
                    -DPREFIX=${onb_prefix} -DONB_SOURCE_DIR=${PROJECT_SOURCE_DIR}
+                   "-DSWIFTSHADER_ICD=${ONB_SWIFTSHADER_ICD}"
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer_test.cmake)
   # One consumer build at a time: each already builds with two jobs.
   set_tests_properties(consumer_${via} PROPERTIES ENVIRONMENT "ONB_TEST_VALIDATION=1"
@@ -321,14 +332,6 @@ set_tests_properties(web_check web_check_planted web_render PROPERTIES SKIP_RETU
 # to the loader's list by itself (src/gpu/device.cpp); here the device
 # suites and the command-line tests run again on it, named "swiftshader:...".
 # Not installed: said once at configure time, and not registered.
-find_file(ONB_SWIFTSHADER_ICD vk_swiftshader_icd.json PATHS /usr/lib/chromium NO_DEFAULT_PATH)
-if(NOT ONB_SWIFTSHADER_ICD)
-  execute_process(COMMAND dpkg -L chromium-common OUTPUT_VARIABLE onb_chromium_files ERROR_QUIET)
-  string(REGEX MATCH "[^\n]*/vk_swiftshader_icd\\.json" onb_swiftshader_icd "${onb_chromium_files}")
-  if(onb_swiftshader_icd)
-    set(ONB_SWIFTSHADER_ICD ${onb_swiftshader_icd} CACHE FILEPATH "SwiftShader's ICD manifest" FORCE)
-  endif()
-endif()
 if(ONB_SWIFTSHADER_ICD)
   # Every gtest device suite (the poison: list), on SwiftShader.
   gtest_discover_tests(onb_tests

@@ -1,7 +1,8 @@
-# Builds tests/consumer against onb one way and runs it on lavapipe.
+# Builds tests/consumer against onb one way and runs it on lavapipe (and SwiftShader).
 # cmake -DVIA=package|subdirectory|fetchcontent -DCONSUMER_DIR=<tests/consumer>
 #       -DWORK_DIR=<fresh build folder> -DGENERATOR=<gen> -DCXX_COMPILER=<c++> -DBUILD_TYPE=<cfg>
 #       -DWERROR=ON|OFF [-DPREFIX=<installed onb> (package)] [-DONB_SOURCE_DIR=<onb> (the others)]
+#       [-DSWIFTSHADER_ICD=<vk_swiftshader_icd.json>]
 #       -P consumer_test.cmake
 file(REMOVE_RECURSE "${WORK_DIR}")
 
@@ -72,14 +73,23 @@ set(program "${WORK_DIR}/onb_consumer")
 if(NOT EXISTS "${program}")
   set(program "${WORK_DIR}/${BUILD_TYPE}/onb_consumer") # multi-config generators
 endif()
-execute_process(COMMAND "${program}" RESULT_VARIABLE rc OUTPUT_VARIABLE out)
-message("${out}")
-if(NOT rc EQUAL 0)
-  message(FATAL_ERROR "onb_consumer (${VIA}) exited ${rc}")
-endif()
-# It ran both kernels, GLSL and HLSL.
-foreach(spv shading_frames.comp.spv shading_frames.comp.hlsl.spv)
-  if(NOT out MATCHES "/${spv}: [0-9]+ samples, 0 mismatches")
-    message(FATAL_ERROR "onb_consumer (${VIA}) did not run ${spv} without mismatches")
+# On lavapipe, then (with SWIFTSHADER_ICD, the loader's list replaced by it) on
+# SwiftShader: the consumer takes the first CPU device it is shown, as a user's
+# program would, and must name the driver it ran on.
+function(run_consumer what driver_files device_pattern)
+  execute_process(COMMAND "${CMAKE_COMMAND}" -E env ${driver_files} "${program}" RESULT_VARIABLE rc OUTPUT_VARIABLE out)
+  message("${out}")
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "onb_consumer (${VIA}, ${what}) exited ${rc}")
   endif()
-endforeach()
+  # It ran both kernels, GLSL and HLSL.
+  foreach(spv shading_frames.comp.spv shading_frames.comp.hlsl.spv)
+    if(NOT out MATCHES "onb_consumer on ${device_pattern}[^\n]*/${spv}: [0-9]+ samples, 0 mismatches")
+      message(FATAL_ERROR "onb_consumer (${VIA}, ${what}) did not run ${spv} on ${device_pattern} without mismatches")
+    endif()
+  endforeach()
+endfunction()
+run_consumer(lavapipe "" "llvmpipe")
+if(SWIFTSHADER_ICD)
+  run_consumer(swiftshader "VK_DRIVER_FILES=${SWIFTSHADER_ICD}" "SwiftShader")
+endif()
