@@ -6,6 +6,7 @@
 #include <system_error>
 
 #include "cli/commands.hpp"
+#include "gpu/graphics.hpp"
 #include "io/output.hpp"
 #include "study/render.hpp"
 
@@ -74,7 +75,7 @@ Action register_render(CLI::App& app)
         if (!f->json.empty()) json = std::make_unique<AtomicOutput>(f->json);
         make_output_dir(f->out);
 
-        auto device = gpu::Device::open({f->device, f->validation});
+        auto device = gpu::Device::open({f->device, f->validation, gpu::Offscreen::needs, {}});
         const auto results = render::render_all(*device, o);
         const auto files = render::write_images(results, f->out);
         render::print(std::cout, device->info(), results);

@@ -10,6 +10,7 @@
 #include <span>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace onb::gpu {
@@ -58,14 +59,35 @@ struct DeviceInfo {
 // no driver or no device.
 std::vector<DeviceInfo> list_devices();
 
+// What a caller needs of a device beyond compute, asked for when opening it
+// (the way vk-bootstrap's selectors take required and desired features), so
+// that the device layer enables no more than its callers use.
+struct DeviceFeatures {
+    // A queue family with graphics, whose queue 0 gpu::Offscreen draws on.
+    bool graphics_queue = false;
+    // vertexPipelineStoresAndAtomics and fragmentStoresAndAtomics: vertex and
+    // fragment shaders that write storage buffers.
+    bool shader_stores = false;
+};
+
 struct DeviceOptions {
+    // A constructor, so that callers may leave out the trailing members.
+    DeviceOptions(std::string selector = "", bool validation = false, DeviceFeatures required = {},
+                  DeviceFeatures desired = {})
+        : selector(std::move(selector)), validation(validation), required(required), desired(desired)
+    {
+    }
     // "" picks lavapipe (or the only device); digits pick by index;
     // "lavapipe", "llvmpipe" or "swiftshader" (any case) pick that driver;
     // anything else is a case-insensitive substring of the device name.
     std::string selector;
     // Enable VK_LAYER_KHRONOS_validation with synchronization validation; every
     // message it sends is printed to stderr and counted.
-    bool validation = false;
+    bool validation;
+    // open() throws Error naming the first feature of `required` the device
+    // lacks; of `desired` it enables what the device has.
+    DeviceFeatures required;
+    DeviceFeatures desired;
 };
 
 class Device;

@@ -41,8 +41,12 @@ struct Draw {
 // alpha 0 marks pixels no fragment reached.
 class Offscreen {
 public:
+    // What to ask of Device::open() (DeviceOptions::required or desired) for
+    // a device that draws.
+    static constexpr DeviceFeatures needs{true, true};
     // Throws Error when the device has no graphics queue, lacks the features
-    // (fragmentStoresAndAtomics, vertexPipelineStoresAndAtomics) or memory.
+    // (fragmentStoresAndAtomics, vertexPipelineStoresAndAtomics), was opened
+    // without asking for them (`needs`), or lacks memory.
     static std::unique_ptr<Offscreen> create(Device& device, std::uint32_t width, std::uint32_t height,
                                              std::uint32_t colour_images);
     virtual ~Offscreen() = default;

@@ -21,8 +21,10 @@ struct Handles {
     const vk::raii::PhysicalDevice& physical;
     const vk::raii::Device& device;
     // The queue family with graphics, whose queue 0 device.cpp created;
-    // nullopt when the device has none (a compute-only device).
+    // nullopt when it was not asked for (DeviceFeatures) or there is none.
     std::optional<std::uint32_t> graphics_family;
+    // The features of DeviceOptions::required and desired it enabled.
+    DeviceFeatures enabled;
 };
 
 // The handles of a device made by Device::open().

@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <thread>
 
+#include "gpu/graphics.hpp"
 #include "onb/method.hpp"
 #include "study/bench_common.hpp"
 #include "study/bench_fragment.hpp"
@@ -132,7 +133,8 @@ json run(const Options& o, std::ostream& log)
     // (docs/bench.md), so compute timed on the same device afterwards would
     // measure nothing.
     log << "scene fragment pass\n" << std::flush;
-    j["scene"]["fragment_pass"] = fragment_section(*gpu::Device::open({o.device, false}), std::max(reps, 10));
+    j["scene"]["fragment_pass"] = fragment_section(*gpu::Device::open({o.device, false, gpu::Offscreen::needs, {}}),
+                                                  std::max(reps, 10));
     j["cpu"] = cpu_section(o, N, log);
     j["timestamp_coverage"] = timer.coverage_json();
     j["ratios"] = target_ratios(j);
