@@ -141,8 +141,12 @@ target_sources(onb_io PRIVATE src/io/png.cpp src/io/compose.cpp)
 target_link_libraries(onb_io PRIVATE PNG::PNG)
 
 add_library(onb_gpu STATIC src/gpu/device.cpp src/gpu/runner.cpp src/gpu/tangent_runner.cpp ${gen}/gpu/spirv.cpp)
-target_sources(onb_gpu PRIVATE src/gpu/graphics.cpp src/gpu/vk_instance.cpp src/gpu/vk_pipeline.cpp)
-target_include_directories(onb_gpu PUBLIC ${gen})
+target_sources(onb_gpu PRIVATE src/gpu/graphics.cpp src/gpu/vk_instance.cpp src/gpu/vk_pipeline.cpp
+                               src/gpu/kernels.cpp)
+# The generated gpu/spirv.hpp is the device layer's own: studies reach the
+# kernels through gpu/kernels.hpp and the runners (the tests add it back).
+target_include_directories(onb_gpu PRIVATE ${gen})
+set(ONB_GENERATED_DIR ${gen})
 target_link_libraries(onb_gpu PUBLIC onb_vectors PRIVATE ${CMAKE_DL_LIBS})
 # The kernels are built in their own target first, so no generator runs
 # their commands twice.

@@ -14,6 +14,8 @@ add_executable(onb_tests
   test_hlsl.cpp
   test_check.cpp)
 target_link_libraries(onb_tests PRIVATE onb_study GTest::gtest_main)
+# test_device and test_hlsl load kernels by their SPIR-V.
+target_include_directories(onb_tests PRIVATE ${ONB_GENERATED_DIR})
 # onb render's scene and the bench's fragment pass (issue 12).
 target_sources(onb_tests PRIVATE test_render.cpp)
 target_link_libraries(onb_tests PRIVATE nlohmann_json::nlohmann_json)
@@ -318,7 +320,7 @@ set_tests_properties(web_check web_check_planted web_render PROPERTIES SKIP_RETU
 
 # ===== SwiftShader (issue 20): a second Vulkan implementation, with its own
 # shader compiler (Subzero), from Debian's chromium-common. onb adds its ICD
-# to the loader's list by itself (src/gpu/device.cpp); here the device
+# to the loader's list by itself (src/gpu/vk_instance.cpp); here the device
 # suites and the command-line tests run again on it, named "swiftshader:...".
 # Not installed: said once at configure time, and not registered.
 find_file(ONB_SWIFTSHADER_ICD vk_swiftshader_icd.json PATHS /usr/lib/chromium NO_DEFAULT_PATH)

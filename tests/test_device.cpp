@@ -5,12 +5,13 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <type_traits>
 
 #include "study/check.hpp"
 #include "gpu/device.hpp"
 #include "test_support.hpp"
 #include "gpu/runner.hpp"
-#include "gpu/spirv.hpp"
+#include "gpu/kernels.hpp"
 #include "vectors/sets.hpp"
 
 using namespace onb;
@@ -139,10 +140,10 @@ TEST_F(Device, AddressedCopyKernelStoresItsInput)
     const std::vector<std::uint32_t> poison(6 * n + 4, poison_word);
     dst->write(poison.data(), poison.size() * 4);
     const gpu::SpecConstant c[] = {{0, 64}, {1, 0}, {3, 1}};
-    auto k = device().make_kernel(spirv::onb_bench_bda_comp, 0, 24, c);
+    const gpu::BenchBdaKernel k(device(), c);
     const std::uint64_t s = src->device_address(), d = dst->device_address();
-    const gpu::Dispatch dispatch{k.get(), {}, {0, std::uint32_t(n), std::uint32_t(s), std::uint32_t(s >> 32),
-                                               std::uint32_t(d), std::uint32_t(d >> 32)}, 4};
+    const gpu::Dispatch dispatch = k.dispatch({}, {0, std::uint32_t(n), std::uint32_t(s), std::uint32_t(s >> 32),
+                                                   std::uint32_t(d), std::uint32_t(d >> 32)}, 4);
     device().run({&dispatch, 1});
     std::vector<float> out(6 * n + 4);
     dst->read(out.data(), out.size() * 4);
@@ -155,4 +156,16 @@ TEST_F(Device, AddressedCopyKernelStoresItsInput)
     EXPECT_EQ(past, poison_word);
 }
 
+} // namespace
+
+namespace {
+// gpu/kernels.hpp: a kernel takes exactly its number of buffers; more or
+// fewer does not compile (planted: without Buffers' requires-clause, the
+// first assertion fails).
+static_assert(!std::is_constructible_v<gpu::Buffers<2>, gpu::Buffer*>);
+static_assert(!std::is_constructible_v<gpu::Buffers<2>, gpu::Buffer*, gpu::Buffer*, gpu::Buffer*>);
+static_assert(std::is_constructible_v<gpu::Buffers<2>, gpu::Buffer*, gpu::Buffer*>);
+static_assert(std::is_default_constructible_v<gpu::Buffers<0>>);
+// Push blocks are the shaders' sizes (onb_accuracy.comp's Job: 6 words, onb_render_view.glsl's View: 17).
+static_assert(sizeof(gpu::AccuracyPush) == 24 && sizeof(gpu::RenderPush) == 68 && sizeof(gpu::BenchBdaPush) == 24);
 } // namespace

@@ -13,7 +13,7 @@
 #include "onb/metrics.hpp"
 #include "gpu/runner.hpp"
 #include "io/text.hpp"
-#include "gpu/spirv.hpp"
+#include "gpu/kernels.hpp"
 
 namespace onb {
 namespace {
@@ -144,7 +144,7 @@ void run_on_device(gpu::Device& device, const AccuracyOptions& o, std::vector<Me
     const auto methods = std::size_t(std::popcount(mask));
     const gpu::SpecConstant constants[] = {{0, local_size},  {2, std::uint32_t(o.generator)}, {3, items},
                                            {4, dump_stride}, {5, mask}};
-    auto kernel = device.make_kernel(spirv::onb_accuracy_comp, 2, 6 * sizeof(std::uint32_t), constants);
+    const gpu::AccuracyKernel kernel(device, constants);
     const std::size_t invocation_slots = std::size_t(groups_per_dispatch) * local_size * dispatches_per_batch;
     const std::size_t dump_points = (samples_per_dispatch / dump_stride + 1) * dispatches_per_batch;
     auto partials = device.make_buffer(invocation_slots * methods * sizeof(Partial));
@@ -163,11 +163,11 @@ void run_on_device(gpu::Device& device, const AccuracyOptions& o, std::vector<Me
         for (std::uint32_t d = 0; d < dispatches_per_batch && next < o.samples; ++d) {
             const std::uint64_t count = std::min(samples_per_dispatch, o.samples - next);
             const auto groups = std::uint32_t((count + local_size * items - 1) / (local_size * items));
-            batch.push_back({kernel.get(),
-                             {partials.get(), dumps.get()},
-                             {o.seed, std::uint32_t(next), std::uint32_t(next >> 32), std::uint32_t(count),
-                              d * groups_per_dispatch * local_size, std::uint32_t(dump_used)},
-                             groups});
+            batch.push_back(kernel.dispatch({partials.get(), dumps.get()},
+                                            {o.seed, std::uint32_t(next), std::uint32_t(next >> 32),
+                                             std::uint32_t(count), d * groups_per_dispatch * local_size,
+                                             std::uint32_t(dump_used)},
+                                            groups));
             dump_used += (count + dump_stride - 1) / dump_stride;
             next += count;
         }

@@ -14,7 +14,7 @@
 #include <glm/geometric.hpp>
 #include <nlohmann/json.hpp>
 
-#include "gpu/spirv.hpp"
+#include "gpu/kernels.hpp"
 #include "study/stability_common.hpp"
 
 namespace onb::stability {
@@ -25,7 +25,7 @@ std::vector<ArithResult> device_arith(gpu::Device& device, const std::vector<std
     constexpr std::uint32_t local = 64;
     constexpr std::uint32_t poison = 0x7fa5a5a5u; // a signalling NaN no operation here produces
     const gpu::SpecConstant constants[] = {{0, local}};
-    auto kernel = device.make_kernel(spirv::onb_stab_arith_comp, 2, sizeof(std::uint32_t), constants);
+    const gpu::StabArithKernel kernel(device, constants);
     std::vector<float> in;
     for (const auto& [a, b] : pairs) {
         in.push_back(a);
@@ -37,7 +37,7 @@ std::vector<ArithResult> device_arith(gpu::Device& device, const std::vector<std
     std::vector<std::uint32_t> out(pairs.size() * 5, poison);
     out_buf->write(out.data(), out.size() * 4);
     const auto groups = std::uint32_t((pairs.size() + local - 1) / local);
-    const gpu::Dispatch d{kernel.get(), {in_buf.get(), out_buf.get()}, {std::uint32_t(pairs.size())}, groups};
+    const gpu::Dispatch d = kernel.dispatch({in_buf.get(), out_buf.get()}, {std::uint32_t(pairs.size())}, groups);
     device.run({&d, 1});
     out_buf->read(out.data(), out.size() * 4);
     std::vector<ArithResult> r(pairs.size());

@@ -19,7 +19,6 @@
 #include <glm/geometric.hpp>
 #include <nlohmann/json.hpp>
 
-#include "gpu/spirv.hpp"
 #include "io/text.hpp"
 #include "study/stability_common.hpp"
 #include "study/arith.hpp"

@@ -7,7 +7,7 @@
 #include <cstring>
 
 #include "gpu/runner.hpp"
-#include "gpu/spirv.hpp"
+#include "gpu/kernels.hpp"
 #include "onb/method.hpp"
 #include "study/bench_common.hpp"
 
@@ -15,27 +15,25 @@ namespace onb::bench {
 
 namespace {
 
-std::unique_ptr<gpu::Kernel> bda_kernel(gpu::Device& device, int method, std::uint32_t local)
+std::unique_ptr<gpu::BenchBdaKernel> bda_kernel(gpu::Device& device, int method, std::uint32_t local)
 {
     const gpu::SpecConstant c[] = {
         {0, local}, {1, std::uint32_t(std::max(method, 0))}, {3, std::uint32_t(method < 0)}};
-    // Push: first, count, source address (2 words), destination address (2 words).
-    return device.make_kernel(spirv::onb_bench_bda_comp, 0, 6 * sizeof(std::uint32_t), c);
+    return std::make_unique<gpu::BenchBdaKernel>(device, c);
 }
 
 // The rig's packed4 dispatches, each chunk's buffers passed as addresses.
-std::vector<gpu::Dispatch> by_address(std::vector<gpu::Dispatch> ds, const gpu::Kernel& k)
+std::vector<gpu::Dispatch> by_address(const std::vector<gpu::Dispatch>& ds, const gpu::BenchBdaKernel& k)
 {
-    for (auto& d : ds) {
-        for (gpu::Buffer* b : d.buffers) {
-            const std::uint64_t a = b->device_address();
-            d.push.push_back(std::uint32_t(a));
-            d.push.push_back(std::uint32_t(a >> 32));
-        }
-        d.kernel = &k;
-        d.buffers.clear();
+    std::vector<gpu::Dispatch> out;
+    for (const auto& d : ds) {
+        const std::uint64_t src = d.buffers[0]->device_address(), dst = d.buffers[1]->device_address();
+        out.push_back(k.dispatch({},
+                                 {d.push[0], d.push[1], std::uint32_t(src), std::uint32_t(src >> 32),
+                                  std::uint32_t(dst), std::uint32_t(dst >> 32)},
+                                 d.groups));
     }
-    return ds;
+    return out;
 }
 
 // Runs `ds` on a poisoned first output chunk and returns its words.
@@ -53,7 +51,7 @@ std::vector<std::uint32_t> first_chunk(gpu::Device& device, gpu::Buffer& out, st
 // The BDA kernel's first chunk against the descriptor kernel's (itself
 // checked against the GLM reference by StreamRig::verify), bit for bit; the
 // copy also against its input.
-json verify_bda(gpu::Device& device, StreamRig& rig, int m, std::uint32_t local, const gpu::Kernel& k,
+json verify_bda(gpu::Device& device, StreamRig& rig, int m, std::uint32_t local, const gpu::BenchBdaKernel& k,
                 std::ostream& log)
 {
     const auto ref_ds = rig.all(Layout::packed4, m, local);

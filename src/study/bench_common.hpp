@@ -15,6 +15,7 @@
 #include <nlohmann/json.hpp>
 
 #include "gpu/device.hpp"
+#include "gpu/kernels.hpp"
 #include "study/bench.hpp"
 
 namespace onb::bench {
@@ -80,7 +81,7 @@ public:
     std::size_t chunk() const { return chunk_; }
     const std::vector<glm::vec3>& normals() const { return normals_; }
 
-    const gpu::Kernel& kernel(Layout l, int method, std::uint32_t local);
+    const gpu::BenchStreamKernel& kernel(Layout l, int method, std::uint32_t local);
     std::vector<gpu::Dispatch> dispatches(Layout l, int method, std::uint32_t local, gpu::Buffer* src,
                                           gpu::Buffer* dst, std::size_t count);
     // All N elements: every chunk's dispatches, timed as one kernel.
@@ -98,7 +99,7 @@ private:
     std::vector<glm::vec3> normals_;
     std::map<Layout, std::vector<std::unique_ptr<gpu::Buffer>>> ins_;
     std::vector<std::unique_ptr<gpu::Buffer>> outs_;
-    std::map<std::tuple<int, int, std::uint32_t>, std::unique_ptr<gpu::Kernel>> kernels_;
+    std::map<std::tuple<int, int, std::uint32_t>, std::unique_ptr<gpu::BenchStreamKernel>> kernels_;
 };
 
 // The machine the figures come from: CPU model and vector ISA from

@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "gpu/graphics.hpp"
-#include "gpu/spirv.hpp"
+#include "gpu/kernels.hpp"
 #include "onb/method.hpp"
 #include "study/bench_common.hpp"
 
@@ -18,20 +18,12 @@ json fragment_section(gpu::Device& device, int rounds, std::uint32_t width, std:
 {
     auto target = gpu::Offscreen::create(device, width, height, 1);
     // Pass 0 is the one without the frame; pass 1 + m builds method m's.
-    std::vector<std::unique_ptr<gpu::GraphicsPipeline>> pipelines;
+    std::vector<std::unique_ptr<gpu::RenderBenchPipeline>> pipelines;
     for (int m = -1; m < int(all_methods.size()); ++m) {
         const gpu::SpecConstant c[] = {{1, std::uint32_t(std::max(m, 0))}, {2, std::uint32_t(m >= 0)}};
-        gpu::GraphicsPipelineSpec spec;
-        spec.vertex = spirv::onb_fullscreen_vert;
-        spec.fragment = spirv::onb_render_bench_frag;
-        spec.push_bytes = 8;
-        spec.constants = c;
-        spec.cull_back = false;
-        pipelines.push_back(target->make_pipeline(spec));
+        pipelines.push_back(std::make_unique<gpu::RenderBenchPipeline>(*target, c));
     }
-    const float inv[2] = {1.0f / float(width), 1.0f / float(height)};
-    std::vector<std::uint32_t> push(2);
-    std::memcpy(push.data(), inv, sizeof inv);
+    const gpu::RenderBenchPush push{{1.0f / float(width), 1.0f / float(height)}};
     const std::size_t passes = pipelines.size();
     std::vector<std::vector<double>> ns(passes);
     for (int r = -1; r < rounds; ++r) { // round -1 warms up
@@ -40,7 +32,7 @@ json fragment_section(gpu::Device& device, int rounds, std::uint32_t width, std:
         for (std::size_t k = 0; k < passes; ++k) {
             const std::size_t p = (k + std::size_t(r + 1)) % passes;
             order.push_back(p);
-            draws.push_back({pipelines[p].get(), {}, push, 3});
+            draws.push_back(pipelines[p]->draw({}, push, 3));
         }
         const auto t = target->run(draws, true);
         if (r >= 0)

@@ -7,7 +7,7 @@
 #include <span>
 
 #include "gpu/runner.hpp"
-#include "gpu/spirv.hpp"
+#include "gpu/kernels.hpp"
 #include "onb/method.hpp"
 #include "study/bench_common.hpp"
 #include "study/check.hpp"
@@ -193,7 +193,7 @@ gpu::Buffer* StreamRig::input(Layout l, std::size_t c)
     return ins_[l == Layout::packed4 || l == Layout::packed8 ? Layout::packed : l][c].get();
 }
 
-const gpu::Kernel& StreamRig::kernel(Layout l, int method, std::uint32_t local)
+const gpu::BenchStreamKernel& StreamRig::kernel(Layout l, int method, std::uint32_t local)
 {
     auto& k = kernels_[{int(l), method, local}];
     if (!k) {
@@ -201,7 +201,7 @@ const gpu::Kernel& StreamRig::kernel(Layout l, int method, std::uint32_t local)
                                        {1, std::uint32_t(std::max(method, 0))},
                                        {2, std::uint32_t(l)},
                                        {3, std::uint32_t(method < 0)}};
-        k = device_.make_kernel(spirv::onb_bench_stream_comp, 2, 2 * sizeof(std::uint32_t), c);
+        k = std::make_unique<gpu::BenchStreamKernel>(device_, c);
     }
     return *k;
 }
@@ -211,8 +211,8 @@ const gpu::Kernel& StreamRig::kernel(Layout l, int method, std::uint32_t local)
 std::vector<gpu::Dispatch> StreamRig::dispatches(Layout l, int method, std::uint32_t local, gpu::Buffer* src,
                                                  gpu::Buffer* dst, std::size_t count)
 {
-    return gpu::split_dispatches(kernel(l, method, local), {src, dst}, count / per_invocation(l), local,
-                                 device_.info().max_group_count_x, {std::uint32_t(count)});
+    return kernel(l, method, local).split({src, dst}, count / per_invocation(l), local,
+                                          device_.info().max_group_count_x, {0, std::uint32_t(count)});
 }
 
 std::vector<gpu::Dispatch> StreamRig::all(Layout l, int method, std::uint32_t local)

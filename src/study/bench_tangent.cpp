@@ -9,7 +9,7 @@
 #include <cstring>
 
 #include "gpu/runner.hpp"
-#include "gpu/spirv.hpp"
+#include "gpu/kernels.hpp"
 #include "onb/method.hpp"
 #include "onb/tangent.hpp"
 #include "study/bench_common.hpp"
@@ -32,7 +32,7 @@ struct TangentRig {
     std::vector<float> floats;                     // 7 per vertex: n, t, w
     std::vector<std::unique_ptr<gpu::Buffer>> word_bufs;
     std::unique_ptr<gpu::Buffer> float_buf, out;
-    std::vector<std::unique_ptr<gpu::Kernel>> kernels; // null, float, then one per method
+    std::vector<std::unique_ptr<gpu::BenchTangentKernel>> kernels; // null, float, then one per method
 };
 
 std::size_t method_index(Method m)
@@ -66,7 +66,7 @@ void make_rig(gpu::Device& device, TangentRig& r, std::size_t n, std::uint32_t s
     r.out = device.make_buffer(n * out_floats * 4);
     const auto kernel = [&](std::uint32_t mode, Method m) {
         const gpu::SpecConstant c[] = {{0, tangent_local}, {1, std::uint32_t(m)}, {2, mode}};
-        r.kernels.push_back(device.make_kernel(spirv::onb_bench_tangent_comp, 3, 2 * sizeof(std::uint32_t), c));
+        r.kernels.push_back(std::make_unique<gpu::BenchTangentKernel>(device, c));
     };
     kernel(mode_null, default_tangent_reference);
     kernel(mode_float, default_tangent_reference);
@@ -78,8 +78,8 @@ void make_rig(gpu::Device& device, TangentRig& r, std::size_t n, std::uint32_t s
 std::vector<gpu::Dispatch> dispatches(gpu::Device& device, TangentRig& r, std::size_t k)
 {
     const std::size_t w = k < 2 ? method_index(default_tangent_reference) : k - 2;
-    return gpu::split_dispatches(*r.kernels[k], {r.word_bufs[w].get(), r.float_buf.get(), r.out.get()}, r.n,
-                                 tangent_local, device.info().max_group_count_x, {std::uint32_t(r.n)});
+    return r.kernels[k]->split({r.word_bufs[w].get(), r.float_buf.get(), r.out.get()}, r.n, tangent_local,
+                               device.info().max_group_count_x, {0, std::uint32_t(r.n)});
 }
 
 // Runs kernel k once on a poisoned output and compares every component of

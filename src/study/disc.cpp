@@ -14,7 +14,6 @@
 #include <glm/geometric.hpp>
 #include <nlohmann/json.hpp>
 
-#include "gpu/spirv.hpp"
 #include "study/stability_common.hpp"
 #include "study/arith.hpp"
 

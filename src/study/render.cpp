@@ -12,7 +12,7 @@
 
 #include <glm/glm.hpp>
 
-#include "gpu/spirv.hpp"
+#include "gpu/kernels.hpp"
 #include "io/output.hpp"
 
 namespace onb::render {
@@ -39,18 +39,15 @@ Camera camera(View v)
 // The push constants of onb_render_view.glsl. The light sits up and to the
 // right of the camera, so the highlight lies right of centre and its streak
 // (along b1) crosses the centre row.
-std::vector<std::uint32_t> push_words(View v, std::uint32_t width)
+gpu::RenderPush push_words(View v, std::uint32_t width)
 {
     const Camera c = camera(v);
     const glm::vec3 light = glm::normalize(0.62f * c.right + 0.30f * c.up - 0.72f * c.forward);
-    const float words[16] = {c.right.x,   c.right.y,   c.right.z,   float(sphere_fraction),
-                             c.up.x,      c.up.y,      c.up.z,      0.0f,
-                             c.forward.x, c.forward.y, c.forward.z, 0.0f,
-                             light.x,     light.y,     light.z,     6.0f};
-    std::vector<std::uint32_t> push(17);
-    std::memcpy(push.data(), words, sizeof words);
-    push[16] = width;
-    return push;
+    return {{c.right.x, c.right.y, c.right.z, float(sphere_fraction)},
+            {c.up.x, c.up.y, c.up.z, 0.0f},
+            {c.forward.x, c.forward.y, c.forward.z, 0.0f},
+            {light.x, light.y, light.z, 6.0f},
+            width};
 }
 
 io::RgbImage composite(const std::vector<std::uint8_t>& rgba, std::uint32_t size)
@@ -106,19 +103,13 @@ Renderer::Renderer(gpu::Device& device, std::uint32_t size, FrameSource frames)
 
 Renderer::~Renderer() = default;
 
-const gpu::GraphicsPipeline& Renderer::pipeline(Method method)
+const gpu::RenderPipeline& Renderer::pipeline(Method method)
 {
     auto& p = pipelines_[std::size_t(method)];
     if (!p) {
         const gpu::SpecConstant constants[] = {
             {1, std::uint32_t(method)}, {2, segments}, {3, rings}, {4, std::uint32_t(frames_ == FrameSource::packed)}};
-        gpu::GraphicsPipelineSpec spec;
-        spec.vertex = spirv::onb_render_vert;
-        spec.fragment = spirv::onb_render_frag;
-        spec.buffer_count = 4;
-        spec.push_bytes = 17 * 4;
-        spec.constants = constants;
-        p = target_->make_pipeline(spec);
+        p = std::make_unique<gpu::RenderPipeline>(*target_, constants);
     }
     return *p;
 }
@@ -166,10 +157,8 @@ Result Renderer::render(Method method, View view)
         fill.assign(grid_points * decoded_floats, 0x7fa5a5a5u);
         decoded_->write(fill.data(), fill.size() * 4);
     }
-    const gpu::Draw draw{&pipeline(method),
-                         {records_.get(), counts_.get(), words_.get(), decoded_.get()},
-                         push_words(view, size_),
-                         vertex_count};
+    const gpu::Draw draw = pipeline(method).draw({records_.get(), counts_.get(), words_.get(), decoded_.get()},
+                                                 push_words(view, size_), vertex_count);
     target_->run({&draw, 1});
     const auto shaded = target_->read_colour(0);
     const auto tangent = target_->read_colour(1);

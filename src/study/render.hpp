@@ -18,6 +18,7 @@
 
 #include "gpu/device.hpp"
 #include "gpu/graphics.hpp"
+#include "gpu/kernels.hpp"
 #include "io/png.hpp"
 #include "onb/method.hpp"
 #include "study/check.hpp"
@@ -96,13 +97,13 @@ public:
     Result render(Method method, View view);
 
 private:
-    const gpu::GraphicsPipeline& pipeline(Method method);
+    const gpu::RenderPipeline& pipeline(Method method);
 
     gpu::Device& device_;
     std::uint32_t size_;
     FrameSource frames_;
     std::unique_ptr<gpu::Offscreen> target_;
-    std::vector<std::unique_ptr<gpu::GraphicsPipeline>> pipelines_; // by method id
+    std::vector<std::unique_ptr<gpu::RenderPipeline>> pipelines_; // by method id
     std::unique_ptr<gpu::Buffer> records_, counts_, words_, decoded_;
 };
 
