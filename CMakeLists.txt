@@ -140,7 +140,7 @@ find_package(PNG REQUIRED)
 target_sources(onb_io PRIVATE src/io/png.cpp src/io/compose.cpp)
 target_link_libraries(onb_io PRIVATE PNG::PNG)
 
-add_library(onb_gpu STATIC src/gpu/device.cpp src/gpu/runner.cpp src/gpu/tangent_runner.cpp ${gen}/gpu/spirv.cpp)
+add_library(onb_gpu STATIC src/gpu/device.cpp src/gpu/frames_kernel.cpp src/gpu/tangent_runner.cpp ${gen}/gpu/spirv.cpp)
 target_sources(onb_gpu PRIVATE src/gpu/graphics.cpp src/gpu/vk_instance.cpp src/gpu/vk_pipeline.cpp
                                src/gpu/kernels.cpp)
 # The generated gpu/spirv.hpp is the device layer's own: studies reach the

@@ -157,10 +157,10 @@ TEST(AccuracyReduction, DeviceAgreesWithCpuScoring)
 // test_device.cpp).
 TEST(Continuous, StressSetsWithinTarget)
 {
-    FrameRunner runner(device());
+    gpu::FramesKernel runner(device());
     for (const auto& set : builtin_sets(1, 1)) {
         if (set.name == "uniform" || set.name == "paper") continue;
-        const Frames f = runner.compute(Method::continuous, set.normals);
+        const gpu::Frames f = runner.compute(Method::continuous, set.normals);
         const ErrorStats s = error_stats(set.normals, f);
         EXPECT_LE(s.max_error, 1.5e-7) << set.name;
         EXPECT_EQ(s.negative_det, 0u) << set.name;

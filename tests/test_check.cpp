@@ -3,7 +3,7 @@
 // exception); a device that disagrees gets its rows marked FAIL, the verdict
 // line names how many, and the exit status is 1.
 //
-// The device side runs through the real pipeline (FrameRunner on lavapipe,
+// The device side runs through the real pipeline (FramesKernel on lavapipe,
 // run_check, print_check, print_verdict: the functions `onb check` calls)
 // with tests/faulty_frames.comp planting the error, rather than through a
 // fault-injection switch in the onb binary: the shipped program has no test
@@ -16,7 +16,7 @@
 #include <sstream>
 
 #include "faulty_device.hpp"
-#include "gpu/runner.hpp"
+#include "gpu/frames_kernel.hpp"
 #include "study/check.hpp"
 #include "vectors/sets.hpp"
 
@@ -39,7 +39,7 @@ float with_bits(std::uint32_t u)
 }
 
 // The first (frame, component) of `f` that is a zero, from frame `from` on.
-std::pair<std::size_t, int> first_zero(const Frames& f, std::size_t from)
+std::pair<std::size_t, int> first_zero(const gpu::Frames& f, std::size_t from)
 {
     for (std::size_t i = from; i < f.size(); ++i)
         for (int c = 0; c < 6; ++c)
@@ -54,7 +54,7 @@ TEST(Compare, SignOfZeroIsAMismatchInZeroUlpMode)
 {
     const Normals n = axes_set();
     for (Method m : all_methods) {
-        Frames f = reference_frames(m, n);
+        gpu::Frames f = reference_frames(m, n);
         const auto [i, c] = first_zero(f, 3);
         ASSERT_LT(i, f.size()) << name(m);
         float& z = (&f[i].b1.x)[c];
@@ -79,7 +79,7 @@ TEST(Compare, NanSignAndPayloadAreTheOneException)
 {
     const Normals n{{std::nanf(""), 0.0f, 1.0f}, {0.0f, std::nanf(""), -1.0f}};
     for (Method m : all_methods) {
-        Frames f = reference_frames(m, n);
+        gpu::Frames f = reference_frames(m, n);
         std::size_t nans = 0;
         for (auto& frame : f)
             for (int c = 0; c < 6; ++c) {
@@ -90,7 +90,7 @@ TEST(Compare, NanSignAndPayloadAreTheOneException)
         const Agreement a = compare(m, n, f, ToleranceMode::bit_exact_where_possible);
         EXPECT_EQ(a.differing, nans) << name(m);
         EXPECT_EQ(a.beyond_tolerance, 0u) << name(m);
-        Frames g = reference_frames(m, n);
+        gpu::Frames g = reference_frames(m, n);
         for (auto& frame : g)
             for (int c = 0; c < 6; ++c)
                 if (float& v = (&frame.b1.x)[c]; std::isnan(v)) v = 0.0f;
@@ -110,7 +110,7 @@ protected:
     };
     Run check(const std::vector<Method>& methods)
     {
-        FrameRunner runner(dev);
+        gpu::FramesKernel runner(dev);
         CheckOptions o;
         o.uniform_count = 1000;
         o.methods = methods;

@@ -10,7 +10,7 @@
 #include "study/check.hpp"
 #include "gpu/device.hpp"
 #include "test_support.hpp"
-#include "gpu/runner.hpp"
+#include "gpu/frames_kernel.hpp"
 #include "gpu/kernels.hpp"
 #include "vectors/sets.hpp"
 
@@ -52,10 +52,10 @@ class DeviceMethod : public Device, public ::testing::WithParamInterface<Method>
 TEST_P(DeviceMethod, AgreesWithReferenceOnEveryBuiltinSet)
 {
     const Method m = GetParam();
-    FrameRunner runner(device());
+    gpu::FramesKernel runner(device());
     const ToleranceMode mode = tolerance_mode(device().info());
     for (const auto& set : builtin_sets(1 << 16, 11)) {
-        const Frames frames = runner.compute(m, set.normals);
+        const gpu::Frames frames = runner.compute(m, set.normals);
         const Agreement a = compare(m, set.normals, frames, mode);
         EXPECT_EQ(a.beyond_tolerance, 0u) << name(m) << " on " << set.name << ", first at " << a.first_beyond;
         if (bit_exact_required(mode, m)) {
@@ -70,12 +70,12 @@ INSTANTIATE_TEST_SUITE_P(Methods, DeviceMethod, ::testing::ValuesIn(all_methods)
 // Duff et al. 2017, Section 2, on the device.
 TEST_F(Device, PaperFailuresReproduce)
 {
-    FrameRunner runner(device());
+    gpu::FramesKernel runner(device());
     const Normals p = paper_set();
-    const Frames f = runner.compute(Method::frisvad, p);
+    const gpu::Frames f = runner.compute(Method::frisvad, p);
     EXPECT_NEAR(frame_error(p[0], f[0].b1, f[0].b2), 0.29, 0.01);
     EXPECT_LT(determinant(p[1], f[1].b1, f[1].b2), 0.0);
-    const Frames g = runner.compute(Method::branchless, p);
+    const gpu::Frames g = runner.compute(Method::branchless, p);
     for (int i = 0; i < 2; ++i) {
         EXPECT_LT(frame_error(p[i], g[i].b1, g[i].b2), 1.5e-7);
         EXPECT_GT(determinant(p[i], g[i].b1, g[i].b2), 0.0);
@@ -87,14 +87,14 @@ TEST_F(Device, PaperFailuresReproduce)
 // sizes): all correct, all written.
 TEST_F(Device, AnyCountSplitsIntoBuffersAndDispatches)
 {
-    RunnerLimits limits;
+    gpu::FramesLimits limits;
     limits.local_size = 32;
     limits.max_chunk = 1000;
     limits.max_groups = 7;
-    FrameRunner runner(device(), limits);
+    gpu::FramesKernel runner(device(), limits);
     for (std::size_t count : {0u, 1u, 31u, 997u, 1000u, 1001u, 4099u}) {
         const Normals n = uniform_set(count, 3);
-        const Frames f = runner.compute(Method::branchless, n);
+        const gpu::Frames f = runner.compute(Method::branchless, n);
         ASSERT_EQ(f.size(), count);
         EXPECT_EQ(compare(Method::branchless, n, f, ToleranceMode::bit_exact_where_possible).differing, 0u);
         EXPECT_EQ(runner.stats().chunks, (count + 999) / 1000);
@@ -137,7 +137,7 @@ TEST_F(Device, AddressedCopyKernelStoresItsInput)
         for (int c = 0; c < 3; ++c) in[3 * i + c] = normals[i][c];
     auto src = device().make_buffer(in.size() * 4), dst = device().make_buffer(6 * n * 4 + 16);
     src->write(in.data(), in.size() * 4);
-    const std::vector<std::uint32_t> poison(6 * n + 4, poison_word);
+    const std::vector<std::uint32_t> poison(6 * n + 4, gpu::poison_word);
     dst->write(poison.data(), poison.size() * 4);
     const gpu::SpecConstant c[] = {{0, 64}, {1, 0}, {3, 1}};
     const gpu::BenchBdaKernel k(device(), c);
@@ -153,7 +153,7 @@ TEST_F(Device, AddressedCopyKernelStoresItsInput)
     EXPECT_EQ(bad, 0u);
     std::uint32_t past;
     std::memcpy(&past, &out[6 * n], 4);
-    EXPECT_EQ(past, poison_word);
+    EXPECT_EQ(past, gpu::poison_word);
 }
 
 } // namespace

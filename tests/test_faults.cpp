@@ -1,4 +1,4 @@
-// Faults injected between FrameRunner and the device: allocations that fail,
+// Faults injected between FramesKernel and the device: allocations that fail,
 // device limits smaller than lavapipe's, and a kernel that skips an element or
 // writes outside its range. The runner must retry what can be retried, split
 // what does not fit, and throw (never return a frame) when the device output
@@ -13,7 +13,7 @@
 #include <string>
 
 #include "faulty_device.hpp"
-#include "gpu/runner.hpp"
+#include "gpu/frames_kernel.hpp"
 #include "study/accuracy.hpp"
 #include "study/check.hpp"
 #include "vectors/sets.hpp"
@@ -36,7 +36,7 @@ protected:
     }
     // Frames from `runner` are the reference's, bit for bit (lavapipe), or
     // within the Vulkan bound elsewhere.
-    static void expect_exact(const Normals& n, const Frames& f)
+    static void expect_exact(const Normals& n, const gpu::Frames& f)
     {
         ASSERT_EQ(f.size(), n.size());
         const ToleranceMode mode = tolerance_mode(real_device().info());
@@ -48,7 +48,7 @@ protected:
     }
 };
 
-std::size_t frames_bytes(std::size_t count) { return (6 * count + 2 * guard_words) * sizeof(float); }
+std::size_t frames_bytes(std::size_t count) { return (6 * count + 2 * gpu::guard_words) * sizeof(float); }
 
 // The canary of the poison: reruns (LVP_POISON_MEMORY=1): memory the device
 // never wrote reads back as the driver's poison, a non-zero byte repeated,
@@ -76,9 +76,9 @@ TEST_F(Faults, AllocationsAboveASizeRetryInHalvedChunks)
     // chunk and halves: 10007 elements fail until the chunk is 512 (1024 still
     // needs 1152 frames of output), 13 halvings, then 20 chunks of <= 512.
     dev.oom_above = frames_bytes(1000);
-    FrameRunner runner(dev);
+    gpu::FramesKernel runner(dev);
     const Normals n = uniform_set(10007, 21);
-    const Frames f = runner.compute(Method::branchless, n);
+    const gpu::Frames f = runner.compute(Method::branchless, n);
     expect_exact(n, f);
     EXPECT_EQ(runner.stats().allocation_retries, 13u);
     EXPECT_EQ(runner.stats().chunks, 20u);
@@ -87,10 +87,10 @@ TEST_F(Faults, AllocationsAboveASizeRetryInHalvedChunks)
 
 TEST_F(Faults, TransientAllocationAndDispatchFailuresRetry)
 {
-    FrameRunner runner(dev);
+    gpu::FramesKernel runner(dev);
     const Normals n = uniform_set(4099, 22);
     dev.oom_next_buffers = 2;
-    Frames f = runner.compute(Method::branchless, n);
+    gpu::Frames f = runner.compute(Method::branchless, n);
     expect_exact(n, f);
     EXPECT_EQ(runner.stats().allocation_retries, 2u);
     dev.oom_next_runs = 3;
@@ -103,7 +103,7 @@ TEST_F(Faults, TransientAllocationAndDispatchFailuresRetry)
 TEST_F(Faults, AllocationThatNeverSucceedsThrowsOutOfMemory)
 {
     dev.oom_above = 0;
-    FrameRunner runner(dev);
+    gpu::FramesKernel runner(dev);
     try {
         runner.compute(Method::branchless, uniform_set(100, 23));
         FAIL() << "no error";
@@ -118,7 +118,7 @@ TEST_F(Faults, AllocationThatNeverSucceedsThrowsOutOfMemory)
 TEST_F(Faults, OtherDeviceErrorsAreNotRetried)
 {
     dev.fail_buffers_hard = true;
-    FrameRunner runner(dev);
+    gpu::FramesKernel runner(dev);
     EXPECT_THROW(runner.compute(Method::branchless, uniform_set(100, 24)), gpu::Error);
     EXPECT_EQ(runner.stats().allocation_retries, 0u);
     EXPECT_EQ(dev.injected, 1u);
@@ -131,10 +131,10 @@ TEST_F(Faults, DeviceLimitsSplitAnyCount)
 {
     dev.limits().max_storage_buffer_range = frames_bytes(1000);
     dev.limits().max_group_count_x = 5;
-    FrameRunner runner(dev); // local size 64
+    gpu::FramesKernel runner(dev); // local size 64
     for (std::size_t count : {0u, 1u, 2u, 7u, 63u, 64u, 65u, 997u, 999u, 1000u, 1001u, 2000u, 5003u}) {
         const Normals n = uniform_set(count, 25);
-        const Frames f = runner.compute(Method::branchless, n);
+        const gpu::Frames f = runner.compute(Method::branchless, n);
         expect_exact(n, f);
         std::size_t dispatches = 0;
         for (std::size_t done = 0; done < count; done += 1000) {
@@ -153,7 +153,7 @@ TEST_F(Faults, DeviceLimitsSplitAnyCount)
 TEST_F(Faults, SubstituteKernelWithoutFaultIsExact)
 {
     dev.substitute_kernel = true;
-    FrameRunner runner(dev);
+    gpu::FramesKernel runner(dev);
     const Normals n = uniform_set(3001, 26);
     expect_exact(n, runner.compute(Method::branchless, n));
 }
@@ -182,14 +182,14 @@ TEST_P(FaultyKernel, FailsLoudly)
     dev.fault = GetParam().fault;
     dev.fault_index = 517; // within a buffer: element 600 + 517 of the input when chunked
     for (std::size_t max_chunk : {std::size_t(0), std::size_t(600)}) {
-        RunnerLimits limits;
+        gpu::FramesLimits limits;
         limits.max_chunk = max_chunk;
-        FrameRunner runner(dev, limits);
+        gpu::FramesKernel runner(dev, limits);
         dev.runs = 0;
         dev.fault_from_run = max_chunk ? 1 : 0; // each buffer is one run() call
         const Normals n = uniform_set(1500, 27);
         try {
-            const Frames f = runner.compute(Method::branchless, n);
+            const gpu::Frames f = runner.compute(Method::branchless, n);
             ADD_FAILURE() << "fault " << GetParam().fault << " not detected with chunks of " << max_chunk << ", "
                           << f.size() << " frames returned";
         } catch (const gpu::Error& e) {
@@ -230,7 +230,7 @@ TEST_F(Faults, AccuracyRecheckFailsTheRunOnAWrongSample)
         // Dump 1 holds sample 65536; word 4 is its b1.x.
         {Reduction::device, 1, 12 + 4, "accuracy: device frame of sample 65536 (continuous) disagrees with the CPU reference"},
         {Reduction::device, 1, 0, "accuracy: the device generated ("},
-        {Reduction::cpu, 1, guard_words, "accuracy: device frame disagrees with the CPU reference"},
+        {Reduction::cpu, 1, gpu::guard_words, "accuracy: device frame disagrees with the CPU reference"},
     };
     for (const Plant& p : plants) {
         if (p.reduction == Reduction::device && !real_device().info().float64) continue;

@@ -16,7 +16,7 @@
 #include <iterator>
 
 #include "gpu/device.hpp"
-#include "gpu/runner.hpp"
+#include "gpu/frames_kernel.hpp"
 #include "gpu/spirv.hpp"
 #include "onb/tangent.hpp"
 #include "study/bad_inputs.hpp"
@@ -47,7 +47,7 @@ std::uint32_t bits(float f)
 
 // Components of `a` and `b` whose bits differ; with `ignore_nan_sign`, a NaN
 // against a NaN that differs only in its sign bit counts as equal.
-std::size_t differing_components(const Frames& a, const Frames& b, bool ignore_nan_sign)
+std::size_t differing_components(const gpu::Frames& a, const gpu::Frames& b, bool ignore_nan_sign)
 {
     std::size_t n = 0;
     for (std::size_t i = 0; i < a.size(); ++i) {
@@ -72,11 +72,11 @@ std::size_t differing_components(const Frames& a, const Frames& b, bool ignore_n
 TEST_P(HlslMethod, AgreesWithReferenceAndGlslOnEveryBuiltinSet)
 {
     const Method m = GetParam();
-    FrameRunner glsl(device(), {}, Language::glsl);
-    FrameRunner hlsl(device(), {}, Language::hlsl);
+    gpu::FramesKernel glsl(device(), {}, gpu::Language::glsl);
+    gpu::FramesKernel hlsl(device(), {}, gpu::Language::hlsl);
     const ToleranceMode mode = tolerance_mode(device().info());
     for (const auto& set : builtin_sets(1 << 16, 11)) {
-        const Frames h = hlsl.compute(m, set.normals);
+        const gpu::Frames h = hlsl.compute(m, set.normals);
         const Agreement a = compare(m, set.normals, h, mode);
         EXPECT_EQ(a.beyond_tolerance, 0u) << name(m) << " on " << set.name << ", first at " << a.first_beyond;
         if (bit_exact_required(mode, m)) {
@@ -96,10 +96,10 @@ INSTANTIATE_TEST_SUITE_P(Methods, HlslMethod, ::testing::ValuesIn(all_methods), 
 // Expected frames from the README's table.
 TEST_F(Hlsl, SignedZeroPicksTheHemisphereLikeGlsl)
 {
-    FrameRunner hlsl(device(), {}, Language::hlsl);
+    gpu::FramesKernel hlsl(device(), {}, gpu::Language::hlsl);
     const Normals n = {{1, 0, 0.0f}, {1, 0, -0.0f}};
-    const Frames b = hlsl.compute(Method::branchless, n);
-    const Frames r = hlsl.compute(Method::revised, n);
+    const gpu::Frames b = hlsl.compute(Method::branchless, n);
+    const gpu::Frames r = hlsl.compute(Method::revised, n);
     EXPECT_EQ(b[0].b1, glm::vec3(0, 0, -1));
     EXPECT_EQ(b[0].b2, glm::vec3(0, 1, 0));
     EXPECT_EQ(b[1].b1, glm::vec3(0, 0, 1)); // -0: the southern frame
@@ -119,8 +119,8 @@ TEST_F(Hlsl, BadInputTableIsTheSameForBothLanguages)
 {
     using namespace stability;
     const std::vector<Method> every_method(all_methods.begin(), all_methods.end());
-    FrameRunner glsl_runner(device(), {}, Language::glsl);
-    FrameRunner hlsl_runner(device(), {}, Language::hlsl);
+    gpu::FramesKernel glsl_runner(device(), {}, gpu::Language::glsl);
+    gpu::FramesKernel hlsl_runner(device(), {}, gpu::Language::hlsl);
     const BadInputReport g = run_bad_inputs(glsl_runner, device(), every_method, std::size_t(1) << 14);
     const BadInputReport h = run_bad_inputs(hlsl_runner, device(), every_method, std::size_t(1) << 14);
     ASSERT_EQ(g.rows.size(), h.rows.size());
@@ -161,8 +161,8 @@ TEST_F(Hlsl, BadInputTableIsTheSameForBothLanguages)
 TEST_F(Hlsl, BadInputFramesMatchGlslBitForBit)
 {
     if (!device().info().is_exact_cpu_driver()) GTEST_SKIP() << "kernel twins are bit-exact on lavapipe and SwiftShader";
-    FrameRunner glsl(device(), {}, Language::glsl);
-    FrameRunner hlsl(device(), {}, Language::hlsl);
+    gpu::FramesKernel glsl(device(), {}, gpu::Language::glsl);
+    gpu::FramesKernel hlsl(device(), {}, gpu::Language::hlsl);
     for (const auto& cls : stability::bad_input_classes())
         for (Method m : all_methods)
             EXPECT_EQ(differing_components(hlsl.compute(m, cls.normals), glsl.compute(m, cls.normals), true), 0u)
@@ -170,26 +170,26 @@ TEST_F(Hlsl, BadInputFramesMatchGlslBitForBit)
 }
 
 // HLSL cannot specialize [numthreads]: the runner reads the HLSL kernel's
-// workgroup size from the module and ignores RunnerLimits::local_size, and
+// workgroup size from the module and ignores FramesLimits::local_size, and
 // still covers any count over several buffers and dispatches.
 TEST_F(Hlsl, WorkgroupSizeComesFromTheModule)
 {
-    EXPECT_EQ(spirv_local_size_x(spirv::onb_frames_comp_hlsl), 64u); // [numthreads(64, 1, 1)]
+    EXPECT_EQ(gpu::spirv_local_size_x(gpu::spirv::onb_frames_comp_hlsl), 64u); // [numthreads(64, 1, 1)]
     const std::uint32_t not_spirv[] = {1, 2, 3, 4, 5, 6};
-    EXPECT_EQ(spirv_local_size_x(not_spirv), 0u);
-    EXPECT_EQ(spirv_local_size_x({}), 0u);
-    RunnerLimits limits;
+    EXPECT_EQ(gpu::spirv_local_size_x(not_spirv), 0u);
+    EXPECT_EQ(gpu::spirv_local_size_x({}), 0u);
+    gpu::FramesLimits limits;
     limits.local_size = 32;
     limits.max_chunk = 1000;
     limits.max_groups = 3;
-    FrameRunner glsl(device(), limits, Language::glsl);
-    FrameRunner hlsl(device(), limits, Language::hlsl);
+    gpu::FramesKernel glsl(device(), limits, gpu::Language::glsl);
+    gpu::FramesKernel hlsl(device(), limits, gpu::Language::hlsl);
     EXPECT_EQ(glsl.local_size(), 32u);
     EXPECT_EQ(hlsl.local_size(), 64u);
-    EXPECT_EQ(hlsl.language(), Language::hlsl);
+    EXPECT_EQ(hlsl.language(), gpu::Language::hlsl);
     for (std::size_t count : {0u, 1u, 63u, 65u, 997u, 1000u, 4099u}) {
         const Normals n = uniform_set(count, 5);
-        const Frames f = hlsl.compute(Method::continuous, n); // poison and guard checked inside
+        const gpu::Frames f = hlsl.compute(Method::continuous, n); // poison and guard checked inside
         ASSERT_EQ(f.size(), count);
         EXPECT_EQ(compare(Method::continuous, n, f, ToleranceMode::bit_exact_where_possible).differing, 0u);
         // 1000 elements = 16 groups of 64 = 6 dispatches of at most 3 groups.
@@ -233,7 +233,7 @@ std::vector<std::uint32_t> run_tangent_twin(const char* spirv_path, Method m, co
     auto input = device().make_buffer(words.size() * 4);
     auto out = device().make_buffer(in.size() * twin_out_words * 4);
     input->write(words.data(), words.size() * 4);
-    std::vector<std::uint32_t> host(in.size() * twin_out_words, poison_word);
+    std::vector<std::uint32_t> host(in.size() * twin_out_words, gpu::poison_word);
     out->write(host.data(), host.size() * 4);
     gpu::Dispatch d{kernel.get(), {input.get(), out.get()}, {std::uint32_t(in.size())},
                     std::uint32_t((in.size() + 63) / 64)};
@@ -290,7 +290,7 @@ TEST_F(Hlsl, TangentTwinGivesTheGlslAndCppBitsForEveryReference)
         std::size_t differ = 0, unwritten = 0, cpu_differ[twin_out_words] = {};
         for (std::size_t i = 0; i < g.size(); ++i) {
             differ += g[i] != h[i];
-            unwritten += h[i] == poison_word;
+            unwritten += h[i] == gpu::poison_word;
         }
         for (std::size_t i = 0; i < in.size(); ++i) {
             const auto want = twin_expected(m, in[i]);
@@ -349,9 +349,9 @@ TEST_F(Hlsl, TangentTwinsGiveTheGoldenBits)
 
 TEST(Language, NamesRoundTrip)
 {
-    for (Language l : all_languages) EXPECT_EQ(parse_language(name(l)), l);
-    EXPECT_EQ(parse_language("HLSL"), std::nullopt);
-    EXPECT_EQ(parse_language("all"), std::nullopt);
+    for (gpu::Language l : gpu::all_languages) EXPECT_EQ(gpu::parse_language(name(l)), l);
+    EXPECT_EQ(gpu::parse_language("HLSL"), std::nullopt);
+    EXPECT_EQ(gpu::parse_language("all"), std::nullopt);
 }
 
 } // namespace

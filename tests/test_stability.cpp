@@ -12,7 +12,7 @@
 #include "study/check.hpp"
 #include "gpu/device.hpp"
 #include "test_support.hpp"
-#include "gpu/runner.hpp"
+#include "gpu/frames_kernel.hpp"
 #include "io/npy.hpp"
 #include "study/arith.hpp"
 #include "study/bad_inputs.hpp"
@@ -45,7 +45,7 @@ bool lavapipe()
 
 TEST_F(Stability, DiscDeviceEqualsCpu)
 {
-    FrameRunner runner(device());
+    gpu::FramesKernel runner(device());
     const std::size_t side = 128;
     const DiscReport disc = run_disc(runner, device().info(), every_method, side);
     ASSERT_EQ(disc.methods.size(), every_method.size());
@@ -105,7 +105,7 @@ TEST_F(Stability, Figure2RatioFollowsTheRoundingOfZ)
 // is the margin.
 TEST_F(Stability, BranchlessEquatorTurnIs180MinusTwoPhi)
 {
-    FrameRunner runner(device());
+    gpu::FramesKernel runner(device());
     Normals north, south;
     std::vector<double> phis;
     for (int k = 0; k <= 90; ++k) {
@@ -114,7 +114,7 @@ TEST_F(Stability, BranchlessEquatorTurnIs180MinusTwoPhi)
         north.push_back({float(std::cos(phi)), float(std::sin(phi)), 0.0f});
         south.push_back({float(std::cos(phi)), float(std::sin(phi)), -0.0f});
     }
-    const Frames fn = runner.compute(Method::branchless, north), fs = runner.compute(Method::branchless, south);
+    const gpu::Frames fn = runner.compute(Method::branchless, north), fs = runner.compute(Method::branchless, south);
     for (std::size_t i = 0; i < phis.size(); ++i) {
         const double phi = std::atan2(double(north[i].y), double(north[i].x));
         const double turn = turn_angle(north[i], fn[i], south[i], fs[i]);
@@ -147,7 +147,7 @@ constexpr double smooth_slack = 1e-4;
 
 SeamReport small_seams(double delta = 1e-3)
 {
-    static FrameRunner runner(device());
+    static gpu::FramesKernel runner(device());
     SeamOptions o;
     o.delta = delta;
     o.width = 120;
@@ -224,7 +224,7 @@ TEST_F(Stability, SeamFramesAgreeWithCpu)
 
 TEST_F(Stability, BadInputsIdenticalOnDeviceAndCpu)
 {
-    FrameRunner runner(device());
+    gpu::FramesKernel runner(device());
     const BadInputReport r = run_bad_inputs(runner, device(), every_method, std::size_t(1) << 16);
     EXPECT_TRUE(r.pass);
     EXPECT_TRUE(r.device_matches_cpu);
@@ -252,7 +252,7 @@ TEST_F(Stability, BadInputsIdenticalOnDeviceAndCpu)
 
 TEST_F(Stability, FiniteUnitInputsGiveFiniteFrames)
 {
-    FrameRunner runner(device());
+    gpu::FramesKernel runner(device());
     const BadInputReport r = run_bad_inputs(runner, device(), every_method, std::size_t(1) << 18);
     EXPECT_EQ(r.unit_nonfinite_frames, 0u);
     EXPECT_EQ(r.unit_inputs_checked, every_method.size() << 18);
@@ -278,7 +278,7 @@ TEST(FlushToZero, FiniteUnitInputsStayFiniteWhenDenormalsFlush)
     unit.push_back({"random", "", uniform_set(1 << 16, 5), true});
     const unsigned saved = _mm_getcsr();
     _mm_setcsr(saved | 0x8040u); // FTZ (bit 15) | DAZ (bit 6)
-    std::vector<std::pair<std::string, Frames>> frames;
+    std::vector<std::pair<std::string, gpu::Frames>> frames;
     for (const auto& c : unit)
         for (Method m : all_methods) frames.emplace_back(c.name + ", " + std::string(name(m)), reference_frames(m, c.normals));
     volatile float one = 1.0f; // not folded: a real multiply under the FTZ/DAZ mode
@@ -288,7 +288,7 @@ TEST(FlushToZero, FiniteUnitInputsStayFiniteWhenDenormalsFlush)
     std::size_t k = 0;
     for (const auto& c : unit)
         for (std::size_t mi = 0; mi < all_methods.size(); ++mi, ++k) {
-            const Frames& f = frames[k].second;
+            const gpu::Frames& f = frames[k].second;
             for (std::size_t i = 0; i < f.size(); ++i) {
                 ASSERT_TRUE(all_finite(f[i].b1) && all_finite(f[i].b2)) << frames[k].first << " #" << i;
                 EXPECT_GT(determinant(c.normals[i], f[i].b1, f[i].b2), 0.5) << frames[k].first << " #" << i;

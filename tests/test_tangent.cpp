@@ -350,7 +350,7 @@ using test::within_unpack_tolerance;
 
 TEST_F(DeviceTangent, PackEqualsTheTwinBitForBit)
 {
-    TangentRunner runner(test::device(), 64, 1 << 14); // several chunks
+    gpu::TangentRunner runner(test::device(), 64, 1 << 14); // several chunks
     const auto frames = all_test_frames(20000);
     for (const int bits : {32, 64})
         for (const Method m : all_methods) {
@@ -374,7 +374,7 @@ TEST_F(DeviceTangent, PackEqualsTheTwinBitForBit)
 
 TEST_F(DeviceTangent, UnpackEqualsTheTwinBitForBit)
 {
-    TangentRunner runner(test::device(), 64, 1 << 14);
+    gpu::TangentRunner runner(test::device(), 64, 1 << 14);
     std::vector<std::uint64_t> words;
     for (std::uint64_t k = 0; k < 40000; ++k) words.push_back((k * 0x9e3779b97f4a7c15ull) >> 17);
     for (const std::uint64_t special : {0ull, 0xffffffffull, 0x7fffffffull, 0x80000000ull, 0x000ffbffull,
@@ -408,7 +408,7 @@ TEST_F(DeviceTangent, UnpackEqualsTheTwinBitForBit)
 TEST_F(DeviceTangent, GoldenWordsAndFramesOnTheDevice)
 {
     const test::GoldenTable g = test::read_golden();
-    TangentRunner runner(test::device());
+    gpu::TangentRunner runner(test::device());
     std::size_t checked = 0;
     for (const int bits : {32, 64})
         for (const Method m : all_methods) {
@@ -447,7 +447,7 @@ TEST_F(DeviceTangent, GoldenWordsAndFramesOnTheDevice)
 // every stress set and 10^5 random frames, within the CPU bounds above.
 TEST_F(DeviceTangent, RoundTripOfStressSetsWithinBounds)
 {
-    TangentRunner runner(test::device());
+    gpu::TangentRunner runner(test::device());
     std::vector<study::FrameSet> sets = study::stress_frame_sets(9);
     sets.push_back({"random", "", study::random_frames(100000, 9)});
     for (const auto& set : sets) {
@@ -475,9 +475,9 @@ TEST_F(DeviceTangent, RoundTripOfStressSetsWithinBounds)
 // same words: the largest deviation from orthonormal of (t, b, n) in float
 // (as the kernel: | |v|^2 - 1 | and the three dot products), non-finite
 // frames, w not +-1.
-UnpackAllResult twin_unpack_all(Method m, std::uint32_t base, std::uint32_t stride, std::uint32_t count)
+gpu::UnpackAllResult twin_unpack_all(Method m, std::uint32_t base, std::uint32_t stride, std::uint32_t count)
 {
-    UnpackAllResult r;
+    gpu::UnpackAllResult r;
     r.words = count;
     const auto dot = [](const glm::vec3& a, const glm::vec3& b) { return a.x * b.x + a.y * b.y + a.z * b.z; };
     for (std::uint32_t k = 0; k < count; ++k) {
@@ -505,12 +505,12 @@ UnpackAllResult twin_unpack_all(Method m, std::uint32_t base, std::uint32_t stri
 // ulp of its input. The others' frames are orthonormal to 1e-6.
 TEST_F(DeviceTangent, StridedDecodeOfAllWordsMatchesTheTwinForEveryReference)
 {
-    TangentRunner runner(test::device());
+    gpu::TangentRunner runner(test::device());
     const std::uint32_t base = 12345, stride = 4099, count = 1u << 20;
     for (const Method m : all_methods) {
         SCOPED_TRACE(std::string(name(m)));
-        const UnpackAllResult r = runner.unpack_all(m, base, stride, count);
-        const UnpackAllResult want = twin_unpack_all(m, base, stride, count);
+        const gpu::UnpackAllResult r = runner.unpack_all(m, base, stride, count);
+        const gpu::UnpackAllResult want = twin_unpack_all(m, base, stride, count);
         EXPECT_EQ(r.words, std::uint64_t(count));
         EXPECT_EQ(r.nonfinite, 0u);
         EXPECT_EQ(r.bad_handedness, 0u);

@@ -125,9 +125,9 @@ const Driver drivers[] = {
     {Method::continuous, sloppy_continuous, 3},
 };
 
-Frames run(const Normals& normals, const Driver& d, int ulps)
+gpu::Frames run(const Normals& normals, const Driver& d, int ulps)
 {
-    Frames out;
+    gpu::Frames out;
     for (const auto& n : normals) out.push_back(d.frame(n, ulps));
     return out;
 }
@@ -146,7 +146,7 @@ TEST(Tolerance, EveryMethodModelledAsAConformingDriver)
     const Normals n = stress();
     for (const Driver& d : drivers) {
         for (int ulps : {-d.conforming_ulps, d.conforming_ulps}) {
-            const Frames f = run(n, d, ulps);
+            const gpu::Frames f = run(n, d, ulps);
             const Agreement a = compare(d.method, n, f, ToleranceMode::vulkan_rules);
             EXPECT_EQ(a.beyond_tolerance, 0u) << name(d.method) << " off by " << ulps << ", first at " << a.first_beyond;
             // The model is not the reference: the bound is doing work.
@@ -174,12 +174,12 @@ struct Reach {
 
 Reach adversarial_reach(Method m, const Normals& n, std::uint64_t& beyond)
 {
-    const Frames ref = reference_frames(m, n);
+    const gpu::Frames ref = reference_frames(m, n);
     Reach worst;
     for (int k = 0; k < 6; ++k)
         for (int dir : {-1, 1})
             for (bool fuse : {false, true}) {
-                Frames f(n.size());
+                gpu::Frames f(n.size());
                 for (std::size_t i = 0; i < n.size(); ++i) {
                     f[i] = adversarial::worst_frame(m, n[i], k, dir, fuse);
                     const double mag = component_magnitude(m, n[i], ref[i])[k];
@@ -288,9 +288,9 @@ TEST(Tolerance, TwiceTheBoundFails)
 {
     const Normals n = stress();
     for (Method m : all_methods) {
-        const Frames ref = reference_frames(m, n);
+        const gpu::Frames ref = reference_frames(m, n);
         for (double scale : {2.0, 0.999}) {
-            Frames f = ref;
+            gpu::Frames f = ref;
             std::uint64_t moved = 0;
             for (std::size_t i = 0; i < n.size(); i += 7) {
                 const auto tol = vulkan_tolerance(m, n[i], ref[i]);
@@ -318,7 +318,7 @@ TEST(Tolerance, RejectsAComponentMovedBy1e5)
 {
     const Normals n = stress();
     for (Method m : all_methods) {
-        Frames f = reference_frames(m, n);
+        gpu::Frames f = reference_frames(m, n);
         f[123].b2.y += 1e-5f;
         EXPECT_EQ(compare(m, n, f, ToleranceMode::vulkan_rules).beyond_tolerance, 1u) << name(m);
     }

@@ -12,7 +12,7 @@
 #include "gpu/device.hpp"
 #include "io/npy.hpp"
 #include "io/output.hpp"
-#include "gpu/runner.hpp"
+#include "gpu/frames_kernel.hpp"
 #include "vectors/sets.hpp"
 #include "io/text.hpp"
 
@@ -24,7 +24,8 @@ namespace {
 CLI::Option* add_language(CLI::App* sub, int& language, bool all_allowed, const std::string& help)
 {
     std::vector<std::pair<std::string, int>> choices;
-    for (std::size_t i = 0; i < all_languages.size(); ++i) choices.emplace_back(name(all_languages[i]), int(i));
+    for (std::size_t i = 0; i < gpu::all_languages.size(); ++i)
+        choices.emplace_back(name(gpu::all_languages[i]), int(i));
     if (all_allowed) choices.emplace_back("all", -1);
     const std::string known = all_allowed ? "glsl, hlsl, all" : "glsl, hlsl";
     return add_choice(sub, "--language", language, choices,
@@ -32,10 +33,10 @@ CLI::Option* add_language(CLI::App* sub, int& language, bool all_allowed, const 
                       help);
 }
 
-std::vector<Language> languages_of(int language)
+std::vector<gpu::Language> languages_of(int language)
 {
-    if (language < 0) return {all_languages.begin(), all_languages.end()};
-    return {all_languages[std::size_t(language)]};
+    if (language < 0) return {gpu::all_languages.begin(), gpu::all_languages.end()};
+    return {gpu::all_languages[std::size_t(language)]};
 }
 } // namespace
 
@@ -122,19 +123,19 @@ Action register_frames(CLI::App& app)
     return [sub, f] {
         if (!*sub) return -1;
         const Method method = method_from("--method", f->method);
-        const Language language = languages_of(f->language).front();
+        const gpu::Language language = languages_of(f->language).front();
         const FileFormat out_format = format_of(f->output, f->format);
         refuse_overwrite({{"--input", f->input}}, {{"--output", f->output}});
         FrameInput input(f->input, format_of(f->input, f->format)); // opens (or fails) before the device starts
         auto device = gpu::Device::open({f->device, false});
-        FrameRunner runner(*device, {}, language);
+        gpu::FramesKernel runner(*device, {}, language);
         AtomicOutput out(f->output);
         std::unique_ptr<NpyWriter> npy;
         if (out_format == FileFormat::npy)
             npy = std::make_unique<NpyWriter>(out.stream(), NpyType::float32, std::vector<std::size_t>{2, 3},
                                               input.rows());
         Normals chunk;
-        Frames frames;
+        gpu::Frames frames;
         std::string text;
         while (input.next(chunk, std::size_t(1) << 20)) {
             runner.compute(method, chunk, frames);
@@ -183,8 +184,8 @@ Action register_check(CLI::App& app)
         options.uniform_count = f->count;
         options.seed = f->seed;
         std::vector<CheckRow> rows;
-        for (Language language : languages) {
-            FrameRunner runner(*device, {}, language);
+        for (gpu::Language language : languages) {
+            gpu::FramesKernel runner(*device, {}, language);
             const auto some = run_check(runner, device->info(), options);
             rows.insert(rows.end(), some.begin(), some.end());
         }

@@ -69,7 +69,7 @@ Action register_pack(CLI::App& app)
         refuse_overwrite({{"--input", f->input}}, {{"--output", f->output}});
         VectorReader reader(f->input); // opens (or fails) before the device starts
         auto device = gpu::Device::open({f->device, false});
-        TangentRunner runner(*device);
+        gpu::TangentRunner runner(*device);
         AtomicOutput out(f->output);
         std::vector<TangentFrame> chunk;
         char line[24];
@@ -104,7 +104,7 @@ Action register_unpack(CLI::App& app)
         refuse_overwrite({{"--input", f->input}}, {{"--output", f->output}});
         VectorReader reader(f->input);
         auto device = gpu::Device::open({f->device, false});
-        TangentRunner runner(*device);
+        gpu::TangentRunner runner(*device);
         AtomicOutput out(f->output);
         std::vector<std::uint64_t> chunk;
         std::string line;
@@ -179,13 +179,13 @@ bool run_exhaustive(const std::string& selector, const std::vector<Method>& refs
                     nlohmann::json& out)
 {
     auto device = gpu::Device::open({selector, false});
-    TangentRunner runner(*device, 256);
+    gpu::TangentRunner runner(*device, 256);
     const std::uint64_t count = ((std::uint64_t(1) << 32) + stride - 1) / stride;
     bool ok = true;
     const std::string which = stride == 1 ? "every word" : "every " + std::to_string(stride) + "th word";
     std::printf("\ndecode of %" PRIu64 " words (%s) on %s\n", count, which.c_str(), device->info().name.c_str());
     for (const Method m : refs) {
-        const UnpackAllResult r = runner.unpack_all(m, 0, stride, count);
+        const gpu::UnpackAllResult r = runner.unpack_all(m, 0, stride, count);
         const bool pass = r.nonfinite == 0 && r.bad_handedness == 0 && r.largest_deviation <= 1e-5f;
         ok = ok && pass;
         std::printf("%-14s non-finite %" PRIu64 ", w not +-1 %" PRIu64 ", largest deviation from orthonormal %.3e  %s\n",

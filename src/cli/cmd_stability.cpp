@@ -10,7 +10,7 @@
 #include "cli/commands.hpp"
 #include "gpu/device.hpp"
 #include "io/output.hpp"
-#include "gpu/runner.hpp"
+#include "gpu/frames_kernel.hpp"
 #include "io/npy.hpp"
 #include "study/arith.hpp"
 #include "study/bad_inputs.hpp"
@@ -68,7 +68,7 @@ Action register_disc(CLI::App& app)
         auto json = open_output(f->json);
         auto grid = open_output(f->grid);
         auto device = gpu::Device::open({f->device, false});
-        FrameRunner runner(*device);
+        gpu::FramesKernel runner(*device);
         const auto disc = stability::run_disc(runner, device->info(), methods, f->side);
         const auto fig2 = stability::run_figure2(*device, f->figure2_points);
         stability::print_disc(std::cout, disc, fig2);
@@ -122,7 +122,7 @@ Action register_seams(CLI::App& app)
         auto json = open_output(f->json);
         auto map = open_output(f->map);
         auto device = gpu::Device::open({f->device, false});
-        FrameRunner runner(*device);
+        gpu::FramesKernel runner(*device);
         const auto seams = stability::run_seams(runner, device->info(), methods, f->options);
         stability::print_seams(std::cout, seams);
         if (json) {
@@ -168,7 +168,7 @@ Action register_bad_inputs(CLI::App& app)
         auto json = open_output(f->json);
         auto md = open_output(f->markdown);
         auto device = gpu::Device::open({f->device, false});
-        FrameRunner runner(*device);
+        gpu::FramesKernel runner(*device);
         const auto report = stability::run_bad_inputs(runner, *device, methods, f->unit_count);
         stability::print_bad_inputs(std::cout, report);
         if (json) {

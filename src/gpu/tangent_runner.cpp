@@ -5,21 +5,21 @@
 #include <stdexcept>
 #include <string>
 
-#include "gpu/runner.hpp"
+#include "gpu/frames_kernel.hpp"
 #include "gpu/spirv.hpp"
 
-namespace onb {
+namespace onb::gpu {
 
-TangentRunner::TangentRunner(gpu::Device& device, std::uint32_t local_size, std::size_t max_chunk)
+TangentRunner::TangentRunner(Device& device, std::uint32_t local_size, std::size_t max_chunk)
     : device_(device), local_size_(local_size), max_chunk_(std::max<std::size_t>(max_chunk, 1))
 {
 }
 
-const gpu::Kernel& TangentRunner::kernel(Kind kind, Method reference, int layout_bits)
+const Kernel& TangentRunner::kernel(Kind kind, Method reference, int layout_bits)
 {
     auto& k = kernels_[{kind, reference, layout_bits}];
     if (!k) {
-        const gpu::SpecConstant constants[] = {
+        const SpecConstant constants[] = {
             {0, local_size_}, {1, std::uint32_t(reference)}, {2, std::uint32_t(layout_bits)}};
         switch (kind) {
         case Kind::pack: k = device_.make_kernel(spirv::onb_pack_comp, 2, 3 * 4, constants); break;
@@ -43,19 +43,19 @@ std::vector<std::uint32_t> TangentRunner::run(Kind kind, Method reference, int l
     std::vector<std::uint32_t> host(total, poison_word);
     output->write(host.data(), total * 4);
     const auto dispatches =
-        gpu::split_dispatches(kernel(kind, reference, layout_bits), {input.get(), output.get()}, count, local_size_,
+        split_dispatches(kernel(kind, reference, layout_bits), {input.get(), output.get()}, count, local_size_,
                               device_.info().max_group_count_x, {std::uint32_t(count), std::uint32_t(guard_words)});
     device_.run(dispatches);
     output->read(host.data(), total * 4);
     for (std::size_t w = 0; w < guard_words; ++w)
         if (host[w] != poison_word || host[total - 1 - w] != poison_word)
-            throw gpu::Error("device wrote outside its output range on '" + device_.info().name + "'");
+            throw Error("device wrote outside its output range on '" + device_.info().name + "'");
     // A packed word may equal the poison pattern, so only float outputs
     // (never that signalling NaN) are checked for unwritten elements.
     if (check_unwritten)
         for (std::size_t w = guard_words; w < total - guard_words; ++w)
             if (host[w] == poison_word)
-                throw gpu::Error("device left output element " + std::to_string((w - guard_words) / out_words) +
+                throw Error("device left output element " + std::to_string((w - guard_words) / out_words) +
                                  " unwritten on '" + device_.info().name + "'");
     return std::vector<std::uint32_t>(host.begin() + guard_words, host.end() - guard_words);
 }
@@ -102,7 +102,7 @@ UnpackAllResult TangentRunner::unpack_all(Method reference, std::uint32_t base, 
 {
     UnpackAllResult r;
     auto result = device_.make_buffer(3 * 4);
-    const gpu::Kernel& k = kernel(Kind::unpack_all, reference, 32);
+    const Kernel& k = kernel(Kind::unpack_all, reference, 32);
     // At most 2^28 words a submission, so the 32-bit counters cannot
     // overflow and each submission stays short.
     const std::uint64_t step = std::uint64_t(1) << 28;
@@ -111,7 +111,7 @@ UnpackAllResult TangentRunner::unpack_all(Method reference, std::uint32_t base, 
         result->write(got, sizeof got);
         const std::uint32_t n = std::uint32_t(std::min(step, count - done));
         const std::uint32_t first_word = std::uint32_t(base + std::uint32_t(done) * stride);
-        device_.run(gpu::split_dispatches(k, {result.get()}, n, local_size_, device_.info().max_group_count_x,
+        device_.run(split_dispatches(k, {result.get()}, n, local_size_, device_.info().max_group_count_x,
                                           {n, first_word, stride}));
         result->read(got, sizeof got);
         float deviation;
@@ -124,4 +124,4 @@ UnpackAllResult TangentRunner::unpack_all(Method reference, std::uint32_t base, 
     return r;
 }
 
-} // namespace onb
+} // namespace onb::gpu

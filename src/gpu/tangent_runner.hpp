@@ -15,7 +15,7 @@
 #include "onb/method.hpp"
 #include "onb/tangent.hpp"
 
-namespace onb {
+namespace onb::gpu {
 
 // What onb_unpack_all found over its words.
 struct UnpackAllResult {
@@ -28,7 +28,7 @@ struct UnpackAllResult {
 class TangentRunner {
 public:
     // layout_bits: 32 or 64. max_chunk: elements per buffer at most.
-    TangentRunner(gpu::Device& device, std::uint32_t local_size = 64, std::size_t max_chunk = std::size_t(1) << 22);
+    TangentRunner(Device& device, std::uint32_t local_size = 64, std::size_t max_chunk = std::size_t(1) << 22);
 
     // The words of onb_pack_tangent_frame (32) or onb_pack_tangent_frame64.
     std::vector<std::uint64_t> pack(Method reference, int layout_bits, std::span<const TangentFrame> frames);
@@ -38,16 +38,16 @@ public:
 
 private:
     enum class Kind { pack, unpack, unpack_all };
-    const gpu::Kernel& kernel(Kind kind, Method reference, int layout_bits);
+    const Kernel& kernel(Kind kind, Method reference, int layout_bits);
     // Runs `kind` over `count` elements from `in` into a guarded output of
     // `out_words` words per element, returned without its guards.
     std::vector<std::uint32_t> run(Kind kind, Method reference, int layout_bits, const void* in, std::size_t in_bytes,
                                    std::size_t count, std::size_t out_words, bool check_unwritten);
 
-    gpu::Device& device_;
+    Device& device_;
     std::uint32_t local_size_;
     std::size_t max_chunk_;
-    std::map<std::tuple<Kind, Method, int>, std::unique_ptr<gpu::Kernel>> kernels_;
+    std::map<std::tuple<Kind, Method, int>, std::unique_ptr<Kernel>> kernels_;
 };
 
-} // namespace onb
+} // namespace onb::gpu

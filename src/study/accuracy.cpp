@@ -11,7 +11,7 @@
 
 #include "study/check.hpp"
 #include "onb/metrics.hpp"
-#include "gpu/runner.hpp"
+#include "gpu/frames_kernel.hpp"
 #include "io/text.hpp"
 #include "gpu/kernels.hpp"
 
@@ -91,7 +91,7 @@ std::uint64_t verify_dumps(const std::vector<Dump>& dumps, std::size_t used, con
 {
     const ToleranceMode mode = tolerance_mode(info);
     Normals normals;
-    Frames frames;
+    gpu::Frames frames;
     std::vector<std::uint64_t> indices; // the sample each dump holds
     for (std::size_t i = 0; i < used; ++i) {
         const Dump& d = dumps[i];
@@ -198,7 +198,7 @@ void run_on_device(gpu::Device& device, const AccuracyOptions& o, std::vector<Me
 void run_with_cpu_scoring(gpu::Device& device, const AccuracyOptions& o, MethodAccuracy& out, double done_before,
                           double total, bool& interrupted)
 {
-    FrameRunner runner(device);
+    gpu::FramesKernel runner(device);
     const std::uint64_t chunk = std::uint64_t(1) << 20;
     Totals totals;
     Normals normals;
@@ -210,14 +210,15 @@ void run_with_cpu_scoring(gpu::Device& device, const AccuracyOptions& o, MethodA
         const std::uint64_t count = std::min(chunk, o.samples - next);
         normals.resize(count);
         for (std::uint64_t i = 0; i < count; ++i) normals[i] = generate(o.generator, o.seed, next + i);
-        const Frames frames = runner.compute(out.method, normals);
+        const gpu::Frames frames = runner.compute(out.method, normals);
         ErrorStats s;
         for (std::uint64_t i = 0; i < count; ++i) s.add(normals[i], frames[i].b1, frames[i].b2);
         totals.add(s.sum_squared, s.count > s.nonfinite ? s.max_error : -1, next + s.worst, normals[s.worst],
                    s.negative_det, s.nonfinite);
         // The frames are the device's; the first of each chunk is checked
         // against the reference like the fused kernel's dumps.
-        const Agreement a = compare(out.method, Normals{normals[0]}, Frames{frames[0]}, tolerance_mode(device.info()));
+        const Agreement a =
+            compare(out.method, Normals{normals[0]}, gpu::Frames{frames[0]}, tolerance_mode(device.info()));
         if (a.beyond_tolerance) throw gpu::Error("accuracy: device frame disagrees with the CPU reference");
         out.verified++;
         if (o.progress) o.progress((done_before + double(next + count)) / total);

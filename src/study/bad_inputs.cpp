@@ -146,13 +146,13 @@ namespace {
 // The reference as a driver that flushes every denormal operand and result
 // (SwiftShader; Vulkan allows it) computes it: x86's flush-to-zero and
 // denormals-are-zero modes on around the same code. Elsewhere the plain one.
-Frames reference_for(Method m, const Normals& normals, bool flushed)
+gpu::Frames reference_for(Method m, const Normals& normals, bool flushed)
 {
 #if defined(__SSE2__)
     if (flushed) {
         const unsigned saved = _mm_getcsr();
         _mm_setcsr(saved | 0x8040u); // FTZ (bit 15) | DAZ (bit 6)
-        Frames f = reference_frames(m, normals);
+        gpu::Frames f = reference_frames(m, normals);
         _mm_setcsr(saved);
         return f;
     }
@@ -161,7 +161,7 @@ Frames reference_for(Method m, const Normals& normals, bool flushed)
 }
 } // namespace
 
-BadInputReport run_bad_inputs(FrameRunner& runner, gpu::Device& device, const std::vector<Method>& methods,
+BadInputReport run_bad_inputs(gpu::FramesKernel& runner, gpu::Device& device, const std::vector<Method>& methods,
                               std::size_t random_unit_count)
 {
     BadInputReport report;
@@ -177,8 +177,8 @@ BadInputReport run_bad_inputs(FrameRunner& runner, gpu::Device& device, const st
             row.method = m;
             row.count = cls.normals.size();
             row.finite_unit = cls.finite_unit;
-            const Frames dev = runner.compute(m, cls.normals);
-            const Frames cpu = reference_for(m, cls.normals, report.cpu_flushed);
+            const gpu::Frames dev = runner.compute(m, cls.normals);
+            const gpu::Frames cpu = reference_for(m, cls.normals, report.cpu_flushed);
             const Agreement a = compare(m, cls.normals, dev, tolerance_mode(device.info()));
             row.beyond_tolerance = a.beyond_tolerance;
             row.first_input = cls.normals.front();
@@ -227,7 +227,7 @@ BadInputReport run_bad_inputs(FrameRunner& runner, gpu::Device& device, const st
     // the device.
     const Normals unit = uniform_set(random_unit_count, 1234);
     for (Method m : methods) {
-        const Frames f = runner.compute(m, unit);
+        const gpu::Frames f = runner.compute(m, unit);
         report.unit_inputs_checked += f.size();
         for (const auto& b : f) report.unit_nonfinite_frames += !all_finite(b.b1) || !all_finite(b.b2);
     }

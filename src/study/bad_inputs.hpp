@@ -11,7 +11,7 @@
 #include <glm/vec3.hpp>
 
 #include "gpu/device.hpp"
-#include "gpu/runner.hpp"
+#include "gpu/frames_kernel.hpp"
 #include "onb/onb.hpp"
 #include "vectors/sets.hpp"
 
@@ -67,7 +67,7 @@ struct BadInputReport {
     bool pass = false;
 };
 
-BadInputReport run_bad_inputs(FrameRunner& runner, gpu::Device& device, const std::vector<Method>& methods,
+BadInputReport run_bad_inputs(gpu::FramesKernel& runner, gpu::Device& device, const std::vector<Method>& methods,
                               std::size_t random_unit_count = std::size_t(1) << 20);
 
 std::string bad_inputs_json(const gpu::DeviceInfo& info, const BadInputReport& report);

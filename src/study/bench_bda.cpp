@@ -6,7 +6,7 @@
 #include <algorithm>
 #include <cstring>
 
-#include "gpu/runner.hpp"
+#include "gpu/frames_kernel.hpp"
 #include "gpu/kernels.hpp"
 #include "onb/method.hpp"
 #include "study/bench_common.hpp"
@@ -40,7 +40,7 @@ std::vector<gpu::Dispatch> by_address(const std::vector<gpu::Dispatch>& ds, cons
 std::vector<std::uint32_t> first_chunk(gpu::Device& device, gpu::Buffer& out, std::size_t words,
                                        const std::vector<gpu::Dispatch>& ds)
 {
-    const std::vector<std::uint32_t> poison(out.size() / 4, poison_word);
+    const std::vector<std::uint32_t> poison(out.size() / 4, gpu::poison_word);
     out.write(poison.data(), poison.size() * 4);
     device.run(ds, false);
     std::vector<std::uint32_t> got(words);

@@ -6,7 +6,7 @@
 #include <cstring>
 #include <span>
 
-#include "gpu/runner.hpp"
+#include "gpu/frames_kernel.hpp"
 #include "gpu/kernels.hpp"
 #include "onb/method.hpp"
 #include "study/bench_common.hpp"
@@ -243,7 +243,7 @@ void StreamRig::verify(Layout l, int m, std::uint32_t local, json& verified, std
 {
     // Poisoned first, so a kernel that writes nothing cannot pass on what the
     // one before it left.
-    const std::vector<std::uint32_t> poison(chunk_ * 8, poison_word);
+    const std::vector<std::uint32_t> poison(chunk_ * 8, gpu::poison_word);
     outs_[0]->write(poison.data(), poison.size() * 4);
     device_.run(all(l, m, local), false);
     std::vector<float> got(chunk_ * 8);
@@ -260,7 +260,7 @@ void StreamRig::verify(Layout l, int m, std::uint32_t local, json& verified, std
                 }
             }
     } else { // the frames against the reference, with onb check's tolerance
-        Frames frames(chunk_);
+        gpu::Frames frames(chunk_);
         for (std::size_t i = 0; i < chunk_; ++i)
             for (std::size_t c = 0; c < 6; ++c) (&frames[i].b1.x)[c] = output_component(l, got, chunk_, i, c);
         const Normals head(normals_.begin(), normals_.begin() + std::ptrdiff_t(chunk_));

@@ -8,7 +8,7 @@
 #include <algorithm>
 #include <cstring>
 
-#include "gpu/runner.hpp"
+#include "gpu/frames_kernel.hpp"
 #include "gpu/kernels.hpp"
 #include "onb/method.hpp"
 #include "onb/tangent.hpp"
@@ -88,7 +88,7 @@ std::vector<gpu::Dispatch> dispatches(gpu::Device& device, TangentRig& r, std::s
 // (docs/tangent.md). The float kernel must equal the default reference's.
 json verify(gpu::Device& device, TangentRig& r, std::size_t k, Method m, std::ostream& log)
 {
-    const std::vector<std::uint32_t> poison(r.n * out_floats, poison_word);
+    const std::vector<std::uint32_t> poison(r.n * out_floats, gpu::poison_word);
     r.out->write(poison.data(), poison.size() * 4);
     device.run(dispatches(device, r, k), false);
     std::vector<float> got(r.n * out_floats);

@@ -8,23 +8,23 @@
 
 namespace onb {
 
-Frames reference_frames(Method m, const Normals& normals)
+gpu::Frames reference_frames(Method m, const Normals& normals)
 {
-    Frames out(normals.size());
+    gpu::Frames out(normals.size());
     for (std::size_t i = 0; i < normals.size(); ++i) out[i] = compute(m, vec3<float>(normals[i]));
     return out;
 }
 
-ErrorStats error_stats(const Normals& normals, const Frames& frames)
+ErrorStats error_stats(const Normals& normals, const gpu::Frames& frames)
 {
     ErrorStats s;
     for (std::size_t i = 0; i < normals.size(); ++i) s.add(normals[i], frames[i].b1, frames[i].b2);
     return s;
 }
 
-Agreement compare(Method m, const Normals& normals, const Frames& device, ToleranceMode mode)
+Agreement compare(Method m, const Normals& normals, const gpu::Frames& device, ToleranceMode mode)
 {
-    const Frames ref = reference_frames(m, normals);
+    const gpu::Frames ref = reference_frames(m, normals);
     const bool exact = bit_exact_required(mode, m);
     Agreement a;
     for (std::size_t i = 0; i < normals.size(); ++i) {
@@ -56,14 +56,14 @@ ToleranceMode tolerance_mode(const gpu::DeviceInfo& info)
     return info.is_exact_cpu_driver() ? ToleranceMode::bit_exact_where_possible : ToleranceMode::vulkan_rules;
 }
 
-std::vector<CheckRow> run_check(FrameRunner& runner, const gpu::DeviceInfo& info, const CheckOptions& options)
+std::vector<CheckRow> run_check(gpu::FramesKernel& runner, const gpu::DeviceInfo& info, const CheckOptions& options)
 {
     const ToleranceMode mode = tolerance_mode(info);
     std::vector<CheckRow> rows;
     for (const auto& set : builtin_sets(options.uniform_count, options.seed)) {
         for (Method m : options.methods) {
             CheckRow row{runner.language(), m, set.name, {}, {}, false};
-            const Frames device = runner.compute(m, set.normals);
+            const gpu::Frames device = runner.compute(m, set.normals);
             row.agreement = compare(m, set.normals, device, mode);
             row.device_errors = error_stats(set.normals, device);
             row.pass = row.agreement.beyond_tolerance == 0;

@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "onb/metrics.hpp"
-#include "gpu/runner.hpp"
+#include "gpu/frames_kernel.hpp"
 
 namespace onb {
 
@@ -36,15 +36,15 @@ constexpr bool bit_exact_required(ToleranceMode mode, Method m)
 // component agrees only with the same bits (a -0 for +0 is beyond); else
 // within vulkan_tolerance(). NaN agrees with NaN whatever its sign and
 // payload, in both modes.
-Agreement compare(Method m, const Normals& normals, const Frames& device, ToleranceMode mode);
+Agreement compare(Method m, const Normals& normals, const gpu::Frames& device, ToleranceMode mode);
 
 // The reference frames, on the CPU, in float.
-Frames reference_frames(Method m, const Normals& normals);
+gpu::Frames reference_frames(Method m, const Normals& normals);
 
-ErrorStats error_stats(const Normals& normals, const Frames& frames);
+ErrorStats error_stats(const Normals& normals, const gpu::Frames& frames);
 
 struct CheckRow {
-    Language language; // of the kernel that computed the frames
+    gpu::Language language; // of the kernel that computed the frames
     Method method;
     std::string set;
     Agreement agreement;
@@ -59,7 +59,7 @@ struct CheckOptions {
 };
 
 ToleranceMode tolerance_mode(const gpu::DeviceInfo& info);
-std::vector<CheckRow> run_check(FrameRunner& runner, const gpu::DeviceInfo& info, const CheckOptions& options);
+std::vector<CheckRow> run_check(gpu::FramesKernel& runner, const gpu::DeviceInfo& info, const CheckOptions& options);
 void print_check(std::ostream& out, const gpu::DeviceInfo& info, ToleranceMode mode, const std::vector<CheckRow>& rows);
 // onb check's last line and exit status: 1 (README: "the device disagreed
 // with the reference") when a row failed or the validation layer sent

@@ -19,7 +19,7 @@
 
 namespace onb::stability {
 
-DiscReport run_disc(FrameRunner& runner, const gpu::DeviceInfo& info, const std::vector<Method>& methods,
+DiscReport run_disc(gpu::FramesKernel& runner, const gpu::DeviceInfo& info, const std::vector<Method>& methods,
                     std::size_t side)
 {
     DiscReport report;
@@ -35,7 +35,7 @@ DiscReport run_disc(FrameRunner& runner, const gpu::DeviceInfo& info, const std:
     }
     for (Method m : methods) {
         DiscMethod d{m, std::vector<float>(side * side, nan_f), {}, {}, bit_exact_required(tolerance_mode(info), m), false};
-        const Frames frames = runner.compute(m, normals);
+        const gpu::Frames frames = runner.compute(m, normals);
         d.agreement = compare(m, normals, frames, tolerance_mode(info));
         d.stats = error_stats(normals, frames);
         for (std::size_t k = 0; k < normals.size(); ++k) {

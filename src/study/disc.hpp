@@ -10,7 +10,7 @@
 
 #include <glm/vec3.hpp>
 
-#include "gpu/runner.hpp"
+#include "gpu/frames_kernel.hpp"
 #include "onb/metrics.hpp"
 #include "study/check.hpp"
 
@@ -35,7 +35,7 @@ struct DiscReport {
     std::vector<DiscMethod> methods;
 };
 
-DiscReport run_disc(FrameRunner& runner, const gpu::DeviceInfo& info, const std::vector<Method>& methods,
+DiscReport run_disc(gpu::FramesKernel& runner, const gpu::DeviceInfo& info, const std::vector<Method>& methods,
                     std::size_t side);
 
 // ---- Figure 2: 1/(1 + z) near z = -1 in float (on the device) and double.

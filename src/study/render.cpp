@@ -122,7 +122,7 @@ static FrameCheck check_frames(Method method, const gpu::DeviceInfo& info, const
 {
     FrameCheck fc;
     Normals normals;
-    Frames frames;
+    gpu::Frames frames;
     for (std::size_t p = 0; p < counts.size(); ++p) {
         const bool covered = rgba[4 * p + 3] == 255;
         fc.covered += covered;

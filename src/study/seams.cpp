@@ -145,7 +145,7 @@ SeamGrid seam_grid(const SeamOptions& o)
 
 // The turn between the frames of normals k and k2; a non-finite frame
 // counts as a full jump.
-double turn(const SeamGrid& g, const Frames& frames, std::size_t k, std::size_t k2)
+double turn(const SeamGrid& g, const gpu::Frames& frames, std::size_t k, std::size_t k2)
 {
     const double a = turn_angle(g.normals[k], frames[k], g.normals[k2], frames[k2]);
     return std::isnan(a) ? pi : a;
@@ -153,7 +153,8 @@ double turn(const SeamGrid& g, const Frames& frames, std::size_t k, std::size_t 
 
 // Each cell's largest turn to its four neighbours, the maxima with and
 // without the caps and seam bands, and the smooth law's ratio.
-void neighbour_turns(const SeamGrid& g, const Frames& frames, Singularity sing, const SeamOptions& o, SeamMethod& s)
+void neighbour_turns(const SeamGrid& g, const gpu::Frames& frames, Singularity sing, const SeamOptions& o,
+                     SeamMethod& s)
 {
     const double cap = o.cap_degrees * pi / 180.0;
     s.turn.assign(g.cells, 0.0f);
@@ -172,7 +173,7 @@ void neighbour_turns(const SeamGrid& g, const Frames& frames, Singularity sing, 
 }
 
 // Each cell's largest turn to the adjacent cells east and north.
-void adjacent_turns(const SeamGrid& g, const Frames& frames, SeamMethod& s)
+void adjacent_turns(const SeamGrid& g, const gpu::Frames& frames, SeamMethod& s)
 {
     const std::size_t W = g.width, H = g.height;
     s.adjacent_turn.assign(g.cells, 0.0f);
@@ -186,7 +187,7 @@ void adjacent_turns(const SeamGrid& g, const Frames& frames, SeamMethod& s)
 // On the equator row (odd heights only): the turn to the southern
 // neighbour against the seam law. With an even height no row lies on the
 // equator: the law is not measured (NaN).
-void equator_turns(const SeamGrid& g, const Frames& frames, SeamMethod& s)
+void equator_turns(const SeamGrid& g, const gpu::Frames& frames, SeamMethod& s)
 {
     if (g.height % 2 == 0) {
         s.equator_law_error = s.equator_max_turn = std::numeric_limits<double>::quiet_NaN();
@@ -205,7 +206,7 @@ void equator_turns(const SeamGrid& g, const Frames& frames, SeamMethod& s)
 
 } // namespace
 
-SeamReport run_seams(FrameRunner& runner, const gpu::DeviceInfo& info, const std::vector<Method>& methods,
+SeamReport run_seams(gpu::FramesKernel& runner, const gpu::DeviceInfo& info, const std::vector<Method>& methods,
                      const SeamOptions& o)
 {
     SeamReport report;
@@ -226,7 +227,7 @@ SeamReport run_seams(FrameRunner& runner, const gpu::DeviceInfo& info, const std
         SeamMethod s;
         s.method = m;
         s.must_be_bit_exact = bit_exact_required(tolerance_mode(info), m);
-        const Frames frames = runner.compute(m, grid.normals);
+        const gpu::Frames frames = runner.compute(m, grid.normals);
         s.agreement = compare(m, grid.normals, frames, tolerance_mode(info));
         const Singularity sing = singularity(m);
         neighbour_turns(grid, frames, sing, o, s);

@@ -10,7 +10,7 @@
 
 #include <glm/vec3.hpp>
 
-#include "gpu/runner.hpp"
+#include "gpu/frames_kernel.hpp"
 #include "onb/onb.hpp"
 #include "study/check.hpp"
 
@@ -77,7 +77,7 @@ struct SeamReport {
 // orthonormal frames but without its cancellation at small angles.
 double turn_angle(const glm::vec3& n, const Basis<float>& f, const glm::vec3& n2, const Basis<float>& f2);
 
-SeamReport run_seams(FrameRunner& runner, const gpu::DeviceInfo& info, const std::vector<Method>& methods,
+SeamReport run_seams(gpu::FramesKernel& runner, const gpu::DeviceInfo& info, const std::vector<Method>& methods,
                      const SeamOptions& options);
 
 std::string seams_json(const gpu::DeviceInfo& info, const SeamReport& seams);

@@ -1,4 +1,5 @@
-#include "gpu/runner.hpp"
+// frames_kernel.cpp — the frames kernel over a list of normals (frames_kernel.hpp).
+#include "gpu/frames_kernel.hpp"
 
 #include <algorithm>
 #include <cstring>
@@ -6,7 +7,7 @@
 
 #include "gpu/spirv.hpp"
 
-namespace onb {
+namespace onb::gpu {
 
 std::uint32_t spirv_local_size_x(std::span<const std::uint32_t> spirv)
 {
@@ -23,36 +24,36 @@ std::uint32_t spirv_local_size_x(std::span<const std::uint32_t> spirv)
     return 0;
 }
 
-FrameRunner::FrameRunner(gpu::Device& device, RunnerLimits limits, Language language)
+FramesKernel::FramesKernel(Device& device, FramesLimits limits, Language language)
     : device_(device), limits_(limits), language_(language),
       spirv_(language == Language::glsl ? spirv::onb_frames_comp : spirv::onb_frames_comp_hlsl),
       // HLSL cannot make [numthreads] a specialization constant: take the
       // module's own size, so the dispatches cover exactly the elements.
       local_size_(language == Language::glsl ? limits.local_size : spirv_local_size_x(spirv_))
 {
-    if (local_size_ == 0) throw gpu::Error("the " + std::string(name(language)) + " frames kernel has no workgroup size");
+    if (local_size_ == 0) throw Error("the " + std::string(name(language)) + " frames kernel has no workgroup size");
 }
 
-const gpu::Kernel& FrameRunner::kernel(Method method)
+const Kernel& FramesKernel::kernel(Method method)
 {
     auto& k = kernels_[method];
     if (!k) {
         // Constant 0 (the workgroup size) is not in the HLSL module; Vulkan
         // ignores a map entry for an id a module does not have.
-        const gpu::SpecConstant constants[] = {{0, local_size_}, {1, std::uint32_t(method)}};
+        const SpecConstant constants[] = {{0, local_size_}, {1, std::uint32_t(method)}};
         k = device_.make_kernel(spirv_, 2, 3 * sizeof(std::uint32_t), constants);
     }
     return *k;
 }
 
-Frames FrameRunner::compute(Method method, const Normals& normals)
+Frames FramesKernel::compute(Method method, const Normals& normals)
 {
     Frames out;
     compute(method, normals, out);
     return out;
 }
 
-void FrameRunner::compute(Method method, const Normals& normals, Frames& out)
+void FramesKernel::compute(Method method, const Normals& normals, Frames& out)
 {
     stats_ = {};
     out.resize(normals.size());
@@ -70,7 +71,7 @@ void FrameRunner::compute(Method method, const Normals& normals, Frames& out)
         const std::size_t count = std::min(chunk, normals.size() - done);
         try {
             compute_chunk(method, normals.data() + done, count, out.data() + done);
-        } catch (const gpu::Error& e) {
+        } catch (const Error& e) {
             // Out of memory: retry the same range with buffers half the size.
             if (!e.out_of_memory || chunk == 1) throw;
             chunk /= 2;
@@ -84,7 +85,7 @@ void FrameRunner::compute(Method method, const Normals& normals, Frames& out)
 
 // Buffers for `count` elements, kept between chunks and calls: allocating
 // (and the kernel zeroing fresh pages) cost more than the frames themselves.
-void FrameRunner::reserve(std::size_t count)
+void FramesKernel::reserve(std::size_t count)
 {
     if (count <= capacity_) return;
     in_.reset();
@@ -96,7 +97,7 @@ void FrameRunner::reserve(std::size_t count)
     capacity_ = count;
 }
 
-void FrameRunner::compute_chunk(Method method, const glm::vec3* normals, std::size_t count, Basis<float>* out)
+void FramesKernel::compute_chunk(Method method, const glm::vec3* normals, std::size_t count, Basis<float>* out)
 {
     static_assert(sizeof(glm::vec3) == 3 * sizeof(float));
     static_assert(sizeof(Basis<float>) == 6 * sizeof(float));
@@ -108,7 +109,7 @@ void FrameRunner::compute_chunk(Method method, const glm::vec3* normals, std::si
     const std::uint32_t local = local_size_;
     std::uint32_t max_groups = device_.info().max_group_count_x;
     if (limits_.max_groups) max_groups = std::min(max_groups, limits_.max_groups);
-    const auto dispatches = gpu::split_dispatches(kernel(method), {in_.get(), frames_.get()}, count, local,
+    const auto dispatches = split_dispatches(kernel(method), {in_.get(), frames_.get()}, count, local,
                                                   max_groups, {std::uint32_t(count), std::uint32_t(guard_words)});
     device_.run(dispatches);
     stats_.dispatches += dispatches.size();
@@ -124,13 +125,13 @@ void FrameRunner::compute_chunk(Method method, const glm::vec3* normals, std::si
     for (std::size_t w = 0; w < guard_words; ++w)
         for (const bool is_after : {false, true})
             if ((is_after ? after[w] : before[guard_words - 1 - w]) != poison_word)
-                throw gpu::Error("device wrote outside its output range (guard word " + where(w) +
+                throw Error("device wrote outside its output range (guard word " + where(w) +
                                  (is_after ? " after" : " before") + " it changed) on '" + device_.info().name + "'");
     const auto* words = reinterpret_cast<const std::uint32_t*>(out);
     for (std::size_t w = 0; w < 6 * count; ++w)
         if (words[w] == poison_word)
-            throw gpu::Error("device left output element " + where(w / 6) + " of " + where(count) +
+            throw Error("device left output element " + where(w / 6) + " of " + where(count) +
                              " unwritten on '" + device_.info().name + "'");
 }
 
-} // namespace onb
+} // namespace onb::gpu

@@ -1,6 +1,7 @@
-// runner.hpp — frames for a list of normals on a Vulkan device: splits the
-// work into buffers and dispatches that fit the device, poisons and guards the
-// output, and reads it back.
+// frames_kernel.hpp — the frames kernel (onb_frames.comp or its HLSL twin)
+// over a list of normals on a Vulkan device: splits the work into buffers and
+// dispatches that fit the device, poisons and guards the output, and reads it
+// back. (Named after its shader, as the typed entries of kernels.hpp are.)
 #pragma once
 
 #include <array>
@@ -17,11 +18,11 @@
 #include "onb/method.hpp"
 #include "vectors/sets.hpp"
 
-namespace onb {
+namespace onb::gpu {
 
 using Frames = std::vector<Basis<float>>;
 
-// The language of the frames kernel a runner dispatches: onb_frames.comp
+// The language of the frames kernel FramesKernel dispatches: onb_frames.comp
 // (onb.glsl) or onb_frames.comp.hlsl (onb.hlsl), with the same bindings, push
 // constants and method constant.
 enum class Language { glsl, hlsl };
@@ -39,7 +40,7 @@ inline std::optional<Language> parse_language(std::string_view s)
     return std::nullopt;
 }
 
-struct RunnerLimits {
+struct FramesLimits {
     // Workgroup size of the GLSL kernel (specialization constant 0). The HLSL
     // kernel's is fixed by its [numthreads], which HLSL cannot specialize.
     std::uint32_t local_size = 64;
@@ -50,39 +51,39 @@ struct RunnerLimits {
 };
 
 // Counts of what the last compute() did, for tests of the splitting.
-struct RunnerStats {
+struct FramesStats {
     std::size_t chunks = 0;
     std::size_t dispatches = 0;
     std::size_t allocation_retries = 0;
 };
 
-class FrameRunner {
+class FramesKernel {
 public:
-    FrameRunner(gpu::Device& device, RunnerLimits limits = {}, Language language = Language::glsl);
+    FramesKernel(Device& device, FramesLimits limits = {}, Language language = Language::glsl);
     // Frames of `normals` by `method`, computed on the device. Throws
-    // gpu::Error if the device wrote outside its range or left an element
+    // Error if the device wrote outside its range or left an element
     // unwritten (poison and guard checks).
     Frames compute(Method method, const Normals& normals);
     // The same into `out` (resized), so that a caller's loop reuses its memory.
     void compute(Method method, const Normals& normals, Frames& out);
-    const RunnerStats& stats() const { return stats_; }
+    const FramesStats& stats() const { return stats_; }
     Language language() const { return language_; }
     // The workgroup size the dispatches use.
     std::uint32_t local_size() const { return local_size_; }
 
 private:
-    const gpu::Kernel& kernel(Method method);
+    const Kernel& kernel(Method method);
     void compute_chunk(Method method, const glm::vec3* normals, std::size_t count, Basis<float>* out);
     void reserve(std::size_t count);
 
-    gpu::Device& device_;
-    RunnerLimits limits_;
+    Device& device_;
+    FramesLimits limits_;
     Language language_;
     std::span<const std::uint32_t> spirv_;
     std::uint32_t local_size_;
-    RunnerStats stats_;
-    std::map<Method, std::unique_ptr<gpu::Kernel>> kernels_;
-    std::unique_ptr<gpu::Buffer> in_, frames_; // for capacity_ elements
+    FramesStats stats_;
+    std::map<Method, std::unique_ptr<Kernel>> kernels_;
+    std::unique_ptr<Buffer> in_, frames_; // for capacity_ elements
     std::size_t capacity_ = 0;
     std::vector<std::uint32_t> poison_;        // what frames_ is filled with first
 };
@@ -99,4 +100,4 @@ inline constexpr std::uint32_t poison_word = 0x7fa5a5a5u;
 // Words of poison before and after each output range.
 inline constexpr std::size_t guard_words = 64;
 
-} // namespace onb
+} // namespace onb::gpu
