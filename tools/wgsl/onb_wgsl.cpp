@@ -192,9 +192,9 @@ int run_reference(const std::string& dir, std::size_t count, std::uint32_t seed)
 {
     const Inputs in = make_inputs(count, seed);
     for (Method m : all_methods) {
-        Frames frames;
+        gpu::Frames frames;
         for (const auto& s : in.sets) {
-            const Frames f = reference_frames(m, s.normals);
+            const gpu::Frames f = reference_frames(m, s.normals);
             frames.insert(frames.end(), f.begin(), f.end());
         }
         write_words(dir + "/frames_" + std::to_string(int(m)) + ".bin", frames.data(), 6 * frames.size());
@@ -238,9 +238,9 @@ void print_frame_row(const NamedSet& s, Method m, const Agreement& a, const Erro
                 e.max_error, e.negative_det, e.nonfinite, result.c_str());
 }
 
-Frames frames_of(const std::vector<std::uint32_t>& words, std::size_t offset, std::size_t count)
+gpu::Frames frames_of(const std::vector<std::uint32_t>& words, std::size_t offset, std::size_t count)
 {
-    Frames f(count);
+    gpu::Frames f(count);
     std::memcpy(f.data(), words.data() + 6 * offset, count * sizeof(Basis<float>));
     return f;
 }
@@ -278,7 +278,7 @@ Normals flushed(const Normals& normals)
     return out;
 }
 
-Frames flushed_reference(Method m, const Normals& normals)
+gpu::Frames flushed_reference(Method m, const Normals& normals)
 {
     const Normals zeroed = flushed(normals);
     const FlushDenormals scope;
@@ -295,10 +295,10 @@ bool agrees(float d, float r, double tol, bool exact)
 
 // compare() against both references, component by component; `flushed`
 // counts the components that only the flushing reference explains.
-Agreement compare_either(Method m, const Normals& normals, const Frames& dev, ToleranceMode mode,
+Agreement compare_either(Method m, const Normals& normals, const gpu::Frames& dev, ToleranceMode mode,
                          std::uint64_t& flushed)
 {
-    const Frames keep = reference_frames(m, normals), flush = flushed_reference(m, normals);
+    const gpu::Frames keep = reference_frames(m, normals), flush = flushed_reference(m, normals);
     const bool exact = bit_exact_required(mode, m);
     Agreement a;
     for (std::size_t i = 0; i < normals.size(); ++i) {
@@ -327,7 +327,7 @@ void verify_frames(const std::string& dir, const Inputs& in, ToleranceMode mode,
         const auto words = read_words(dir + "/frames_" + std::to_string(int(m)) + ".bin", 6 * in.vectors);
         std::size_t offset = 0;
         for (const auto& s : in.sets) {
-            const Frames dev = frames_of(words, offset, s.normals.size());
+            const gpu::Frames dev = frames_of(words, offset, s.normals.size());
             offset += s.normals.size();
             // Vulkan's bound says nothing for NaN and Inf input (nor do
             // WGSL's rules); bit-exact rules hold for every input.
