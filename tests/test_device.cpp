@@ -127,6 +127,19 @@ TEST_F(Device, BuffersHaveDeviceAddressesWhereSupported)
 // onb_bench_bda.comp's copy kernel through addresses in push constants
 // (under the validation layer when ONB_TEST_VALIDATION=1): every frame is its
 // normal twice, bit for bit, and the poisoned word past the end is untouched.
+// Features beyond compute are the caller's to ask for (DeviceOptions, as
+// vk-bootstrap's selectors): a device opened without Offscreen::needs cannot
+// draw, one opened with them can. (Planted: enabling them always, as
+// device.cpp once did for graphics.cpp, fails the first expectation.)
+TEST_F(Device, GraphicsFeaturesAreEnabledOnlyWhenAsked)
+{
+    const char* sel = std::getenv("ONB_TEST_DEVICE");
+    const auto plain = gpu::Device::open({sel ? sel : ""});
+    EXPECT_THROW(gpu::Offscreen::create(*plain, 4, 4, 1), gpu::Error);
+    const auto drawing = gpu::Device::open({sel ? sel : "", false, gpu::Offscreen::needs});
+    EXPECT_NO_THROW(gpu::Offscreen::create(*drawing, 4, 4, 1));
+}
+
 TEST_F(Device, AddressedCopyKernelStoresItsInput)
 {
     if (!device().info().buffer_device_address) GTEST_SKIP() << "no bufferDeviceAddress";
