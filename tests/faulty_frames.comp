@@ -1,8 +1,8 @@
 // faulty_frames.comp — onb_frames.comp with faults chosen by specialization
-// constants, for tests/test_faults.cpp: proves that FrameRunner's poison and
+// constants, for tests/test_faults.cpp: proves that FramesKernel's poison and
 // guard checks catch a device that skips an element or writes outside its
 // range. The writes stay inside the buffer (the guards are part of it), so
-// the validation layer has nothing to say: only FrameRunner can notice.
+// the validation layer has nothing to say: only FramesKernel can notice.
 #version 450
 #extension GL_GOOGLE_include_directive : require
 #include "onb.glsl"

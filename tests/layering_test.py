@@ -182,10 +182,16 @@ def matching_brace(code: str, i: int) -> int:
     return len(code) - 1
 
 
+FILE_LIMIT = 500  # lines of one source file in src/ (issue 24)
+
+
 def check_function_lengths(src: pathlib.Path, limit: int):
     errors, files, bodies = [], 0, 0
     for path in sorted(src.rglob("*.[ch]pp")):
         files += 1
+        total = len(path.read_text().splitlines())
+        if total > FILE_LIMIT:
+            errors.append(f"{path}: a file of {total} lines (limit {FILE_LIMIT})")
         for first, lines in function_bodies(strip_code(path.read_text())):
             bodies += 1
             if lines > limit:
@@ -215,19 +221,22 @@ def self_test(limit: int) -> list[str]:
         (src / "io" / "fine.cpp").write_text(
             "#include <png.h>\n#include <vulkan/vulkan.h>\n#include <vector>\n#include \"gpu/device.hpp\"\n"
             "Foo::Foo(int a) : a_(a), b_{a} {\n    int c{2};\n}\n")
+        (src / "io" / "long.cpp").write_text("// filler\n" * (FILE_LIMIT + 1))
         lines = (src / "gpu" / "planted.hpp").read_text().splitlines()
         at = lambda text, after=0: f"planted.hpp:{next(k for k in range(after, len(lines)) if text in lines[k]) + 1}:"
         errors, files, bodies = check_function_lengths(src, limit)
         found = " ".join(errors)
-        if files != 2 or bodies != 5:
-            missed.append(f"function bodies: {files} files and {bodies} bodies read, planted 2 and 5")
+        if files != 3 or bodies != 5:
+            missed.append(f"function bodies: {files} files and {bodies} bodies read, planted 3 and 5")
+        if f"long.cpp: a file of {FILE_LIMIT + 1} lines" not in found:
+            missed.append(f"the file of {FILE_LIMIT + 1} lines")
         member = at("{", lines.index("    int too_long() const"))
         if f"{member} a function body of {limit + 1} lines" not in found:
             missed.append(f"the member function of {limit + 1} lines ({member})")
         if f"{at('lambda')} a function body of {limit + 2} lines" not in found:
             missed.append(f"the lambda of {limit + 2} lines")
-        if len(errors) != 2:
-            missed.append(f"exactly the 2 planted long bodies, found: {errors}")
+        if len(errors) != 3:
+            missed.append(f"exactly the 2 planted long bodies and the long file, found: {errors}")
         errors, _ = check_sources(src)
         found = " ".join(errors)
         for plant in (f"{at('<study/check.hpp>')} #include <study/check.hpp>", f"{at('<png.h>')} #include <png.h> in gpu/",

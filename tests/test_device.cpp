@@ -5,12 +5,13 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <type_traits>
 
 #include "study/compare.hpp"
 #include "gpu/device.hpp"
 #include "test_support.hpp"
-#include "gpu/runner.hpp"
-#include "gpu/spirv.hpp"
+#include "gpu/frames_kernel.hpp"
+#include "gpu/kernels.hpp"
 #include "vectors/sets.hpp"
 
 using namespace onb;
@@ -52,10 +53,10 @@ class DeviceMethod : public Device, public ::testing::WithParamInterface<Method>
 TEST_P(DeviceMethod, AgreesWithReferenceOnEveryBuiltinSet)
 {
     const Method m = GetParam();
-    FrameRunner runner(device());
+    gpu::FramesKernel runner(device());
     const ToleranceMode mode = tolerance_mode(device().info());
     for (const auto& set : builtin_sets(1 << 16, 11)) {
-        const Frames frames = runner.compute(m, set.normals);
+        const gpu::Frames frames = runner.compute(m, set.normals);
         const Agreement a = compare(m, set.normals, frames, mode);
         EXPECT_EQ(a.beyond_tolerance, 0u) << name(m) << " on " << set.name << ", first at " << a.first_beyond;
         if (bit_exact_required(mode, m)) {
@@ -70,12 +71,12 @@ INSTANTIATE_TEST_SUITE_P(Methods, DeviceMethod, ::testing::ValuesIn(all_methods)
 // Duff et al. 2017, Section 2, on the device.
 TEST_F(Device, PaperFailuresReproduce)
 {
-    FrameRunner runner(device());
+    gpu::FramesKernel runner(device());
     const Normals p = paper_set();
-    const Frames f = runner.compute(Method::frisvad, p);
+    const gpu::Frames f = runner.compute(Method::frisvad, p);
     EXPECT_NEAR(frame_error(p[0], f[0].b1, f[0].b2), 0.29, 0.01);
     EXPECT_LT(determinant(p[1], f[1].b1, f[1].b2), 0.0);
-    const Frames g = runner.compute(Method::branchless, p);
+    const gpu::Frames g = runner.compute(Method::branchless, p);
     for (int i = 0; i < 2; ++i) {
         EXPECT_LT(frame_error(p[i], g[i].b1, g[i].b2), 1.5e-7);
         EXPECT_GT(determinant(p[i], g[i].b1, g[i].b2), 0.0);
@@ -87,14 +88,14 @@ TEST_F(Device, PaperFailuresReproduce)
 // sizes): all correct, all written.
 TEST_F(Device, AnyCountSplitsIntoBuffersAndDispatches)
 {
-    RunnerLimits limits;
+    gpu::FramesLimits limits;
     limits.local_size = 32;
     limits.max_chunk = 1000;
     limits.max_groups = 7;
-    FrameRunner runner(device(), limits);
+    gpu::FramesKernel runner(device(), limits);
     for (std::size_t count : {0u, 1u, 31u, 997u, 1000u, 1001u, 4099u}) {
         const Normals n = uniform_set(count, 3);
-        const Frames f = runner.compute(Method::branchless, n);
+        const gpu::Frames f = runner.compute(Method::branchless, n);
         ASSERT_EQ(f.size(), count);
         EXPECT_EQ(compare(Method::branchless, n, f, ToleranceMode::bit_exact_where_possible).differing, 0u);
         EXPECT_EQ(runner.stats().chunks, (count + 999) / 1000);
@@ -127,6 +128,19 @@ TEST_F(Device, BuffersHaveDeviceAddressesWhereSupported)
 // onb_bench_bda.comp's copy kernel through addresses in push constants
 // (under the validation layer when ONB_TEST_VALIDATION=1): every frame is its
 // normal twice, bit for bit, and the poisoned word past the end is untouched.
+// Features beyond compute are the caller's to ask for (DeviceOptions, as
+// vk-bootstrap's selectors): a device opened without Offscreen::needs cannot
+// draw, one opened with them can. (Planted: enabling them always, as
+// device.cpp once did for graphics.cpp, fails the first expectation.)
+TEST_F(Device, GraphicsFeaturesAreEnabledOnlyWhenAsked)
+{
+    const char* sel = std::getenv("ONB_TEST_DEVICE");
+    const auto plain = gpu::Device::open({sel ? sel : ""});
+    EXPECT_THROW(gpu::Offscreen::create(*plain, 4, 4, 1), gpu::Error);
+    const auto drawing = gpu::Device::open({sel ? sel : "", false, gpu::Offscreen::needs});
+    EXPECT_NO_THROW(gpu::Offscreen::create(*drawing, 4, 4, 1));
+}
+
 TEST_F(Device, AddressedCopyKernelStoresItsInput)
 {
     if (!device().info().buffer_device_address) GTEST_SKIP() << "no bufferDeviceAddress";
@@ -137,13 +151,13 @@ TEST_F(Device, AddressedCopyKernelStoresItsInput)
         for (int c = 0; c < 3; ++c) in[3 * i + c] = normals[i][c];
     auto src = device().make_buffer(in.size() * 4), dst = device().make_buffer(6 * n * 4 + 16);
     src->write(in.data(), in.size() * 4);
-    const std::vector<std::uint32_t> poison(6 * n + 4, poison_word);
+    const std::vector<std::uint32_t> poison(6 * n + 4, gpu::poison_word);
     dst->write(poison.data(), poison.size() * 4);
     const gpu::SpecConstant c[] = {{0, 64}, {1, 0}, {3, 1}};
-    auto k = device().make_kernel(spirv::onb_bench_bda_comp, 0, 24, c);
+    const gpu::BenchBdaKernel k(device(), c);
     const std::uint64_t s = src->device_address(), d = dst->device_address();
-    const gpu::Dispatch dispatch{k.get(), {}, {0, std::uint32_t(n), std::uint32_t(s), std::uint32_t(s >> 32),
-                                               std::uint32_t(d), std::uint32_t(d >> 32)}, 4};
+    const gpu::Dispatch dispatch = k.dispatch({}, {0, std::uint32_t(n), std::uint32_t(s), std::uint32_t(s >> 32),
+                                                   std::uint32_t(d), std::uint32_t(d >> 32)}, 4);
     device().run({&dispatch, 1});
     std::vector<float> out(6 * n + 4);
     dst->read(out.data(), out.size() * 4);
@@ -153,7 +167,19 @@ TEST_F(Device, AddressedCopyKernelStoresItsInput)
     EXPECT_EQ(bad, 0u);
     std::uint32_t past;
     std::memcpy(&past, &out[6 * n], 4);
-    EXPECT_EQ(past, poison_word);
+    EXPECT_EQ(past, gpu::poison_word);
 }
 
+} // namespace
+
+namespace {
+// gpu/kernels.hpp: a kernel takes exactly its number of buffers; more or
+// fewer does not compile (planted: without Buffers' requires-clause, the
+// first assertion fails).
+static_assert(!std::is_constructible_v<gpu::Buffers<2>, gpu::Buffer*>);
+static_assert(!std::is_constructible_v<gpu::Buffers<2>, gpu::Buffer*, gpu::Buffer*, gpu::Buffer*>);
+static_assert(std::is_constructible_v<gpu::Buffers<2>, gpu::Buffer*, gpu::Buffer*>);
+static_assert(std::is_default_constructible_v<gpu::Buffers<0>>);
+// Push blocks are the shaders' sizes (onb_accuracy.comp's Job: 6 words, onb_render_view.glsl's View: 17).
+static_assert(sizeof(gpu::AccuracyPush) == 24 && sizeof(gpu::RenderPush) == 68 && sizeof(gpu::BenchBdaPush) == 24);
 } // namespace

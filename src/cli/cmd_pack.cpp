@@ -57,7 +57,7 @@ Action register_pack(CLI::App& app)
         io::refuse_overwrite({{"--input", f->input}}, {{"--output", f->output}});
         io::VectorReader reader(f->input); // opens (or fails) before the device starts
         auto device = gpu::Device::open({f->device, false});
-        TangentRunner runner(*device);
+        gpu::TangentRunner runner(*device);
         io::AtomicOutput out(f->output);
         std::vector<TangentFrame> chunk;
         char line[24];
@@ -92,7 +92,7 @@ Action register_unpack(CLI::App& app)
         io::refuse_overwrite({{"--input", f->input}}, {{"--output", f->output}});
         io::VectorReader reader(f->input);
         auto device = gpu::Device::open({f->device, false});
-        TangentRunner runner(*device);
+        gpu::TangentRunner runner(*device);
         io::AtomicOutput out(f->output);
         std::vector<std::uint64_t> chunk;
         std::string line;
@@ -144,7 +144,7 @@ Action register_pack_accuracy(CLI::App& app)
         study::PackAccuracyReport report = study::run_pack_accuracy(options, std::cout);
         if (f->exhaustive) {
             auto device = gpu::Device::open({f->device, false});
-            TangentRunner runner(*device, 256);
+            gpu::TangentRunner runner(*device, 256);
             study::run_exhaustive_decode(runner, device->info().name, f->stride, report, std::cout);
         }
         if (json) {

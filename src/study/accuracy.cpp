@@ -11,9 +11,9 @@
 
 #include "study/compare.hpp"
 #include "onb/metrics.hpp"
-#include "gpu/runner.hpp"
+#include "gpu/frames_kernel.hpp"
 #include "io/text.hpp"
-#include "gpu/spirv.hpp"
+#include "gpu/kernels.hpp"
 
 namespace onb::study {
 namespace {
@@ -91,7 +91,7 @@ std::uint64_t verify_dumps(const std::vector<Dump>& dumps, std::size_t used, con
 {
     const ToleranceMode mode = tolerance_mode(info);
     Normals normals;
-    Frames frames;
+    gpu::Frames frames;
     std::vector<std::uint64_t> indices; // the sample each dump holds
     for (std::size_t i = 0; i < used; ++i) {
         const Dump& d = dumps[i];
@@ -147,7 +147,7 @@ void run_on_device(gpu::Device& device, const AccuracyOptions& o, std::vector<Me
     const std::uint32_t share_revised = device.info().is_exact_cpu_driver() ? 1 : 0;
     const gpu::SpecConstant constants[] = {{0, local_size}, {2, std::uint32_t(o.generator)}, {3, items},
                                            {4, dump_stride}, {5, mask},    {6, share_revised}};
-    auto kernel = device.make_kernel(spirv::onb_accuracy_comp, 2, 6 * sizeof(std::uint32_t), constants);
+    const gpu::AccuracyKernel kernel(device, constants);
     const std::size_t invocation_slots = std::size_t(groups_per_dispatch) * local_size * dispatches_per_batch;
     const std::size_t dump_points = (samples_per_dispatch / dump_stride + 1) * dispatches_per_batch;
     auto partials = device.make_buffer(invocation_slots * methods * sizeof(Partial));
@@ -166,11 +166,11 @@ void run_on_device(gpu::Device& device, const AccuracyOptions& o, std::vector<Me
         for (std::uint32_t d = 0; d < dispatches_per_batch && next < o.samples; ++d) {
             const std::uint64_t count = std::min(samples_per_dispatch, o.samples - next);
             const auto groups = std::uint32_t((count + local_size * items - 1) / (local_size * items));
-            batch.push_back({kernel.get(),
-                             {partials.get(), dumps.get()},
-                             {o.seed, std::uint32_t(next), std::uint32_t(next >> 32), std::uint32_t(count),
-                              d * groups_per_dispatch * local_size, std::uint32_t(dump_used)},
-                             groups});
+            batch.push_back(kernel.dispatch({partials.get(), dumps.get()},
+                                            {o.seed, std::uint32_t(next), std::uint32_t(next >> 32),
+                                             std::uint32_t(count), d * groups_per_dispatch * local_size,
+                                             std::uint32_t(dump_used)},
+                                            groups));
             dump_used += (count + dump_stride - 1) / dump_stride;
             next += count;
         }
@@ -201,7 +201,7 @@ void run_on_device(gpu::Device& device, const AccuracyOptions& o, std::vector<Me
 void run_with_cpu_scoring(gpu::Device& device, const AccuracyOptions& o, MethodAccuracy& out, double done_before,
                           double total, bool& interrupted)
 {
-    FrameRunner runner(device);
+    gpu::FramesKernel runner(device);
     const std::uint64_t chunk = std::uint64_t(1) << 20;
     Totals totals;
     Normals normals;
@@ -213,14 +213,15 @@ void run_with_cpu_scoring(gpu::Device& device, const AccuracyOptions& o, MethodA
         const std::uint64_t count = std::min(chunk, o.samples - next);
         normals.resize(count);
         for (std::uint64_t i = 0; i < count; ++i) normals[i] = generate(o.generator, o.seed, next + i);
-        const Frames frames = runner.compute(out.method, normals);
+        const gpu::Frames frames = runner.compute(out.method, normals);
         ErrorStats s;
         for (std::uint64_t i = 0; i < count; ++i) s.add(normals[i], frames[i].b1, frames[i].b2);
         totals.add(s.sum_squared, s.count > s.nonfinite ? s.max_error : -1, next + s.worst, normals[s.worst],
                    s.negative_det, s.nonfinite);
         // The frames are the device's; the first of each chunk is checked
         // against the reference like the fused kernel's dumps.
-        const Agreement a = compare(out.method, Normals{normals[0]}, Frames{frames[0]}, tolerance_mode(device.info()));
+        const Agreement a =
+            compare(out.method, Normals{normals[0]}, gpu::Frames{frames[0]}, tolerance_mode(device.info()));
         if (a.beyond_tolerance) throw gpu::Error("accuracy: device frame disagrees with the CPU reference");
         out.verified++;
         if (o.progress) o.progress((done_before + double(next + count)) / total);

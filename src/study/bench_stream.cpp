@@ -4,8 +4,8 @@
 #include <algorithm>
 #include <cstring>
 
-#include "gpu/runner.hpp"
-#include "gpu/spirv.hpp"
+#include "gpu/frames_kernel.hpp"
+#include "gpu/kernels.hpp"
 #include "onb/method.hpp"
 #include "study/bench_common.hpp"
 #include "study/compare.hpp"
@@ -67,7 +67,7 @@ gpu::Buffer* StreamRig::input(BufferLayout l, std::size_t c)
     return ins_[l == BufferLayout::packed4 || l == BufferLayout::packed8 ? BufferLayout::packed : l][c].get();
 }
 
-const gpu::Kernel& StreamRig::kernel(BufferLayout l, int method, std::uint32_t local)
+const gpu::BenchStreamKernel& StreamRig::kernel(BufferLayout l, int method, std::uint32_t local)
 {
     auto& k = kernels_[{int(l), method, local}];
     if (!k) {
@@ -75,7 +75,7 @@ const gpu::Kernel& StreamRig::kernel(BufferLayout l, int method, std::uint32_t l
                                        {1, std::uint32_t(std::max(method, 0))},
                                        {2, std::uint32_t(l)},
                                        {3, std::uint32_t(method < 0)}};
-        k = device_.make_kernel(spirv::onb_bench_stream_comp, 2, 2 * sizeof(std::uint32_t), c);
+        k = std::make_unique<gpu::BenchStreamKernel>(device_, c);
     }
     return *k;
 }
@@ -85,8 +85,8 @@ const gpu::Kernel& StreamRig::kernel(BufferLayout l, int method, std::uint32_t l
 std::vector<gpu::Dispatch> StreamRig::dispatches(BufferLayout l, int method, std::uint32_t local, gpu::Buffer* src,
                                                  gpu::Buffer* dst, std::size_t count)
 {
-    return gpu::split_dispatches(kernel(l, method, local), {src, dst}, count / per_invocation(l), local,
-                                 device_.info().max_group_count_x, {std::uint32_t(count)});
+    return kernel(l, method, local).split({src, dst}, count / per_invocation(l), local,
+                                          device_.info().max_group_count_x, {0, std::uint32_t(count)});
 }
 
 std::vector<gpu::Dispatch> StreamRig::all(BufferLayout l, int method, std::uint32_t local)
@@ -117,7 +117,7 @@ void StreamRig::verify(BufferLayout l, int m, std::uint32_t local, json& verifie
 {
     // Poisoned first, so a kernel that writes nothing cannot pass on what the
     // one before it left.
-    const std::vector<std::uint32_t> poison(chunk_ * 8, poison_word);
+    const std::vector<std::uint32_t> poison(chunk_ * 8, gpu::poison_word);
     outs_[0]->write(poison.data(), poison.size() * 4);
     device_.run(all(l, m, local), false);
     std::vector<float> got(chunk_ * 8);
@@ -134,7 +134,7 @@ void StreamRig::verify(BufferLayout l, int m, std::uint32_t local, json& verifie
                 }
             }
     } else { // the frames against the reference, with onb check's tolerance
-        Frames frames(chunk_);
+        gpu::Frames frames(chunk_);
         for (std::size_t i = 0; i < chunk_; ++i)
             for (std::size_t c = 0; c < 6; ++c) (&frames[i].b1.x)[c] = output_component(l, got, chunk_, i, c);
         const Normals head(normals_.begin(), normals_.begin() + std::ptrdiff_t(chunk_));

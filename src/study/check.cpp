@@ -7,14 +7,14 @@
 
 namespace onb::study {
 
-std::vector<CheckRow> run_check(FrameRunner& runner, const gpu::DeviceInfo& info, const CheckOptions& options)
+std::vector<CheckRow> run_check(gpu::FramesKernel& runner, const gpu::DeviceInfo& info, const CheckOptions& options)
 {
     const ToleranceMode mode = tolerance_mode(info);
     std::vector<CheckRow> rows;
     for (const auto& set : builtin_sets(options.uniform_count, options.seed)) {
         for (Method m : options.methods) {
             CheckRow row{runner.language(), m, set.name, {}, {}, false};
-            const Frames device = runner.compute(m, set.normals);
+            const gpu::Frames device = runner.compute(m, set.normals);
             row.agreement = compare(m, set.normals, device, mode);
             row.device_errors = error_stats(set.normals, device);
             row.pass = row.agreement.beyond_tolerance == 0;

@@ -9,13 +9,13 @@
 #include <vector>
 
 #include "onb/metrics.hpp"
-#include "gpu/runner.hpp"
+#include "gpu/frames_kernel.hpp"
 #include "study/compare.hpp"
 
 namespace onb::study {
 
 struct CheckRow {
-    Language language; // of the kernel that computed the frames
+    gpu::Language language; // of the kernel that computed the frames
     Method method;
     std::string set;
     Agreement agreement;
@@ -29,7 +29,7 @@ struct CheckOptions {
     std::vector<Method> methods{all_methods.begin(), all_methods.end()};
 };
 
-std::vector<CheckRow> run_check(FrameRunner& runner, const gpu::DeviceInfo& info, const CheckOptions& options);
+std::vector<CheckRow> run_check(gpu::FramesKernel& runner, const gpu::DeviceInfo& info, const CheckOptions& options);
 void print_check(std::ostream& out, const gpu::DeviceInfo& info, ToleranceMode mode, const std::vector<CheckRow>& rows);
 // onb check's last line and exit status: 1 (README: "the device disagreed
 // with the reference") when a row failed or the validation layer sent

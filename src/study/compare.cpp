@@ -7,23 +7,23 @@
 
 namespace onb::study {
 
-Frames reference_frames(Method m, const Normals& normals)
+gpu::Frames reference_frames(Method m, const Normals& normals)
 {
-    Frames out(normals.size());
+    gpu::Frames out(normals.size());
     for (std::size_t i = 0; i < normals.size(); ++i) out[i] = compute(m, vec3<float>(normals[i]));
     return out;
 }
 
-ErrorStats error_stats(const Normals& normals, const Frames& frames)
+ErrorStats error_stats(const Normals& normals, const gpu::Frames& frames)
 {
     ErrorStats s;
     for (std::size_t i = 0; i < normals.size(); ++i) s.add(normals[i], frames[i].b1, frames[i].b2);
     return s;
 }
 
-Agreement compare(Method m, const Normals& normals, const Frames& device, ToleranceMode mode)
+Agreement compare(Method m, const Normals& normals, const gpu::Frames& device, ToleranceMode mode)
 {
-    const Frames ref = reference_frames(m, normals);
+    const gpu::Frames ref = reference_frames(m, normals);
     const bool exact = bit_exact_required(mode, m);
     Agreement a;
     for (std::size_t i = 0; i < normals.size(); ++i) {

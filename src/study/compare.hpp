@@ -6,7 +6,7 @@
 #include <cstdint>
 
 #include "onb/metrics.hpp"
-#include "gpu/runner.hpp"
+#include "gpu/frames_kernel.hpp"
 
 namespace onb::study {
 
@@ -34,12 +34,12 @@ constexpr bool bit_exact_required(ToleranceMode mode, Method m)
 // component agrees only with the same bits (a -0 for +0 is beyond); else
 // within vulkan_tolerance(). NaN agrees with NaN whatever its sign and
 // payload, in both modes.
-Agreement compare(Method m, const Normals& normals, const Frames& device, ToleranceMode mode);
+Agreement compare(Method m, const Normals& normals, const gpu::Frames& device, ToleranceMode mode);
 
 // The reference frames, on the CPU, in float.
-Frames reference_frames(Method m, const Normals& normals);
+gpu::Frames reference_frames(Method m, const Normals& normals);
 
-ErrorStats error_stats(const Normals& normals, const Frames& frames);
+ErrorStats error_stats(const Normals& normals, const gpu::Frames& frames);
 
 ToleranceMode tolerance_mode(const gpu::DeviceInfo& info);
 

@@ -320,7 +320,7 @@ nlohmann::json to_json(const PeerStats& p)
 
 nlohmann::json to_json(const DecodeRow& d, std::uint32_t stride, const std::string& device)
 {
-    const UnpackAllResult& r = d.result;
+    const gpu::UnpackAllResult& r = d.result;
     return {{"reference", name(d.reference)}, {"words", r.words}, {"stride", stride}, {"nonfinite", r.nonfinite},
             {"bad_handedness", r.bad_handedness}, {"largest_deviation", r.largest_deviation},
             {"device", device}, {"pass", d.pass}};
@@ -352,12 +352,12 @@ PackAccuracyReport run_pack_accuracy(const PackAccuracyOptions& options, std::os
     return report;
 }
 
-bool decode_pass(const UnpackAllResult& r)
+bool decode_pass(const gpu::UnpackAllResult& r)
 {
     return r.nonfinite == 0 && r.bad_handedness == 0 && r.largest_deviation <= 1e-5f;
 }
 
-void run_exhaustive_decode(TangentRunner& runner, const std::string& device_name, std::uint32_t stride,
+void run_exhaustive_decode(gpu::TangentRunner& runner, const std::string& device_name, std::uint32_t stride,
                            PackAccuracyReport& report, std::ostream& out)
 {
     report.exhaustive = true;
@@ -370,7 +370,7 @@ void run_exhaustive_decode(TangentRunner& runner, const std::string& device_name
                   device_name.c_str());
     out << line;
     for (const Method m : report.options.references) {
-        const UnpackAllResult r = runner.unpack_all(m, 0, stride, count);
+        const gpu::UnpackAllResult r = runner.unpack_all(m, 0, stride, count);
         report.decodes.push_back({m, r, decode_pass(r)});
         std::snprintf(line, sizeof line,
                       "%-14s non-finite %" PRIu64 ", w not +-1 %" PRIu64 ", largest deviation from orthonormal %.3e  %s\n",

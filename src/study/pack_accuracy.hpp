@@ -104,7 +104,7 @@ struct PackRow {
 // One reference's decode of every stride-th 32-bit word.
 struct DecodeRow {
     Method reference{};
-    UnpackAllResult result;
+    gpu::UnpackAllResult result;
     bool pass = false;
 };
 
@@ -124,13 +124,13 @@ PackAccuracyReport run_pack_accuracy(const PackAccuracyOptions& options, std::os
 // Every 32-bit word (or every stride-th) decoded on the device for each of
 // the report's references, each line printed to `out` as it ends (minutes
 // per reference on lavapipe).
-void run_exhaustive_decode(TangentRunner& runner, const std::string& device_name, std::uint32_t stride,
+void run_exhaustive_decode(gpu::TangentRunner& runner, const std::string& device_name, std::uint32_t stride,
                            PackAccuracyReport& report, std::ostream& out);
 
 // The exhaustive pass rule: no word decodes to a non-finite frame or to
 // w != +-1, and none deviates from orthonormal by more than 1e-5 (float's
 // rounding is ~6e-7 here; a broken reference is far above).
-bool decode_pass(const UnpackAllResult& r);
+bool decode_pass(const gpu::UnpackAllResult& r);
 // False when a decode failed (the rows have no pass rule: they are figures).
 bool pack_accuracy_pass(const PackAccuracyReport& report);
 
