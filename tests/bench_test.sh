@@ -3,7 +3,8 @@
 # figure is checked against a target: benchmarks are not timed tests), names
 # its machine and the clock of each section; physically impossible figures
 # planted into that JSON fail `onb bench --check` with one line naming them
-# (exit 3) and the unplanted JSON passes; an unwritable --json path is one
+# (exit 3) and the unplanted JSON passes; --no-alu skips the ALU section and
+# nothing else; an unwritable --json path is one
 # line on stderr, exit 2, no file; the speed chart renders from the JSON.
 # Usage: bench_test.sh run <onb> <work dir>     (writes <work dir>/results/bench-quick.json)
 #        bench_test.sh chart <source dir> <work dir>
@@ -170,6 +171,7 @@ PY
     plant null-fast 'j["alu"]["null"]["ns_per_frame"] = 0.003' "alu.null.ns_per_frame"
     plant net-sign 'j["alu"]["frisvad"]["net_by_block"] = [0.2, -0.1]' "alu.frisvad"
     plant over-one 'j["timestamp_coverage"]["max"] = 1.3' "timestamp_coverage.max"
+    plant net-hint 'j["alu"]["stark"]["net_by_block"] = [-0.2, 0.1]' "no-alu skips the section"
     "$onb" bench --check "$work/results/bench-quick.json" >"$work/check.out" 2>&1 && ok ||
         bad "the unplanted JSON fails --check: $(cat "$work/check.out")"
     "$onb" bench --check "$work/no-such.json" >/dev/null 2>"$work/err.txt"
@@ -177,6 +179,36 @@ PY
     if [ "$rc" -ne 2 ] || [ "$(wc -l <"$work/err.txt")" -ne 1 ]; then bad "--check of a missing file: exit $rc"; else ok; fi
 else
     bad "onb bench --quick failed: $(tail -3 "$work/log.txt")"
+fi
+
+# --no-alu (for a device whose methods cost less than its noise): the section
+# says it was skipped, no ALU figure or ratio is written, --check passes it,
+# and the other sections are still guarded.
+"$onb" bench --quick --no-cpu --no-alu --count 4096 --reps 1 --json "$work/no-alu.json" >"$work/no-alu.log" 2>&1
+rc=$?
+if [ "$rc" -ne 0 ]; then
+    bad "bench --no-alu: exit $rc: $(tail -1 "$work/no-alu.log")"
+else
+    "$py" - "$work/no-alu.json" <<'PY' && ok || bad "bench --no-alu JSON (above)"
+import json, sys
+j = json.load(open(sys.argv[1]))
+errors = []
+if j.get("alu") != {"skipped": "--no-alu"}:
+    errors.append("alu = %r" % j.get("alu"))
+if any("alu" in k for k in j.get("ratios", {})) or "alu" in j.get("clocks", {}):
+    errors.append("ALU ratios or clock written: %r %r" % (j.get("ratios"), j.get("clocks")))
+if not j.get("streaming", {}).get("branchless", {}).get("ns_per_frame", 0) > 0:
+    errors.append("no streaming figures")
+for e in errors:
+    print(e)
+sys.exit(1 if errors else 0)
+PY
+    "$onb" bench --check "$work/no-alu.json" >"$work/check.out" 2>&1 && ok || bad "--check of the --no-alu JSON: $(cat "$work/check.out")"
+    "$py" -c 'import json,sys; j=json.load(open(sys.argv[1])); j["streaming"]["copy"]["ns_per_frame"]=0; json.dump(j,open(sys.argv[2],"w"))' \
+        "$work/no-alu.json" "$work/no-alu-planted.json"
+    "$onb" bench --check "$work/no-alu-planted.json" >/dev/null 2>"$work/err.txt"
+    [ $? -eq 3 ] && grep -q "streaming.copy.ns_per_frame" "$work/err.txt" && ok ||
+        bad "--check of a --no-alu JSON with a zero streaming time: $(cat "$work/err.txt")"
 fi
 
 # Output errors: one line, exit 2, nothing left behind.

@@ -79,7 +79,14 @@ with tempfile.TemporaryDirectory() as tmp:
     groups = speed.panel_groups(both)
     assert sorted(drivers(groups, cpu)) == ["lavapipe", "swiftshader"], [(c, r[0]) for c, r, _, _ in groups]
     ss_group = [g for g in groups if g[1][0].startswith("swiftshader")][0]
-    assert [label for label, _ in ss_group[2]] == ["SwiftShader Device (Subzero) (ALU net)"], ss_group[2]
+    # Its one panel: the ALU nets, or for a `--no-alu` run (make_results.sh's
+    # default there: SwiftShader's nets are below its noise) the streaming
+    # costs, marked as such; every method either way.
+    with open(planted) as f:
+        ss_run = json.load(f)
+    kind = "(streaming)" if "skipped" in ss_run.get("alu", {}) else "(ALU net)"
+    assert [label for label, _ in ss_group[2]] == ["SwiftShader Device (Subzero) " + kind], ss_group[2]
+    assert sorted(m for m, *_ in ss_group[2][0][1]) == sorted(speed.METHODS), ss_group[2][0][1]
 
     # Without the SwiftShader run its group (one panel wide) is gone.
     bare = os.path.join(tmp, "no-swiftshader")

@@ -15,8 +15,9 @@
 # (default 1e8; the paper's 1e9 takes a long while on lavapipe),
 # ACCURACY_GENERATORS (default "double float-angles gaussian"), BENCH (1: run `onb bench`, 4-8 min
 # on a 2-core VM; 0: skip it), BENCH_ARGS (extra flags for it, e.g. --quick), SWIFTSHADER_BENCH_ARGS
-# (default "--quick --no-cpu": SwiftShader streams ~80x slower than lavapipe, so the full sizes would
-# take hours; the CPU loops are the machine's, timed once in the lavapipe run).
+# (default "--quick --no-cpu --no-alu": SwiftShader streams ~80x slower than lavapipe, so the full sizes would
+# take hours; the CPU loops are the machine's, timed once in the lavapipe run; its ALU nets are below its
+# noise: docs/drivers.md).
 # PRECISION (1: the precision runs; 0: skip them, as above).
 # A missing `onb accuracy` (or generator) is reported and skipped, not fatal.
 set -euo pipefail
@@ -88,9 +89,9 @@ if [ "${BENCH:-1}" != 0 ]; then
     if [ "${ONB_DEVICE:-lavapipe}" = swiftshader ]; then
         :  # the run above was SwiftShader's
     elif "$onb" devices 2>/dev/null | grep -q -- "--device swiftshader"; then
-        # Not fatal: on a loaded machine SwiftShader's ALU nets can stay below the noise.
+        # Not fatal: SwiftShader is the second driver.
         # shellcheck disable=SC2086
-        bench_into swiftshader 0 ${SWIFTSHADER_BENCH_ARGS:---quick --no-cpu}
+        bench_into swiftshader 0 ${SWIFTSHADER_BENCH_ARGS:---quick --no-cpu --no-alu}
     else
         echo "make_results.sh: onb devices lists no SwiftShader (chromium-common); its bench is left out" >&2
     fi

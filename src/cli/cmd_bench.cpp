@@ -34,7 +34,7 @@ Action register_bench(CLI::App& app)
 {
     struct Flags {
         std::string json, device, cpubench, check;
-        bool quick = false, no_cpu = false;
+        bool quick = false, no_cpu = false, no_alu = false;
         std::size_t count = 0;
         int reps = 0;
         std::uint32_t seed = 1;
@@ -52,6 +52,8 @@ Action register_bench(CLI::App& app)
         ->check(CLI::Range(1, 1000));
     sub->add_option("--seed", f->seed, "seed of the normals (device and CPU get the same)")->capture_default_str();
     sub->add_flag("--no-cpu", f->no_cpu, "skip the CPU benchmark (e.g. to sweep LP_NUM_THREADS)");
+    sub->add_flag("--no-alu", f->no_alu,
+                  "skip the ALU-bound section (where the methods cost less than the device's noise: SwiftShader)");
     sub->add_option("--cpubench", f->cpubench, "folder of the cpubench builds (default: this build's)");
     sub->add_option("--check", f->check,
                     "only check a saved bench JSON for physically impossible figures (exit 3 naming them)");
@@ -69,6 +71,7 @@ Action register_bench(CLI::App& app)
         o.reps = f->reps;
         o.seed = f->seed;
         o.cpu = !f->no_cpu;
+        o.alu = !f->no_alu;
         o.cpubench_dir = f->cpubench;
         const auto j = study::run_bench(o, out ? std::cout : std::cerr);
         if (out) {

@@ -52,11 +52,14 @@ json target_ratios(const json& j)
     const json& s = j["streaming"];
     const json& alu = j["alu"];
     const json& cpu = j["cpu"];
+    const bool alu_ran = !alu.contains("skipped");
     const auto ns = [](const json& row) { return row["ns_per_frame"].get<double>(); };
     const auto net = [](const json& row) { return row["net_ns_per_frame"].get<double>(); };
     r["branchless_vs_copy_throughput"] = ns(s["copy"]) / ns(s["branchless"]);
-    r["branchless_vs_frisvad_alu_net"] = net(alu["branchless"]) / net(alu["frisvad"]);
-    r["continuous_vs_branchless_alu_net"] = net(alu["continuous"]) / net(alu["branchless"]);
+    if (alu_ran) {
+        r["branchless_vs_frisvad_alu_net"] = net(alu["branchless"]) / net(alu["frisvad"]);
+        r["continuous_vs_branchless_alu_net"] = net(alu["continuous"]) / net(alu["branchless"]);
+    }
     r["continuous_vs_branchless_streaming"] = ns(s["continuous"]) / ns(s["branchless"]);
     r["copy_kernel_vs_memcpy_all_threads"] =
         s["copy"]["gb_per_s"].get<double>() / j["memcpy"]["all_threads"]["gb_per_s"].get<double>();
@@ -124,8 +127,12 @@ json run_bench(const BenchOptions& o, std::ostream& log)
     j["streaming_bda"] = bda_section(*device, rig, timer, shape, reps, j["memcpy"], j["verified"], log);
     j["scene"] = scene_section(*device, rig, timer, shape, reps);
     j["scene_ms"] = j["scene"]["ms"];
-    log << "alu\n" << std::flush;
-    j["alu"] = alu_section(*device, timer, o.seed, quick, reps);
+    if (o.alu) {
+        log << "alu\n" << std::flush;
+        j["alu"] = alu_section(*device, timer, o.seed, quick, reps);
+    } else {
+        j["alu"] = {{"skipped", "--no-alu"}};
+    }
     log << "tangent frames (packed 4 B vs float 28 B)\n" << std::flush;
     j["tangent"] = tangent_section(*device, timer, o.seed, quick, reps, log);
     // On a device of its own, and last: once a render pass has bound a

@@ -30,6 +30,7 @@ struct BenchOptions {
     int reps = 0;              // timed repetitions (0: 10, quick 3)
     std::uint32_t seed = 1;    // of the normals, shared with the CPU benchmark
     bool cpu = true;           // run tools/cpubench too
+    bool alu = true;           // the ALU-bound section (off: a device whose methods cost less than its noise)
     std::string cpubench_dir;  // where its binaries are ("" : the build's)
 };
 

@@ -139,9 +139,12 @@ double alu_floor_ns(const json& j)
     return ops / (cores * lanes_of(m.value("isa", "")) * 4.0 * 5.0);
 }
 
-std::vector<std::string> implausible(const json& j)
+namespace {
+
+// The ALU section's figures: the null kernel above the CPU's peak, every
+// net's block medians positive.
+void implausible_alu(const json& j, std::vector<std::string>& why)
 {
-    std::vector<std::string> why;
     const double floor = alu_floor_ns(j);
     const json& alu = j.at("alu");
     const double null_ns = alu.at("null").at("ns_per_frame").get<double>();
@@ -161,6 +164,16 @@ std::vector<std::string> implausible(const json& j)
                           " ns/frame) are not all positive: a method cannot cost less than the null kernel");
         }
     }
+}
+
+} // namespace
+
+std::vector<std::string> implausible(const json& j)
+{
+    std::vector<std::string> why;
+    const bool alu_ran = !j.at("alu").contains("skipped");
+    if (alu_ran) implausible_alu(j, why);
+    const std::size_t alu_count = why.size();
     const auto over = [&](const json& cov, const std::string& where) {
         if (cov.is_object() && cov.contains("max") && cov["max"].get<double>() > 1.05)
             why.push_back(where + ".max = " + fmt(cov["max"].get<double>()) +
@@ -170,6 +183,9 @@ std::vector<std::string> implausible(const json& j)
     for (const auto& [k, v] : j.at("streaming").items())
         if (v.is_object() && v.contains("ns_per_frame") && !(v["ns_per_frame"].get<double>() > 0))
             why.push_back("streaming." + k + ".ns_per_frame = " + fmt(v["ns_per_frame"].get<double>()) + " ns");
+    if (alu_count > 0)
+        why[alu_count - 1] += " (on a quieter machine they may resolve; where a device's methods cost less than its noise, "
+                      "as on SwiftShader, --no-alu skips the section: docs/drivers.md)";
     return why;
 }
 

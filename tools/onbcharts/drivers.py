@@ -84,7 +84,7 @@ def table(results_dir):
         for name, b in runs:
             f = figures(b)
             lines.append("| `%s` | %s | %s | %s | %s | %s | %s, %s |" % (
-                name, b.get("driver", b.get("device", "?")), _run(b), f["streaming"],
+                name, b.get("driver", b.get("device", "?")).strip(), _run(b), f["streaming"],
                 f["continuous_vs_branchless"], f["copy_vs_memcpy"], f["fragment_branchless"],
                 f["fragment_continuous"]))
         lines.append("")

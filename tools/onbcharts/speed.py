@@ -76,7 +76,12 @@ def _series(benches, accuracies):
         for m, v in b.get("alu", {}).items():
             if isinstance(v, dict) and "net_ns_per_frame" in v and m in errs:
                 pts.append((m, v["net_ns_per_frame"], errs[m]["rms"], errs[m]["max"]))
-        series.append((b.get("device", "device") + " (ALU net)", pts))
+        if pts:
+            series.append((b.get("device", "device") + " (ALU net)", pts))
+        else:  # `--no-alu` (SwiftShader): the streaming loop's cost per frame
+            pts = [(m, v["ns_per_frame"], errs[m]["rms"], errs[m]["max"])
+                   for m, v in b.get("streaming", {}).items() if isinstance(v, dict) and m in errs]
+            series.append((b.get("device", "device") + " (streaming)", pts))
         for build, c in sorted(b.get("cpu", {}).items()):
             one = c.get("threads", {}).get("1", {}) if isinstance(c, dict) else {}
             pts = [(m, v["ns_per_frame"], errs[m]["rms"], errs[m]["max"])
@@ -116,9 +121,11 @@ def _table(benches, accuracies):
         lines.append("")
         lines.append("Driver: %s. %d normals, %d repetitions, median ns per frame. CPU columns: one thread "
                      "(all %s threads in brackets). Device: streaming through storage buffers (%s layout, "
-                     "local size %s) and ALU-bound net cost over the null kernel."
-                     % (b.get("driver", "?"), b.get("n", 0), b.get("reps", 0), all_t,
-                        b.get("streaming", {}).get("layout", "?"), b.get("streaming", {}).get("local_size", "?")))
+                     "local size %s) and %s."
+                     % (b.get("driver", "?").strip(), b.get("n", 0), b.get("reps", 0), all_t,
+                        b.get("streaming", {}).get("layout", "?"), b.get("streaming", {}).get("local_size", "?"),
+                        "ALU-bound net cost over the null kernel" if "skipped" not in b.get("alu", {})
+                        else "no ALU-bound section (`--no-alu`: its nets are below the device's noise)"))
         if acc:
             lines.append("Errors: footnote-1 metric, %s samples (%s), from %s."
                          % (acc.get("samples", "?"), acc.get("generator", "?"), acc.get("device", "?")))
@@ -156,6 +163,7 @@ MARKERS = {"hughes-moller": "s", "frisvad": "v", "revised": "D", "branchless": "
 def _short(label):
     """Panel titles short enough for a fifth of the README's width."""
     label = label.replace(" (ALU net)", "\nALU-bound, net of a null kernel")
+    label = label.replace(" (streaming)", "\nstreaming (no ALU net: noise)")
     if label.startswith("CPU "):
         build, _, compiler = label[4:].partition(", 1 thread")
         label = "CPU " + build + ", 1 thread" + ("\n" + compiler.strip(" ()") if compiler.strip(" ()") else "")
@@ -184,7 +192,7 @@ def cpu_words(b):
 def _run_words(b):
     """The driver and the run's conditions, for a group's caption."""
     m = b.get("machine") if isinstance(b.get("machine"), dict) else {}
-    words = [driver(b) + ": " + b.get("driver", b.get("device", "?"))]
+    words = [driver(b) + ": " + b.get("driver", b.get("device", "?")).strip()]
     if m.get("lavapipe_vector_bits") and driver(b) == "lavapipe":
         words.append("%s-bit vectors" % m["lavapipe_vector_bits"])
     if "load_average_at_start" in m:
@@ -301,7 +309,8 @@ def _small_multiples(plt, groups):
                     handles.setdefault(l, h)
     order = [m for m in METHODS if m in handles] + [l for l in handles if l not in METHODS]
     rows[-1].legend([handles[l] for l in order], order, loc="center", ncol=len(order), fontsize=11, frameon=False)
-    fig.suptitle("Speed against accuracy: lower left is better (device: ALU-bound net cost; CPU: the GLM loop)",
+    fig.suptitle("Speed against accuracy: lower left is better (device: ALU-bound net cost, or streaming where "
+                 "marked; CPU: the GLM loop)",
                  fontsize=12.5)
     return fig
 
