@@ -83,6 +83,18 @@ json clocks(const json& j)
     return c;
 }
 
+// Before timing: copy and branchless in every layout at local size 32 (the
+// most dispatches), and every method in the timed shape, against the reference.
+json verify_kernels(StreamRig& rig, const Shape& shape, std::ostream& log)
+{
+    json verified;
+    for (BufferLayout l : {BufferLayout::packed, BufferLayout::vec4, BufferLayout::packed4, BufferLayout::packed8,
+                           BufferLayout::soa})
+        for (int m : {-1, int(Method::branchless)}) rig.verify(l, m, 32, verified, log);
+    for (int m = -1; m < int(all_methods.size()); ++m) rig.verify(shape.layout, m, shape.local, verified, log);
+    return verified;
+}
+
 } // namespace
 
 json run_bench(const BenchOptions& o, std::ostream& log)
@@ -112,12 +124,7 @@ json run_bench(const BenchOptions& o, std::ostream& log)
                       default_local_size <= info.max_local_size_x ? default_local_size : sizes.back()};
     log << "onb bench on '" << info.name << "': " << N << " normals, " << reps << " repetitions\n" << std::flush;
 
-    json verified;
-    for (BufferLayout l : {BufferLayout::packed, BufferLayout::vec4, BufferLayout::packed4, BufferLayout::packed8,
-                           BufferLayout::soa})
-        for (int m : {-1, int(Method::branchless)}) rig.verify(l, m, 32, verified, log); // 32: the most dispatches
-    for (int m = -1; m < int(all_methods.size()); ++m) rig.verify(shape.layout, m, shape.local, verified, log);
-
+    json verified = verify_kernels(rig, shape, log);
     log << "layout sweep\n" << std::flush;
     j["layouts"] = sweep_section(rig, timer, sizes, reps, j["sweep_fastest"], j["layouts_clock"]);
     j["verified"] = verified;
