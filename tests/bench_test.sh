@@ -29,10 +29,24 @@ for attempt in 1 2 3; do
     [ "$rc" -eq 3 ] && grep -q "physically impossible" "$work/log.txt" || break
     echo "attempt $attempt refused its figures (machine too busy?): $(tail -1 "$work/log.txt")"
 done
+# Under ASan (ONB_SANITIZED=1) lavapipe's ALU timing is noise: its allocator's
+# quarantine hands lavapipe fresh pages, and the null kernel's rounds spread
+# from 0.38 to 28 ns/frame (0.33-0.51 without ASan; quarantine_size_mb=0
+# steadies it, but that blinds ASan to use-after-free). The refused attempts
+# ran every section under ASan; the JSON is then checked from a --no-alu run.
+alu=1
+if [ "$rc" -eq 3 ] && grep -q "physically impossible" "$work/log.txt" && [ "${ONB_SANITIZED:-0}" = 1 ]; then
+    echo "sanitized build: 3 refusals of the ALU nets (ASan's quarantine, docs/reliability.md); checking a --no-alu run"
+    "$onb" bench --quick --no-alu --json "$work/results/bench-quick.json" >"$work/log.txt" 2>&1
+    rc=$? alu=0
+fi
 if [ "$rc" -eq 0 ]; then
-    "$py" - "$work/results/bench-quick.json" <<'PY' && ok || bad "JSON structure (above)"
+    "$py" - "$work/results/bench-quick.json" "$alu" <<'PY' && ok || bad "JSON structure (above)"
 import json, math, sys
 j = json.load(open(sys.argv[1]))
+alu_ran = sys.argv[2] == "1"  # else a --no-alu run (above): no ALU figures to look at
+if not alu_ran and j.get("alu") != {"skipped": "--no-alu"}:
+    print("alu = %r in a --no-alu run" % j.get("alu")); sys.exit(1)
 methods = ["branchless", "revised", "frisvad", "hughes-moller", "frisvad-max", "stark", "continuous"]
 errors = []
 def positive(where, v):
@@ -46,14 +60,15 @@ for m in ["copy"] + methods:
     s = j.get("streaming", {}).get(m, {})
     if s and not s["min"] <= s["ns_per_frame"] <= s["max"]:
         errors.append("streaming.%s: median outside [min, max]" % m)
-for m in methods:
+for m in methods if alu_ran else []:
     v = j.get("alu", {}).get(m, {}).get("net_ns_per_frame")
     if not isinstance(v, (int, float)) or not math.isfinite(v):  # a net cost may be ~0 or below in noise
         errors.append("alu.%s.net_ns_per_frame = %r" % (m, v))
     positive("alu.%s.ns_per_frame" % m, j.get("alu", {}).get(m, {}).get("ns_per_frame"))
 alu = j.get("alu", {})
-positive("alu.rounds", alu.get("rounds"))
-for pair in ("continuous/branchless", "branchless/frisvad"):
+if alu_ran:
+    positive("alu.rounds", alu.get("rounds"))
+for pair in ("continuous/branchless", "branchless/frisvad") if alu_ran else ():
     b = alu.get("net_ratio_by_block", {}).get(pair, {})
     if not b.get("blocks", 0) >= 1 or not all(isinstance(b.get(k), (int, float)) for k in ("median", "min", "max")):
         errors.append("alu.net_ratio_by_block[%s] = %r" % (pair, b))
@@ -129,10 +144,10 @@ if want and mach.get("isa") != want:
 # Every section says which clock timed it, and a timestamp clock only where
 # the timestamps covered the wall time.
 clocks = j.get("clocks", {})
-for s in ("layouts", "streaming", "scene", "alu", "tangent"):
+for s in ("layouts", "streaming", "scene", "tangent") + (("alu",) if alu_ran else ()):
     if clocks.get(s) not in ("timestamps", "wall"):
         errors.append("clocks.%s = %r" % (s, clocks.get(s)))
-for s in ("streaming", "scene", "alu", "tangent"):
+for s in ("streaming", "scene", "tangent") + (("alu",) if alu_ran else ()):
     c = j.get(s, {}).get("clock", {})
     cov = c.get("timestamp_coverage", {})
     if c.get("used") == "timestamps" and not (cov.get("median", 0) >= 0.9 and cov.get("kernel_min", 0) >= 0.9):
@@ -141,9 +156,9 @@ for s in ("streaming", "scene", "alu", "tangent"):
         errors.append("%s timed by the wall clock without its overhead" % s)
 # The guard's own figures: the null kernel's operation count, every net's
 # block medians positive (else the bench must have failed).
-if not alu.get("null_flops_per_frame", 0) > 0:
+if alu_ran and not alu.get("null_flops_per_frame", 0) > 0:
     errors.append("alu.null_flops_per_frame = %r" % alu.get("null_flops_per_frame"))
-for m in methods:
+for m in methods if alu_ran else []:
     blocks = alu.get(m, {}).get("net_by_block")
     if not (isinstance(blocks, list) and blocks and all(b > 0 for b in blocks)):
         errors.append("alu.%s.net_by_block = %r (printed although not all positive)" % (m, blocks))
@@ -168,10 +183,12 @@ PY
             ok
         fi
     }
-    plant null-fast 'j["alu"]["null"]["ns_per_frame"] = 0.003' "alu.null.ns_per_frame"
-    plant net-sign 'j["alu"]["frisvad"]["net_by_block"] = [0.2, -0.1]' "alu.frisvad"
+    if [ "$alu" = 1 ]; then
+        plant null-fast 'j["alu"]["null"]["ns_per_frame"] = 0.003' "alu.null.ns_per_frame"
+        plant net-sign 'j["alu"]["frisvad"]["net_by_block"] = [0.2, -0.1]' "alu.frisvad"
+    fi
     plant over-one 'j["timestamp_coverage"]["max"] = 1.3' "timestamp_coverage.max"
-    plant net-hint 'j["alu"]["stark"]["net_by_block"] = [-0.2, 0.1]' "no-alu skips the section"
+    [ "$alu" = 1 ] && plant net-hint 'j["alu"]["stark"]["net_by_block"] = [-0.2, 0.1]' "no-alu skips the section"
     "$onb" bench --check "$work/results/bench-quick.json" >"$work/check.out" 2>&1 && ok ||
         bad "the unplanted JSON fails --check: $(cat "$work/check.out")"
     "$onb" bench --check "$work/no-such.json" >/dev/null 2>"$work/err.txt"

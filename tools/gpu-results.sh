@@ -43,9 +43,9 @@ log="$out/commands.txt"
 : >"$log"
 
 if [ $quick -eq 1 ]; then
-    check_args=(--count 4096) accuracy_samples=1e6 bench_args=(--quick)
+    check_args=(--count 4096) accuracy_samples=1e6 bench_args=(--quick ${GPU_RESULTS_BENCH_ARGS:-})
 else
-    check_args=() accuracy_samples=1e9 bench_args=()
+    check_args=() accuracy_samples=1e9 bench_args=(${GPU_RESULTS_BENCH_ARGS:-})
 fi
 
 step() { # name, output file or "-", command...
