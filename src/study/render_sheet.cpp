@@ -4,6 +4,7 @@
 // library is needed). The placement is computed first (sheet_placement), then
 // drawn, so the tests can check it.
 #include <algorithm>
+#include <iterator>
 #include <cstdio>
 #include <string>
 
@@ -18,6 +19,11 @@ const char* const caption[] = {
     "across the centre row / anywhere else",
     "(centre row - side: the equator z = 0; below: through -z)",
 };
+// Packed frames: the column names the encoding's reference basis; every
+// reference stores the same tangent (d/dphi), so the columns agree.
+const char* const packed_caption =
+    "packed: one 32-bit word per vertex (onb-tangent-1); the method of each column is the reference basis the angle is "
+    "coded against, and all store the same tangent (d/dphi), so the columns agree";
 
 // Three decimals: the seam figures as `onb render` prints them.
 std::string fixed3(double v)
@@ -100,7 +106,9 @@ SheetPlacement sheet_placement(const std::vector<RenderResult>& results)
     l.cell = m.cell;
     l.width = m.margin + m.column * std::uint32_t(methods.size());
     std::vector<std::string> legend;
-    for (const char* paragraph : caption)
+    std::vector<std::string> paragraphs(std::begin(caption), std::end(caption));
+    if (!results.empty() && results.front().vertex.points > 0) paragraphs.push_back(packed_caption);
+    for (const auto& paragraph : paragraphs)
         for (auto& line : io::wrap_text(paragraph, m.legend, l.width - 8)) legend.push_back(std::move(line));
     const std::uint32_t legend_top = m.line + m.band * std::uint32_t(views.size());
     l.height = legend_top + m.line * std::uint32_t(legend.size());
