@@ -371,3 +371,7 @@ else()
 endif()
 # ===== end SwiftShader =====
 
+# Where the adversarial models come closest to each count (docs/tolerance.md):
+# built so that it keeps compiling, run by hand.
+add_executable(onb_tolerance_search tolerance_search.cpp)
+target_link_libraries(onb_tolerance_search PRIVATE onb_study)

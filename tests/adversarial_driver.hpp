@@ -125,6 +125,8 @@ public:
     }
     // a*b - c*d (a cross product's component): the second product fused.
     F msub(F a, F b, F c, F d) { return fuse_ ? madd(a, b, neg(mul(c, d))) : sub(mul(a, b), mul(c, d)); }
+    // dot(v, v) in onb.glsl's order, x first.
+    F dot(const F (&v)[3]) { return madd(v[2], v[2], madd(v[1], v[1], mul(v[0], v[0]))); }
     F neg(F a) { return push({Op::mul, a.id, value(-1).id, -1, -a.v}); }
     F select(bool first, F a, F b) { return push({Op::copy, first ? a.id : b.id, -1, -1, first ? a.v : b.v}); }
 
@@ -241,22 +243,27 @@ inline Out continuous(Tape& t, const vec3<float>& n)
     return {{t.select(xbig, o, r), b, t.neg(x), b, t.select(xbig, r, o), t.neg(y)}};
 }
 
-// v * inversesqrt(dot(v, v)), the dot product in order x, y, z.
-inline void normalize(Tape& t, F (&v)[3])
+// v * inversesqrt(dot(v, v)). These three and the two methods below are
+// templates: every_device.hpp runs the same formulas over every conforming
+// rounding.
+template <class T>
+void normalize(T& t, F (&v)[3])
 {
-    const F d = t.madd(v[2], v[2], t.madd(v[1], v[1], t.mul(v[0], v[0])));
+    const F d = t.dot(v);
     const F r = t.rsqrt(d);
     for (F& c : v) c = t.mul(c, r);
 }
 
-inline void cross(Tape& t, const F (&p)[3], const F (&q)[3], F (&out)[3])
+template <class T>
+void cross(T& t, const F (&p)[3], const F (&q)[3], F (&out)[3])
 {
     out[0] = t.msub(p[1], q[2], p[2], q[1]);
     out[1] = t.msub(p[2], q[0], p[0], q[2]);
     out[2] = t.msub(p[0], q[1], p[1], q[0]);
 }
 
-inline Out hughes_moller(Tape& t, const vec3<float>& n)
+template <class T>
+Out hughes_moller(T& t, const vec3<float>& n)
 {
     const F nn[3] = {t.value(n.x), t.value(n.y), t.value(n.z)};
     const F zero = t.value(0);
@@ -268,7 +275,8 @@ inline Out hughes_moller(Tape& t, const vec3<float>& n)
     return {{b1[0], b1[1], b1[2], b2[0], b2[1], b2[2]}};
 }
 
-inline Out stark(Tape& t, const vec3<float>& n)
+template <class T>
+Out stark(T& t, const vec3<float>& n)
 {
     const vec3<float> m = glm::abs(n);
     const bool xs = m.x < m.y && m.x < m.z;

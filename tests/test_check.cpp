@@ -11,6 +11,8 @@
 // print_verdict(...)`.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <cmath>
 #include <cstring>
 #include <sstream>
@@ -85,14 +87,13 @@ TEST(CheckTable, NamesTheBoundsItApplies)
     info.name = "a GPU";
     std::ostringstream out;
     print_check(out, info, ToleranceMode::vulkan_rules, {});
+    // The smallest and the largest method's bound, whichever methods those are.
+    double least = tolerance_factor(Method::continuous), most = 0;
+    for (Method m : all_methods) least = std::min(least, tolerance_factor(m)), most = std::max(most, tolerance_factor(m));
+    EXPECT_LT(least, most);
     char bounds[64];
-    std::snprintf(bounds, sizeof bounds, "%gu to %gu x component magnitude", tolerance_factor(Method::branchless),
-                  tolerance_factor(Method::continuous));
+    std::snprintf(bounds, sizeof bounds, "%.4gu to %.4gu x component magnitude", least, most);
     EXPECT_NE(out.str().find(bounds), std::string::npos) << out.str();
-    for (Method m : all_methods) {
-        EXPECT_GE(tolerance_factor(m), tolerance_factor(Method::branchless)) << name(m);
-        EXPECT_LE(tolerance_factor(m), tolerance_factor(Method::continuous)) << name(m);
-    }
 }
 
 TEST(Compare, NanSignAndPayloadAreTheOneException)

@@ -11,9 +11,13 @@
 #include <algorithm>
 #include <array>
 #include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <string>
 #include <vector>
 
 #include "adversarial_driver.hpp"
+#include "every_device.hpp"
 #include "study/compare.hpp"
 #include "study/tolerance.hpp"
 #include "vectors/sets.hpp"
@@ -167,20 +171,81 @@ TEST(Tolerance, EveryMethodModelledAsAConformingDriver)
 // up and down, with and without contraction: 24 conforming drivers per
 // method). Every frame of every one passes onb check's bound. Their largest
 // distance from the exact frame, in u times the component's magnitude, must
-// stay within the method's derived count and reach the stated fraction of it
+// stay within the method's derived count and reach 90 % of it
 // (docs/tolerance.md), and at every input it stays within the first-order
 // bound that adversarial::first_order_bound adds up there, whose largest
 // value over the set must come within 5 % of the count.
+// Hughes-moller and stark: at a subset of the inputs every conforming driver
+// runs as well (every_device.hpp); the worst of them is the exact maximum
+// there, so it counts as a model. The greedy models may not exceed it (they
+// are among those drivers), nor it its own first-order bound, nor that bound
+// first_order_bound's. Both per-input bounds let each operation err by its
+// own maximum, which next to an axis one driver's roundings cannot all do
+// at once (docs/tolerance.md): there they pass the count (11.5 and 9.43), so
+// for these two the count is held to the exact maximum instead.
 struct Reach {
     double ratio = 0;       // the models' largest |device - exact| / (u M)
     double bound = 0;       // the largest first-order bound / (u M)
     double over_bound = -1; // the models' largest excess over that bound
     std::size_t frame = 0, bound_frame = 0;
     int component = 0;
+    // every_device.hpp (hughes-moller and stark)
+    std::size_t searched = 0;    // inputs searched
+    double every_bound = 0;      // the largest of its first-order bounds
+    double greedy_over_all = -1; // a greedy model's largest excess over the exact maximum
+    double over_binade = -1;     // its bound's largest excess over first_order_bound's
 };
 
 double component(const Basis<double>& b, int k) { return k < 3 ? b.b1[k] : b.b2[k - 3]; }
 double component(const Basis<float>& b, int k) { return k < 3 ? b.b1[k] : b.b2[k - 3]; }
+
+// Which inputs every_device.hpp searches (a few thousand drivers each): every
+// 16th of the set and the searched vectors at its end; every 128th under
+// AddressSanitizer, whose job here is memory, not coverage.
+bool searched_by_every_device(std::size_t i, std::size_t size)
+{
+#ifdef __SANITIZE_ADDRESS__
+    const std::size_t stride = 128;
+#else
+    const std::size_t stride = 16;
+#endif
+    return i % stride == 0 || i + 24 >= size;
+}
+
+// The greedy models' largest distance from the exact frame at one input.
+double greedy_ratio(Method m, const V& n, int k, double exact, double um)
+{
+    double worst = 0;
+    for (int dir : {-1, 1})
+        for (bool fuse : {false, true})
+            worst = std::max(worst, std::abs(component(adversarial::worst_frame(m, n, k, dir, fuse), k) - exact) / um);
+    return worst;
+}
+
+void every_device_reach(Method m, const Normals& n, const std::vector<std::array<double, 6>>& mag,
+                        const std::vector<Basis<double>>& exact, const std::vector<std::array<double, 6>>& binade,
+                        Reach& worst, std::uint64_t& beyond)
+{
+    Normals inputs;
+    gpu::Frames frames;
+    for (std::size_t i = 0; i < n.size(); ++i) {
+        if (!searched_by_every_device(i, n.size())) continue;
+        ++worst.searched;
+        for (int k = 0; k < 6; ++k) {
+            if (!(mag[i][k] > 0x1p-100)) continue;
+            const double um = float_u * mag[i][k], e = component(exact[i], k);
+            const auto r = adversarial::every_device(m, n[i], k, e, um);
+            if (r.worst > worst.ratio) worst.ratio = r.worst, worst.frame = i, worst.component = k;
+            worst.every_bound = std::max(worst.every_bound, r.bound);
+            worst.over_bound = std::max(worst.over_bound, r.worst - r.bound * (1 + 1e-4) - 1e-3);
+            worst.over_binade = std::max(worst.over_binade, r.bound - binade[i][k] / um * (1 + 1e-6) - 1e-6);
+            worst.greedy_over_all = std::max(worst.greedy_over_all, greedy_ratio(m, n[i], k, e, um) - r.worst);
+            inputs.push_back(n[i]);
+            frames.push_back({{r.frame[0], r.frame[1], r.frame[2]}, {r.frame[3], r.frame[4], r.frame[5]}});
+        }
+    }
+    beyond += compare(m, inputs, frames, ToleranceMode::vulkan_rules).beyond_tolerance;
+}
 
 Reach adversarial_reach(Method m, const Normals& n, std::uint64_t& beyond)
 {
@@ -213,6 +278,7 @@ Reach adversarial_reach(Method m, const Normals& n, std::uint64_t& beyond)
                 }
                 beyond += compare(m, n, f, ToleranceMode::vulkan_rules).beyond_tolerance;
             }
+    if (m == Method::hughes_moller || m == Method::stark) every_device_reach(m, n, mag, exact, bound, worst, beyond);
     return worst;
 }
 
@@ -247,19 +313,12 @@ Normals adversarial_set()
              V(-0x1.ee864ep-1f, -0x1.093fcap-2f, -0x1.3c37fep-11f), // frisvad b: bound 9.99
              V(-0x1.e3af34p-13f, 0x1.deef88p-12f, 0x1.fffffcp-1f), // hughes-moller bound 11.50
              V(0x1.28482ep-12f, 0x1.deef88p-12f, 0x1.fffffcp-1f), // stark bound 11.50
+             V(-0x1.9cf284p-13f, 0x1.fffffap-12f, 0x1.fffffcp-1f), // hughes-moller every driver's bound 9.50
+             V(-0x1.8f0e38p-18f, 0x1.fef5fap-12f, 0x1.fffffcp-1f), // stark every driver's bound 9.49
              V(-0x1.f7dd0cp-1f, 0x1.6ba962p-3f, -0x1.3ffffep-21f), // continuous b1x: bound 15.88
          })
         all.push_back(v);
     return all;
-}
-
-// The fraction of its count that each method's models must reach
-// (docs/tolerance.md): the five whose count the models come within 10 % of,
-// and hughes-moller and stark, whose count 11.5 the first-order bound at an
-// input reaches but the models do not (8.8).
-double reach_fraction(Method m)
-{
-    return m == Method::hughes_moller || m == Method::stark ? 0.75 : 0.9;
 }
 
 TEST(Tolerance, AdversarialDriversStayWithinTheBound)
@@ -274,8 +333,15 @@ TEST(Tolerance, AdversarialDriversStayWithinTheBound)
                     r.component, n[r.frame].x, n[r.frame].y, n[r.frame].z, r.bound);
         EXPECT_EQ(beyond, 0u) << name(m) << ": an adversarial conforming driver fails the bound";
         EXPECT_LE(r.ratio, derived_count(m)) << name(m) << ": beyond the derivation's count";
-        EXPECT_GE(r.ratio, reach_fraction(m) * derived_count(m)) << name(m) << ": the models fall short of the count";
+        EXPECT_GE(r.ratio, 0.9 * derived_count(m)) << name(m) << ": the models fall short of the count";
         EXPECT_LE(r.over_bound, 0) << name(m) << ": a model beyond the first-order bound at its input";
+        if (r.searched > 0) {
+            std::printf("%-14s every driver at %zu inputs: its first-order bound up to %5.2f\n",
+                        std::string(name(m)).c_str(), r.searched, r.every_bound);
+            EXPECT_LE(r.greedy_over_all, 1e-9) << name(m) << ": a greedy model beyond every driver's worst";
+            EXPECT_LE(r.over_binade, 0) << name(m) << ": every_device's first-order bound beyond first_order_bound's";
+            continue;
+        }
         // The count is attained at a power of two; the bound's own outward
         // widening (2^-50) and M's evaluation in double may exceed it by 1e-9.
         EXPECT_LE(r.bound, derived_count(m) * (1 + 1e-6)) << name(m) << ": the first-order bound beyond the count at (" << n[r.bound_frame].x
@@ -384,3 +450,23 @@ TEST(Tolerance, ExactComponentsHaveNoSlack)
 }
 
 } // namespace
+
+// The web page's Vulkan-rule bound (web/onb_ref.js) uses the same counts:
+// its COUNTS line holds derived_count's doubles in all_methods' order.
+TEST(Tolerance, WebPageHasTheSameCounts)
+{
+    std::ifstream js(ONB_SOURCE_DIR "/web/onb_ref.js");
+    ASSERT_TRUE(js) << ONB_SOURCE_DIR "/web/onb_ref.js";
+    std::string line;
+    while (std::getline(js, line) && line.rfind("const COUNTS = [", 0) != 0) {}
+    ASSERT_EQ(line.rfind("const COUNTS = [", 0), 0u) << "no COUNTS line";
+    const char* p = line.c_str() + line.find('[') + 1;
+    for (Method m : all_methods) {
+        char* end = nullptr;
+        const double count = std::strtod(p, &end);
+        ASSERT_NE(end, p) << name(m) << ": " << line;
+        EXPECT_EQ(count, derived_count(m)) << name(m);
+        p = end + 1; // past the comma or the closing bracket
+    }
+    EXPECT_EQ(*(p - 1), ']') << "more counts than methods: " << line;
+}

@@ -1,10 +1,13 @@
 // tolerance_search.cpp — where the adversarial models of adversarial_driver.hpp
 // come closest to each method's derived count, and where the first-order
 // bound peaks: the vectors of adversarial_set() in test_tolerance.cpp.
-// Deterministic (fixed seeds). Not part of the build; from the source root
-// (docs/tolerance.md has the command):
-//   g++ -std=c++20 -O2 -ffp-contract=off -Isrc -Itests tests/tolerance_search.cpp src/study/tolerance.cpp -o /tmp/ts
-//   /tmp/ts            (or /tmp/ts continuous: one method's searches)
+// Deterministic (fixed seeds). Built with the tests (so it keeps compiling)
+// but not run by them; docs/tolerance.md has the command:
+//   build/tests/onb_tolerance_search            (about three minutes)
+//   build/tests/onb_tolerance_search continuous (one method's searches)
+// For hughes-moller and stark the models' score is the exact maximum over
+// every conforming driver (every_device.hpp) and the bound its first-order
+// bound.
 // A random search in the region where docs/tolerance.md puts the supremum,
 // then a local one: the best input's coordinates moved by relative steps of
 // 2^-10 to 2^-24, renormalised in double and rounded, so every vector is a
@@ -15,9 +18,11 @@
 #include <string>
 
 #include "adversarial_driver.hpp"
+#include "every_device.hpp"
 #include "study/tolerance.hpp"
 
 using namespace onb;
+using namespace onb::study;
 using V = vec3<float>;
 
 namespace {
@@ -37,8 +42,12 @@ double score(Method m, const V& n, int k, bool bound)
     const Basis<float> ref = compute(m, n);
     const double um = float_u * component_magnitude(m, n, ref)[k];
     if (!(um > 0x1p-124)) return 0;
-    if (bound) return adversarial::first_order_bound(m, n, false)[k] / um;
     const Basis<double> exact = exact_frame(m, n);
+    if (m == Method::hughes_moller || m == Method::stark) {
+        const auto all = adversarial::every_device(m, n, k, component(exact, k), um);
+        return bound ? all.bound : all.worst;
+    }
+    if (bound) return adversarial::first_order_bound(m, n, false)[k] / um;
     double best = 0;
     for (int dir : {-1, 1})
         for (bool fuse : {false, true})
@@ -103,16 +112,16 @@ int main(int argc, char** argv)
         {Method::branchless, 1, 1, -1, 24, 8, 1500000, false, "b, north: models"},
         {Method::branchless, 1, -1, 1, 24, 8, 1500000, false, "b, south: models"},
         {Method::frisvad, 1, 0, -1, 30, 18, 1000000, false, "b: models"},
-        {Method::hughes_moller, 1, 0, 0, 0, 0, 1000000, false, "b1y: models"},
-        {Method::stark, 5, 0, 0, 0, 0, 1000000, false, "b2z: models"},
+        {Method::hughes_moller, 1, 0, 0, 0, 0, 30000, false, "b1y: every driver"},
+        {Method::stark, 5, 0, 0, 0, 0, 30000, false, "b2z: every driver"},
         {Method::continuous, 0, 0, -1, 26, 18, 3000000, false, "b1x: models"},
         {Method::continuous, 4, 0, -1, 26, 18, 3000000, false, "b2y: models"},
         {Method::continuous, 0, 0, -1, 26, 18, 3000000, false, "b1x: models"},
         {Method::continuous, 4, 0, -1, 26, 18, 3000000, false, "b2y: models"},
         {Method::branchless, 1, -1, 1, 24, 4, 300000, true, "b: bound"},
         {Method::frisvad, 1, 0, -1, 24, 10, 300000, true, "b: bound"},
-        {Method::hughes_moller, -1, 1, -1, 24, 8, 300000, true, "bound"},
-        {Method::stark, -1, 1, -1, 24, 8, 300000, true, "bound"},
+        {Method::hughes_moller, -1, 1, -1, 24, 8, 10000, true, "every driver's bound"},
+        {Method::stark, -1, 1, -1, 24, 8, 10000, true, "every driver's bound"},
         {Method::continuous, 0, 0, -1, 26, 18, 300000, true, "b1x: bound"},
     };
     std::uint64_t seed = 1;

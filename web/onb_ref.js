@@ -106,7 +106,9 @@ export function basis(m, x, y, z) {
 // (derived_count, docs/tolerance.md) plus 0.01, in u per unit of each
 // component's magnitude (the formula with every operand made positive), off
 // the exact frame; plus the reference's own distance from that frame.
-const COUNTS = [9.5, 9.5, 10, 11.5, 10, 11.5, 16]; // in METHODS' order
+// In METHODS' order, as doubles (hughes-moller 4 + 4 sqrt 2, stark 8 + sqrt 2);
+// Tolerance.WebPageHasTheSameCounts compares them with derived_count.
+const COUNTS = [9.5, 9.5, 10, 9.65685424949238, 10, 9.414213562373096, 16];
 const U = 2 ** -24;
 
 function frisvadShape(x, y, a) {

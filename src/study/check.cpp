@@ -1,6 +1,7 @@
 #include "study/check.hpp"
 #include "study/tolerance.hpp"
 
+#include <algorithm>
 #include <cinttypes>
 #include <cstdio>
 #include <ostream>
@@ -48,10 +49,12 @@ void print_check(std::ostream& out, const gpu::DeviceInfo& info, ToleranceMode m
         out << "tolerance: 0 ULP (IEEE division, no contraction); hughes-moller and stark within the Vulkan "
                "inversesqrt bound\n";
     } else {
+        const auto by_factor = [](Method a, Method b) { return tolerance_factor(a) < tolerance_factor(b); };
+        const auto [least, most] = std::minmax_element(all_methods.begin(), all_methods.end(), by_factor);
         std::snprintf(line, sizeof line,
-                      "tolerance: Vulkan precision rules, %gu to %gu x component magnitude off the exact frame by "
+                      "tolerance: Vulkan precision rules, %.4gu to %.4gu x component magnitude off the exact frame by "
                       "method, plus the reference's own error (docs/tolerance.md)\n",
-                      tolerance_factor(Method::branchless), tolerance_factor(Method::continuous));
+                      tolerance_factor(*least), tolerance_factor(*most));
         out << line;
     }
     std::snprintf(line, sizeof line, "%-4s %-14s %-11s %8s %8s %8s %9s %10s %10s %7s %9s  %s\n", "lang", "method", "set",

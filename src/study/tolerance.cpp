@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 namespace onb::study {
 
@@ -83,8 +84,10 @@ Basis<double> exact_frame(Method m, const vec3<float>& nf)
 double derived_count(Method m)
 {
     switch (m) {
-    case Method::hughes_moller:
-    case Method::stark: return 11.5; // the cross product of a normalised vector
+    // The same-sign two-term cross-product component: next to |x| = |z|
+    // with y tiny for hughes-moller, next to a coordinate plane for both.
+    case Method::hughes_moller: return 4 + 4 * std::numbers::sqrt2;
+    case Method::stark: return 8 + std::numbers::sqrt2;
     case Method::continuous: return 16; // z - t a in the south, next to the equator
     case Method::frisvad:
     case Method::frisvad_max: return 10; // the product x y a, 1 + z just below 1
