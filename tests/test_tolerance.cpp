@@ -470,3 +470,48 @@ TEST(Tolerance, WebPageHasTheSameCounts)
     }
     EXPECT_EQ(*(p - 1), ']') << "more counts than methods: " << line;
 }
+
+// The numeric step of docs/tolerance.md's hughes-moller and stark count: away
+// from the two places the derivation treats by hand (S within 256u of 1, a2
+// below 256u), the first-order sum for the same-sign component c and for the
+// one-product components, with every power of two taken at the top of what
+// a driver may reach (128u above the value), over a grid of (a2, S).
+struct CrossSums {
+    double c = 0, one_product = 0;
+};
+
+CrossSums cross_product_sums(Method m, int steps)
+{
+    const double u = float_u, margin = 128 * u;
+    const auto p = [&](double v) { return std::exp2(std::floor(std::log2(v * (1 + margin)))); };
+    CrossSums worst;
+    for (int i = 0; i <= steps; ++i)
+        for (int j = 0; j <= steps; ++j) {
+            const double a2 = 256 * u + (0.5 - 256 * u) * i / steps, a1 = 1 - a2;
+            const double S = 0.5 + (0.5 - 256 * u) * j / steps;
+            // The zeroed component is at most the compared one (hughes-moller:
+            // |z| <= |x|, x either kept one) or the smallest (stark).
+            if (S < (m == Method::stark ? 1 / (1 + a2) : 1 / (2 - a2))) continue;
+            const double t1 = std::sqrt(a1), t2 = std::sqrt(a2), rs = std::sqrt(S);
+            const double dot = (p(a1 * S) + p(a2 * S) + p(S)) / S, rsqrt = 4 * p(1 / rs) * rs;
+            const double c = (2 * p(rs) + 2 * std::max(p(a1 * rs), p(a2 * rs))) / rs +
+                             2 * (t1 * p(t1) + t2 * p(t2)) + rsqrt + dot;
+            const double one = 2 + 2 * std::max(p(t1) / t1, p(t2) / t2) + 4 * p(1 / rs) * rs + dot;
+            worst.c = std::max(worst.c, c), worst.one_product = std::max(worst.one_product, one);
+        }
+    return worst;
+}
+
+TEST(Tolerance, CrossProductSumsAwayFromOneStayBelowTheCounts)
+{
+    for (Method m : {Method::hughes_moller, Method::stark}) {
+        const CrossSums s = cross_product_sums(m, 1000);
+        std::printf("%-14s away from 1: c %.3f, one-product components %.3f (count %.3f)\n",
+                    std::string(name(m)).c_str(), s.c, s.one_product, derived_count(m));
+        // docs/tolerance.md: 8.83 and 9.25.
+        EXPECT_LT(s.c, 8.84) << name(m);
+        EXPECT_LT(s.one_product, 9.26) << name(m);
+        EXPECT_GT(s.one_product, 9.2) << name(m) << ": the grid misses the peak at a2 -> 1/4, S -> 1";
+        EXPECT_LT(std::max(s.c, s.one_product), derived_count(m)) << name(m);
+    }
+}
