@@ -198,6 +198,49 @@ TEST(AccuracyKernel, RevisedIsBranchlessButAtMinusZero)
     EXPECT_EQ(score_differs, 0u);
 }
 
+// The fused kernel's fast path skips the determinant of the methods its
+// right_handed() names (onb_accuracy.comp says why): wherever a frame is
+// orthonormal enough for the fast path (six times footnote 1's squared error
+// below 1e-7), those methods' frames are right-handed, det > 0.99. Unit
+// vectors of every generator, the same scaled to lengths the fast path
+// admits (|n| - 1 up to 3.2e-4), and any finite bits.
+TEST(AccuracyKernel, FastPathFramesOfRightHandedMethodsAreRightHanded)
+{
+    constexpr double fast_limit = 1e-7; // FAST_LIMIT in onb_accuracy.comp
+    std::uint64_t fast = 0, wrong = 0;
+    double lowest = 2;
+    const auto check = [&](const glm::vec3& n) {
+        for (Method m : {Method::branchless, Method::revised, Method::hughes_moller, Method::stark}) {
+            const auto f = compute(m, n);
+            if (!(6 * squared_error(n, f.b1, f.b2) < fast_limit)) continue;
+            const double det = determinant(n, f.b1, f.b2);
+            ++fast;
+            wrong += !(det > 0.99);
+            lowest = std::min(lowest, det);
+        }
+    };
+    std::uint32_t x = 2024;
+    const auto next = [&x] { return x = x * 1664525u + 1013904223u; };
+    for (Generator g : {Generator::double_rounded, Generator::float_angles, Generator::gaussian})
+        for (std::uint64_t i = 0; i < 40000; ++i) {
+            const glm::vec3 n = generate(g, 11, i);
+            check(n);
+            check(n * (1.0f + (float(next() >> 8) * 0x1p-24f - 0.5f) * 6.4e-4f));
+        }
+    for (int i = 0; i < 100000; ++i) {
+        float c[3];
+        for (float& v : c) {
+            const std::uint32_t bits = next();
+            std::memcpy(&v, &bits, 4);
+            if (!std::isfinite(v)) v = 0.5f;
+        }
+        check({c[0], c[1], c[2]});
+    }
+    for (float z : {0.0f, -0.0f, 1.0f, -1.0f, 0x1p-149f, -0x1p-149f}) check({0.0f, 0.0f, z});
+    EXPECT_EQ(wrong, 0u) << "of " << fast << " fast-path frames; lowest det " << lowest;
+    EXPECT_GT(fast, 400000u); // the unit and scaled vectors, four methods each
+}
+
 // Each (sample, method) takes the kernel's fast or exact path by its own
 // frame, so a method's figures are the same bits whichever methods run with
 // it (revised alone is scored as branchless too, where it is shared).

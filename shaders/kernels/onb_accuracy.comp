@@ -210,17 +210,38 @@ const double FAST_LIMIT = 1.0e-7LF;
 // at least 1 (a float 2 where a unit component is expected).
 const float POISON = 2.0;
 
+// Methods whose frames are right-handed wherever the fast path takes them,
+// so that it need not compute their determinant (--method paper: 3-7% of
+// the kernel's CPU time with AVX2, 13% with AVX-512; docs/bench.md).
+// The fast path bounds every deviation by 3.2e-4: |n|, |b1|, |b2| within
+// 3.2e-4 of 1, the dot products below it. Branchless and revised: in exact
+// arithmetic det[b1 b2 n] = (r^2 + |z|) / (1 + |z|) for any n (r = |n|),
+// which lies between r^2 and 1, and each component of the float frame is
+// within a few 1e-7 of it (|a| <= 1), so det > 0.99. Hughes-Moller and Stark:
+// one vector is the float cross product of the other with n, so det is
+// |b2|^2 |n|^2 - (b2.n)^2 (> 0.998) up to that product's rounding.
+// tests/test_accuracy.cpp checks the claim on the reference
+// (AccuracyKernel.FastPathFramesOfRightHandedMethodsAreRightHanded).
+bool right_handed(uint id)
+{
+    return id == ONB_METHOD_BRANCHLESS || id == ONB_METHOD_REVISED || id == ONB_METHOD_HUGHES_MOLLER ||
+           id == ONB_METHOD_STARK;
+}
+
 // Six times footnote 1's squared error of a frame, from en2 = (|n| - 1)^2
 // (the same for every method): at or above FAST_LIMIT where the frame must
 // be scored exactly (left-handed, too far from orthonormal, or not finite).
 // Same operations, in the same order, as onb_score_exact's double sums.
-double onb_score_fast(vec3 n, vec3 b1, vec3 b2, dvec3 N, double en2)
+// check_det: false for right_handed() methods.
+double onb_score_fast(vec3 n, vec3 b1, vec3 b2, dvec3 N, double en2, bool check_det)
 {
-    // Left-handed (or NaN) frames are counted by the exact path.
-    // (Its sign is all that is used: fma, fused or not, is exact enough.)
-    vec3 c = vec3(fma(b1.y, b2.z, -b1.z * b2.y), fma(b1.z, b2.x, -b1.x * b2.z), fma(b1.x, b2.y, -b1.y * b2.x));
-    float det = fma(c.x, n.x, fma(c.y, n.y, c.z * n.z));
-    b1.x = det > 0.0 ? b1.x : POISON;
+    if (check_det) {
+        // Left-handed (or NaN) frames are counted by the exact path.
+        // (Its sign is all that is used: fma, fused or not, is exact enough.)
+        vec3 c = vec3(fma(b1.y, b2.z, -b1.z * b2.y), fma(b1.z, b2.x, -b1.x * b2.z), fma(b1.x, b2.y, -b1.y * b2.x));
+        float det = fma(c.x, n.x, fma(c.y, n.y, c.z * n.z));
+        b1.x = det > 0.0 ? b1.x : POISON;
+    }
     dvec3 U = dvec3(b1), V = dvec3(b2);
     double eu = onb_series_minus_one(dot(U, U) - 1.0LF), ev = onb_series_minus_one(dot(V, V) - 1.0LF);
     double nu = dot(N, U), nv = dot(N, V), uv = dot(U, V);
@@ -278,7 +299,7 @@ void onb_add_fast(vec3 n, bool ok, double index, uint bit, bool in_order, inout 
         if (!scores(m)) continue;
         vec3 b1, b2;
         onb_method_id(int(m), n, b1, b2);
-        double e2 = onb_score_fast(n, b1, b2, N, en2);
+        double e2 = onb_score_fast(n, b1, b2, N, en2, !right_handed(m));
         redo[m] |= onb_add_score(e2, index, in_order, acc[m]) ? 0u : bit;
     }
 }
