@@ -218,8 +218,9 @@ const float POISON = 2.0;
 // arithmetic det[b1 b2 n] = (r^2 + |z|) / (1 + |z|) for any n (r = |n|),
 // which lies between r^2 and 1, and each component of the float frame is
 // within a few 1e-7 of it (|a| <= 1), so det > 0.99. Hughes-Moller and Stark:
-// one vector is the float cross product of the other with n, so det is
-// |b2|^2 |n|^2 - (b2.n)^2 (> 0.998) up to that product's rounding.
+// one vector is the float cross product of the other, v, with n (b1 of
+// b2, b2 of b1), so det is |v|^2 |n|^2 - (v.n)^2 (> 0.998) up to that
+// product's rounding.
 // tests/test_accuracy.cpp checks the claim on the reference
 // (AccuracyKernel.FastPathFramesOfRightHandedMethodsAreRightHanded).
 bool right_handed(uint id)
