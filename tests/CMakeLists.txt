@@ -266,13 +266,16 @@ add_test(NAME gpu_results_quick COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/gpu_res
                                         $<TARGET_FILE:onb_cli> ${ONB_SYSTEM_PYTHON3})
 # The bench refuses figures that noise made impossible (issue 19), so the runs
 # that time for real get the machine to themselves.
-set_tests_properties(bench_quick gpu_results_quick PROPERTIES RUN_SERIAL ON)
-# Under ASan lavapipe's ALU timing is noise (its quarantine: docs/reliability.md):
-# bench_quick falls back to a --no-alu run after 3 refusals, gpu_results_quick
-# (which checks the script's files, not the figures) skips the section.
+# Under ASan lavapipe's ALU timing is noise (its quarantine: docs/reliability.md),
+# so nothing there times for real and neither runs alone: bench_quick runs
+# every section once and takes a refusal of the ALU nets alone as that noise
+# (then checks a --no-alu run's JSON); gpu_results_quick (which checks the
+# script's files, not the figures) skips the section.
 if(CMAKE_CXX_FLAGS MATCHES "-fsanitize=")
   set_tests_properties(bench_quick PROPERTIES ENVIRONMENT "ONB_SANITIZED=1")
   set_tests_properties(gpu_results_quick PROPERTIES ENVIRONMENT "GPU_RESULTS_BENCH_ARGS=--no-alu")
+else()
+  set_tests_properties(bench_quick gpu_results_quick PROPERTIES RUN_SERIAL ON)
 endif()
 # onb accuracy's progress bar ends its line before the report (issue 13).
 add_test(NAME progress_tty COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/progress_test.sh $<TARGET_FILE:onb_cli>)

@@ -19,26 +19,47 @@ work=$3
 rm -rf "$work" && mkdir -p "$work/results" || exit 1
 lib_init bench_quick "$work"
 
-# The bench refuses figures no machine can produce; on a machine loaded far
-# beyond its cores a quick run's ALU nets can be noise enough for that
-# (1 run in 6 at load 10 on 2 cores), which is the guard working, not a bug:
-# such a refusal is retried, twice at most. Any other failure is not.
-for attempt in 1 2 3; do
+# The bench's refusal of its ALU nets and of nothing else: every reason it
+# gives names an alu. figure (the hint it puts after the last of them, which
+# other reasons may follow, aside).
+alu_refusal() { # <log>
+    "$py" - "$1" <<'PY'
+import re, sys
+m = re.search(r"physically impossible figures, not reported: (.*)$", open(sys.argv[1]).read(), re.M)
+why = re.sub(r" \(on a quieter machine [^)]*\)", "", m.group(1)).split("; ") if m else []
+sys.exit(0 if why and all(r.startswith("alu.") for r in why) else 1)
+PY
+}
+alu=1
+if [ "${ONB_SANITIZED:-0}" = 1 ]; then
+    # Under ASan (ONB_SANITIZED=1) lavapipe's ALU timing is noise: its
+    # allocator's quarantine hands lavapipe fresh pages, and the null kernel's
+    # rounds spread from 0.38 to 28 ns/frame (0.33-0.51 without ASan;
+    # quarantine_size_mb=0 steadies it, but that blinds ASan to use-after-free).
+    # So one run runs every section under ASan, and a refusal of the ALU nets
+    # alone (exit 3) is taken as that noise, not retried; any other failure is
+    # one. The JSON is then checked from a --no-alu run. (--quick's sizes: at
+    # --count 4096 --reps 1 the wall clock's streaming nets can come out
+    # negative under ASan on a loaded machine, a refusal of its own.)
     "$onb" bench --quick --json "$work/results/bench-quick.json" >"$work/log.txt" 2>&1
     rc=$?
-    [ "$rc" -eq 3 ] && grep -q "physically impossible" "$work/log.txt" || break
-    echo "attempt $attempt refused its figures (machine too busy?): $(tail -1 "$work/log.txt")"
-done
-# Under ASan (ONB_SANITIZED=1) lavapipe's ALU timing is noise: its allocator's
-# quarantine hands lavapipe fresh pages, and the null kernel's rounds spread
-# from 0.38 to 28 ns/frame (0.33-0.51 without ASan; quarantine_size_mb=0
-# steadies it, but that blinds ASan to use-after-free). The refused attempts
-# ran every section under ASan; the JSON is then checked from a --no-alu run.
-alu=1
-if [ "$rc" -eq 3 ] && grep -q "physically impossible" "$work/log.txt" && [ "${ONB_SANITIZED:-0}" = 1 ]; then
-    echo "sanitized build: 3 refusals of the ALU nets (ASan's quarantine, docs/reliability.md); checking a --no-alu run"
-    "$onb" bench --quick --no-alu --json "$work/results/bench-quick.json" >"$work/log.txt" 2>&1
-    rc=$? alu=0
+    if [ "$rc" -eq 3 ] && alu_refusal "$work/log.txt"; then
+        echo "sanitized build: the ALU nets were refused (ASan's quarantine, docs/reliability.md): $(tail -c 300 "$work/log.txt")"
+        [ -e "$work/results/bench-quick.json" ] && bad "the refused run wrote its JSON" || ok
+        "$onb" bench --quick --no-alu --json "$work/results/bench-quick.json" >"$work/log.txt" 2>&1
+        rc=$? alu=0
+    fi
+else
+    # The bench refuses figures no machine can produce; on a machine loaded
+    # far beyond its cores a quick run's ALU nets can be noise enough for that
+    # (1 run in 6 at load 10 on 2 cores), which is the guard working, not a
+    # bug: such a refusal is retried, twice at most. Any other failure is not.
+    for attempt in 1 2 3; do
+        "$onb" bench --quick --json "$work/results/bench-quick.json" >"$work/log.txt" 2>&1
+        rc=$?
+        [ "$rc" -eq 3 ] && grep -q "physically impossible" "$work/log.txt" || break
+        echo "attempt $attempt refused its figures (machine too busy?): $(tail -1 "$work/log.txt")"
+    done
 fi
 if [ "$rc" -eq 0 ]; then
     "$py" - "$work/results/bench-quick.json" "$alu" <<'PY' && ok || bad "JSON structure (above)"
@@ -201,7 +222,11 @@ fi
 # --no-alu (for a device whose methods cost less than its noise): the section
 # says it was skipped, no ALU figure or ratio is written, --check passes it,
 # and the other sections are still guarded.
-"$onb" bench --quick --no-cpu --no-alu --count 4096 --reps 1 --json "$work/no-alu.json" >"$work/no-alu.log" 2>&1
+# (At --quick's sizes under ASan: there, with another test beside it, a
+# --count 4096 --reps 1 run's wall-clock streaming nets can come out negative.)
+small=(--count 4096 --reps 1)
+[ "${ONB_SANITIZED:-0}" = 1 ] && small=()
+"$onb" bench --quick --no-cpu --no-alu "${small[@]}" --json "$work/no-alu.json" >"$work/no-alu.log" 2>&1
 rc=$?
 if [ "$rc" -ne 0 ]; then
     bad "bench --no-alu: exit $rc: $(tail -1 "$work/no-alu.log")"
