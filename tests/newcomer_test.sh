@@ -150,10 +150,12 @@ expect_error "too wide for 64 bits: no hint" 2 "does not fit in 64 bits" -- \
 if grep -q -- "--layout 64" stderr.txt; then bad "64-bit layout suggests itself"; else ok; fi
 
 # --- bench without the CPU benchmarks says so on stderr (an installed onb
-# has no build folder); the JSON says "not built". A run this small may also
-# be refused by the bench's guard (exit 3: its figures are noise); the message
-# must come either way, and the JSON whenever the run is not refused.
-"$onb" bench --quick --count 4096 --reps 1 --cpubench "$work/none" --json bench.json >/dev/null 2>stderr.txt
+# has no build folder); the JSON says "not built". --no-alu: the ALU section
+# is bench_quick's to check, and under ASan it was most of this run's time
+# (45 s of a 65-s `bench --quick`, -O0). A run this small may still be refused by the bench's guard (exit 3);
+# the message must come either way, and the JSON whenever the run is not
+# refused.
+"$onb" bench --quick --no-alu --count 4096 --reps 1 --cpubench "$work/none" --json bench.json >/dev/null 2>stderr.txt
 rc=$?
 if ! grep -q "4 of 4 CPU benchmarks not built in $work/none" stderr.txt; then
     bad "bench without cpubench: stderr '$(grep -i cpu stderr.txt | head -3)'"
