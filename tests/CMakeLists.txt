@@ -374,3 +374,11 @@ else()
 endif()
 # ===== end SwiftShader =====
 
+# ===== Once is enough: tests that run none of our C++ binaries (Python,
+# cmake scripts, glslang, spirv-val or Chromium on committed files, or on
+# SPIR-V that every build compiles alike). The asan test preset leaves out
+# the label: under the sanitizers they would run the same code on the same
+# bytes again (charts_reproduce is not registered there at all).
+set_tests_properties(layering function_length shader_step hlsl_step hlsl_stages glslc arb_include bench_chart
+                     speed_chart docs_links docs_snippets docs_snippets_wgsl web_check web_check_planted
+                     PROPERTIES LABELS no_host_code)
