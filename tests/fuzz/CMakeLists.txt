@@ -35,5 +35,13 @@ get_target_property(onb_cli_definitions onb_cli COMPILE_DEFINITIONS)
 target_link_libraries(fuzz_cli PRIVATE ${onb_cli_libraries})
 target_compile_definitions(fuzz_cli PRIVATE ${onb_cli_definitions})
 target_link_options(fuzz_cli PRIVATE ${onb_fuzz_link})
+# onb_study and onb_gpu are here only for the subcommands' actions, which
+# fuzz_cli links but never runs (no subcommand runs, no device is opened):
+# unoptimised, they compile faster (clang with the preset's sanitizers, CPU
+# seconds at -O2 -> -O0: render.cpp 10.1 -> 5.8, bench_alu.cpp 5.5 -> 5.1).
+# Still instrumented, should a parse ever reach them.
+# onb_io (the readers fuzz_vectors and fuzz_npy run) keeps the preset's -O2.
+target_compile_options(onb_study PRIVATE -O0)
+target_compile_options(onb_gpu PRIVATE -O0)
 
 add_custom_target(onb_fuzz DEPENDS fuzz_vectors fuzz_npy fuzz_cli)
