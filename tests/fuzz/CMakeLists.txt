@@ -38,7 +38,8 @@ target_link_options(fuzz_cli PRIVATE ${onb_fuzz_link})
 # onb_study and onb_gpu are here only for the subcommands' actions, which
 # fuzz_cli links but never runs (no subcommand runs, no device is opened):
 # unoptimised, they compile faster (clang with the preset's sanitizers, CPU
-# seconds at -O2 -> -O0: render.cpp 10.1 -> 5.8, bench_alu.cpp 5.5 -> 5.1).
+# seconds at -O2 -> -O0, load ~1: bench_machine.cpp 15.6 -> 6.9, device.cpp
+# 8.6 -> 4.7, accuracy.cpp 7.9 -> 4.9; render.cpp 10.1 -> 5.8 at load ~8).
 # Still instrumented, should a parse ever reach them.
 # onb_io (the readers fuzz_vectors and fuzz_npy run) keeps the preset's -O2.
 target_compile_options(onb_study PRIVATE -O0)
