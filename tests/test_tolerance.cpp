@@ -191,6 +191,7 @@ struct Reach {
     int component = 0;
     // every_device.hpp (hughes-moller and stark)
     std::size_t searched = 0;    // inputs searched
+    long drivers = 0;            // drivers run, all components
     double every_bound = 0;      // the largest of its first-order bounds
     double greedy_over_all = -1; // a greedy model's largest excess over the exact maximum
     double over_binade = -1;     // its bound's largest excess over first_order_bound's
@@ -212,19 +213,14 @@ bool searched_by_every_device(std::size_t i, std::size_t size)
     return i % stride == 0 || i + 24 >= size;
 }
 
-// The greedy models' largest distance from the exact frame at one input.
-double greedy_ratio(Method m, const V& n, int k, double exact, double um)
-{
-    double worst = 0;
-    for (int dir : {-1, 1})
-        for (bool fuse : {false, true})
-            worst = std::max(worst, std::abs(component(adversarial::worst_frame(m, n, k, dir, fuse), k) - exact) / um);
-    return worst;
-}
+// Per input of the set and component: the magnitude, first_order_bound's
+// bound, the greedy models' largest distance from the exact frame.
+struct AtInputs {
+    std::vector<std::array<double, 6>> mag, bound, greedy;
+    std::vector<Basis<double>> exact;
+};
 
-void every_device_reach(Method m, const Normals& n, const std::vector<std::array<double, 6>>& mag,
-                        const std::vector<Basis<double>>& exact, const std::vector<std::array<double, 6>>& binade,
-                        Reach& worst, std::uint64_t& beyond)
+void every_device_reach(Method m, const Normals& n, const AtInputs& at, Reach& worst, std::uint64_t& beyond)
 {
     Normals inputs;
     gpu::Frames frames;
@@ -232,14 +228,15 @@ void every_device_reach(Method m, const Normals& n, const std::vector<std::array
         if (!searched_by_every_device(i, n.size())) continue;
         ++worst.searched;
         for (int k = 0; k < 6; ++k) {
-            if (!(mag[i][k] > 0x1p-100)) continue;
-            const double um = float_u * mag[i][k], e = component(exact[i], k);
-            const auto r = adversarial::every_device(m, n[i], k, e, um);
+            if (!(at.mag[i][k] > 0x1p-100)) continue;
+            const double um = float_u * at.mag[i][k];
+            const auto r = adversarial::every_device(m, n[i], k, component(at.exact[i], k), um);
             if (r.worst > worst.ratio) worst.ratio = r.worst, worst.frame = i, worst.component = k;
+            worst.drivers += r.drivers;
             worst.every_bound = std::max(worst.every_bound, r.bound);
             worst.over_bound = std::max(worst.over_bound, r.worst - r.bound * (1 + 1e-4) - 1e-3);
-            worst.over_binade = std::max(worst.over_binade, r.bound - binade[i][k] / um * (1 + 1e-6) - 1e-6);
-            worst.greedy_over_all = std::max(worst.greedy_over_all, greedy_ratio(m, n[i], k, e, um) - r.worst);
+            worst.over_binade = std::max(worst.over_binade, r.bound - at.bound[i][k] / um * (1 + 1e-6) - 1e-6);
+            worst.greedy_over_all = std::max(worst.greedy_over_all, at.greedy[i][k] - r.worst);
             inputs.push_back(n[i]);
             frames.push_back({{r.frame[0], r.frame[1], r.frame[2]}, {r.frame[3], r.frame[4], r.frame[5]}});
         }
@@ -251,15 +248,15 @@ Reach adversarial_reach(Method m, const Normals& n, std::uint64_t& beyond)
 {
     const gpu::Frames ref = reference_frames(m, n);
     Reach worst;
-    std::vector<std::array<double, 6>> mag(n.size()), bound(n.size());
-    std::vector<Basis<double>> exact(n.size());
+    AtInputs at{std::vector<std::array<double, 6>>(n.size()), std::vector<std::array<double, 6>>(n.size()),
+                std::vector<std::array<double, 6>>(n.size()), std::vector<Basis<double>>(n.size())};
     for (std::size_t i = 0; i < n.size(); ++i) {
-        mag[i] = component_magnitude(m, n[i], ref[i]);
-        bound[i] = adversarial::first_order_bound(m, n[i], false);
-        exact[i] = exact_frame(m, n[i]);
+        at.mag[i] = component_magnitude(m, n[i], ref[i]);
+        at.bound[i] = adversarial::first_order_bound(m, n[i], false);
+        at.exact[i] = exact_frame(m, n[i]);
         for (int k = 0; k < 6; ++k)
-            if (mag[i][k] > 0x1p-100 && bound[i][k] / (float_u * mag[i][k]) > worst.bound)
-                worst.bound = bound[i][k] / (float_u * mag[i][k]), worst.bound_frame = i;
+            if (at.mag[i][k] > 0x1p-100 && at.bound[i][k] / (float_u * at.mag[i][k]) > worst.bound)
+                worst.bound = at.bound[i][k] / (float_u * at.mag[i][k]), worst.bound_frame = i;
     }
     for (int k = 0; k < 6; ++k)
         for (int dir : {-1, 1})
@@ -269,16 +266,17 @@ Reach adversarial_reach(Method m, const Normals& n, std::uint64_t& beyond)
                     f[i] = adversarial::worst_frame(m, n[i], k, dir, fuse);
                     // Results next to the denormal range err absolutely, not
                     // relatively: not covered (docs/tolerance.md).
-                    if (!(mag[i][k] > 0x1p-100)) continue;
-                    const double um = float_u * mag[i][k];
-                    const double ratio = std::abs(component(f[i], k) - component(exact[i], k)) / um;
+                    if (!(at.mag[i][k] > 0x1p-100)) continue;
+                    const double um = float_u * at.mag[i][k];
+                    const double ratio = std::abs(component(f[i], k) - component(at.exact[i], k)) / um;
                     if (ratio > worst.ratio) worst.ratio = ratio, worst.frame = i, worst.component = k;
+                    at.greedy[i][k] = std::max(at.greedy[i][k], ratio);
                     // Second-order terms: far below 1e-3 u M.
-                    worst.over_bound = std::max(worst.over_bound, ratio - bound[i][k] / um * (1 + 1e-4) - 1e-3);
+                    worst.over_bound = std::max(worst.over_bound, ratio - at.bound[i][k] / um * (1 + 1e-4) - 1e-3);
                 }
                 beyond += compare(m, n, f, ToleranceMode::vulkan_rules).beyond_tolerance;
             }
-    if (m == Method::hughes_moller || m == Method::stark) every_device_reach(m, n, mag, exact, bound, worst, beyond);
+    if (m == Method::hughes_moller || m == Method::stark) every_device_reach(m, n, at, worst, beyond);
     return worst;
 }
 
@@ -336,8 +334,8 @@ TEST(Tolerance, AdversarialDriversStayWithinTheBound)
         EXPECT_GE(r.ratio, 0.9 * derived_count(m)) << name(m) << ": the models fall short of the count";
         EXPECT_LE(r.over_bound, 0) << name(m) << ": a model beyond the first-order bound at its input";
         if (r.searched > 0) {
-            std::printf("%-14s every driver at %zu inputs: its first-order bound up to %5.2f\n",
-                        std::string(name(m)).c_str(), r.searched, r.every_bound);
+            std::printf("%-14s every driver at %zu inputs (%ld drivers): its first-order bound up to %5.2f\n",
+                        std::string(name(m)).c_str(), r.searched, r.drivers, r.every_bound);
             EXPECT_LE(r.greedy_over_all, 1e-9) << name(m) << ": a greedy model beyond every driver's worst";
             EXPECT_LE(r.over_binade, 0) << name(m) << ": every_device's first-order bound beyond first_order_bound's";
             continue;
@@ -496,7 +494,7 @@ CrossSums cross_product_sums(Method m, int steps)
             const double dot = (p(a1 * S) + p(a2 * S) + p(S)) / S, rsqrt = 4 * p(1 / rs) * rs;
             const double c = (2 * p(rs) + 2 * std::max(p(a1 * rs), p(a2 * rs))) / rs +
                              2 * (t1 * p(t1) + t2 * p(t2)) + rsqrt + dot;
-            const double one = 2 + 2 * std::max(p(t1) / t1, p(t2) / t2) + 4 * p(1 / rs) * rs + dot;
+            const double one = 2 + 2 * std::max(p(t1) / t1, p(t2) / t2) + rsqrt + dot;
             worst.c = std::max(worst.c, c), worst.one_product = std::max(worst.one_product, one);
         }
     return worst;
