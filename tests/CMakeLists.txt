@@ -131,7 +131,7 @@ if(NOT ONB_SYSTEM_PYTHON3)
 endif()
 # The source tree's layering: no layer of src/ includes one above it.
 add_test(NAME layering COMMAND ${ONB_SYSTEM_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/layering_test.py ${PROJECT_SOURCE_DIR})
-# Functions fit on a screen: no body in src/ over 80 lines.
+# Functions fit on a screen: no body in src/ over 60 lines, no file over 500.
 add_test(NAME function_length
          COMMAND ${ONB_SYSTEM_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/layering_test.py ${PROJECT_SOURCE_DIR} --function-lines 60)
 add_test(NAME stability_cli

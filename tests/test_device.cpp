@@ -125,9 +125,6 @@ TEST_F(Device, BuffersHaveDeviceAddressesWhereSupported)
     EXPECT_EQ(a->device_address() % 16, 0u);
 }
 
-// onb_bench_bda.comp's copy kernel through addresses in push constants
-// (under the validation layer when ONB_TEST_VALIDATION=1): every frame is its
-// normal twice, bit for bit, and the poisoned word past the end is untouched.
 // Features beyond compute are the caller's to ask for (DeviceOptions, as
 // vk-bootstrap's selectors): a device opened without Offscreen::needs cannot
 // draw, one opened with them can. (Planted: enabling them always, as
@@ -136,11 +133,19 @@ TEST_F(Device, GraphicsFeaturesAreEnabledOnlyWhenAsked)
 {
     const char* sel = std::getenv("ONB_TEST_DEVICE");
     const auto plain = gpu::Device::open({sel ? sel : ""});
-    EXPECT_THROW(gpu::Offscreen::create(*plain, 4, 4, 1), gpu::Error);
+    try {
+        gpu::Offscreen::create(*plain, 4, 4, 1);
+        ADD_FAILURE() << "a device opened without Offscreen::needs can draw";
+    } catch (const gpu::Error& e) {
+        EXPECT_NE(std::string(e.what()).find("require Offscreen::needs"), std::string::npos) << e.what();
+    }
     const auto drawing = gpu::Device::open({sel ? sel : "", false, gpu::Offscreen::needs});
     EXPECT_NO_THROW(gpu::Offscreen::create(*drawing, 4, 4, 1));
 }
 
+// onb_bench_bda.comp's copy kernel through addresses in push constants
+// (under the validation layer when ONB_TEST_VALIDATION=1): every frame is its
+// normal twice, bit for bit, and the poisoned word past the end is untouched.
 TEST_F(Device, AddressedCopyKernelStoresItsInput)
 {
     if (!device().info().buffer_device_address) GTEST_SKIP() << "no bufferDeviceAddress";

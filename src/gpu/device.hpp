@@ -17,6 +17,10 @@ namespace onb::gpu {
 
 // Everything that goes wrong in here: one line for the user, naming what
 // failed (no loader, no device, a missing feature, an allocation, ...).
+// The 32-bit pattern output buffers are filled with before a dispatch: a
+// signalling NaN that no arithmetic produces.
+inline constexpr std::uint32_t poison_word = 0x7fa5a5a5u;
+
 class Error : public std::runtime_error {
 public:
     using std::runtime_error::runtime_error;

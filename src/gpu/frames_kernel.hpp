@@ -94,9 +94,7 @@ private:
 // specialization constant instead.
 std::uint32_t spirv_local_size_x(std::span<const std::uint32_t> spirv);
 
-// The 32-bit pattern output buffers are filled with before a dispatch: a
-// signalling NaN that no arithmetic produces.
-inline constexpr std::uint32_t poison_word = 0x7fa5a5a5u;
+// (poison_word, the pattern they are filled with: gpu/device.hpp.)
 // Words of poison before and after each output range.
 inline constexpr std::size_t guard_words = 64;
 

@@ -49,13 +49,11 @@ public:
     VulkanOffscreen(Device& device, std::uint32_t width, std::uint32_t height, std::uint32_t colour_images)
         : device_(device), h_(detail::handles(device)), width_(width), height_(height)
     {
-        // The device was opened without them (DeviceOptions: ask for
-        // Offscreen::needs), or has them not.
-        if (!h_.enabled.graphics_queue || !h_.graphics_family)
-            throw Error("Vulkan device '" + device.info().name + "' has no graphics queue");
-        if (!h_.enabled.shader_stores)
-            throw Error("Vulkan device '" + device.info().name +
-                        "' lacks fragmentStoresAndAtomics or vertexPipelineStoresAndAtomics");
+        // Not enabled: not asked for, or only desired and absent (a device
+        // that lacks what is required is refused at open, naming it).
+        if (!h_.enabled.graphics_queue || !h_.graphics_family || !h_.enabled.shader_stores)
+            throw Error("Vulkan device '" + device.info().name + "' has no graphics queue and fragment stores "
+                        "enabled (require Offscreen::needs in DeviceOptions)");
         try {
             queue_.emplace(h_.physical, h_.device, *h_.graphics_family, device.info().name, "graphics", "draws");
             make_render_pass(colour_images);

@@ -44,8 +44,6 @@ std::vector<std::uint32_t> push_words(const Push& push)
 template <std::size_t N, class Push>
 class TypedKernel {
 public:
-    static constexpr std::size_t buffer_count = N;
-    const Kernel& get() const { return *kernel_; }
     Dispatch dispatch(Buffers<N> buffers, const Push& push, std::uint32_t groups) const
     {
         return {kernel_.get(), std::move(buffers.list), push_words(push), groups};
@@ -76,7 +74,6 @@ private:
 template <std::size_t N, class Push>
 class TypedPipeline {
 public:
-    const GraphicsPipeline& get() const { return *pipeline_; }
     Draw draw(Buffers<N> buffers, const Push& push, std::uint32_t vertex_count) const
     {
         return {pipeline_.get(), std::move(buffers.list), push_words(push), vertex_count};

@@ -3,7 +3,6 @@
 #include "study/bench_fragment.hpp"
 
 #include <algorithm>
-#include <cstring>
 #include <string>
 #include <vector>
 

@@ -23,7 +23,6 @@ std::vector<FloatOps> float_ops_on_device(gpu::Device& device, const std::vector
 {
     if (pairs.empty()) return {};
     constexpr std::uint32_t local = 64;
-    constexpr std::uint32_t poison = 0x7fa5a5a5u; // a signalling NaN no operation here produces
     const gpu::SpecConstant constants[] = {{0, local}};
     const gpu::StabArithKernel kernel(device, constants);
     std::vector<float> in;
@@ -34,7 +33,7 @@ std::vector<FloatOps> float_ops_on_device(gpu::Device& device, const std::vector
     auto in_buf = device.make_buffer(in.size() * 4);
     auto out_buf = device.make_buffer(pairs.size() * 5 * 4);
     in_buf->write(in.data(), in.size() * 4);
-    std::vector<std::uint32_t> out(pairs.size() * 5, poison);
+    std::vector<std::uint32_t> out(pairs.size() * 5, gpu::poison_word);
     out_buf->write(out.data(), out.size() * 4);
     const auto groups = std::uint32_t((pairs.size() + local - 1) / local);
     const gpu::Dispatch d = kernel.dispatch({in_buf.get(), out_buf.get()}, {std::uint32_t(pairs.size())}, groups);
@@ -44,7 +43,7 @@ std::vector<FloatOps> float_ops_on_device(gpu::Device& device, const std::vector
     for (std::size_t i = 0; i < pairs.size(); ++i) {
         const std::uint32_t* w = &out[5 * i];
         for (int k = 0; k < 5; ++k)
-            if (w[k] == poison) throw gpu::Error("device left arithmetic result " + std::to_string(i) + " unwritten");
+            if (w[k] == gpu::poison_word) throw gpu::Error("device left arithmetic result " + std::to_string(i) + " unwritten");
         r[i] = {from_bits(w[0]), from_bits(w[1]), from_bits(w[2]), from_bits(w[3]), from_bits(w[4])};
     }
     return r;

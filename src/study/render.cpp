@@ -5,7 +5,6 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <cstring>
 #include <filesystem>
 #include <iomanip>
 #include <ostream>
@@ -145,7 +144,7 @@ RenderResult Renderer::render(Method method, View view)
     const std::size_t pixels = std::size_t(size_) * size_;
     // Poison the records (a NaN no arithmetic makes) and zero the counts, so
     // a pixel the shader missed or hit twice shows.
-    std::vector<std::uint32_t> fill(pixels * record_floats, 0x7fa5a5a5u);
+    std::vector<std::uint32_t> fill(pixels * record_floats, gpu::poison_word);
     records_->write(fill.data(), fill.size() * 4);
     fill.assign(pixels, 0);
     counts_->write(fill.data(), fill.size() * 4);
@@ -154,7 +153,7 @@ RenderResult Renderer::render(Method method, View view)
     if (frames_ == FrameSource::packed) {
         words = pack_sphere_frames(method);
         words_->write(words.data(), words.size() * 4);
-        fill.assign(grid_points * decoded_floats, 0x7fa5a5a5u);
+        fill.assign(grid_points * decoded_floats, gpu::poison_word);
         decoded_->write(fill.data(), fill.size() * 4);
     }
     const gpu::Draw draw = pipeline(method).draw({records_.get(), counts_.get(), words_.get(), decoded_.get()},
