@@ -10,10 +10,10 @@
 // samples are hashed in groups of GROUP, interleaved; the vector is made once
 // for all methods; the common case (first draw inside the disc, score below
 // FAST_LIMIT) has no branch, no division and no double square root in its
-// scoring. The rest is done after each block of 32: samples whose first draw
-// was rejected (4.6%) are drawn again and scored the same way, then the
-// (sample, method) pairs left (a tiny fraction: far from orthonormal,
-// left-handed, non-finite) are scored exactly. Each pair's path
+// scoring. The rest is done once per invocation, after all its samples:
+// samples whose first draw was rejected (4.6%) are drawn again and scored
+// the same way, then the (sample, method) pairs left (a tiny fraction: far
+// from orthonormal, left-handed, non-finite) are scored exactly. Each pair's path
 // depends only on its own frame, so a method's figures do not depend on
 // which methods run with it. Without AVX-512 the double work spills
 // registers (8 doubles take two of AVX2's 16), which is why the fast path
@@ -26,7 +26,7 @@
 
 layout(local_size_x_id = 0) in;
 layout(constant_id = 2) const int GENERATOR = ONB_GENERATOR_DOUBLE;
-layout(constant_id = 3) const uint ITEMS = 256u;      // samples per invocation, a multiple of 32
+layout(constant_id = 3) const uint ITEMS = 256u;      // samples per invocation, a multiple of 32, at most 256 (Marks)
 layout(constant_id = 4) const uint DUMP_STRIDE = 65536u;
 layout(constant_id = 5) const uint METHOD_MASK = 1u;  // bit i: score method ONB_METHOD id i
 layout(constant_id = 6) const bool SHARE_REVISED = false; // see shares()
@@ -305,22 +305,66 @@ void onb_add_fast(vec3 n, bool ok, double index, uint bit, bool in_order, inout 
     }
 }
 
-void onb_add_exact(uint lo, uint index, uint bit, inout Acc acc[MAX_METHODS], uint redo[MAX_METHODS])
+// Sample lo exactly for every method whose fast-path score of it failed
+// (the same score made again: each pair's path depends only on its frame).
+void onb_add_exact(uint lo, uint index, inout Acc acc[MAX_METHODS])
 {
     vec3 n = onb_generate(GENERATOR, job.seed, lo, job.base_hi);
+    dvec3 N = dvec3(n);
+    double en = onb_series_minus_one(dot(N, N) - 1.0LF);
     for (uint m = 0u; m < MAX_METHODS; ++m) {
-        if (!scores(m) || (redo[m] & bit) == 0u) continue;
+        if (!scores(m)) continue;
         vec3 b1, b2;
         onb_method_id(int(m), n, b1, b2);
-        onb_score_exact(n, b1, b2, index, acc[m]);
+        if (!(onb_score_fast(n, b1, b2, N, en * en, !right_handed(m)) < FAST_LIMIT))
+            onb_score_exact(n, b1, b2, index, acc[m]);
     }
 }
 
-// Samples [begin, end) of this invocation (at most 32): the fast path in
-// index order; then the samples whose first draw was rejected (4.6%),
-// drawn again by the full generator and scored on the fast path; then the
-// exact path for the (sample, method) pairs left.
-void onb_block(uint first, uint begin, uint end, FirstHash h, inout Acc acc[MAX_METHODS])
+// Samples of an invocation marked for later (at most 256): bit k of word w
+// is sample 32 w + k; words 0-3 in lo, 4-7 in hi. Two vectors, not an
+// array: lavapipe indexes private arrays lane by lane.
+struct Marks {
+    uvec4 lo;
+    uvec4 hi;
+};
+
+void onb_mark_block(inout Marks s, uint block, uint bits)
+{
+    if (block < 4u) s.lo[block] = bits;
+    else s.hi[block - 4u] = bits;
+}
+
+void onb_mark(inout Marks s, uint place)
+{
+    uint bit = 1u << (place & 31u), w = (place >> 5u) & 3u;
+    if (place < 128u) s.lo[w] |= bit;
+    else s.hi[w] |= bit;
+}
+
+bool onb_any(Marks s)
+{
+    return any(notEqual(s.lo | s.hi, uvec4(0u)));
+}
+
+// Takes the lowest marked sample out of s.
+uint onb_take(inout Marks s)
+{
+    bool low = any(notEqual(s.lo, uvec4(0u)));
+    uvec4 v = low ? s.lo : s.hi;
+    uint w = v.x != 0u ? 0u : v.y != 0u ? 1u : v.z != 0u ? 2u : 3u;
+    uint bits = v[w];
+    v[w] = bits & (bits - 1u);
+    if (low) s.lo = v;
+    else s.hi = v;
+    return (low ? 0u : 128u) + 32u * w + uint(findLSB(bits));
+}
+
+// Samples [begin, end) of this invocation (at most 32) on the fast path, in
+// index order. Returns the samples whose first draw was rejected (4.6%) in
+// x and those that some method must score exactly in y (bit k: sample
+// begin + k); both wait for the end of the invocation.
+uvec2 onb_block(uint first, uint begin, uint end, FirstHash h, inout Acc acc[MAX_METHODS])
 {
     uint lo0 = job.base_lo + first;
     uint redo[MAX_METHODS];
@@ -345,20 +389,41 @@ void onb_block(uint first, uint begin, uint end, FirstHash h, inout Acc acc[MAX_
     }
     // Samples past the end are poisoned too, but never redone.
     uint inside = end - begin == 32u ? 0xffffffffu : (1u << (end - begin)) - 1u;
-    rejected &= inside;
-    for (uint m = 0u; m < MAX_METHODS; ++m) redo[m] &= inside & ~rejected;
-    while (rejected != 0u) {
-        uint k = uint(findLSB(rejected));
-        rejected &= rejected - 1u;
-        vec3 n = onb_redraw(lo0 + begin + k);
-        onb_add_fast(n, true, double(first + begin + k), 1u << k, false, acc, redo);
+    uint exact = 0u;
+    for (uint m = 0u; m < MAX_METHODS; ++m) exact |= redo[m];
+    return uvec2(rejected, exact & ~rejected) & inside;
+}
+
+// The invocation's samples [0, limit): the fast path block by block; then
+// the samples whose first draw was rejected, drawn again by the full
+// generator and scored on the fast path; then the (sample, method) pairs
+// left, exactly. lavapipe runs a loop's body at least once, masked, and as
+// often as its busiest lane needs, so these two loops run once per
+// invocation, not per block: 16.8 redraw rounds per 256 samples instead of
+// 8 x 3.3 (8 lanes, 4.6% rejected), and one exact round where nearly no
+// lane has any.
+void onb_invocation(uint first, uint limit, inout Acc acc[MAX_METHODS])
+{
+    FirstHash h = onb_first_hash(job.seed, job.base_hi);
+    Marks rejected = Marks(uvec4(0u), uvec4(0u)), exact = rejected;
+    for (uint begin = 0u; begin < limit; begin += 32u) {
+        uvec2 marks = onb_block(first, begin, min(begin + 32u, limit), h, acc);
+        onb_mark_block(rejected, begin / 32u, marks.x);
+        onb_mark_block(exact, begin / 32u, marks.y);
     }
-    uint any = 0u;
-    for (uint m = 0u; m < MAX_METHODS; ++m) any |= redo[m];
-    while (any != 0u) {
-        uint k = uint(findLSB(any));
-        any &= any - 1u;
-        onb_add_exact(lo0 + begin + k, first + begin + k, 1u << k, acc, redo);
+    uint lo0 = job.base_lo + first;
+    while (onb_any(rejected)) {
+        uint k = onb_take(rejected);
+        uint redo[MAX_METHODS];
+        for (uint m = 0u; m < MAX_METHODS; ++m) redo[m] = 0u;
+        onb_add_fast(onb_redraw(lo0 + k), true, double(first + k), 1u, false, acc, redo);
+        uint any = 0u;
+        for (uint m = 0u; m < MAX_METHODS; ++m) any |= redo[m];
+        if (any != 0u) onb_mark(exact, k);
+    }
+    while (onb_any(exact)) {
+        uint k = onb_take(exact);
+        onb_add_exact(lo0 + k, first + k, acc);
     }
 }
 
@@ -367,9 +432,7 @@ void main()
     uint first = gl_GlobalInvocationID.x * ITEMS;
     Acc acc[MAX_METHODS];
     for (uint m = 0u; m < MAX_METHODS; ++m) acc[m] = Acc(0.0LF, -1.0LF, 4294967295.0LF, 0u, 0u);
-    FirstHash h = onb_first_hash(job.seed, job.base_hi);
-    uint limit = first < job.count ? min(ITEMS, job.count - first) : 0u;
-    for (uint begin = 0u; begin < limit; begin += 32u) onb_block(first, begin, min(begin + 32u, limit), h, acc);
+    onb_invocation(first, first < job.count ? min(ITEMS, job.count - first) : 0u, acc);
 
     uint slot = (job.partial_base + gl_GlobalInvocationID.x) * method_count();
     bool dump = first % DUMP_STRIDE == 0u && first < job.count;

@@ -35,6 +35,7 @@ static_assert(sizeof(Dump) == 48);
 
 constexpr std::uint32_t local_size = 64;
 constexpr std::uint32_t items = 256;
+static_assert(items % 32 == 0 && items <= 256, "onb_accuracy.comp marks an invocation's samples in 8 words of 32 bits");
 constexpr std::uint32_t dump_stride = 1u << 16;
 constexpr std::uint32_t groups_per_dispatch = 512;
 constexpr std::uint32_t dispatches_per_batch = 8;
