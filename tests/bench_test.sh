@@ -63,7 +63,7 @@ else
 fi
 if [ "$rc" -eq 0 ]; then
     "$py" - "$work/results/bench-quick.json" "$alu" <<'PY' && ok || bad "JSON structure (above)"
-import json, math, sys
+import json, math, re, sys
 j = json.load(open(sys.argv[1]))
 alu_ran = sys.argv[2] == "1"  # else a --no-alu run (above): no ALU figures to look at
 if not alu_ran and j.get("alu") != {"skipped": "--no-alu"}:
@@ -159,6 +159,9 @@ if "llvmpipe" in j.get("device", ""):
     if mach.get("lavapipe_vector_bits") not in (128, 256, 512):
         errors.append("machine.lavapipe_vector_bits = %r" % mach.get("lavapipe_vector_bits"))
 flags = open("/proc/cpuinfo").read()
+family = re.search(r"^cpu family\s*:\s*(\d+)", flags, re.M)
+if family and mach.get("cpu_family") != int(family.group(1)):
+    errors.append("machine.cpu_family = %r, /proc/cpuinfo says %s" % (mach.get("cpu_family"), family.group(1)))
 want = "AVX-512" if " avx512f" in flags else "AVX2" if " avx2" in flags else None
 if want and mach.get("isa") != want:
     errors.append("machine.isa = %r, /proc/cpuinfo says %s" % (mach.get("isa"), want))

@@ -19,14 +19,15 @@ namespace onb::study {
 
 namespace {
 
-// The first value of `key` in /proc/cpuinfo ("" where there is none).
+// The first value of `key` in /proc/cpuinfo ("" where there is none). The
+// whole key must match: "model" is not "model name".
 std::string cpuinfo_field(const std::string& text, const std::string& key)
 {
     std::istringstream in(text);
     for (std::string line; std::getline(in, line);) {
-        if (line.compare(0, key.size(), key) != 0) continue;
         const auto colon = line.find(':');
-        if (colon == std::string::npos) continue;
+        if (colon == std::string::npos || line.compare(0, key.size(), key) != 0) continue;
+        if (line.find_first_not_of(" \t", key.size()) != colon) continue;
         const auto v = line.find_first_not_of(" \t", colon + 1);
         return v == std::string::npos ? "" : line.substr(v);
     }
@@ -51,10 +52,15 @@ std::string env_or(const char* name, const char* fallback)
     return v && *v ? v : fallback;
 }
 
-// "Intel(R) Xeon(R) Processor" + AVX-512 + 2 CPUs -> "intel-xeon-processor-avx512-2cpu".
-std::string slug(const std::string& model, const std::string& isa, unsigned cores)
+// "Intel(R) Xeon(R) Processor" + AVX-512 + 2 CPUs -> "intel-xeon-processor-avx-512-2cpu";
+// `generation` ("f26m2": family and model) goes in where the name has no number, as VMs
+// often say only "AMD EPYC" for every generation.
+std::string slug(const std::string& model, const std::string& generation, const std::string& isa, unsigned cores)
 {
-    std::string s, raw = std::regex_replace(model, std::regex(R"(\((R|TM|tm)\)|CPU|@.*)"), " ") + " " + isa;
+    const bool numbered =
+        std::any_of(model.begin(), model.end(), [](char c) { return std::isdigit(static_cast<unsigned char>(c)); });
+    std::string s, raw = std::regex_replace(model, std::regex(R"(\((R|TM|tm)\)|CPU|@.*)"), " ") + " " +
+                        (numbered ? "" : generation + " ") + isa;
     for (char c : raw) {
         const bool word = std::isalnum(static_cast<unsigned char>(c)) != 0;
         if (word) s += char(std::tolower(static_cast<unsigned char>(c)));
@@ -86,6 +92,11 @@ json machine_json(const gpu::DeviceInfo& info)
     for (std::string w; fl >> w;) flags.insert(w);
     json m;
     m["cpu_model"] = cpuinfo_field(text.str(), "model name");
+    // Family and model numbers tell generations apart where the name does not.
+    const std::string family = cpuinfo_field(text.str(), "cpu family"), number = cpuinfo_field(text.str(), "model");
+    m["cpu_vendor"] = cpuinfo_field(text.str(), "vendor_id");
+    if (!family.empty()) m["cpu_family"] = std::atoi(family.c_str());
+    if (!number.empty()) m["cpu_model_number"] = std::atoi(number.c_str());
     m["isa"] = isa_of(flags);
     json present = json::array();
     for (const char* x : {"sse4_2", "avx", "avx2", "fma", "avx512f", "avx512dq", "avx512vl"})
@@ -103,7 +114,9 @@ json machine_json(const gpu::DeviceInfo& info)
     m["lp_num_threads"] = env_or("LP_NUM_THREADS", "default (one per core)");
     m["lp_native_vector_width"] = env_or("LP_NATIVE_VECTOR_WIDTH", "default");
     m["gallium_override_cpu_caps"] = env_or("GALLIUM_OVERRIDE_CPU_CAPS", "none");
-    m["slug"] = slug(m["cpu_model"].get<std::string>(), m["isa"].get<std::string>(), m["cores"].get<unsigned>());
+    const std::string generation = family.empty() ? "" : "f" + family + "m" + number;
+    m["slug"] = slug(m["cpu_model"].get<std::string>(), generation, m["isa"].get<std::string>(),
+                     m["cores"].get<unsigned>());
     return m;
 }
 

@@ -33,7 +33,7 @@ def machine(b):
     m = b.get("machine")
     if not isinstance(m, dict):
         return "machine not recorded"
-    words = ["%s, %s, %s CPUs" % (m.get("cpu_model", "?"), m.get("isa", "?"), m.get("cores", "?"))]
+    words = [cpu_words(b)]
     if m.get("mesa"):
         words.append("Mesa %s, LLVM %s" % (m["mesa"], m.get("llvm", "?")))
     if m.get("lavapipe_vector_bits"):
@@ -182,11 +182,15 @@ def driver(b):
 
 
 def cpu_words(b):
-    """The machine in words: CPU model, vector ISA and CPU count."""
+    """The machine in words: CPU model, vector ISA and CPU count; the family and model numbers
+    where the name has no number (VMs often say only "AMD EPYC", whatever the generation)."""
     m = b.get("machine")
     if not isinstance(m, dict):
         return "machine not recorded"
-    return "%s, %s, %s CPUs" % (m.get("cpu_model", "?"), m.get("isa", "?"), m.get("cores", "?"))
+    name = m.get("cpu_model", "?")
+    if not any(c.isdigit() for c in name) and "cpu_family" in m:
+        name += " (family %s, model %s)" % (m["cpu_family"], m.get("cpu_model_number", "?"))
+    return "%s, %s, %s CPUs" % (name, m.get("isa", "?"), m.get("cores", "?"))
 
 
 def _run_words(b):
