@@ -2,7 +2,7 @@
 size the README shows readably (small multiples, one group of panels per
 machine and driver), not blank, with every method's colour in it; a group
 for SwiftShader beside lavapipe's; and a second machine folder (a fixture
-made here from the committed run) gives a second band of panels, captioned
+made here from the committed run) gives one more band of panels, captioned
 with its CPU. Planted: grouping by machine alone (the driver dropped from
 the key) fails the SwiftShader check.
 
@@ -47,8 +47,10 @@ def drivers(groups, cpu):
 
 with tempfile.TemporaryDirectory() as tmp:
     width, height, pixels = draw(RESULTS, os.path.join(tmp, "committed"))
-    # Wide enough for one panel per series at a readable size, not a poster.
-    assert 900 <= width <= 2400 and 400 <= height <= 1200, (width, height)
+    # Wide enough for one panel per series at a readable size, not a poster:
+    # one band of at most 600 px (plus title and legend) per machine folder.
+    bands = len({cpu for cpu, *_ in speed.panel_groups(RESULTS)})
+    assert 900 <= width <= 2400 and 400 * bands <= height <= 600 * bands + 200, (width, height, bands)
     ink = (pixels < 0.9).any(axis=2).mean()
     assert 0.02 < ink < 0.6, "blank or solid: %.3f of the pixels are not white" % ink
     for method, colour in speed.COLOURS.items():
@@ -88,10 +90,12 @@ with tempfile.TemporaryDirectory() as tmp:
     assert [label for label, _ in ss_group[2]] == ["SwiftShader Device (Subzero) " + kind], ss_group[2]
     assert sorted(m for m, *_ in ss_group[2][0][1]) == sorted(speed.METHODS), ss_group[2][0][1]
 
-    # Without the SwiftShader run its group (one panel wide) is gone.
+    # Without the SwiftShader runs their groups (one panel wide) are gone
+    # (every machine's: the chart is as wide as its widest band).
     bare = os.path.join(tmp, "no-swiftshader")
     shutil.copytree(both, bare)
-    os.remove(os.path.join(bare, os.path.relpath(planted, both)))
+    for run in glob.glob(os.path.join(bare, "*", "bench-swiftshader.json")):
+        os.remove(run)
     assert drivers(speed.panel_groups(bare), cpu) == ["lavapipe"], drivers(speed.panel_groups(bare), cpu)
     w_ss, h_ss, _ = draw(both, os.path.join(tmp, "both-out"))
     committed_has_ss = "swiftshader" in drivers(speed.panel_groups(RESULTS), cpu)
@@ -113,7 +117,7 @@ with tempfile.TemporaryDirectory() as tmp:
     assert drivers(groups2, "AMD EPYC 7B13 (test fixture), AVX2, 2 CPUs") == ["lavapipe"], \
         [(c, r[0]) for c, r, _, _ in groups2]
     w_two, h_two, _ = draw(two, os.path.join(tmp, "two-out"))
-    assert h_two > 1.6 * height, ("no second band for the second machine", h_two, height)
+    assert h_two > 0.9 * height * (bands + 1) / bands, ("no band for the added machine", h_two, height, bands)
 print("speed chart: %dx%d, %.1f%% ink, every method's colour present; a SwiftShader run adds a group "
       "(%d -> %d px wide); a second machine adds a band (%d -> %d px high)"
       % (width, height, 100 * ink, w_bare, w_ss, height, h_two))
