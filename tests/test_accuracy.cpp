@@ -267,6 +267,36 @@ TEST(AccuracyKernel, AMethodsFiguresDoNotDependOnTheOthers)
     EXPECT_EQ(device().validation_messages(), 0u);
 }
 
+// On exact drivers the fused kernel takes two shortcuts: revised's figures are
+// branchless's, and the host makes the worst samples' inputs. Neither may
+// change a figure: the run without them (revised scored on its own frames,
+// each worst input made on the device) gives the same bits.
+TEST(AccuracyKernel, ExactDriverShortcutsChangeNoFigure)
+{
+    if (!device().info().float64) GTEST_SKIP() << "no shaderFloat64: the fused kernel does not run";
+    if (!device().info().is_exact_cpu_driver()) GTEST_SKIP() << "the shortcuts are the exact drivers'";
+    for (Generator g : {Generator::double_rounded, Generator::float_angles}) {
+        AccuracyOptions o;
+        o.samples = 300000;
+        o.generator = g;
+        const AccuracyResult with = run_accuracy(device(), o);
+        o.exact_driver_shortcuts = false;
+        const AccuracyResult without = run_accuracy(device(), o);
+        ASSERT_EQ(with.methods.size(), without.methods.size());
+        for (std::size_t i = 0; i < with.methods.size(); ++i) {
+            const MethodAccuracy &a = with.methods[i], &b = without.methods[i];
+            const std::string what = std::string(name(a.method)) + ", " + std::string(name(g));
+            EXPECT_EQ(a.rms, b.rms) << what;
+            EXPECT_EQ(a.max_error, b.max_error) << what;
+            EXPECT_EQ(a.worst_index, b.worst_index) << what;
+            EXPECT_EQ(std::memcmp(&a.worst_input, &b.worst_input, sizeof a.worst_input), 0) << what;
+            EXPECT_EQ(a.negative_det, b.negative_det) << what;
+            EXPECT_EQ(a.nonfinite, b.nonfinite) << what;
+        }
+    }
+    EXPECT_EQ(device().validation_messages(), 0u);
+}
+
 // continuous on the stress sets made from exact coordinates: largest error
 // at most 1.5e-7, on the device (bit-exact with the CPU there, see
 // test_device.cpp).

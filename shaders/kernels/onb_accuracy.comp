@@ -30,6 +30,10 @@ layout(constant_id = 3) const uint ITEMS = 256u;      // samples per invocation,
 layout(constant_id = 4) const uint DUMP_STRIDE = 65536u;
 layout(constant_id = 5) const uint METHOD_MASK = 1u;  // bit i: score method ONB_METHOD id i
 layout(constant_id = 6) const bool SHARE_REVISED = false; // see shares()
+// false: the host makes each worst sample's input from its index (exact
+// drivers, whose generator is the CPU's bit for bit); that saves one
+// generator run per invocation and method (3% of the time on lavapipe).
+layout(constant_id = 7) const bool WORST_INPUT = true;
 
 const uint MAX_METHODS = 7u;
 const uint GROUP = 4u; // samples hashed together (more spills registers on AVX2/AVX-512)
@@ -452,10 +456,9 @@ void main()
         Acc a = acc[acc_of(m)];
         vec4 worst_input = vec4(0.0);
         uint wlo = 0u;
-        if (a.worst_err >= 0.0LF) {
-            wlo = job.base_lo + uint(a.worst);
+        if (a.worst_err >= 0.0LF) wlo = job.base_lo + uint(a.worst);
+        if (WORST_INPUT && a.worst_err >= 0.0LF)
             worst_input = vec4(onb_generate(GENERATOR, job.seed, wlo, job.base_hi), 0.0);
-        }
         partials[slot + method_rank(m)] =
             Partial(a.sum / 6.0LF, a.worst_err < 0.0LF ? 0.0LF : sqrt(a.worst_err / 6.0LF), wlo, job.base_hi,
                     a.negative, a.nonfinite, worst_input);

@@ -137,6 +137,22 @@ std::uint32_t method_rank(std::uint32_t mask, Method m)
     return std::uint32_t(std::popcount(mask & ((1u << std::uint32_t(m)) - 1u)));
 }
 
+// Adds the partials of the method of rank `rank` (of `methods`) from one
+// batch to its totals, in index order.
+void fold_partials(const std::vector<Partial>& partials, const std::vector<gpu::Dispatch>& batch, std::size_t methods,
+                   std::uint32_t rank, Totals& t)
+{
+    for (std::size_t d = 0; d < batch.size(); ++d) {
+        for (std::uint32_t g = 0; g < batch[d].groups * local_size; ++g) {
+            const std::size_t invocation = std::size_t(d) * groups_per_dispatch * local_size + g;
+            const Partial& p = partials[invocation * methods + rank];
+            const std::uint64_t worst = (std::uint64_t(p.worst_hi) << 32) | p.worst_lo;
+            t.add(p.sum_squared, p.max_error, worst, {p.worst_input[0], p.worst_input[1], p.worst_input[2]},
+                  p.negative_det, p.nonfinite);
+        }
+    }
+}
+
 // All methods in one pass over the samples: each vector is made once and
 // scored by every method (the generator is half the kernel's time).
 void run_on_device(gpu::Device& device, const AccuracyOptions& o, std::vector<MethodAccuracy>& out, bool& interrupted)
@@ -145,9 +161,13 @@ void run_on_device(gpu::Device& device, const AccuracyOptions& o, std::vector<Me
     const auto methods = std::size_t(std::popcount(mask));
     // Where the device's frames are the reference's, revised's figures are
     // branchless's (the kernel's shares() says why) and are not scored twice.
-    const std::uint32_t share_revised = device.info().is_exact_cpu_driver() ? 1 : 0;
+    // There too the device's generator is the CPU's, bit for bit (verify_dumps
+    // checks it), so the host makes the worst samples' inputs (WORST_INPUT).
+    const bool exact = o.exact_driver_shortcuts && device.info().is_exact_cpu_driver();
+    const std::uint32_t share_revised = exact ? 1 : 0, worst_input = exact ? 0 : 1;
     const gpu::SpecConstant constants[] = {{0, local_size}, {2, std::uint32_t(o.generator)}, {3, items},
-                                           {4, dump_stride}, {5, mask},    {6, share_revised}};
+                                           {4, dump_stride}, {5, mask},    {6, share_revised},
+                                           {7, worst_input}};
     const gpu::AccuracyKernel kernel(device, constants);
     const std::size_t invocation_slots = std::size_t(groups_per_dispatch) * local_size * dispatches_per_batch;
     const std::size_t dump_points = (samples_per_dispatch / dump_stride + 1) * dispatches_per_batch;
@@ -180,23 +200,18 @@ void run_on_device(gpu::Device& device, const AccuracyOptions& o, std::vector<Me
         dumps->read(host_dumps.data(), dump_used * methods * sizeof(Dump));
         for (std::size_t i = 0; i < out.size(); ++i) {
             const std::uint32_t rank = method_rank(mask, out[i].method);
-            for (std::size_t d = 0; d < batch.size(); ++d) {
-                for (std::uint32_t g = 0; g < batch[d].groups * local_size; ++g) {
-                    const std::size_t invocation = std::size_t(d) * groups_per_dispatch * local_size + g;
-                    const Partial& p = host_partials[invocation * methods + rank];
-                    const std::uint64_t worst = (std::uint64_t(p.worst_hi) << 32) | p.worst_lo;
-                    totals[i].add(p.sum_squared, p.max_error, worst,
-                                  {p.worst_input[0], p.worst_input[1], p.worst_input[2]}, p.negative_det,
-                                  p.nonfinite);
-                }
-            }
+            fold_partials(host_partials, batch, methods, rank, totals[i]);
             method_dumps.clear();
             for (std::size_t k = 0; k < dump_used; ++k) method_dumps.push_back(host_dumps[k * methods + rank]);
             out[i].verified += verify_dumps(method_dumps, dump_used, device.info(), out[i].method, o);
         }
         if (o.progress) o.progress(double(next) / double(o.samples));
     }
-    for (std::size_t i = 0; i < out.size(); ++i) finish(out[i], totals[i], o.samples);
+    for (std::size_t i = 0; i < out.size(); ++i) {
+        if (exact && totals[i].max_error >= 0)
+            totals[i].worst_input = generate(o.generator, o.seed, totals[i].worst_index);
+        finish(out[i], totals[i], o.samples);
+    }
 }
 
 void run_with_cpu_scoring(gpu::Device& device, const AccuracyOptions& o, MethodAccuracy& out, double done_before,
