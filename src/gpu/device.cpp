@@ -154,14 +154,11 @@ public:
     detail::Pipeline pipeline;
 };
 
-// What the device can give of `wanted`.
-DeviceFeatures supported(const vk::raii::PhysicalDevice& pd, const DeviceFeatures& wanted)
+// Whether the device has what DeviceFeatures::shader_stores asks for.
+bool has_shader_stores(const vk::raii::PhysicalDevice& pd)
 {
     const auto f = pd.getFeatures();
-    DeviceFeatures got;
-    got.graphics_queue = wanted.graphics_queue && graphics_queue_family(pd);
-    got.shader_stores = wanted.shader_stores && f.fragmentStoresAndAtomics && f.vertexPipelineStoresAndAtomics;
-    return got;
+    return f.fragmentStoresAndAtomics && f.vertexPipelineStoresAndAtomics;
 }
 
 // Throws Error naming the first of `required` that `got` lacks.
@@ -187,10 +184,11 @@ public:
         const auto family = compute_queue_family(physical_);
         if (!family) throw Error("Vulkan device '" + info_.name + "' has no compute queue");
         family_ = *family;
-        enabled_ = supported(physical_, {options.required.graphics_queue || options.desired.graphics_queue,
-                                         options.required.shader_stores || options.desired.shader_stores});
-        require(options.required, enabled_, info_.name);
-        if (enabled_.graphics_queue) graphics_family_ = graphics_queue_family(physical_);
+        const auto& req = options.required;
+        const auto& des = options.desired;
+        if (req.graphics_queue || des.graphics_queue) graphics_family_ = graphics_queue_family(physical_);
+        shader_stores_ = (req.shader_stores || des.shader_stores) && has_shader_stores(physical_);
+        require(req, {graphics_family_.has_value(), shader_stores_}, info_.name);
         open_device();
         queue_.emplace(physical_, device_, family_, info_.name, "compute", "work");
         memory_ = physical_.getMemoryProperties();
@@ -198,7 +196,7 @@ public:
 
     const DeviceInfo& info() const override { return info_; }
     const vk::raii::Device& device() const { return device_; }
-    detail::Handles handles() const { return {physical_, device_, graphics_family_, enabled_}; }
+    detail::Handles handles() const { return {physical_, device_, graphics_family_, shader_stores_}; }
     std::uint64_t validation_messages() const override { return instance_.messages.load(); }
 
     std::unique_ptr<Buffer> make_buffer(std::size_t bytes) override
@@ -320,8 +318,8 @@ private:
         vk::PhysicalDeviceFeatures features;
         features.shaderFloat64 = info_.float64;
         features.shaderInt64 = info_.int64;
-        features.fragmentStoresAndAtomics = enabled_.shader_stores;
-        features.vertexPipelineStoresAndAtomics = enabled_.shader_stores;
+        features.fragmentStoresAndAtomics = shader_stores_;
+        features.vertexPipelineStoresAndAtomics = shader_stores_;
         // Only when supported: the features struct then goes in the chain.
         vk::PhysicalDeviceVulkan12Features features12;
         features12.bufferDeviceAddress = info_.buffer_device_address;
@@ -359,8 +357,10 @@ private:
     DeviceInfo info_;
     vk::raii::PhysicalDevice physical_{nullptr};
     std::uint32_t family_ = 0;
+    // What of DeviceOptions::required and desired was enabled: a graphics
+    // family (nullopt when not asked for or absent) and shader stores.
     std::optional<std::uint32_t> graphics_family_;
-    DeviceFeatures enabled_;
+    bool shader_stores_ = false;
     vk::raii::Device device_{nullptr};
     std::optional<detail::Queue> queue_;
     vk::PhysicalDeviceMemoryProperties memory_;

@@ -51,7 +51,7 @@ public:
     {
         // Not enabled: not asked for, or only desired and absent (a device
         // that lacks what is required is refused at open, naming it).
-        if (!h_.enabled.graphics_queue || !h_.graphics_family || !h_.enabled.shader_stores)
+        if (!h_.graphics_family || !h_.shader_stores)
             throw Error("Vulkan device '" + device.info().name + "' has no graphics queue and fragment stores "
                         "enabled (require Offscreen::needs in DeviceOptions)");
         try {

@@ -23,8 +23,8 @@ struct Handles {
     // The queue family with graphics, whose queue 0 device.cpp created;
     // nullopt when it was not asked for (DeviceFeatures) or there is none.
     std::optional<std::uint32_t> graphics_family;
-    // The features of DeviceOptions::required and desired it enabled.
-    DeviceFeatures enabled;
+    // Whether it enabled DeviceFeatures::shader_stores (asked for and present).
+    bool shader_stores;
 };
 
 // The handles of a device made by Device::open().
