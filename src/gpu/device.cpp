@@ -226,7 +226,7 @@ public:
     {
         if (dispatches.empty()) return {};
         try {
-            detail::Submission submission(device_, *queue_, dispatches, timed);
+            detail::Submission submission(*queue_, dispatches, timed);
             auto cmd = submission.begin();
             for (std::uint32_t i = 0; i < dispatches.size(); ++i) {
                 const auto& d = dispatches[i];

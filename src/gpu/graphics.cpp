@@ -88,7 +88,7 @@ public:
     {
         if (draws.empty()) return {};
         try {
-            detail::Submission submission(h_.device, *queue_, draws, timed);
+            detail::Submission submission(*queue_, draws, timed);
             auto cmd = submission.begin();
             for (std::uint32_t i = 0; i < draws.size(); ++i) {
                 submission.time_before(cmd, i);

@@ -62,11 +62,11 @@ void Queue::require_timestamps() const
         throw Error("Vulkan device '" + device_name_ + "' has no timestamps on its " + what_ + " queue");
 }
 
-Submission::Submission(const vk::raii::Device& device, Queue& queue, std::uint32_t count,
-                       std::uint32_t total_buffers, bool timed)
-    : device_(device), queue_(queue), count_(count)
+Submission::Submission(Queue& queue, std::uint32_t count, std::uint32_t total_buffers, bool timed)
+    : queue_(queue), count_(count)
 {
     if (timed) queue.require_timestamps();
+    const auto& device = queue.device();
     vk::DescriptorPoolSize size(vk::DescriptorType::eStorageBuffer, std::max(1u, total_buffers));
     pool_ = vk::raii::DescriptorPool(device, {vk::DescriptorPoolCreateFlagBits::eFreeDescriptorSet, count, size});
     if (timed) queries_ = vk::raii::QueryPool(device, {{}, vk::QueryType::eTimestamp, 2 * count});
@@ -87,13 +87,13 @@ void Submission::bind(vk::raii::CommandBuffer& cmd, const Pipeline& p, const std
                     takes + " that takes " + std::to_string(p.buffer_count));
     cmd.bindPipeline(p.bind_point, *p.pipeline);
     if (p.buffer_count) {
-        auto made = vk::raii::DescriptorSets(device_, {*pool_, *p.set_layout});
+        auto made = vk::raii::DescriptorSets(queue_.device(), {*pool_, *p.set_layout});
         std::vector<vk::DescriptorBufferInfo> infos;
         for (auto* b : buffers) infos.emplace_back(buffer_handle(*b), 0, VK_WHOLE_SIZE);
         std::vector<vk::WriteDescriptorSet> writes;
         for (std::uint32_t b = 0; b < infos.size(); ++b)
             writes.emplace_back(*made[0], b, 0, 1, vk::DescriptorType::eStorageBuffer, nullptr, &infos[b]);
-        device_.updateDescriptorSets(writes, {});
+        queue_.device().updateDescriptorSets(writes, {});
         cmd.bindDescriptorSets(p.bind_point, *p.layout, 0, *made[0], {});
         sets_.push_back(std::move(made[0]));
     }

@@ -56,6 +56,7 @@ public:
           std::string device_name, std::string what, std::string work);
     vk::raii::CommandBuffer begin();
     void submit(vk::raii::CommandBuffer& cmd);
+    const vk::raii::Device& device() const { return device_; }
     // Throws Error when the family has no timestamps.
     void require_timestamps() const;
     std::uint32_t timestamp_valid_bits() const { return valid_bits_; }
@@ -71,13 +72,14 @@ private:
 };
 
 // One submission of steps (Dispatch or Draw) on a queue: its command
-// buffer, descriptor sets and timestamp queries. The sets live as long as it.
+// buffer, descriptor sets and timestamp queries (on the queue's device). The
+// sets live as long as it.
 class Submission {
 public:
     // Throws Error when `timed` and the queue has no timestamps.
     template <class Step>
-    Submission(const vk::raii::Device& device, Queue& queue, std::span<const Step> steps, bool timed)
-        : Submission(device, queue, std::uint32_t(steps.size()), total_buffers(steps), timed)
+    Submission(Queue& queue, std::span<const Step> steps, bool timed)
+        : Submission(queue, std::uint32_t(steps.size()), total_buffers(steps), timed)
     {
     }
     // A command buffer begun, its queries reset (when timed).
@@ -95,8 +97,7 @@ public:
     std::vector<double> finish(vk::raii::CommandBuffer& cmd);
 
 private:
-    Submission(const vk::raii::Device& device, Queue& queue, std::uint32_t count, std::uint32_t total_buffers,
-               bool timed);
+    Submission(Queue& queue, std::uint32_t count, std::uint32_t total_buffers, bool timed);
     template <class Step>
     static std::uint32_t total_buffers(std::span<const Step> steps)
     {
@@ -105,7 +106,6 @@ private:
         return n;
     }
 
-    const vk::raii::Device& device_;
     Queue& queue_;
     std::uint32_t count_;
     vk::raii::DescriptorPool pool_{nullptr};
