@@ -28,7 +28,7 @@ inline gpu::Device& real_device()
     static std::unique_ptr<gpu::Device> d = [] {
         const char* sel = std::getenv("ONB_TEST_DEVICE");
         const char* val = std::getenv("ONB_TEST_VALIDATION");
-        return gpu::Device::open({sel ? sel : "", val && *val == '1'});
+        return gpu::Device::open(gpu::DeviceOptions{sel ? sel : "", val && *val == '1'});
     }();
     return *d;
 }

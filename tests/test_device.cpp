@@ -132,14 +132,14 @@ TEST_F(Device, BuffersHaveDeviceAddressesWhereSupported)
 TEST_F(Device, GraphicsFeaturesAreEnabledOnlyWhenAsked)
 {
     const char* sel = std::getenv("ONB_TEST_DEVICE");
-    const auto plain = gpu::Device::open({sel ? sel : ""});
+    const auto plain = gpu::Device::open(gpu::DeviceOptions{sel ? sel : ""});
     try {
         gpu::Offscreen::create(*plain, 4, 4, 1);
         ADD_FAILURE() << "a device opened without Offscreen::needs can draw";
     } catch (const gpu::Error& e) {
         EXPECT_NE(std::string(e.what()).find("require Offscreen::needs"), std::string::npos) << e.what();
     }
-    const auto drawing = gpu::Device::open({sel ? sel : "", false, gpu::Offscreen::needs});
+    const auto drawing = gpu::Device::open(gpu::DeviceOptions{sel ? sel : "", false, gpu::Offscreen::needs});
     EXPECT_NO_THROW(gpu::Offscreen::create(*drawing, 4, 4, 1));
 }
 

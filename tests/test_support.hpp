@@ -18,7 +18,7 @@ inline gpu::Device& device()
     static std::unique_ptr<gpu::Device> d = [] {
         const char* sel = std::getenv("ONB_TEST_DEVICE");
         const char* val = std::getenv("ONB_TEST_VALIDATION");
-        return gpu::Device::open({sel ? sel : "", val && *val == '1', {}, gpu::Offscreen::needs});
+        return gpu::Device::open(gpu::DeviceOptions{sel ? sel : "", val && *val == '1', {}, gpu::Offscreen::needs});
     }();
     return *d;
 }

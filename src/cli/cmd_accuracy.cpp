@@ -174,7 +174,7 @@ Action register_accuracy(CLI::App& app)
         } restore{std::signal(SIGINT, on_sigint)};
         std::unique_ptr<io::AtomicOutput> json;
         if (!f->json.empty()) json = std::make_unique<io::AtomicOutput>(f->json); // fail before the run
-        auto device = gpu::Device::open({f->device, false});
+        auto device = gpu::Device::open(gpu::DeviceOptions{f->device, false});
 
         Progress progress;
         o.progress = [&progress](double x) { progress.update(x); };

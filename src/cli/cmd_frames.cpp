@@ -127,7 +127,7 @@ Action register_frames(CLI::App& app)
         const FileFormat out_format = format_of(f->output, f->format);
         io::refuse_overwrite({{"--input", f->input}}, {{"--output", f->output}});
         FrameInput input(f->input, format_of(f->input, f->format)); // opens (or fails) before the device starts
-        auto device = gpu::Device::open({f->device, false});
+        auto device = gpu::Device::open(gpu::DeviceOptions{f->device, false});
         gpu::FramesKernel runner(*device, {}, language);
         io::AtomicOutput out(f->output);
         std::unique_ptr<io::NpyWriter> npy;
@@ -179,7 +179,7 @@ Action register_check(CLI::App& app)
     return [sub, f] {
         if (!*sub) return -1;
         const auto languages = languages_of(f->language);
-        auto device = gpu::Device::open({f->device, f->validation});
+        auto device = gpu::Device::open(gpu::DeviceOptions{f->device, f->validation});
         study::CheckOptions options;
         options.uniform_count = f->count;
         options.seed = f->seed;

@@ -56,7 +56,7 @@ Action register_pack(CLI::App& app)
         const int bits = f->layout;
         io::refuse_overwrite({{"--input", f->input}}, {{"--output", f->output}});
         io::VectorReader reader(f->input); // opens (or fails) before the device starts
-        auto device = gpu::Device::open({f->device, false});
+        auto device = gpu::Device::open(gpu::DeviceOptions{f->device, false});
         gpu::TangentRunner runner(*device);
         io::AtomicOutput out(f->output);
         std::vector<TangentFrame> chunk;
@@ -91,7 +91,7 @@ Action register_unpack(CLI::App& app)
         const int bits = f->layout;
         io::refuse_overwrite({{"--input", f->input}}, {{"--output", f->output}});
         io::VectorReader reader(f->input);
-        auto device = gpu::Device::open({f->device, false});
+        auto device = gpu::Device::open(gpu::DeviceOptions{f->device, false});
         gpu::TangentRunner runner(*device);
         io::AtomicOutput out(f->output);
         std::vector<std::uint64_t> chunk;
@@ -143,7 +143,7 @@ Action register_pack_accuracy(CLI::App& app)
         if (!f->json.empty()) json = std::make_unique<io::AtomicOutput>(f->json); // fail before the run
         study::PackAccuracyReport report = study::run_pack_accuracy(options, std::cout);
         if (f->exhaustive) {
-            auto device = gpu::Device::open({f->device, false});
+            auto device = gpu::Device::open(gpu::DeviceOptions{f->device, false});
             gpu::TangentRunner runner(*device, 256);
             study::run_exhaustive_decode(runner, device->info().name, f->stride, report, std::cout);
         }

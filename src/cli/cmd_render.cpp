@@ -75,7 +75,7 @@ Action register_render(CLI::App& app)
         if (!f->json.empty()) json = std::make_unique<io::AtomicOutput>(f->json);
         make_output_dir(f->out);
 
-        auto device = gpu::Device::open({f->device, f->validation, gpu::Offscreen::needs, {}});
+        auto device = gpu::Device::open(gpu::DeviceOptions{f->device, f->validation, gpu::Offscreen::needs, {}});
         const auto results = study::render_all(*device, o);
         const auto files = study::write_images(results, f->out);
         study::print_render(std::cout, device->info(), results);

@@ -67,7 +67,7 @@ Action register_disc(CLI::App& app)
         io::refuse_overwrite({}, {{"--json", f->json}, {"--grid", f->grid}});
         auto json = open_output(f->json);
         auto grid = open_output(f->grid);
-        auto device = gpu::Device::open({f->device, false});
+        auto device = gpu::Device::open(gpu::DeviceOptions{f->device, false});
         gpu::FramesKernel runner(*device);
         const auto disc = study::run_disc(runner, device->info(), methods, f->side);
         const auto fig2 = study::run_figure2(*device, f->figure2_points);
@@ -121,7 +121,7 @@ Action register_seams(CLI::App& app)
         io::refuse_overwrite({}, {{"--json", f->json}, {"--map", f->map}});
         auto json = open_output(f->json);
         auto map = open_output(f->map);
-        auto device = gpu::Device::open({f->device, false});
+        auto device = gpu::Device::open(gpu::DeviceOptions{f->device, false});
         gpu::FramesKernel runner(*device);
         const auto seams = study::run_seams(runner, device->info(), methods, f->options);
         study::print_seams(std::cout, seams);
@@ -167,7 +167,7 @@ Action register_bad_inputs(CLI::App& app)
         io::refuse_overwrite({}, {{"--json", f->json}, {"--markdown", f->markdown}});
         auto json = open_output(f->json);
         auto md = open_output(f->markdown);
-        auto device = gpu::Device::open({f->device, false});
+        auto device = gpu::Device::open(gpu::DeviceOptions{f->device, false});
         gpu::FramesKernel runner(*device);
         const auto report = study::run_bad_inputs(runner, *device, methods, f->unit_count);
         study::print_bad_inputs(std::cout, report);

@@ -75,9 +75,10 @@ struct DeviceFeatures {
 };
 
 struct DeviceOptions {
-    // A constructor, so that callers may leave out the trailing members.
-    DeviceOptions(std::string selector = "", bool validation = false, DeviceFeatures required = {},
-                  DeviceFeatures desired = {})
+    // A constructor, so that callers may leave out the trailing members;
+    // explicit, so that a string does not pass for options.
+    explicit DeviceOptions(std::string selector = "", bool validation = false, DeviceFeatures required = {},
+                           DeviceFeatures desired = {})
         : selector(std::move(selector)), validation(validation), required(required), desired(desired)
     {
     }

@@ -103,7 +103,7 @@ json run_bench(const BenchOptions& o, std::ostream& log)
     const int reps = o.reps > 0 ? o.reps : quick ? 3 : 10;
     const std::size_t asked = o.count ? o.count : quick ? (std::size_t(1) << 16) : (std::size_t(1) << 24);
 
-    auto device = gpu::Device::open({o.device, false});
+    auto device = gpu::Device::open(gpu::DeviceOptions{o.device, false});
     const auto& info = device->info();
     StreamRig rig(*device, asked, o.seed);
     Timer timer(*device);
@@ -148,8 +148,9 @@ json run_bench(const BenchOptions& o, std::ostream& log)
     // (docs/bench.md), so compute timed on the same device afterwards would
     // measure nothing.
     log << "scene fragment pass\n" << std::flush;
-    j["scene"]["fragment_pass"] = fragment_section(*gpu::Device::open({o.device, false, gpu::Offscreen::needs, {}}),
-                                                  std::max(reps, 10));
+    j["scene"]["fragment_pass"] =
+        fragment_section(*gpu::Device::open(gpu::DeviceOptions{o.device, false, gpu::Offscreen::needs, {}}),
+                         std::max(reps, 10));
     j["cpu"] = cpu_section(o, N, log);
     j["timestamp_coverage"] = timer.coverage_json();
     j["ratios"] = target_ratios(j);
