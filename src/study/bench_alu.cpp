@@ -61,13 +61,13 @@ json alu_section(gpu::Device& device, Timer& timer, std::uint32_t seed, bool qui
     const std::size_t invocations = quick ? (std::size_t(1) << 18) : (std::size_t(1) << 19);
     const double frames = double(invocations) * iters;
     auto sums = device.make_buffer(invocations * 16);
-    std::vector<std::unique_ptr<gpu::BenchAluKernel>> kernels;
+    std::vector<gpu::BenchAluKernel> kernels;
     std::vector<std::vector<gpu::Dispatch>> ks;
     for (int m = -1; m < int(all_methods.size()); ++m) {
         const gpu::SpecConstant c[] = {
             {0, alu_local}, {1, std::uint32_t(std::max(m, 0))}, {2, std::uint32_t(m < 0)}, {3, iters}};
-        kernels.push_back(std::make_unique<gpu::BenchAluKernel>(device, c));
-        ks.push_back({kernels.back()->dispatch({sums.get()}, {seed}, std::uint32_t(invocations / alu_local))});
+        kernels.emplace_back(device, c);
+        ks.push_back({kernels.back().dispatch({sums.get()}, {seed}, std::uint32_t(invocations / alu_local))});
     }
     // The nets are a few tenths of a ns over a null kernel that costs more:
     // 4x the rounds (40 by default) to bring their medians out of the noise,

@@ -15,11 +15,11 @@ namespace onb::study {
 
 namespace {
 
-std::unique_ptr<gpu::BenchBdaKernel> bda_kernel(gpu::Device& device, int method, std::uint32_t local)
+gpu::BenchBdaKernel bda_kernel(gpu::Device& device, int method, std::uint32_t local)
 {
     const gpu::SpecConstant c[] = {
         {0, local}, {1, std::uint32_t(std::max(method, 0))}, {3, std::uint32_t(method < 0)}};
-    return std::make_unique<gpu::BenchBdaKernel>(device, c);
+    return gpu::BenchBdaKernel(device, c);
 }
 
 // The rig's packed4 dispatches, each chunk's buffers passed as addresses.
@@ -88,12 +88,12 @@ json bda_section(gpu::Device& device, StreamRig& rig, Timer& timer, Shape shape,
     const int branchless = int(Method::branchless);
     const auto copy_k = bda_kernel(device, -1, shape.local), frame_k = bda_kernel(device, branchless, shape.local);
     const std::string at = "bda/packed4/" + std::to_string(shape.local) + "/";
-    verified[at + "copy"] = verify_bda(device, rig, -1, shape.local, *copy_k, log);
-    verified[at + "branchless"] = verify_bda(device, rig, branchless, shape.local, *frame_k, log);
+    verified[at + "copy"] = verify_bda(device, rig, -1, shape.local, copy_k, log);
+    verified[at + "branchless"] = verify_bda(device, rig, branchless, shape.local, frame_k, log);
 
     const auto copy_d = rig.all(BufferLayout::packed4, -1, shape.local);
     const auto frame_d = rig.all(BufferLayout::packed4, branchless, shape.local);
-    const auto ns = timer.interleaved({copy_d, by_address(copy_d, *copy_k), frame_d, by_address(frame_d, *frame_k)},
+    const auto ns = timer.interleaved({copy_d, by_address(copy_d, copy_k), frame_d, by_address(frame_d, frame_k)},
                                       reps);
     s["clock"] = timer.clock_json();
     const std::size_t bpf = in_bytes(BufferLayout::packed4) + out_bytes(BufferLayout::packed4);

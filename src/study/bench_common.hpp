@@ -58,7 +58,7 @@ private:
     std::vector<glm::vec3> normals_;
     std::map<BufferLayout, std::vector<std::unique_ptr<gpu::Buffer>>> ins_;
     std::vector<std::unique_ptr<gpu::Buffer>> outs_;
-    std::map<std::tuple<int, int, std::uint32_t>, std::unique_ptr<gpu::BenchStreamKernel>> kernels_;
+    std::map<std::tuple<int, int, std::uint32_t>, gpu::BenchStreamKernel> kernels_;
 };
 
 // The machine the figures come from: CPU model and vector ISA from

@@ -17,10 +17,10 @@ json fragment_section(gpu::Device& device, int rounds, std::uint32_t width, std:
 {
     auto target = gpu::Offscreen::create(device, width, height, 1);
     // Pass 0 is the one without the frame; pass 1 + m builds method m's.
-    std::vector<std::unique_ptr<gpu::RenderBenchPipeline>> pipelines;
+    std::vector<gpu::RenderBenchPipeline> pipelines;
     for (int m = -1; m < int(all_methods.size()); ++m) {
         const gpu::SpecConstant c[] = {{1, std::uint32_t(std::max(m, 0))}, {2, std::uint32_t(m >= 0)}};
-        pipelines.push_back(std::make_unique<gpu::RenderBenchPipeline>(*target, c));
+        pipelines.emplace_back(*target, c);
     }
     const gpu::RenderBenchPush push{{1.0f / float(width), 1.0f / float(height)}};
     const std::size_t passes = pipelines.size();
@@ -31,7 +31,7 @@ json fragment_section(gpu::Device& device, int rounds, std::uint32_t width, std:
         for (std::size_t k = 0; k < passes; ++k) {
             const std::size_t p = (k + std::size_t(r + 1)) % passes;
             order.push_back(p);
-            draws.push_back(pipelines[p]->draw({}, push, 3));
+            draws.push_back(pipelines[p].draw({}, push, 3));
         }
         const auto t = target->run(draws, true);
         if (r >= 0)

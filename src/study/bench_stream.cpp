@@ -69,15 +69,13 @@ gpu::Buffer* StreamRig::input(BufferLayout l, std::size_t c)
 
 const gpu::BenchStreamKernel& StreamRig::kernel(BufferLayout l, int method, std::uint32_t local)
 {
-    auto& k = kernels_[{int(l), method, local}];
-    if (!k) {
-        const gpu::SpecConstant c[] = {{0, local},
-                                       {1, std::uint32_t(std::max(method, 0))},
-                                       {2, std::uint32_t(l)},
-                                       {3, std::uint32_t(method < 0)}};
-        k = std::make_unique<gpu::BenchStreamKernel>(device_, c);
-    }
-    return *k;
+    const std::tuple key{int(l), method, local};
+    if (const auto it = kernels_.find(key); it != kernels_.end()) return it->second;
+    const gpu::SpecConstant c[] = {{0, local},
+                                   {1, std::uint32_t(std::max(method, 0))},
+                                   {2, std::uint32_t(l)},
+                                   {3, std::uint32_t(method < 0)}};
+    return kernels_.try_emplace(key, device_, c).first->second;
 }
 
 // Push words: first invocation, count; split where the device's group-count

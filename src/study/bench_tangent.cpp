@@ -32,7 +32,7 @@ struct TangentRig {
     std::vector<float> floats;                     // 7 per vertex: n, t, w
     std::vector<std::unique_ptr<gpu::Buffer>> word_bufs;
     std::unique_ptr<gpu::Buffer> float_buf, out;
-    std::vector<std::unique_ptr<gpu::BenchTangentKernel>> kernels; // null, float, then one per method
+    std::vector<gpu::BenchTangentKernel> kernels; // null, float, then one per method
 };
 
 std::size_t method_index(Method m)
@@ -66,7 +66,7 @@ void make_rig(gpu::Device& device, TangentRig& r, std::size_t n, std::uint32_t s
     r.out = device.make_buffer(n * out_floats * 4);
     const auto kernel = [&](std::uint32_t mode, Method m) {
         const gpu::SpecConstant c[] = {{0, tangent_local}, {1, std::uint32_t(m)}, {2, mode}};
-        r.kernels.push_back(std::make_unique<gpu::BenchTangentKernel>(device, c));
+        r.kernels.emplace_back(device, c);
     };
     kernel(mode_null, default_tangent_reference);
     kernel(mode_float, default_tangent_reference);
@@ -78,8 +78,8 @@ void make_rig(gpu::Device& device, TangentRig& r, std::size_t n, std::uint32_t s
 std::vector<gpu::Dispatch> dispatches(gpu::Device& device, TangentRig& r, std::size_t k)
 {
     const std::size_t w = k < 2 ? method_index(default_tangent_reference) : k - 2;
-    return r.kernels[k]->split({r.word_bufs[w].get(), r.float_buf.get(), r.out.get()}, r.n, tangent_local,
-                               device.info().max_group_count_x, {0, std::uint32_t(r.n)});
+    return r.kernels[k].split({r.word_bufs[w].get(), r.float_buf.get(), r.out.get()}, r.n, tangent_local,
+                              device.info().max_group_count_x, {0, std::uint32_t(r.n)});
 }
 
 // Runs kernel k once on a poisoned output and compares every component of

@@ -108,7 +108,7 @@ const gpu::RenderPipeline& Renderer::pipeline(Method method)
     if (!p) {
         const gpu::SpecConstant constants[] = {
             {1, std::uint32_t(method)}, {2, segments}, {3, rings}, {4, std::uint32_t(frames_ == FrameSource::packed)}};
-        p = std::make_unique<gpu::RenderPipeline>(*target_, constants);
+        p.emplace(*target_, constants);
     }
     return *p;
 }

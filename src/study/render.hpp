@@ -10,6 +10,7 @@
 #include <cstdint>
 #include <iosfwd>
 #include <memory>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -103,7 +104,7 @@ private:
     std::uint32_t size_;
     FrameSource frames_;
     std::unique_ptr<gpu::Offscreen> target_;
-    std::vector<std::unique_ptr<gpu::RenderPipeline>> pipelines_; // by method id
+    std::vector<std::optional<gpu::RenderPipeline>> pipelines_; // by method id, made when first used
     std::unique_ptr<gpu::Buffer> records_, counts_, words_, decoded_;
 };
 
