@@ -133,7 +133,7 @@ Action register_frames(CLI::App& app)
         std::unique_ptr<io::NpyWriter> npy;
         if (out_format == FileFormat::npy)
             npy = std::make_unique<io::NpyWriter>(out.stream(), io::NpyType::float32, std::vector<std::size_t>{2, 3},
-                                              input.rows());
+                                                  input.rows());
         Normals chunk;
         gpu::Frames frames;
         std::string text;

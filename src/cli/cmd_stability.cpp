@@ -136,7 +136,7 @@ Action register_seams(CLI::App& app)
                 all.insert(all.end(), s.adjacent_turn.begin(), s.adjacent_turn.end());
             }
             map->stream() << io::npy_float32({seams.methods.size(), 2, f->options.height, f->options.width},
-                                                    all);
+                                             all);
             map->commit();
         }
         bool pass = true;
