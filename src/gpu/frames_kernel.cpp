@@ -110,7 +110,7 @@ void FramesKernel::compute_chunk(Method method, const glm::vec3* normals, std::s
     std::uint32_t max_groups = device_.info().max_group_count_x;
     if (limits_.max_groups) max_groups = std::min(max_groups, limits_.max_groups);
     const auto dispatches = split_dispatches(kernel(method), {in_.get(), frames_.get()}, count, local,
-                                                  max_groups, {std::uint32_t(count), std::uint32_t(guard_words)});
+                                             max_groups, {std::uint32_t(count), std::uint32_t(guard_words)});
     device_.run(dispatches);
     stats_.dispatches += dispatches.size();
     // The frames straight into `out`, the guards beside them.
@@ -126,12 +126,12 @@ void FramesKernel::compute_chunk(Method method, const glm::vec3* normals, std::s
         for (const bool is_after : {false, true})
             if ((is_after ? after[w] : before[guard_words - 1 - w]) != poison_word)
                 throw Error("device wrote outside its output range (guard word " + where(w) +
-                                 (is_after ? " after" : " before") + " it changed) on '" + device_.info().name + "'");
+                            (is_after ? " after" : " before") + " it changed) on '" + device_.info().name + "'");
     const auto* words = reinterpret_cast<const std::uint32_t*>(out);
     for (std::size_t w = 0; w < 6 * count; ++w)
         if (words[w] == poison_word)
             throw Error("device left output element " + where(w / 6) + " of " + where(count) +
-                             " unwritten on '" + device_.info().name + "'");
+                        " unwritten on '" + device_.info().name + "'");
 }
 
 } // namespace onb::gpu

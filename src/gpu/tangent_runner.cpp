@@ -44,7 +44,7 @@ std::vector<std::uint32_t> TangentRunner::run(Kind kind, Method reference, int l
     output->write(host.data(), total * 4);
     const auto dispatches =
         split_dispatches(kernel(kind, reference, layout_bits), {input.get(), output.get()}, count, local_size_,
-                              device_.info().max_group_count_x, {std::uint32_t(count), std::uint32_t(guard_words)});
+                         device_.info().max_group_count_x, {std::uint32_t(count), std::uint32_t(guard_words)});
     device_.run(dispatches);
     output->read(host.data(), total * 4);
     for (std::size_t w = 0; w < guard_words; ++w)
@@ -56,7 +56,7 @@ std::vector<std::uint32_t> TangentRunner::run(Kind kind, Method reference, int l
         for (std::size_t w = guard_words; w < total - guard_words; ++w)
             if (host[w] == poison_word)
                 throw Error("device left output element " + std::to_string((w - guard_words) / out_words) +
-                                 " unwritten on '" + device_.info().name + "'");
+                            " unwritten on '" + device_.info().name + "'");
     return std::vector<std::uint32_t>(host.begin() + guard_words, host.end() - guard_words);
 }
 
@@ -112,7 +112,7 @@ UnpackAllResult TangentRunner::unpack_all(Method reference, std::uint32_t base, 
         const std::uint32_t n = std::uint32_t(std::min(step, count - done));
         const std::uint32_t first_word = std::uint32_t(base + std::uint32_t(done) * stride);
         device_.run(split_dispatches(k, {result.get()}, n, local_size_, device_.info().max_group_count_x,
-                                          {n, first_word, stride}));
+                                     {n, first_word, stride}));
         result->read(got, sizeof got);
         float deviation;
         std::memcpy(&deviation, &got[0], 4);

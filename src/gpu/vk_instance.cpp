@@ -71,9 +71,8 @@ vk::raii::Context load()
 
 
 VKAPI_ATTR VkBool32 VKAPI_CALL on_message(VkDebugUtilsMessageSeverityFlagBitsEXT,
-                                                 VkDebugUtilsMessageTypeFlagsEXT,
-                                                 const VkDebugUtilsMessengerCallbackDataEXT* data,
-                                                 void* user)
+                                          VkDebugUtilsMessageTypeFlagsEXT,
+                                          const VkDebugUtilsMessengerCallbackDataEXT* data, void* user)
 {
     static_cast<Instance*>(user)->messages++;
     std::fprintf(stderr, "onb: validation: %s\n", data->pMessage ? data->pMessage : "(no text)");
