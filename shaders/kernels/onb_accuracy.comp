@@ -29,13 +29,19 @@ layout(constant_id = 2) const int GENERATOR = ONB_GENERATOR_DOUBLE;
 layout(constant_id = 3) const uint ITEMS = 256u;      // samples per invocation, a multiple of 32, at most 256 (Marks)
 layout(constant_id = 4) const uint DUMP_STRIDE = 65536u;
 layout(constant_id = 5) const uint METHOD_MASK = 1u;  // bit i: score method ONB_METHOD id i
-layout(constant_id = 6) const bool SHARE_REVISED = false; // see shares()
-// false: the host makes each worst sample's input from its index (exact
-// drivers, whose generator is the CPU's bit for bit); that saves one
-// generator run per invocation and method (3% of the time on lavapipe).
-layout(constant_id = 7) const bool WORST_INPUT = true;
+// The host sets EXACT_DRIVER on exact CPU drivers (lavapipe), where every
+// float and double operation rounds as the CPU reference's, unfused. Three
+// shortcuts rest on that: revised is scored as branchless (shares()); the
+// host makes each worst sample's input from its index (its generator is
+// the device's, bit for bit: 3% of the time on lavapipe); and the exact
+// pass decides again which methods need it instead of carrying each
+// method's marks (4%: onb_add_exact). A test runs lavapipe without them
+// and finds the same figures, bit for bit
+// (AccuracyKernel.ExactDriverShortcutsChangeNoFigure).
+layout(constant_id = 6) const bool EXACT_DRIVER = false;
 
 const uint MAX_METHODS = 7u;
+const uint MARKS = EXACT_DRIVER ? 1u : MAX_METHODS; // per-method Marks (onb_add_exact)
 const uint GROUP = 4u; // samples hashed together (more spills registers on AVX2/AVX-512)
 
 struct Partial {
@@ -82,7 +88,7 @@ bool has_method(uint id)
 }
 
 // revised's figures are branchless's, bit for bit, where the frames are the
-// reference's (SHARE_REVISED: the host sets it for exact CPU drivers). Their
+// reference's (EXACT_DRIVER). Their
 // frames are the same bits for every finite n but n.z = -0 (the same float
 // operations up to exact sign changes), and at n.z = -0 each of revised's six
 // deviations is minus or plus branchless's, rounded alike, so the scores and
@@ -92,7 +98,7 @@ bool has_method(uint id)
 // divisions differently) revised is scored itself.
 bool shares()
 {
-    return SHARE_REVISED && has_method(ONB_METHOD_REVISED);
+    return EXACT_DRIVER && has_method(ONB_METHOD_REVISED);
 }
 
 // Whether method id's frames are made and scored.
@@ -276,8 +282,8 @@ void onb_score_exact(vec3 n, vec3 b1, vec3 b2, uint index, inout Acc a)
 
 // Adds a fast-path score; false where the sample must be redone exactly
 // for this method (nothing added then). In index order a strictly larger
-// score wins; out of order (the redrawn samples, after their block), a tie
-// goes to the lower index, as everywhere else.
+// score wins; out of order (the redrawn samples, after the invocation's
+// last block), a tie goes to the lower index, as everywhere else.
 bool onb_add_score(double e2, double index, bool in_order, inout Acc a)
 {
     bool fast = e2 < FAST_LIMIT;
@@ -309,22 +315,6 @@ void onb_add_fast(vec3 n, bool ok, double index, uint bit, bool in_order, inout 
     }
 }
 
-// Sample lo exactly for every method whose fast-path score of it failed
-// (the same score made again: each pair's path depends only on its frame).
-void onb_add_exact(uint lo, uint index, inout Acc acc[MAX_METHODS])
-{
-    vec3 n = onb_generate(GENERATOR, job.seed, lo, job.base_hi);
-    dvec3 N = dvec3(n);
-    double en = onb_series_minus_one(dot(N, N) - 1.0LF);
-    for (uint m = 0u; m < MAX_METHODS; ++m) {
-        if (!scores(m)) continue;
-        vec3 b1, b2;
-        onb_method_id(int(m), n, b1, b2);
-        if (!(onb_score_fast(n, b1, b2, N, en * en, !right_handed(m)) < FAST_LIMIT))
-            onb_score_exact(n, b1, b2, index, acc[m]);
-    }
-}
-
 // Samples of an invocation marked for later (at most 256): bit k of word w
 // is sample 32 w + k; words 0-3 in lo, 4-7 in hi. Two vectors, not an
 // array: lavapipe indexes private arrays lane by lane.
@@ -333,16 +323,18 @@ struct Marks {
     uvec4 hi;
 };
 
-void onb_mark_block(inout Marks s, uint block, uint bits)
+// Sets block b's word (of 8) to bits; each block is set once, before any onb_mark.
+void onb_mark_block(inout Marks s, uint b, uint bits)
 {
-    if (block < 4u) s.lo[block] = bits;
-    else s.hi[block - 4u] = bits;
+    if (b < 4u) s.lo[b] = bits;
+    else s.hi[b - 4u] = bits;
 }
 
-void onb_mark(inout Marks s, uint place)
+// Where `on`, marks sample p.
+void onb_mark(inout Marks s, uint p, bool on)
 {
-    uint bit = 1u << (place & 31u), w = (place >> 5u) & 3u;
-    if (place < 128u) s.lo[w] |= bit;
+    uint bit = on ? 1u << (p & 31u) : 0u, w = (p >> 5u) & 3u;
+    if (p < 128u) s.lo[w] |= bit;
     else s.hi[w] |= bit;
 }
 
@@ -364,10 +356,40 @@ uint onb_take(inout Marks s)
     return (low ? 0u : 128u) + 32u * w + uint(findLSB(bits));
 }
 
+bool onb_marked(Marks s, uint place)
+{
+    uvec4 v = place < 128u ? s.lo : s.hi;
+    return (v[(place >> 5u) & 3u] & (1u << (place & 31u))) != 0u;
+}
+
+// Each method's samples for the exact pass (not kept on exact drivers).
+Marks method_marks[MARKS];
+
+// Sample lo exactly for each method that marked it (method_marks): the fast
+// path's own decision, carried (a GPU may round or fuse differently where the
+// same code is inlined twice, so deciding again could drop a pair or score
+// it twice). On exact drivers, which round alike everywhere, the decision is
+// made again from the same fast-path score, and no per-method marks are kept.
+void onb_add_exact(uint lo, uint place, uint index, inout Acc acc[MAX_METHODS])
+{
+    vec3 n = onb_generate(GENERATOR, job.seed, lo, job.base_hi);
+    dvec3 N = dvec3(n);
+    double en = onb_series_minus_one(dot(N, N) - 1.0LF);
+    for (uint m = 0u; m < MAX_METHODS; ++m) {
+        if (!scores(m)) continue;
+        vec3 b1, b2;
+        onb_method_id(int(m), n, b1, b2);
+        bool marked = EXACT_DRIVER ? !(onb_score_fast(n, b1, b2, N, en * en, !right_handed(m)) < FAST_LIMIT)
+                                   : onb_marked(method_marks[m], place);
+        if (marked) onb_score_exact(n, b1, b2, index, acc[m]);
+    }
+}
+
 // Samples [begin, end) of this invocation (at most 32) on the fast path, in
 // index order. Returns the samples whose first draw was rejected (4.6%) in
 // x and those that some method must score exactly in y (bit k: sample
-// begin + k); both wait for the end of the invocation.
+// begin + k), and marks in method_marks (not on exact drivers) those of
+// each method; all wait for the end of the invocation.
 uvec2 onb_block(uint first, uint begin, uint end, FirstHash h, inout Acc acc[MAX_METHODS])
 {
     uint lo0 = job.base_lo + first;
@@ -393,9 +415,14 @@ uvec2 onb_block(uint first, uint begin, uint end, FirstHash h, inout Acc acc[MAX
     }
     // Samples past the end are poisoned too, but never redone.
     uint inside = end - begin == 32u ? 0xffffffffu : (1u << (end - begin)) - 1u;
-    uint exact = 0u;
-    for (uint m = 0u; m < MAX_METHODS; ++m) exact |= redo[m];
-    return uvec2(rejected, exact & ~rejected) & inside;
+    rejected &= inside;
+    uint all = 0u;
+    for (uint m = 0u; m < MAX_METHODS; ++m) {
+        if (!scores(m)) continue;
+        if (!EXACT_DRIVER) onb_mark_block(method_marks[m], begin / 32u, redo[m] & inside & ~rejected);
+        all |= redo[m];
+    }
+    return uvec2(rejected, all & inside & ~rejected);
 }
 
 // The invocation's samples [0, limit): the fast path block by block; then
@@ -409,11 +436,12 @@ uvec2 onb_block(uint first, uint begin, uint end, FirstHash h, inout Acc acc[MAX
 void onb_invocation(uint first, uint limit, inout Acc acc[MAX_METHODS])
 {
     FirstHash h = onb_first_hash(job.seed, job.base_hi);
-    Marks rejected = Marks(uvec4(0u), uvec4(0u)), exact = rejected;
+    Marks rejected = Marks(uvec4(0u), uvec4(0u)), any = rejected;
+    for (uint m = 0u; m < MARKS; ++m) method_marks[m] = rejected;
     for (uint begin = 0u; begin < limit; begin += 32u) {
         uvec2 marks = onb_block(first, begin, min(begin + 32u, limit), h, acc);
         onb_mark_block(rejected, begin / 32u, marks.x);
-        onb_mark_block(exact, begin / 32u, marks.y);
+        onb_mark_block(any, begin / 32u, marks.y);
     }
     uint lo0 = job.base_lo + first;
     while (onb_any(rejected)) {
@@ -421,13 +449,17 @@ void onb_invocation(uint first, uint limit, inout Acc acc[MAX_METHODS])
         uint redo[MAX_METHODS];
         for (uint m = 0u; m < MAX_METHODS; ++m) redo[m] = 0u;
         onb_add_fast(onb_redraw(lo0 + k), true, double(first + k), 1u, false, acc, redo);
-        uint any = 0u;
-        for (uint m = 0u; m < MAX_METHODS; ++m) any |= redo[m];
-        if (any != 0u) onb_mark(exact, k);
+        uint all = 0u;
+        for (uint m = 0u; m < MAX_METHODS; ++m) {
+            if (!scores(m)) continue;
+            if (!EXACT_DRIVER) onb_mark(method_marks[m], k, redo[m] != 0u);
+            all |= redo[m];
+        }
+        onb_mark(any, k, all != 0u);
     }
-    while (onb_any(exact)) {
-        uint k = onb_take(exact);
-        onb_add_exact(lo0 + k, first + k, acc);
+    while (onb_any(any)) {
+        uint k = onb_take(any);
+        onb_add_exact(lo0 + k, k, first + k, acc);
     }
 }
 
@@ -457,7 +489,7 @@ void main()
         vec4 worst_input = vec4(0.0);
         uint wlo = 0u;
         if (a.worst_err >= 0.0LF) wlo = job.base_lo + uint(a.worst);
-        if (WORST_INPUT && a.worst_err >= 0.0LF)
+        if (!EXACT_DRIVER && a.worst_err >= 0.0LF)
             worst_input = vec4(onb_generate(GENERATOR, job.seed, wlo, job.base_hi), 0.0);
         partials[slot + method_rank(m)] =
             Partial(a.sum / 6.0LF, a.worst_err < 0.0LF ? 0.0LF : sqrt(a.worst_err / 6.0LF), wlo, job.base_hi,

@@ -159,15 +159,13 @@ void run_on_device(gpu::Device& device, const AccuracyOptions& o, std::vector<Me
 {
     const std::uint32_t mask = method_mask(o.methods);
     const auto methods = std::size_t(std::popcount(mask));
-    // Where the device's frames are the reference's, revised's figures are
-    // branchless's (the kernel's shares() says why) and are not scored twice.
-    // There too the device's generator is the CPU's, bit for bit (verify_dumps
-    // checks it), so the host makes the worst samples' inputs (WORST_INPUT).
+    // Where the device rounds as the CPU does, the kernel takes the shortcuts
+    // EXACT_DRIVER names; one of them leaves the worst samples' inputs to the
+    // host, whose generator is the device's there, bit for bit (verify_dumps
+    // checks it).
     const bool exact = o.exact_driver_shortcuts && device.info().is_exact_cpu_driver();
-    const std::uint32_t share_revised = exact ? 1 : 0, worst_input = exact ? 0 : 1;
     const gpu::SpecConstant constants[] = {{0, local_size}, {2, std::uint32_t(o.generator)}, {3, items},
-                                           {4, dump_stride}, {5, mask},    {6, share_revised},
-                                           {7, worst_input}};
+                                           {4, dump_stride}, {5, mask},    {6, exact ? 1u : 0u}};
     const gpu::AccuracyKernel kernel(device, constants);
     const std::size_t invocation_slots = std::size_t(groups_per_dispatch) * local_size * dispatches_per_batch;
     const std::size_t dump_points = (samples_per_dispatch / dump_stride + 1) * dispatches_per_batch;
@@ -208,7 +206,7 @@ void run_on_device(gpu::Device& device, const AccuracyOptions& o, std::vector<Me
         if (o.progress) o.progress(double(next) / double(o.samples));
     }
     for (std::size_t i = 0; i < out.size(); ++i) {
-        if (exact && totals[i].max_error >= 0)
+        if (exact && totals[i].nonfinite < o.samples)
             totals[i].worst_input = generate(o.generator, o.seed, totals[i].worst_index);
         finish(out[i], totals[i], o.samples);
     }

@@ -33,9 +33,9 @@ struct AccuracyOptions {
     std::function<void(double)> progress;
     // Set (by a signal handler) to stop between batches.
     const std::atomic<bool>* stop = nullptr;
-    // On exact CPU drivers the fused kernel scores branchless in revised's
-    // place and leaves the worst samples' inputs to the host (the same
-    // figures, bit for bit; a test turns this off to check it).
+    // On exact CPU drivers the fused kernel takes shortcuts (EXACT_DRIVER in
+    // onb_accuracy.comp) that give the same figures, bit for bit; a test turns
+    // them off to check it, which also runs the GPUs' code on lavapipe.
     bool exact_driver_shortcuts = true;
 };
 
