@@ -159,9 +159,11 @@ if "llvmpipe" in j.get("device", ""):
     if mach.get("lavapipe_vector_bits") not in (128, 256, 512):
         errors.append("machine.lavapipe_vector_bits = %r" % mach.get("lavapipe_vector_bits"))
 flags = open("/proc/cpuinfo").read()
-family = re.search(r"^cpu family\s*:\s*(\d+)", flags, re.M)
-if family and mach.get("cpu_family") != int(family.group(1)):
-    errors.append("machine.cpu_family = %r, /proc/cpuinfo says %s" % (mach.get("cpu_family"), family.group(1)))
+# Family and model numbers by their whole key ("model" is not "model name").
+for key, field in (("cpu_family", "cpu family"), ("cpu_model_number", "model")):
+    m = re.search(r"^%s\s*:\s*(\d+)" % field, flags, re.M)
+    if m and mach.get(key) != int(m.group(1)):
+        errors.append("machine.%s = %r, /proc/cpuinfo says %s" % (key, mach.get(key), m.group(1)))
 want = "AVX-512" if " avx512f" in flags else "AVX2" if " avx2" in flags else None
 if want and mach.get("isa") != want:
     errors.append("machine.isa = %r, /proc/cpuinfo says %s" % (mach.get("isa"), want))

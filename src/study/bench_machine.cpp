@@ -52,9 +52,10 @@ std::string env_or(const char* name, const char* fallback)
     return v && *v ? v : fallback;
 }
 
-// "Intel(R) Xeon(R) Processor" + AVX-512 + 2 CPUs -> "intel-xeon-processor-avx-512-2cpu";
-// `generation` ("f26m2": family and model) goes in where the name has no number, as VMs
-// often say only "AMD EPYC" for every generation.
+// "AMD EPYC" (family 26, model 2) + AVX-512 + 2 CPUs -> "amd-epyc-f26m2-avx-512-2cpu":
+// `generation` goes in where the name has no number, as VMs often say only "AMD EPYC"
+// or "Intel(R) Xeon(R) Processor" for every generation. ("AMD EPYC 7B13" + AVX2 + 2 ->
+// "amd-epyc-7b13-avx2-2cpu".) Folders made before the family was recorded keep their names.
 std::string slug(const std::string& model, const std::string& generation, const std::string& isa, unsigned cores)
 {
     const bool numbered =
