@@ -317,7 +317,8 @@ void onb_add_fast(vec3 n, bool ok, double index, uint bit, bool in_order, inout 
 
 // Samples of an invocation marked for later (at most 256): bit k of word w
 // is sample 32 w + k; words 0-3 in lo, 4-7 in hi. Two vectors, not an
-// array: lavapipe indexes private arrays lane by lane.
+// array: lavapipe indexes private arrays lane by lane (method_marks, below,
+// is one, but lavapipe never keeps it).
 struct Marks {
     uvec4 lo;
     uvec4 hi;
@@ -365,14 +366,15 @@ bool onb_marked(Marks s, uint place)
 // Each method's samples for the exact pass (not kept on exact drivers).
 Marks method_marks[MARKS];
 
-// Sample lo exactly for each method that marked it (method_marks): the fast
-// path's own decision, carried (a GPU may round or fuse differently where the
-// same code is inlined twice, so deciding again could drop a pair or score
-// it twice). On exact drivers, which round alike everywhere, the decision is
-// made again from the same fast-path score, and no per-method marks are kept.
-void onb_add_exact(uint lo, uint place, uint index, inout Acc acc[MAX_METHODS])
+// Sample `place` of the invocation exactly for each method that marked it
+// (method_marks): the fast path's own decision, carried (a GPU may round or
+// fuse differently where the same code is inlined twice, so deciding again
+// could drop a pair or score it twice). On exact drivers, which round alike
+// everywhere, the decision is made again from the same fast-path score, and
+// no per-method marks are kept.
+void onb_add_exact(uint first, uint place, inout Acc acc[MAX_METHODS])
 {
-    vec3 n = onb_generate(GENERATOR, job.seed, lo, job.base_hi);
+    vec3 n = onb_generate(GENERATOR, job.seed, job.base_lo + first + place, job.base_hi);
     dvec3 N = dvec3(n);
     double en = onb_series_minus_one(dot(N, N) - 1.0LF);
     for (uint m = 0u; m < MAX_METHODS; ++m) {
@@ -381,7 +383,7 @@ void onb_add_exact(uint lo, uint place, uint index, inout Acc acc[MAX_METHODS])
         onb_method_id(int(m), n, b1, b2);
         bool marked = EXACT_DRIVER ? !(onb_score_fast(n, b1, b2, N, en * en, !right_handed(m)) < FAST_LIMIT)
                                    : onb_marked(method_marks[m], place);
-        if (marked) onb_score_exact(n, b1, b2, index, acc[m]);
+        if (marked) onb_score_exact(n, b1, b2, first + place, acc[m]);
     }
 }
 
@@ -457,10 +459,7 @@ void onb_invocation(uint first, uint limit, inout Acc acc[MAX_METHODS])
         }
         onb_mark(any, k, all != 0u);
     }
-    while (onb_any(any)) {
-        uint k = onb_take(any);
-        onb_add_exact(lo0 + k, k, first + k, acc);
-    }
+    while (onb_any(any)) onb_add_exact(first, onb_take(any), acc);
 }
 
 void main()
