@@ -53,7 +53,7 @@ onb_add_shaders(onb_test_shaders SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/faulty_fram
 get_target_property(faulty_spv onb_test_shaders ONB_SPIRV_FILES)
 # One frame wrong, for the real `onb check` (exit_status_test.sh).
 onb_add_shaders(onb_test_shaders SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/wrong_frames.comp
-                OUTPUT_DIR ${CMAKE_CURRENT_BINARY_DIR}/spirv TARGET_ENV ${ONB_SPIRV_ENV}
+                ${CMAKE_CURRENT_SOURCE_DIR}/wrong_rsqrt_frames.comp OUTPUT_DIR ${CMAKE_CURRENT_BINARY_DIR}/spirv TARGET_ENV ${ONB_SPIRV_ENV}
                 INCLUDE_DIRS ${ONB_KERNEL_DIR})
 add_dependencies(onb_tests onb_test_shaders)
 target_compile_definitions(onb_tests PRIVATE ONB_TEST_SPIRV="${faulty_spv}")
@@ -102,10 +102,11 @@ if(ONB_REAL_VULKAN_LOADER)
   add_custom_command(TARGET onb_fault_loader POST_BUILD
                      COMMAND ${CMAKE_COMMAND} -E create_symlink libvulkan.so ${CMAKE_CURRENT_BINARY_DIR}/fault_loader/libvulkan.so.1)
   add_dependencies(onb_tests onb_fault_loader onb_test_shaders)
+  set(onb_exit_status_args $<TARGET_FILE_DIR:onb_fault_loader> ${ONB_REAL_VULKAN_LOADER}
+      ${CMAKE_CURRENT_BINARY_DIR}/spirv/wrong_frames.comp.spv ${ONB_SPIRV_DIR}/onb_frames.comp.spv
+      ${CMAKE_CURRENT_BINARY_DIR}/spirv/wrong_rsqrt_frames.comp.spv)
   add_test(NAME exit_status
-           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/exit_status_test.sh $<TARGET_FILE:onb_cli>
-                   $<TARGET_FILE_DIR:onb_fault_loader> ${ONB_REAL_VULKAN_LOADER}
-                   ${CMAKE_CURRENT_BINARY_DIR}/spirv/wrong_frames.comp.spv ${ONB_SPIRV_DIR}/onb_frames.comp.spv)
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/exit_status_test.sh $<TARGET_FILE:onb_cli> ${onb_exit_status_args})
 endif()
 
 # The command line as a user runs it.

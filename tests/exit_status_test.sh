@@ -6,11 +6,14 @@
 # with a validation message (the layer's best-practices checks turned on,
 # which warn about onb's small allocations). Each beside its control: the
 # same run with the real kernel through the same loader, and without the
-# extra checks, exits 0.
+# extra checks, exits 0. And a kernel one ulp off only in hughes-moller and
+# stark (tests/wrong_rsqrt_frames.comp): on lavapipe and SwiftShader every
+# method must give the reference's bits, so exactly those rows fail.
 # Usage: exit_status_test.sh <onb> <dir of the fault loader's libvulkan.so>
 #        <real libvulkan.so.1> <wrong_frames.comp.spv> <onb_frames.comp.spv>
+#        <wrong_rsqrt_frames.comp.spv>
 set -u
-onb=$1 loader_dir=$2 real=$3 wrong=$4 right=$5
+onb=$1 loader_dir=$2 real=$3 wrong=$4 right=$5 wrong_rsqrt=$6
 source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
 lib_init exit_status_test
 out=$work/out.txt
@@ -27,6 +30,10 @@ check="$onb check --count 1000 --language glsl"
 fault_env=(LD_LIBRARY_PATH="$loader_dir" ONB_REAL_VULKAN="$real")
 expect "wrong kernel" 1 "rows disagree with the reference" -- "${fault_env[@]}" ONB_FAULT_SPIRV="$wrong" $check
 grep -q " FAIL" "$out" && ok || bad "wrong kernel: no FAIL row"
+expect "inversesqrt methods one ulp off" 1 "rows disagree with the reference" -- "${fault_env[@]}" \
+    ONB_FAULT_SPIRV="$wrong_rsqrt" $check
+failing=$(awk '$NF == "FAIL" { print $2 }' "$out" | sort -u | tr '\n' ' ')
+if [ "$failing" = "hughes-moller stark " ]; then ok; else bad "inversesqrt plant: FAIL rows of '$failing', expected hughes-moller and stark"; fi
 expect "real kernel through the same loader" 0 "agree with the reference" -- "${fault_env[@]}" ONB_FAULT_SPIRV="$right" $check
 # In sanitizer builds the validation layer's own leak (tests/lsan.supp) cannot
 # be matched once the loader has unloaded it, so these two runs skip leak

@@ -51,9 +51,9 @@ std::pair<std::size_t, int> first_zero(const gpu::Frames& f, std::size_t from)
     return {f.size(), 0};
 }
 
-// A planted -0 for +0 (or +0 for -0): beyond tolerance in 0-ULP mode for the
-// division-only methods; within the bound for the inversesqrt ones and in
-// Vulkan-rules mode, where a difference of 0 is within any bound.
+// A planted -0 for +0 (or +0 for -0): beyond tolerance in 0-ULP mode for
+// every method, the inversesqrt ones too; within the bound in Vulkan-rules
+// mode, where a difference of 0 is within any bound.
 TEST(Compare, SignOfZeroIsAMismatchInZeroUlpMode)
 {
     const Normals n = axes_set();
@@ -63,15 +63,11 @@ TEST(Compare, SignOfZeroIsAMismatchInZeroUlpMode)
         ASSERT_LT(i, f.size()) << name(m);
         float& z = (&f[i].b1.x)[c];
         z = -z;
-        const Agreement exact = compare(m, n, f, ToleranceMode::bit_exact_where_possible);
+        const Agreement exact = compare(m, n, f, ToleranceMode::bit_exact);
         EXPECT_EQ(exact.differing, 1u) << name(m);
         EXPECT_EQ(exact.max_ulp, 1u) << name(m);
-        if (exact_on_ieee_driver(m)) {
-            EXPECT_EQ(exact.beyond_tolerance, 1u) << name(m) << ": a sign flip of zero passed as bit-exact";
-            EXPECT_EQ(exact.first_beyond, i) << name(m);
-        } else {
-            EXPECT_EQ(exact.beyond_tolerance, 0u) << name(m);
-        }
+        EXPECT_EQ(exact.beyond_tolerance, 1u) << name(m) << ": a sign flip of zero passed as bit-exact";
+        EXPECT_EQ(exact.first_beyond, i) << name(m);
         EXPECT_EQ(compare(m, n, f, ToleranceMode::vulkan_rules).beyond_tolerance, 0u) << name(m);
     }
 }
@@ -108,14 +104,14 @@ TEST(Compare, NanSignAndPayloadAreTheOneException)
                 if (std::isnan(v)) v = with_bits(bits(v) ^ 0x80000001u), nans++; // sign and payload
             }
         if (nans == 0) continue; // the Frisvad pair's fixed frame at z = -1
-        const Agreement a = compare(m, n, f, ToleranceMode::bit_exact_where_possible);
+        const Agreement a = compare(m, n, f, ToleranceMode::bit_exact);
         EXPECT_EQ(a.differing, nans) << name(m);
         EXPECT_EQ(a.beyond_tolerance, 0u) << name(m);
         gpu::Frames g = reference_frames(m, n);
         for (auto& frame : g)
             for (int c = 0; c < 6; ++c)
                 if (float& v = (&frame.b1.x)[c]; std::isnan(v)) v = 0.0f;
-        EXPECT_GT(compare(m, n, g, ToleranceMode::bit_exact_where_possible).beyond_tolerance, 0u) << name(m);
+        EXPECT_GT(compare(m, n, g, ToleranceMode::bit_exact).beyond_tolerance, 0u) << name(m);
     }
 }
 

@@ -59,7 +59,7 @@ TEST_P(DeviceMethod, AgreesWithReferenceOnEveryBuiltinSet)
         const gpu::Frames frames = runner.compute(m, set.normals);
         const Agreement a = compare(m, set.normals, frames, mode);
         EXPECT_EQ(a.beyond_tolerance, 0u) << name(m) << " on " << set.name << ", first at " << a.first_beyond;
-        if (bit_exact_required(mode, m)) {
+        if (bit_exact_required(mode)) {
             EXPECT_EQ(a.differing, 0u) << name(m) << " on " << set.name << ": max ulp " << a.max_ulp;
         }
     }
@@ -97,7 +97,7 @@ TEST_F(Device, AnyCountSplitsIntoBuffersAndDispatches)
         const Normals n = uniform_set(count, 3);
         const gpu::Frames f = runner.compute(Method::branchless, n);
         ASSERT_EQ(f.size(), count);
-        EXPECT_EQ(compare(Method::branchless, n, f, ToleranceMode::bit_exact_where_possible).differing, 0u);
+        EXPECT_EQ(compare(Method::branchless, n, f, ToleranceMode::bit_exact).differing, 0u);
         EXPECT_EQ(runner.stats().chunks, (count + 999) / 1000);
         // 1000 elements = 32 groups of 32 = 5 dispatches of at most 7 groups.
         if (count == 4099) {

@@ -43,7 +43,7 @@ protected:
         const ToleranceMode mode = tolerance_mode(real_device().info());
         const Agreement a = compare(Method::branchless, n, f, mode);
         EXPECT_EQ(a.beyond_tolerance, 0u);
-        if (mode == ToleranceMode::bit_exact_where_possible) {
+        if (mode == ToleranceMode::bit_exact) {
             EXPECT_EQ(a.differing, 0u);
         }
     }

@@ -80,7 +80,7 @@ TEST_P(HlslMethod, AgreesWithReferenceAndGlslOnEveryBuiltinSet)
         const gpu::Frames h = hlsl.compute(m, set.normals);
         const Agreement a = compare(m, set.normals, h, mode);
         EXPECT_EQ(a.beyond_tolerance, 0u) << name(m) << " on " << set.name << ", first at " << a.first_beyond;
-        if (bit_exact_required(mode, m)) {
+        if (bit_exact_required(mode)) {
             EXPECT_EQ(a.differing, 0u) << name(m) << " on " << set.name << ": max ulp " << a.max_ulp;
         }
         if (device().info().is_exact_cpu_driver()) {
@@ -191,7 +191,7 @@ TEST_F(Hlsl, WorkgroupSizeComesFromTheModule)
         const Normals n = uniform_set(count, 5);
         const gpu::Frames f = hlsl.compute(Method::continuous, n); // poison and guard checked inside
         ASSERT_EQ(f.size(), count);
-        EXPECT_EQ(compare(Method::continuous, n, f, ToleranceMode::bit_exact_where_possible).differing, 0u);
+        EXPECT_EQ(compare(Method::continuous, n, f, ToleranceMode::bit_exact).differing, 0u);
         // 1000 elements = 16 groups of 64 = 6 dispatches of at most 3 groups.
         if (count == 4099) {
             EXPECT_EQ(hlsl.stats().dispatches, 4u * 6u + 1u);
@@ -305,12 +305,12 @@ TEST_F(Hlsl, TangentTwinGivesTheGlslAndCppBitsForEveryReference)
 
 // Both shader twins give the golden words and decoded bits of
 // tests/data/tangent_golden.txt for every layout and reference: bit for bit
-// where the device tests ask for it (on lavapipe for all seven), else within
+// where the device tests ask for it (on lavapipe and SwiftShader), else within
 // their tolerance.
 TEST_F(Hlsl, TangentTwinsGiveTheGoldenBits)
 {
     const test::GoldenTable table = test::read_golden();
-    const bool exact_mode = tolerance_mode(device().info()) == ToleranceMode::bit_exact_where_possible;
+    const bool exact = tolerance_mode(device().info()) == ToleranceMode::bit_exact;
     std::size_t checked = 0;
     for (const Method m : all_methods) {
         std::vector<const test::GoldenLine*> lines;
@@ -324,7 +324,6 @@ TEST_F(Hlsl, TangentTwinsGiveTheGoldenBits)
             else e.q = g.word;
             in.push_back(e);
         }
-        const bool exact = device().info().is_exact_cpu_driver() || (exact_mode && exact_on_ieee_driver(m));
         for (const char* spirv : {ONB_TANGENT_TWIN_GLSL, ONB_TANGENT_TWIN_HLSL}) {
             const auto out = run_tangent_twin(spirv, m, in);
             for (std::size_t i = 0; i < lines.size(); ++i, ++checked) {

@@ -56,7 +56,7 @@ TEST(Render, FragmentFramesMatchTheReference)
         EXPECT_EQ(r.check.miscounted, 0u) << "pixels shaded other than exactly once";
         EXPECT_EQ(r.check.agreement.components, 6 * r.check.covered);
         EXPECT_EQ(r.check.agreement.beyond_tolerance, 0u);
-        if (lavapipe && exact_on_ieee_driver(r.method)) {
+        if (lavapipe) {
             EXPECT_TRUE(r.check.exact_required);
         }
         if (lavapipe || r.check.exact_required) {

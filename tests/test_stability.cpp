@@ -54,7 +54,7 @@ TEST_F(Stability, DiscDeviceEqualsCpu)
     for (const auto& d : disc.methods) {
         EXPECT_TRUE(d.pass) << name(d.method);
         EXPECT_EQ(d.agreement.beyond_tolerance, 0u) << name(d.method);
-        if (lavapipe() && exact_on_ieee_driver(d.method)) {
+        if (lavapipe()) {
             EXPECT_EQ(d.agreement.differing, 0u) << name(d.method) << " must be bit-exact on lavapipe";
         }
         // Every disc point landed in its own cell; the rest are NaN.
@@ -217,7 +217,7 @@ TEST_F(Stability, SeamFramesAgreeWithCpu)
     const SeamReport r = small_seams();
     for (const auto& s : r.methods) {
         EXPECT_EQ(s.agreement.beyond_tolerance, 0u) << name(s.method);
-        if (lavapipe() && exact_on_ieee_driver(s.method)) {
+        if (lavapipe()) {
             EXPECT_EQ(s.agreement.differing, 0u) << name(s.method);
         }
     }

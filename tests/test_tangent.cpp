@@ -344,7 +344,7 @@ protected:
     void TearDown() override { EXPECT_EQ(test::device().validation_messages(), 0u); }
 };
 
-bool exact_device() { return tolerance_mode(test::device().info()) == ToleranceMode::bit_exact_where_possible; }
+bool exact_device() { return tolerance_mode(test::device().info()) == ToleranceMode::bit_exact; }
 
 using test::within_one_angle_code;
 using test::within_unpack_tolerance;
@@ -366,7 +366,7 @@ TEST_F(DeviceTangent, PackEqualsTheTwinBitForBit)
                 if (!within_one_angle_code(words[i], want, l)) beyond++;
             }
             SCOPED_TRACE(std::string(name(m)) + " " + std::to_string(bits));
-            if (exact_device() && exact_on_ieee_driver(m)) {
+            if (exact_device()) {
                 EXPECT_EQ(differ, 0u);
             }
             EXPECT_EQ(beyond, 0u);
@@ -396,7 +396,7 @@ TEST_F(DeviceTangent, UnpackEqualsTheTwinBitForBit)
                 if (!within_unpack_tolerance(got[i], want)) beyond++;
             }
             SCOPED_TRACE(std::string(name(m)) + " " + std::to_string(bits));
-            if (exact_device() && exact_on_ieee_driver(m)) {
+            if (exact_device()) {
                 EXPECT_EQ(differ, 0u);
             }
             EXPECT_EQ(beyond, 0u);
@@ -423,7 +423,7 @@ TEST_F(DeviceTangent, GoldenWordsAndFramesOnTheDevice)
                 if (line.pack) frames.push_back(line.frame);
                 else words.push_back(line.word);
             }
-            const bool exact = test::device().info().is_exact_cpu_driver() || (exact_device() && exact_on_ieee_driver(m));
+            const bool exact = exact_device();
             const auto got_words = runner.pack(m, bits, frames);
             const auto got_frames = runner.unpack(m, bits, words);
             for (std::size_t i = 0; i < packs.size(); ++i, ++checked) {

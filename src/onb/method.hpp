@@ -52,15 +52,6 @@ inline std::optional<Method> parse_method(std::string_view s)
     return std::nullopt;
 }
 
-// True where the method uses only +, -, *, / and compares, so a driver with
-// correctly rounded division and no contraction must match the reference
-// exactly. Hughes-Moller and Stark use inversesqrt, which Vulkan lets drivers
-// approximate.
-constexpr bool exact_on_ieee_driver(Method m)
-{
-    return m != Method::hughes_moller && m != Method::stark;
-}
-
 template <typename T>
 struct Basis {
     vec3<T> b1, b2;

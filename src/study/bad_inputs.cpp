@@ -223,7 +223,7 @@ BadInputReport run_bad_inputs(gpu::FramesKernel& runner, gpu::Device& device, co
             for (const auto& n : cls.normals) finite_inputs = finite_inputs && all_finite(n);
             // Against the flushed reference every method is held bit for
             // bit (compare()'s bound is for the plain reference).
-            const bool exact = bit_exact_required(tolerance_mode(device.info()), m) || report.cpu_flushed;
+            const bool exact = bit_exact_required(tolerance_mode(device.info())) || report.cpu_flushed;
             row.agrees = exact ? row.differing_bits == row.nan_payload_only
                                                               : row.beyond_tolerance == 0 || !finite_inputs;
             if (!row.agrees) report.device_matches_cpu = false;

@@ -138,7 +138,7 @@ void StreamRig::verify(BufferLayout l, int m, std::uint32_t local, json& verifie
         const Normals head(normals_.begin(), normals_.begin() + std::ptrdiff_t(chunk_));
         const ToleranceMode mode = tolerance_mode(device_.info());
         const Agreement a = compare(Method(m), head, frames, mode);
-        exact = bit_exact_required(mode, Method(m));
+        exact = bit_exact_required(mode);
         // Where bit-exactness is required any differing component counts.
         bad = exact ? a.differing : a.beyond_tolerance;
     }

@@ -45,9 +45,8 @@ void print_check(std::ostream& out, const gpu::DeviceInfo& info, ToleranceMode m
     char line[256];
     out << "onb check on device " << info.index << ": " << info.name << " (" << info.type << ", " << info.driver
         << ")\n";
-    if (mode == ToleranceMode::bit_exact_where_possible) {
-        out << "tolerance: 0 ULP (IEEE division, no contraction); hughes-moller and stark within the Vulkan "
-               "inversesqrt bound\n";
+    if (mode == ToleranceMode::bit_exact) {
+        out << "tolerance: 0 ULP for every method (IEEE division, no contraction, inversesqrt as 1 / sqrt)\n";
     } else {
         const auto by_factor = [](Method a, Method b) { return tolerance_factor(a) < tolerance_factor(b); };
         const auto [least, most] = std::minmax_element(all_methods.begin(), all_methods.end(), by_factor);

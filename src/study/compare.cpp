@@ -24,7 +24,7 @@ ErrorStats error_stats(const Normals& normals, const gpu::Frames& frames)
 Agreement compare(Method m, const Normals& normals, const gpu::Frames& device, ToleranceMode mode)
 {
     const gpu::Frames ref = reference_frames(m, normals);
-    const bool exact = bit_exact_required(mode, m);
+    const bool exact = bit_exact_required(mode);
     Agreement a;
     for (std::size_t i = 0; i < normals.size(); ++i) {
         const float* d = &device[i].b1.x;
@@ -52,7 +52,7 @@ Agreement compare(Method m, const Normals& normals, const gpu::Frames& device, T
 
 ToleranceMode tolerance_mode(const gpu::DeviceInfo& info)
 {
-    return info.is_exact_cpu_driver() ? ToleranceMode::bit_exact_where_possible : ToleranceMode::vulkan_rules;
+    return info.is_exact_cpu_driver() ? ToleranceMode::bit_exact : ToleranceMode::vulkan_rules;
 }
 
 } // namespace onb::study

@@ -19,15 +19,16 @@ struct Agreement {
     std::uint64_t first_beyond = 0;     // index of the first frame beyond it
 };
 
-// How close the device must be: bit-exact for the methods that allow it on a
-// driver with IEEE division and no contraction (lavapipe), else the bound of
-// tolerance.hpp.
-enum class ToleranceMode { bit_exact_where_possible, vulkan_rules };
+// How close the device must be: on the exact CPU drivers (lavapipe and
+// SwiftShader: IEEE division, no contraction, inversesqrt as 1 / sqrt) every
+// method's frames are the reference's bits, Hughes-Moller and Stark too;
+// elsewhere the bound of tolerance.hpp.
+enum class ToleranceMode { bit_exact, vulkan_rules };
 
-// Whether `m`'s frames must match the reference bit for bit under `mode`.
-constexpr bool bit_exact_required(ToleranceMode mode, Method m)
+// Whether frames must match the reference bit for bit under `mode`.
+constexpr bool bit_exact_required(ToleranceMode mode)
 {
-    return mode == ToleranceMode::bit_exact_where_possible && exact_on_ieee_driver(m);
+    return mode == ToleranceMode::bit_exact;
 }
 
 // Device frames against the reference's. Where bit_exact_required(), a

@@ -34,7 +34,7 @@ DiscReport run_disc(gpu::FramesKernel& runner, const gpu::DeviceInfo& info, cons
         cell[k] = i * side + j;
     }
     for (Method m : methods) {
-        DiscMethod d{m, std::vector<float>(side * side, nan_f), {}, {}, bit_exact_required(tolerance_mode(info), m), false};
+        DiscMethod d{m, std::vector<float>(side * side, nan_f), {}, {}, bit_exact_required(tolerance_mode(info)), false};
         const gpu::Frames frames = runner.compute(m, normals);
         d.agreement = compare(m, normals, frames, tolerance_mode(info));
         d.stats = error_stats(normals, frames);

@@ -132,7 +132,7 @@ static FrameCheck check_frames(Method method, const gpu::DeviceInfo& info, const
         frames.push_back({{r[3], r[4], r[5]}, {r[6], r[7], r[8]}});
     }
     const ToleranceMode mode = tolerance_mode(info);
-    fc.exact_required = bit_exact_required(mode, method);
+    fc.exact_required = bit_exact_required(mode);
     fc.agreement = compare(method, normals, frames, mode);
     fc.pass = fc.covered > 0 && fc.miscounted == 0 && fc.agreement.beyond_tolerance == 0 &&
               (!fc.exact_required || fc.agreement.differing == 0);
@@ -222,7 +222,7 @@ void print_render(std::ostream& out, const gpu::DeviceInfo& info, const std::vec
             << (info.is_exact_cpu_driver() ? "bit for bit" : "within 16 ULP of 1") << "\n";
     else
         out << "frames per pixel in the fragment shader, from the interpolated normal; compared with the C++ twin "
-            << (tolerance_mode(info) == ToleranceMode::bit_exact_where_possible ? "bit for bit where exact"
+            << (tolerance_mode(info) == ToleranceMode::bit_exact ? "bit for bit where exact"
                                                                                 : "within the Vulkan bound")
             << "\n";
     out << "seam: largest colour jump of 0.5 + 0.5 b1 between vertically adjacent pixels, across the centre row "
@@ -258,7 +258,7 @@ nlohmann::json to_json(const gpu::DeviceInfo& info, const RenderOptions& options
     j["device"] = {{"index", info.index}, {"name", info.name}, {"driver", info.driver}};
     j["size"] = options.size;
     j["frames"] = name(options.frames);
-    j["tolerance"] = tolerance_mode(info) == ToleranceMode::bit_exact_where_possible ? "bit-exact where possible"
+    j["tolerance"] = tolerance_mode(info) == ToleranceMode::bit_exact ? "bit-exact where possible"
                                                                                       : "vulkan rules";
     j["seam_what"] = "largest |channel difference|/255 of the tangent-field image (0.5 + 0.5 b1) between "
                      "vertically adjacent pixels within 0.95 of the sphere's radius: centre = the pair of rows "

@@ -226,7 +226,7 @@ SeamReport run_seams(gpu::FramesKernel& runner, const gpu::DeviceInfo& info, con
     for (Method m : methods) {
         SeamMethod s;
         s.method = m;
-        s.must_be_bit_exact = bit_exact_required(tolerance_mode(info), m);
+        s.must_be_bit_exact = bit_exact_required(tolerance_mode(info));
         const gpu::Frames frames = runner.compute(m, grid.normals);
         s.agreement = compare(m, grid.normals, frames, tolerance_mode(info));
         const Singularity sing = singularity(m);

@@ -300,7 +300,7 @@ Agreement compare_either(Method m, const Normals& normals, const gpu::Frames& de
                          std::uint64_t& flushed)
 {
     const gpu::Frames keep = reference_frames(m, normals), flush = flushed_reference(m, normals);
-    const bool exact = bit_exact_required(mode, m);
+    const bool exact = bit_exact_required(mode);
     Agreement a;
     for (std::size_t i = 0; i < normals.size(); ++i) {
         const auto tk = exact ? std::array<double, 6>{} : vulkan_tolerance(m, normals[i], keep[i]);
@@ -374,7 +374,7 @@ void verify_pack(const std::string& dir, const Inputs& in, ToleranceMode mode, T
             }
         }
         for (int b = 0; b < 2; ++b) {
-            const bool exact = bit_exact_required(mode, ref);
+            const bool exact = bit_exact_required(mode);
             const bool pass = beyond[b] == 0 && (!exact || differ[b] == 0);
             print_tangent_row(b ? "tangent pack64" : "tangent pack32", ref, in.frames.size(), differ[b], beyond[b], pass);
             tally.add(pass);
@@ -404,7 +404,7 @@ void verify_unpack(const std::string& dir, const Inputs& in, ToleranceMode mode,
             }
         }
         for (int b = 0; b < 2; ++b) {
-            const bool pass = beyond[b] == 0 && (!bit_exact_required(mode, ref) || differ[b] == 0);
+            const bool pass = beyond[b] == 0 && (!bit_exact_required(mode) || differ[b] == 0);
             print_tangent_row(b ? "tangent unpack64" : "tangent unpack32", ref, in.words.size(), differ[b], beyond[b],
                               pass);
             tally.add(pass);
@@ -425,11 +425,10 @@ int run_verify(const std::string& dir, const std::string& implementation, const 
 {
     const auto man = read_manifest(dir);
     const Inputs in = make_inputs(man.at("count").get<std::size_t>(), man.at("seed").get<std::uint32_t>());
-    const ToleranceMode mode = rule == "exact" ? ToleranceMode::bit_exact_where_possible : ToleranceMode::vulkan_rules;
+    const ToleranceMode mode = rule == "exact" ? ToleranceMode::bit_exact : ToleranceMode::vulkan_rules;
     std::printf("onb check (wgsl) in %s on %s\n", implementation.c_str(), first_line(dir + "/adapter.txt").c_str());
-    std::printf(mode == ToleranceMode::bit_exact_where_possible
-                    ? "tolerance: 0 ULP (IEEE division, no contraction); hughes-moller and stark within the Vulkan "
-                      "inversesqrt bound\n"
+    std::printf(mode == ToleranceMode::bit_exact
+                    ? "tolerance: 0 ULP for every method (IEEE division, no contraction, inversesqrt as 1 / sqrt)\n"
                     : "tolerance: Vulkan precision rules, 9.5u to 16u x component magnitude off the exact frame "
                       "(docs/tolerance.md); none for NaN and Inf input\n");
     Tally tally;
