@@ -1,6 +1,32 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
+# A part that some suites need and the machine lacks (SwiftShader's driver,
+# chromium, glslc, the wgpu venv). tools/bootstrap.sh test sets
+# ONB_REQUIRE_ALL_SUITES: configure then fails and names the package, so no
+# suite drops out silently. Elsewhere the part's suites are left out and a
+# skipped test "missing:<part>" says so in ctest's summary.
+option(ONB_REQUIRE_ALL_SUITES "Fail at configure time where a suite's part is missing" OFF)
+function(onb_require_part found part remedy suites)
+  if(found)
+    return()
+  endif()
+  set(why "${part} not found (${remedy}): ${suites} left out")
+  if(ONB_REQUIRE_ALL_SUITES)
+    message(FATAL_ERROR "${why}")
+  endif()
+  message(STATUS "${why}")
+  add_test(NAME "missing:${part}" COMMAND ${CMAKE_COMMAND} -E echo "SKIP: ${why}")
+  set_tests_properties("missing:${part}" PROPERTIES SKIP_REGULAR_EXPRESSION "SKIP: ")
+endfunction()
+# A part removed since the last configure is looked for again, not taken
+# from the cache.
+foreach(cached ONB_SWIFTSHADER_ICD GLSLC ONB_CHROMIUM)
+  if(${cached} AND NOT EXISTS "${${cached}}")
+    unset(${cached} CACHE)
+  endif()
+endforeach()
+
 add_executable(onb_tests
   test_reference.cpp
   test_vectors.cpp
@@ -225,6 +251,7 @@ add_test(NAME hlsl_stages
 
 # --- onb.glsl under other compilers and include directives.
 find_program(GLSLC glslc)
+onb_require_part("${GLSLC}" glslc "Debian package glslc" "the glslc test and arb_include's glslc half")
 add_test(NAME glslc
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/glslc_test.sh "${GLSLC}" ${SPIRV_VAL} ${ONB_SPIRV_ENV} ${ONB_GLSL_DIR}
                  ${ONB_KERNELS} ${onb_stage_sources} ${CMAKE_CURRENT_SOURCE_DIR}/consumer/shading_frames.comp)
@@ -320,6 +347,17 @@ add_test(NAME wgsl_chromium COMMAND bash ${PROJECT_SOURCE_DIR}/tools/wgsl-check.
 add_test(NAME wgsl_wgpu_swiftshader COMMAND bash ${PROJECT_SOURCE_DIR}/tools/wgsl-check.sh wgpu
                                             --build ${PROJECT_BINARY_DIR} --adapter swiftshader --denormals either)
 set_tests_properties(wgsl_wgpu wgsl_wgpu_swiftshader wgsl_chromium PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 180)
+find_program(ONB_CHROMIUM chromium)
+onb_require_part("${ONB_CHROMIUM}" chromium "Debian package chromium" "wgsl_chromium, web_check, web_check_planted and web_render")
+execute_process(COMMAND ${PROJECT_SOURCE_DIR}/.venv/bin/python -c "import wgpu" RESULT_VARIABLE onb_no_wgpu
+                OUTPUT_QUIET ERROR_QUIET)
+if(onb_no_wgpu EQUAL 0)
+  set(onb_wgpu_venv TRUE)
+else()
+  set(onb_wgpu_venv FALSE)
+endif()
+onb_require_part(${onb_wgpu_venv} "wgpu venv" ".venv with PyPI wgpu: tools/bootstrap.sh test makes it"
+                 "wgsl_wgpu, wgsl_wgpu_swiftshader and docs_snippets_wgsl (without naga)")
 # The verifier itself against planted errors (sign of zero, tangent words, NaN, denormals).
 add_test(NAME wgsl_verify COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/wgsl_verify_test.sh $<TARGET_FILE:onb_wgsl>
                                   ${ONB_SYSTEM_PYTHON3})
@@ -366,13 +404,21 @@ if(ONB_SWIFTSHADER_ICD)
            COMMAND ${onb_ss} bash ${CMAKE_CURRENT_SOURCE_DIR}/render_cli_test.sh ${onb_ss_cli} ${ONB_SYSTEM_PYTHON3})
   add_test(NAME swiftshader:frames_npy
            COMMAND ${onb_ss} bash ${CMAKE_CURRENT_SOURCE_DIR}/npy_test.sh ${onb_ss_cli} ${ONB_SYSTEM_PYTHON3})
+  add_test(NAME swiftshader:newcomer COMMAND ${onb_ss} bash ${CMAKE_CURRENT_SOURCE_DIR}/newcomer_test.sh ${onb_ss_cli})
+  add_test(NAME swiftshader:progress_tty
+           COMMAND ${onb_ss} bash ${CMAKE_CURRENT_SOURCE_DIR}/progress_test.sh ${onb_ss_cli})
+  if(TARGET onb_fault_loader)
+    add_test(NAME swiftshader:exit_status
+             COMMAND ${onb_ss} bash ${CMAKE_CURRENT_SOURCE_DIR}/exit_status_test.sh ${onb_ss_cli} ${onb_exit_status_args})
+  endif()
   # Not bench_quick nor gpu_results_quick: `onb bench --quick` takes minutes
-  # on SwiftShader (docs/drivers.md); both were run by hand.
+  # on SwiftShader (docs/drivers.md); both were run by hand. Nor
+  # docs_commands: it proves that the lines the docs show run as written, on
+  # the default device, as a reader would run them.
   add_test(NAME swiftshader:signals COMMAND ${onb_ss} bash ${CMAKE_CURRENT_SOURCE_DIR}/signal_test.sh ${onb_ss_cli})
   set_tests_properties(swiftshader:signals PROPERTIES TIMEOUT 300)
-else()
-  message(STATUS "SwiftShader not found (Debian chromium-common): the swiftshader: tests are not registered")
 endif()
+onb_require_part("${ONB_SWIFTSHADER_ICD}" "SwiftShader driver" "vk_swiftshader_icd.json, Debian package chromium-common" "every swiftshader: test")
 # ===== end SwiftShader =====
 
 # Where the adversarial models come closest to each count (docs/tolerance.md):

@@ -52,26 +52,48 @@ if ! .venv/bin/python -c "import sys, wgpu; sys.exit(wgpu.__version__ != '$wgpu_
 fi
 export ONB_WGSL_REQUIRED=1
 
-# The whole suite: a -Werror build with its tests (ctest), then the same
-# tests under AddressSanitizer and UndefinedBehaviorSanitizer, then a bounded
-# libFuzzer run of the vector-file and flag parsers (clang, its own build).
-# Each stage prints how long it took.
-stage() { echo "bootstrap: $1 took $((SECONDS - $2)) s"; }
-t=$SECONDS
-cmake --preset ci
-cmake --build --preset ci
-ctest --preset ci
-stage "ci build + tests" $t
-
-t=$SECONDS
-cmake --preset asan
-cmake --build --preset asan
-ctest --preset asan
-stage "asan build + tests" $t
-
-t=$SECONDS
-cmake --preset fuzz
-cmake --build --preset fuzz
-tests/fuzz/run_fuzz.sh build-fuzz 20
-stage "fuzz build + 3 x 20 s run" $t
-echo "bootstrap: test mode took $SECONDS s in all"
+# The whole suite, three stages: a -Werror build with its tests (ctest), then
+# the same tests under AddressSanitizer and UndefinedBehaviorSanitizer, then a
+# bounded libFuzzer run of the vector-file, .npy and flag parsers (clang, its
+# own build). Every stage runs whatever an earlier one did; the summary at the
+# end gives each stage's time and the names of its failed tests, and the exit
+# status is 1 if any failed. ONB_REQUIRE_ALL_SUITES makes configure fail, naming
+# the package, where a part that a suite needs is missing (SwiftShader's driver,
+# chromium, glslc, the wgpu venv) instead of leaving the suite out.
+summary=()
+any_failed=0
+# run_stage NAME BUILD_DIR COMMAND...: runs COMMAND, then records the stage.
+run_stage() {
+    local name=$1 dir=$2 t=$SECONDS rc=0 failed=""
+    shift 2
+    echo "bootstrap: stage $name"
+    "$@" || rc=$?
+    if [ "$rc" -ne 0 ]; then
+        any_failed=1
+        [ -f "$dir/Testing/Temporary/LastTestsFailed.log" ] &&
+            failed=$(cut -d: -f2- "$dir/Testing/Temporary/LastTestsFailed.log" | tr '\n' ' ')
+        [ -f "$dir/fuzz-failed.txt" ] && failed=$(tr '\n' ' ' <"$dir/fuzz-failed.txt")
+        [ -n "$failed" ] || failed="(exit $rc before any test: see the stage's output)"
+    fi
+    summary+=("$(printf '%-5s %5d s  %s' "$name" $((SECONDS - t)) "${failed:+FAILED: }${failed:-passed}")")
+    echo "bootstrap: $name took $((SECONDS - t)) s"
+}
+ctest_stage() { # PRESET: configure, build, test; a stale failure list is not this run's
+    rm -f "build-$1/Testing/Temporary/LastTestsFailed.log"
+    cmake --preset "$1" -DONB_REQUIRE_ALL_SUITES=ON && cmake --build --preset "$1" && ctest --preset "$1"
+}
+fuzz_stage() { # the failed targets' names, from run_fuzz.sh's "fuzz_X FAILED" lines
+    rm -f build-fuzz/fuzz-failed.txt
+    cmake --preset fuzz && cmake --build --preset fuzz || return
+    tests/fuzz/run_fuzz.sh build-fuzz 20 | tee build-fuzz/fuzz.log
+    local rc=${PIPESTATUS[0]}
+    sed -n 's/^\(fuzz_[a-z_]*\) FAILED.*/\1/p' build-fuzz/fuzz.log >build-fuzz/fuzz-failed.txt
+    [ -s build-fuzz/fuzz-failed.txt ] || rm -f build-fuzz/fuzz-failed.txt
+    return "$rc"
+}
+run_stage ci build-ci ctest_stage ci
+run_stage asan build-asan ctest_stage asan
+run_stage fuzz build-fuzz fuzz_stage
+echo "bootstrap: summary (test mode took $SECONDS s in all)"
+printf '  %s\n' "${summary[@]}"
+exit $any_failed
