@@ -421,6 +421,31 @@ endif()
 onb_require_part("${ONB_SWIFTSHADER_ICD}" "SwiftShader driver" "vk_swiftshader_icd.json, Debian package chromium-common" "every swiftshader: test")
 # ===== end SwiftShader =====
 
+# ===== The machines we do not have (issue 32): lavapipe's JIT told to be an
+# older CPU (sse4.1: 128 bits, no AVX, no FMA; avx: no AVX2, no FMA), and numpy
+# held to its baseline SIMD paths. A test pinned to this CPU's code paths
+# fails here, on the developer's own machine. Labels cpu:sse4.1, cpu:avx and
+# cpu:numpy-baseline (`ctest -L cpu:` runs them all).
+set(onb_cpu_variant_gtests "Methods/DeviceMethod.*:Methods/HlslMethod.*:Stability.*:DeviceTangent.*:Hlsl.*")
+string(APPEND onb_cpu_variant_gtests ":Render.FragmentFramesMatchTheReference:AccuracyKernel.*")
+foreach(caps sse4.1 avx)
+  add_test(NAME cpu-${caps}:device_gtests COMMAND onb_tests --gtest_filter=${onb_cpu_variant_gtests})
+  add_test(NAME cpu-${caps}:commands COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cpu_variant_test.sh $<TARGET_FILE:onb_cli> ${caps})
+  set_tests_properties(cpu-${caps}:device_gtests cpu-${caps}:commands PROPERTIES LABELS cpu:${caps}
+                       ENVIRONMENT "GALLIUM_OVERRIDE_CPU_CAPS=${caps};ONB_TEST_VALIDATION=1")
+endforeach()
+set(onb_numpy_baseline bash ${CMAKE_CURRENT_SOURCE_DIR}/numpy_baseline.sh ${ONB_SYSTEM_PYTHON3})
+if(NOT CMAKE_CXX_FLAGS MATCHES "-fsanitize=")
+  add_test(NAME cpu-numpy-baseline:charts_reproduce
+           COMMAND ${onb_numpy_baseline} bash ${CMAKE_CURRENT_SOURCE_DIR}/charts_reproduce_test.sh ${PROJECT_SOURCE_DIR}
+                   ${ONB_SYSTEM_PYTHON3})
+  set_tests_properties(cpu-numpy-baseline:charts_reproduce PROPERTIES LABELS "cpu:numpy-baseline;no_host_code")
+endif()
+add_test(NAME cpu-numpy-baseline:frames_npy COMMAND ${onb_numpy_baseline} bash ${CMAKE_CURRENT_SOURCE_DIR}/npy_test.sh
+                                                    $<TARGET_FILE:onb_cli> ${ONB_SYSTEM_PYTHON3})
+set_tests_properties(cpu-numpy-baseline:frames_npy PROPERTIES LABELS cpu:numpy-baseline)
+# ===== end CPU variants =====
+
 # Where the adversarial models come closest to each count (docs/tolerance.md):
 # built so that it keeps compiling, run by hand.
 add_executable(onb_tolerance_search tolerance_search.cpp)
