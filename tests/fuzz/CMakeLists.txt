@@ -1,7 +1,7 @@
 # libFuzzer targets (ONB_FUZZ=ON, clang only; the `fuzz` preset): the
-# vector-file parser and the flag parser, with ASan and UBSan. The preset
-# instruments all our code (-fsanitize=fuzzer-no-link); only these link the
-# fuzzer's main. run_fuzz.sh runs them for a bounded time.
+# vector-file reader, the .npy reader and the flag parser, with ASan and
+# UBSan. The preset instruments all our code (-fsanitize=fuzzer-no-link); only
+# these link the fuzzer's main. run_fuzz.sh runs them for a bounded time.
 if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   message(FATAL_ERROR "ONB_FUZZ needs clang++ (libFuzzer); use `cmake --preset fuzz`")
 endif()
