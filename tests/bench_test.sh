@@ -3,7 +3,7 @@
 # figure is checked against a target: benchmarks are not timed tests), names
 # its machine and the clock of each section; physically impossible figures
 # planted into that JSON fail `onb bench --check` with one line naming them
-# (exit 3) and the unplanted JSON passes; --no-alu skips the ALU section and
+# (exit 4) and the unplanted JSON passes; --no-alu skips the ALU section and
 # nothing else; an unwritable --json path is one
 # line on stderr, exit 2, no file; the speed chart renders from the JSON.
 # Usage: bench_test.sh run <onb> <work dir>     (writes <work dir>/results/bench-quick.json)
@@ -37,13 +37,13 @@ if [ "${ONB_SANITIZED:-0}" = 1 ]; then
     # rounds spread from 0.38 to 28 ns/frame (0.33-0.51 without ASan;
     # quarantine_size_mb=0 steadies it, but that blinds ASan to use-after-free).
     # So one run runs every section under ASan, and a refusal of the ALU nets
-    # alone (exit 3) is taken as that noise, not retried; any other failure is
+    # alone (exit 4) is taken as that noise, not retried; any other failure is
     # one. The JSON is then checked from a --no-alu run. (--quick's sizes: at
     # --count 4096 --reps 1 the wall clock's streaming nets can come out
     # negative under ASan on a loaded machine, a refusal of its own.)
     "$onb" bench --quick --json "$work/results/bench-quick.json" >"$work/log.txt" 2>&1
     rc=$?
-    if [ "$rc" -eq 3 ] && alu_refusal "$work/log.txt"; then
+    if [ "$rc" -eq 4 ] && alu_refusal "$work/log.txt"; then
         echo "sanitized build: the ALU nets were refused (ASan's quarantine, docs/reliability.md): $(tail -c 300 "$work/log.txt")"
         [ -e "$work/results/bench-quick.json" ] && bad "the refused run wrote its JSON" || ok
         "$onb" bench --quick --no-alu --json "$work/results/bench-quick.json" >"$work/log.txt" 2>&1
@@ -57,7 +57,7 @@ else
     for attempt in 1 2 3; do
         "$onb" bench --quick --json "$work/results/bench-quick.json" >"$work/log.txt" 2>&1
         rc=$?
-        [ "$rc" -eq 3 ] && grep -q "physically impossible" "$work/log.txt" || break
+        [ "$rc" -eq 4 ] || break
         echo "attempt $attempt refused its figures (machine too busy?): $(tail -1 "$work/log.txt")"
     done
 fi
@@ -202,7 +202,7 @@ json.dump(j, open(sys.argv[2], "w"))
 PY
         "$onb" bench --check "$work/planted-$1.json" >"$work/planted.out" 2>"$work/planted.err"
         rc=$?
-        if [ "$rc" -ne 3 ] || [ "$(wc -l <"$work/planted.err")" -ne 1 ] || ! grep -q "$3" "$work/planted.err" ||
+        if [ "$rc" -ne 4 ] || [ "$(wc -l <"$work/planted.err")" -ne 1 ] || ! grep -q "$3" "$work/planted.err" ||
             [ -s "$work/planted.out" ]; then
             bad "planted $1: exit $rc, stderr '$(cat "$work/planted.err")', stdout '$(cat "$work/planted.out")'"
         else
@@ -254,7 +254,7 @@ PY
     "$py" -c 'import json,sys; j=json.load(open(sys.argv[1])); j["streaming"]["copy"]["ns_per_frame"]=0; json.dump(j,open(sys.argv[2],"w"))' \
         "$work/no-alu.json" "$work/no-alu-planted.json"
     "$onb" bench --check "$work/no-alu-planted.json" >/dev/null 2>"$work/err.txt"
-    [ $? -eq 3 ] && grep -q "streaming.copy.ns_per_frame" "$work/err.txt" && ok ||
+    [ $? -eq 4 ] && grep -q "streaming.copy.ns_per_frame" "$work/err.txt" && ok ||
         bad "--check of a --no-alu JSON with a zero streaming time: $(cat "$work/err.txt")"
 fi
 

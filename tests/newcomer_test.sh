@@ -152,7 +152,7 @@ if grep -q -- "--layout 64" stderr.txt; then bad "64-bit layout suggests itself"
 # --- bench without the CPU benchmarks says so on stderr (an installed onb
 # has no build folder); the JSON says "not built". --no-alu: the ALU section
 # is bench_quick's to check, and under ASan it was most of this run's time
-# (45 s of a 65-s `bench --quick`, -O0). A run this small may still be refused by the bench's guard (exit 3);
+# (45 s of a 65-s `bench --quick`, -O0). A run this small may still be refused by the bench's guard (exit 4);
 # the message must come either way, and the JSON whenever the run is not
 # refused.
 "$onb" bench --quick --no-alu --count 4096 --reps 1 --cpubench "$work/none" --json bench.json >/dev/null 2>stderr.txt
@@ -161,7 +161,7 @@ if ! grep -q "4 of 4 CPU benchmarks not built in $work/none" stderr.txt; then
     bad "bench without cpubench: stderr '$(grep -i cpu stderr.txt | head -3)'"
 elif [ "$rc" -eq 0 ]; then
     if grep -q '"not built: ' bench.json; then ok; else bad "bench without cpubench: the JSON does not say 'not built'"; fi
-elif [ "$rc" -eq 3 ] && grep -q "physically impossible" stderr.txt && [ ! -e bench.json ]; then
+elif [ "$rc" -eq 4 ] && grep -q "physically impossible" stderr.txt && [ ! -e bench.json ]; then
     ok
 else
     bad "bench without cpubench: exit $rc ($(tail -1 stderr.txt))"

@@ -61,7 +61,7 @@ step devices "$out/devices.txt" "$onb" devices
 step check "$out/check.txt" "$onb" check "${check_args[@]}" "${dev[@]}"
 step accuracy "$out/accuracy-double.txt" "$onb" accuracy --samples "$accuracy_samples" --method all "${dev[@]}" \
     --json "$out/accuracy-double.json"
-# The bench refuses figures that noise made impossible (exit 3, "physically
+# The bench refuses figures that noise made impossible (exit 4, "physically
 # impossible"): on a busy machine that is the guard working, so such a refusal
 # is retried, twice at most, and said; any other failure stops the script.
 # (step returns its echo's status, so the exit code is kept in rc.)
@@ -70,7 +70,7 @@ for attempt in 1 2 3; do
     rc=0
     step bench - bench_once
     cat "$out/bench.err" >&2
-    [ "$rc" -eq 3 ] && grep -q "physically impossible" "$out/bench.err" && [ "$attempt" -lt 3 ] || break
+    [ "$rc" -eq 4 ] && [ "$attempt" -lt 3 ] || break
     echo "gpu-results: bench attempt $attempt refused its figures (machine too busy?), again" >&2
 done
 rm -f "$out/bench.err"

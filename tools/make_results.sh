@@ -55,7 +55,7 @@ if [ "${PRECISION:-1}" != 0 ]; then
 fi
 
 # bench_into DRIVER FATAL FLAGS...: `onb bench` on DRIVER into RESULTS/<machine>/bench-DRIVER.json.
-# A refusal by the bench's guard (exit 3, "physically impossible": noise on a busy machine) is
+# A refusal by the bench's guard (exit 4, "physically impossible": noise on a busy machine) is
 # retried twice and said, as tools/gpu-results.sh does. A failure then stops the script if FATAL
 # is 1; with 0 it is said and the run is left out (an older file of that driver stays).
 bench_into() {
@@ -67,7 +67,7 @@ bench_into() {
         rc=0
         "$onb" bench "$@" --device "$driver" --json "$tmp" 2>"$tmp.err" || rc=$?
         cat "$tmp.err" >&2
-        [ "$rc" -eq 3 ] && grep -q "physically impossible" "$tmp.err" && [ "$attempt" -lt 3 ] || break
+        [ "$rc" -eq 4 ] && [ "$attempt" -lt 3 ] || break
         echo "make_results.sh: $driver bench attempt $attempt refused its figures (machine too busy?), again" >&2
     done
     rm -f "$tmp.err"

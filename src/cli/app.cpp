@@ -10,6 +10,7 @@
 #include <string>
 
 #include "gpu/device.hpp"
+#include "study/bench.hpp"
 #include "io/output.hpp"
 #include "io/input_error.hpp"
 
@@ -244,6 +245,9 @@ int run(App& a)
     } catch (const onb::gpu::Error& e) {
         error_line(e.what());
         return exit_device;
+    } catch (const onb::study::ImplausibleFigures& e) {
+        error_line(e.what());
+        return exit_refused;
     } catch (const std::bad_alloc&) {
         error_line("out of memory");
         return exit_device;

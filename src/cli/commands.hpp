@@ -17,10 +17,11 @@ namespace onb::cli {
 
 // Exit codes: 0 fine, 1 the device disagreed with the reference (a check
 // failed), 2 a user error (flag, file), 3 the device or driver failed,
-// 130 interrupted.
+// 4 the bench refused its figures as physically impossible, 130 interrupted.
 inline constexpr int exit_mismatch = 1;
 inline constexpr int exit_usage = 2;
 inline constexpr int exit_device = 3;
+inline constexpr int exit_refused = 4;
 inline constexpr int exit_interrupted = 130;
 
 // A user error not caught by CLI11 (an unknown method, an unwritable path).

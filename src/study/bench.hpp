@@ -7,6 +7,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <ostream>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -42,9 +43,12 @@ nlohmann::json run_bench(const BenchOptions& options, std::ostream& log);
 // faster than the CPU's peak, a net cost whose block medians are not all
 // positive, timestamps longer than the host's clock): one message each,
 // empty when there are none (bench_machine.cpp). run() checks its own
-// document with it and throws gpu::Error instead of returning such figures;
-// `onb bench --check FILE` checks a saved one.
+// document with it and throws ImplausibleFigures instead of returning such
+// figures; `onb bench --check FILE` checks a saved one.
 std::vector<std::string> implausible(const nlohmann::json& j);
+struct ImplausibleFigures : std::runtime_error {
+    using std::runtime_error::runtime_error;
+};
 void refuse_implausible(const nlohmann::json& j);
 
 } // namespace onb::study

@@ -209,7 +209,7 @@ void refuse_implausible(const json& j)
     if (why.empty()) return;
     std::string all = "onb bench: physically impossible figures, not reported: " + why[0];
     for (std::size_t i = 1; i < why.size(); ++i) all += "; " + why[i];
-    throw gpu::Error(all);
+    throw ImplausibleFigures(all);
 }
 
 } // namespace onb::study
