@@ -446,6 +446,18 @@ add_test(NAME cpu-numpy-baseline:frames_npy COMMAND ${onb_numpy_baseline} bash $
 set_tests_properties(cpu-numpy-baseline:frames_npy PROPERTIES LABELS cpu:numpy-baseline)
 # ===== end CPU variants =====
 
+# ===== Every 32-bit packed word (issue 32): all 2^32 decoded by the C++ twin
+# and on the device. Minutes, so label `exhaustive`, which the ci and asan test
+# presets leave out and the `exhaustive` preset (a stage of bootstrap.sh test)
+# runs alone.
+add_executable(onb_tangent_exhaustive tangent_exhaustive.cpp)
+target_link_libraries(onb_tangent_exhaustive PRIVATE onb_study)
+add_test(NAME exhaustive:cpu COMMAND onb_tangent_exhaustive)
+add_test(NAME exhaustive:device COMMAND $<TARGET_FILE:onb_cli> pack-accuracy --samples 100 --layout 32
+                                        --reference continuous --exhaustive)
+set_tests_properties(exhaustive:cpu exhaustive:device PROPERTIES LABELS exhaustive TIMEOUT 900)
+# ===== end exhaustive =====
+
 # Where the adversarial models come closest to each count (docs/tolerance.md):
 # built so that it keeps compiling, run by hand.
 add_executable(onb_tolerance_search tolerance_search.cpp)

@@ -52,10 +52,11 @@ if ! .venv/bin/python -c "import sys, wgpu; sys.exit(wgpu.__version__ != '$wgpu_
 fi
 export ONB_WGSL_REQUIRED=1
 
-# The whole suite, three stages: a -Werror build with its tests (ctest), then
-# the same tests under AddressSanitizer and UndefinedBehaviorSanitizer, then a
-# bounded libFuzzer run of the vector-file, .npy and flag parsers (clang, its
-# own build). Every stage runs whatever an earlier one did; the summary at the
+# The whole suite, four stages: a -Werror build with its tests (ctest); all
+# 2^32 packed words decoded on the CPU and on lavapipe (the `exhaustive`
+# label, minutes); the tests under AddressSanitizer and
+# UndefinedBehaviorSanitizer; a bounded libFuzzer run of the vector-file, .npy
+# and flag parsers (clang, its own build). Every stage runs whatever an earlier one did; the summary at the
 # end gives each stage's time and the names of its failed tests, and the exit
 # status is 1 if any failed. ONB_REQUIRE_ALL_SUITES makes configure fail, naming
 # the package, where a part that a suite needs is missing (SwiftShader's driver,
@@ -75,12 +76,16 @@ run_stage() {
         [ -f "$dir/fuzz-failed.txt" ] && failed=$(tr '\n' ' ' <"$dir/fuzz-failed.txt")
         [ -n "$failed" ] || failed="(exit $rc before any test: see the stage's output)"
     fi
-    summary+=("$(printf '%-5s %5d s  %s' "$name" $((SECONDS - t)) "${failed:+FAILED: }${failed:-passed}")")
+    summary+=("$(printf '%-10s %5d s  %s' "$name" $((SECONDS - t)) "${failed:+FAILED: }${failed:-passed}")")
     echo "bootstrap: $name took $((SECONDS - t)) s"
 }
 ctest_stage() { # PRESET: configure, build, test; a stale failure list is not this run's
     rm -f "build-$1/Testing/Temporary/LastTestsFailed.log"
     cmake --preset "$1" -DONB_REQUIRE_ALL_SUITES=ON && cmake --build --preset "$1" && ctest --preset "$1"
+}
+exhaustive_stage() { # every 32-bit packed word on the CPU and on lavapipe, in build-ci
+    rm -f build-ci/Testing/Temporary/LastTestsFailed.log
+    ctest --preset exhaustive
 }
 fuzz_stage() { # the failed targets' names, from run_fuzz.sh's "fuzz_X FAILED" lines
     rm -f build-fuzz/fuzz-failed.txt
@@ -92,6 +97,7 @@ fuzz_stage() { # the failed targets' names, from run_fuzz.sh's "fuzz_X FAILED" l
     return "$rc"
 }
 run_stage ci build-ci ctest_stage ci
+run_stage exhaustive build-ci exhaustive_stage
 run_stage asan build-asan ctest_stage asan
 run_stage fuzz build-fuzz fuzz_stage
 echo "bootstrap: summary (test mode took $SECONDS s in all)"

@@ -127,6 +127,11 @@ PackAccuracyReport run_pack_accuracy(const PackAccuracyOptions& options, std::os
 void run_exhaustive_decode(gpu::TangentRunner& runner, const std::string& device_name, std::uint32_t stride,
                            PackAccuracyReport& report, std::ostream& out);
 
+// The same decode by the C++ twin on `threads` CPU threads, with the
+// kernel's measure (onb_unpack_all.comp): every 32-bit word in about a minute
+// on two cores, where the device has no say.
+gpu::UnpackAllResult unpack_all_on_cpu(Method reference, std::uint32_t stride, unsigned threads);
+
 // The exhaustive pass rule: no word decodes to a non-finite frame or to
 // w != +-1, and none deviates from orthonormal by more than 1e-5 (float's
 // rounding is ~6e-7 here; a broken reference is far above).
