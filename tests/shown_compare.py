@@ -110,7 +110,7 @@ def compare(drawn, committed):
 
 def main(argv):
     if len(argv) != 3:
-        print(__doc__.strip().splitlines()[-3], file=sys.stderr)
+        print(next(l for l in __doc__.splitlines() if l.startswith("Usage:")), file=sys.stderr)
         return 2
     why = compare(argv[1], argv[2])
     if why:
