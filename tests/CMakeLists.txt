@@ -145,6 +145,11 @@ add_test(NAME pack_cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/pack_cli_test.sh
 add_test(NAME newcomer COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/newcomer_test.sh $<TARGET_FILE:onb_cli>)
 # A signal mid-run leaves no file (SIGINT, SIGTERM, SIGHUP), sent on an
 # observable event rather than after a fixed sleep.
+# A big --count runs in bounded memory, or is refused up front (issue 33). GNU
+# time's peak; not under the sanitizers, whose quarantine holds freed memory.
+if(NOT CMAKE_CXX_FLAGS MATCHES "-fsanitize=")
+  add_test(NAME bounded_memory COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bounded_memory_test.sh $<TARGET_FILE:onb_cli>)
+endif()
 add_test(NAME signals COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/signal_test.sh $<TARGET_FILE:onb_cli>)
 set_tests_properties(signals PROPERTIES TIMEOUT 300)
 

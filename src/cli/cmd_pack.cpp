@@ -118,10 +118,12 @@ Action register_pack_accuracy(CLI::App& app)
     };
     auto f = std::make_shared<Flags>();
     auto* sub = app.add_subcommand("pack-accuracy", "errors of packed tangent frames, per layout and reference");
-    sub->add_option("--samples", f->samples, "random frames per layout and reference")
+    // The random frames and their decodings stay in memory, about 55 B a
+    // sample (552 MB measured at 1e7 with --peers): 1e7 keeps it under 1 GB.
+    sub->add_option("--samples", f->samples, "random frames per layout and reference (at most 1e7, ~55 B each in memory)")
         ->capture_default_str()
         ->transform(count_notation())
-        ->check(CLI::Range(std::size_t(1), std::size_t(1) << 30));
+        ->check(CLI::Range(std::size_t(1), std::size_t(10000000)));
     add_layout(sub, f->layout, true, "32, 64 or all");
     sub->add_option("--reference", f->reference, "a method or all")->capture_default_str();
     sub->add_option("--seed", f->seed, "seed of the random frames")->capture_default_str();

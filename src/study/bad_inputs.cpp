@@ -231,12 +231,14 @@ BadInputReport run_bad_inputs(gpu::FramesKernel& runner, gpu::Device& device, co
         }
     }
     // Finite unit inputs must give finite frames: many random ones too, on
-    // the device.
-    const Normals unit = uniform_set(random_unit_count, 1234);
-    for (Method m : methods) {
-        const gpu::Frames f = runner.compute(m, unit);
-        report.unit_inputs_checked += f.size();
-        for (const auto& b : f) report.unit_nonfinite_frames += !all_finite(b.b1) || !all_finite(b.b2);
+    // the device, in chunks of stream_chunk (memory bounded whatever the count).
+    for (std::size_t first = 0; first < random_unit_count; first += stream_chunk) {
+        const Normals unit = uniform_set(std::min(stream_chunk, random_unit_count - first), 1234, first);
+        for (Method m : methods) {
+            const gpu::Frames f = runner.compute(m, unit);
+            report.unit_inputs_checked += f.size();
+            for (const auto& b : f) report.unit_nonfinite_frames += !all_finite(b.b1) || !all_finite(b.b2);
+        }
     }
     bool unit_rows_finite = true;
     for (const auto& r : report.rows)

@@ -8,19 +8,43 @@
 
 namespace onb::study {
 
+namespace {
+
+// One row per method for one set of `count` normals, `chunk_at(first, n)`
+// giving normals first .. first + n - 1: the set goes through in chunks of
+// stream_chunk, every method on each chunk before the next is made.
+template <typename ChunkAt>
+void check_set(gpu::FramesKernel& runner, ToleranceMode mode, const CheckOptions& options, const std::string& set,
+               std::size_t count, ChunkAt chunk_at, std::vector<CheckRow>& rows)
+{
+    const std::size_t row0 = rows.size();
+    for (Method m : options.methods) rows.push_back({runner.language(), m, set, {}, {}, false});
+    for (std::size_t first = 0; first < count; first += stream_chunk) {
+        const Normals normals = chunk_at(first, std::min(stream_chunk, count - first));
+        for (std::size_t k = 0; k < options.methods.size(); ++k) {
+            CheckRow& row = rows[row0 + k];
+            const gpu::Frames device = runner.compute(row.method, normals);
+            accumulate(row.agreement, compare(row.method, normals, device, mode), first);
+            for (std::size_t i = 0; i < normals.size(); ++i) row.device_errors.add(normals[i], device[i].b1, device[i].b2);
+        }
+    }
+    for (std::size_t k = row0; k < rows.size(); ++k) rows[k].pass = rows[k].agreement.beyond_tolerance == 0;
+}
+
+} // namespace
+
 std::vector<CheckRow> run_check(gpu::FramesKernel& runner, const gpu::DeviceInfo& info, const CheckOptions& options)
 {
     const ToleranceMode mode = tolerance_mode(info);
     std::vector<CheckRow> rows;
-    for (const auto& set : builtin_sets(options.uniform_count, options.seed)) {
-        for (Method m : options.methods) {
-            CheckRow row{runner.language(), m, set.name, {}, {}, false};
-            const gpu::Frames device = runner.compute(m, set.normals);
-            row.agreement = compare(m, set.normals, device, mode);
-            row.device_errors = error_stats(set.normals, device);
-            row.pass = row.agreement.beyond_tolerance == 0;
-            rows.push_back(row);
-        }
+    check_set(runner, mode, options, uniform_set_name, options.uniform_count,
+              [&](std::size_t first, std::size_t n) { return uniform_set(n, options.seed, first); }, rows);
+    for (const auto& set : fixed_builtin_sets()) {
+        const auto slice = [&](std::size_t first, std::size_t n) {
+            const auto begin = set.normals.begin() + std::ptrdiff_t(first);
+            return Normals(begin, begin + std::ptrdiff_t(n));
+        };
+        check_set(runner, mode, options, set.name, set.normals.size(), slice, rows);
     }
     return rows;
 }

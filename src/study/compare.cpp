@@ -50,6 +50,15 @@ Agreement compare(Method m, const Normals& normals, const gpu::Frames& device, T
     return a;
 }
 
+void accumulate(Agreement& total, const Agreement& part, std::uint64_t first)
+{
+    if (part.beyond_tolerance && !total.beyond_tolerance) total.first_beyond = first + part.first_beyond;
+    total.components += part.components;
+    total.differing += part.differing;
+    total.max_ulp = std::max(total.max_ulp, part.max_ulp);
+    total.beyond_tolerance += part.beyond_tolerance;
+}
+
 ToleranceMode tolerance_mode(const gpu::DeviceInfo& info)
 {
     return info.is_exact_cpu_driver() ? ToleranceMode::bit_exact : ToleranceMode::vulkan_rules;

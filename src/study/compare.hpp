@@ -37,6 +37,17 @@ constexpr bool bit_exact_required(ToleranceMode mode)
 // payload, in both modes.
 Agreement compare(Method m, const Normals& normals, const gpu::Frames& device, ToleranceMode mode);
 
+// Normals in memory at once where a study streams a long set (onb check's
+// uniform set, bad-inputs' unit inputs): with their device and reference
+// frames, 60 B each, about 120 MB whatever the count, so memory is bounded
+// and time linear in the count.
+inline constexpr std::size_t stream_chunk = std::size_t(1) << 21;
+
+// Adds `part`, the agreement of a chunk whose first frame is frame `first`
+// of the whole, to `total`: counts add, the largest ULP is kept, and the
+// first frame beyond the bound stays the whole's first.
+void accumulate(Agreement& total, const Agreement& part, std::uint64_t first);
+
 // The reference frames, on the CPU, in float.
 gpu::Frames reference_frames(Method m, const Normals& normals);
 

@@ -9,10 +9,10 @@
 
 namespace onb {
 
-Normals uniform_set(std::size_t count, std::uint32_t seed)
+Normals uniform_set(std::size_t count, std::uint32_t seed, std::size_t first)
 {
     Normals out(count);
-    for (std::size_t i = 0; i < count; ++i) out[i] = generate(Generator::double_rounded, seed, i);
+    for (std::size_t i = 0; i < count; ++i) out[i] = generate(Generator::double_rounded, seed, first + i);
     return out;
 }
 
@@ -93,8 +93,14 @@ Normals equator_band()
 
 std::vector<VectorSet> builtin_sets(std::size_t uniform_count, std::uint32_t seed)
 {
+    std::vector<VectorSet> sets{{uniform_set_name, uniform_set_description, uniform_set(uniform_count, seed)}};
+    for (auto& s : fixed_builtin_sets()) sets.push_back(std::move(s));
+    return sets;
+}
+
+std::vector<VectorSet> fixed_builtin_sets()
+{
     return {
-        {"uniform", "directions uniform on the sphere (double, rounded)", uniform_set(uniform_count, seed)},
         {"paper", "the paper's two Frisvad failures", paper_set()},
         {"south-pole", "every float z over 4096 ulps above -1, 8 azimuths", south_pole_sweep()},
         {"disc", "Figure 1 disc grid, z = -sqrt(1 - x^2 - y^2), 256^2", disc_grid()},

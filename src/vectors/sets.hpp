@@ -19,8 +19,10 @@ struct VectorSet {
     Normals normals;
 };
 
-// Directions uniform on the sphere, drawn in double and rounded to float.
-Normals uniform_set(std::size_t count, std::uint32_t seed);
+// Directions uniform on the sphere, drawn in double and rounded to float:
+// `count` of them from the `first`-th on (the counter-based generator makes
+// any slice of the sequence alone, so a long set streams in chunks).
+Normals uniform_set(std::size_t count, std::uint32_t seed, std::size_t first = 0);
 // The paper's two Frisvad failures (Section 2), as printed there.
 Normals paper_set();
 // Every float z from -1 upward over `steps` ulps (z = -1 + k 2^-24), each at
@@ -39,5 +41,10 @@ Normals equator_band();
 
 // The built-in sets of `onb check`, `uniform_count` uniform directions first.
 std::vector<VectorSet> builtin_sets(std::size_t uniform_count, std::uint32_t seed);
+// The same without the uniform set: the sets whose size is fixed.
+std::vector<VectorSet> fixed_builtin_sets();
+// The uniform set's name and description in builtin_sets().
+inline constexpr const char* uniform_set_name = "uniform";
+inline constexpr const char* uniform_set_description = "directions uniform on the sphere (double, rounded)";
 
 } // namespace onb
