@@ -53,7 +53,7 @@ feed=""
 signal_run() {
     local name=$1 sig=$2 code=$3 out=$4 pattern=$5
     shift 6
-    rm -f "$out" "$out.onb-partial" err.txt
+    rm -rf "$out" "$out.onb-partial" err.txt
     if [ -n "$feed" ]; then
         "$@" < <(bash -c "$feed") >/dev/null 2>err.txt &
     else
@@ -89,5 +89,43 @@ feed="yes '0.6 0.8 0' | head -n 50000000"
 signal_run "frames SIGINT" INT 130 f.txt "" -- "${fg[@]}" "$onb" frames --input /dev/stdin --output f.txt
 feed=""
 signal_run "bench SIGTERM" TERM 143 b.json "" -- "$onb" bench --no-cpu --json b.json
+# onb render writes many images: they go to rint.onb-partial/ and move into
+# rint/ only once all are written, so a signal leaves neither folder.
+for sig in INT:130 TERM:143 HUP:129; do
+    signal_run "render SIG${sig%:*}" "${sig%:*}" "${sig#*:}" rint "render interrupted; no images written" -- \
+        "${fg[@]}" "$onb" render --out rint --json rint.json
+    ls rint.json* >/dev/null 2>&1 && bad "render SIG${sig%:*}: left $(ls rint.json*)"
+done
+feed="yes '0 0 1 1 0 0 1' | head -n 20000000"
+signal_run "pack SIGINT" INT 130 p.txt "" -- "${fg[@]}" "$onb" pack --input /dev/stdin --output p.txt
+feed="yes 0x3f800000 | head -n 20000000"
+signal_run "unpack SIGINT" INT 130 u.txt "" -- "${fg[@]}" "$onb" unpack --input /dev/stdin --output u.txt
+feed=""
+signal_run "disc SIGINT" INT 130 d.json "" -- "${fg[@]}" "$onb" disc --side 4096 --json d.json
+signal_run "seams SIGTERM" TERM 143 s.json "" -- "$onb" seams --width 2880 --height 1441 --json s.json
+signal_run "bad-inputs SIGHUP" HUP 129 bi.json "" -- "$onb" bad-inputs --unit-count 268435456 --json bi.json
+
+# A process started with SIGINT ignored (a script's background job, as here
+# without env --default-signal) keeps it ignored: accuracy runs on until
+# SIGTERM; render finishes and writes everything.
+rm -f a.json a.json.onb-partial
+"$onb" accuracy --samples 1e10 --method branchless --json a.json </dev/null >/dev/null 2>err.txt &
+pid=$!
+if wait_for_file a.json.onb-partial "$pid"; then
+    kill -INT "$pid"
+    sleep 1
+    if running "$pid"; then ok; else bad "accuracy with SIGINT ignored stopped on SIGINT ($(head -c 200 err.txt))"; fi
+fi
+kill -TERM "$pid" 2>/dev/null
+wait_bounded "$pid"
+rm -rf rint rint.json
+"$onb" render --out rint --size 64 --json rint.json </dev/null >/dev/null 2>err.txt &
+pid=$!
+wait_for_file rint.onb-partial "$pid" && kill -INT "$pid"
+wait_bounded "$pid"
+rc=$?
+if [ "$rc" -eq 0 ] && [ -s rint/sheet.png ] && [ -s rint.json ]; then ok; else
+    bad "render with SIGINT ignored: exit $rc, $(ls rint 2>/dev/null | wc -l) files ($(head -c 200 err.txt))"
+fi
 
 lib_summary

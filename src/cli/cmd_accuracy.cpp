@@ -11,6 +11,7 @@
 
 #include "study/accuracy.hpp"
 #include "cli/commands.hpp"
+#include "cli/interrupt.hpp"
 #include "io/output.hpp"
 #include "io/text.hpp"
 
@@ -19,13 +20,6 @@ namespace onb::cli {
 using study::Reduction;
 
 namespace {
-
-std::atomic<bool> interrupted{false};
-
-extern "C" void on_sigint(int)
-{
-    interrupted.store(true);
-}
 
 // "1000000000", "1e9", "2^30": a positive whole number of samples.
 std::uint64_t parse_count(const std::string& flag, const std::string& s)
@@ -161,17 +155,13 @@ Action register_accuracy(CLI::App& app)
         o.seed = f->seed;
         o.generator = f->generator;
         o.reduction = f->reduction;
-        // Ctrl-C from here on stops the run between batches. Its handler is
-        // in place before the output's temporary file exists (the cleanup
-        // handlers first, which would otherwise replace it), so no signal can
-        // land between the two: tests/signal_test.sh signals as soon as the
-        // file appears.
-        io::install_output_cleanup_handlers();
-        o.stop = &interrupted;
-        struct RestoreSigint {
-            void (*previous)(int);
-            ~RestoreSigint() { std::signal(SIGINT, previous); }
-        } restore{std::signal(SIGINT, on_sigint)};
+        // Ctrl-C from here on stops the run between batches (unless the
+        // process was started with it ignored). Its handler is in place
+        // before the output's temporary file exists, so no signal can land
+        // between the two: tests/signal_test.sh signals as soon as the file
+        // appears.
+        const StopRequest stop({SIGINT});
+        o.stop = stop.flag();
         std::unique_ptr<io::AtomicOutput> json;
         if (!f->json.empty()) json = std::make_unique<io::AtomicOutput>(f->json); // fail before the run
         auto device = gpu::Device::open(gpu::DeviceOptions{f->device, false});

@@ -1,11 +1,14 @@
 // `onb render`: one lit sphere per method through a vertex + fragment
 // pipeline, offscreen; images, frame checks and seam figures (study/render.hpp).
+#include <csignal>
+#include <cstdio>
 #include <filesystem>
 #include <iostream>
 #include <memory>
 #include <system_error>
 
 #include "cli/commands.hpp"
+#include "cli/interrupt.hpp"
 #include "gpu/graphics.hpp"
 #include "io/output.hpp"
 #include "study/render.hpp"
@@ -22,27 +25,104 @@ std::vector<study::View> views_of(Views v)
     return {v == Views::side ? study::View::side : study::View::below};
 }
 
-// Makes --out (and its parents) before any work, so a bad path fails first.
-void make_output_dir(const std::string& dir)
+// --out's images appear together or not at all: they are written into a
+// staging folder beside it (made before any work, so a bad path fails
+// first), then moved into place by commit(). Without commit (an error, a
+// signal) the staging folder goes, and nothing else is left.
+class OutputFolder {
+public:
+    explicit OutputFolder(std::string dir) : dir_(std::move(dir)), staging_(dir_ + ".onb-partial")
+    {
+        std::error_code ec;
+        if (std::filesystem::exists(dir_, ec) && !std::filesystem::is_directory(dir_, ec))
+            throw UsageError("--out " + dir_ + ": cannot make this folder (a file of that name exists)");
+        std::filesystem::remove_all(staging_, ec); // a killed run's
+        std::filesystem::create_directories(staging_, ec);
+        if (ec || !std::filesystem::is_directory(staging_))
+            throw UsageError("--out " + dir_ + ": cannot make this folder (" +
+                             (ec ? ec.message() : std::string("a file of that name exists")) + ")");
+    }
+    OutputFolder(const OutputFolder&) = delete;
+    OutputFolder& operator=(const OutputFolder&) = delete;
+    ~OutputFolder()
+    {
+        std::error_code ec;
+        std::filesystem::remove_all(staging_, ec);
+    }
+    const std::string& staging() const { return staging_; }
+    // A new --out is the staging folder renamed; into an existing one each
+    // file moves, replacing its namesake.
+    void commit(const std::vector<std::string>& files) const
+    {
+        namespace fs = std::filesystem;
+        std::error_code ec;
+        if (!fs::exists(dir_, ec)) fs::rename(staging_, dir_, ec);
+        else
+            for (const auto& f : files)
+                if (fs::rename(fs::path(staging_) / f, fs::path(dir_) / f, ec); ec) break;
+        if (ec) throw io::OutputError(dir_ + ": cannot move the images into place (" + ec.message() + ")");
+    }
+
+private:
+    std::string dir_, staging_;
+};
+
+struct RenderFlags {
+    std::string method = "all", frames = "per-pixel", device, out, json;
+    Views view = Views::both;
+    std::uint32_t size = 512;
+    bool validation = false;
+};
+
+// The action of `onb render` once its flags are parsed.
+int run_render(const RenderFlags& f)
 {
-    std::error_code ec;
-    std::filesystem::create_directories(dir, ec);
-    if (ec || !std::filesystem::is_directory(dir))
-        throw UsageError("--out " + dir + ": cannot make this folder (" +
-                         (ec ? ec.message() : std::string("a file of that name exists")) + ")");
+    study::RenderOptions o;
+    if (f.method != "all") o.methods = {method_from("--method", f.method)};
+    o.views = views_of(f.view);
+    o.frames = f.frames == "packed" ? study::FrameSource::packed : study::FrameSource::per_pixel;
+    if (f.size % 2) throw UsageError("--size " + std::to_string(f.size) + ": must be even");
+    o.size = f.size;
+    // A signal from here on asks the render to stop (unless ignored at
+    // start); the run then removes what it wrote and exits 128 + signal.
+    const StopRequest stop({SIGINT, SIGTERM, SIGHUP});
+    o.stop = stop.flag();
+    std::unique_ptr<io::AtomicOutput> json;
+    if (!f.json.empty()) json = std::make_unique<io::AtomicOutput>(f.json);
+    const OutputFolder out(f.out);
+
+    auto device = gpu::Device::open(gpu::DeviceOptions{f.device, f.validation, gpu::Offscreen::needs, {}});
+    const auto results = study::render_all(*device, o);
+    std::vector<std::string> files;
+    if (!stop.requested()) files = study::write_images(results, out.staging());
+    if (stop.requested()) {
+        std::fprintf(stderr, "onb: render interrupted; no images written\n");
+        return stop.exit_code();
+    }
+    out.commit(files);
+    study::print_render(std::cout, device->info(), results);
+    std::size_t failed = 0;
+    for (const auto& r : results) failed += !r.check.pass;
+    if (json) {
+        auto j = study::to_json(device->info(), o, results, files);
+        j["validation_messages"] = device->validation_messages();
+        json->stream() << j.dump(2) << '\n';
+        json->commit();
+    }
+    std::cout << files.size() << " images in " << f.out << "\n";
+    if (f.validation && device->validation_messages()) {
+        std::cout << "validation layer: " << device->validation_messages() << " messages\n";
+        return exit_mismatch;
+    }
+    if (failed) std::cout << failed << " of " << results.size() << " renders disagree with the reference\n";
+    return failed ? exit_mismatch : 0;
 }
 
 } // namespace
 
 Action register_render(CLI::App& app)
 {
-    struct Flags {
-        std::string method = "all", frames = "per-pixel", device, out, json;
-        Views view = Views::both;
-        std::uint32_t size = 512;
-        bool validation = false;
-    };
-    auto f = std::make_shared<Flags>();
+    auto f = std::make_shared<RenderFlags>();
     auto* sub = app.add_subcommand("render", "one lit sphere per method through a vertex + fragment pipeline "
                                              "(offscreen): shaded and tangent-field PNGs, a contact sheet, "
                                              "frames checked against the reference, seam figures");
@@ -65,35 +145,7 @@ Action register_render(CLI::App& app)
     add_device_option(sub, f->device);
     return [sub, f] {
         if (!*sub) return -1;
-        study::RenderOptions o;
-        if (f->method != "all") o.methods = {method_from("--method", f->method)};
-        o.views = views_of(f->view);
-        o.frames = f->frames == "packed" ? study::FrameSource::packed : study::FrameSource::per_pixel;
-        if (f->size % 2) throw UsageError("--size " + std::to_string(f->size) + ": must be even");
-        o.size = f->size;
-        std::unique_ptr<io::AtomicOutput> json;
-        if (!f->json.empty()) json = std::make_unique<io::AtomicOutput>(f->json);
-        make_output_dir(f->out);
-
-        auto device = gpu::Device::open(gpu::DeviceOptions{f->device, f->validation, gpu::Offscreen::needs, {}});
-        const auto results = study::render_all(*device, o);
-        const auto files = study::write_images(results, f->out);
-        study::print_render(std::cout, device->info(), results);
-        std::size_t failed = 0;
-        for (const auto& r : results) failed += !r.check.pass;
-        if (json) {
-            auto j = study::to_json(device->info(), o, results, files);
-            j["validation_messages"] = device->validation_messages();
-            json->stream() << j.dump(2) << '\n';
-            json->commit();
-        }
-        std::cout << files.size() << " images in " << f->out << "\n";
-        if (f->validation && device->validation_messages()) {
-            std::cout << "validation layer: " << device->validation_messages() << " messages\n";
-            return exit_mismatch;
-        }
-        if (failed) std::cout << failed << " of " << results.size() << " renders disagree with the reference\n";
-        return failed ? exit_mismatch : 0;
+        return run_render(*f);
     };
 }
 

@@ -189,7 +189,10 @@ std::vector<RenderResult> render_all(gpu::Device& device, const RenderOptions& o
     Renderer renderer(device, options.size, options.frames);
     std::vector<RenderResult> results;
     for (View v : options.views)
-        for (Method m : options.methods) results.push_back(renderer.render(m, v));
+        for (Method m : options.methods) {
+            if (options.stop && options.stop->load()) return results;
+            results.push_back(renderer.render(m, v));
+        }
     return results;
 }
 

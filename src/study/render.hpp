@@ -7,6 +7,7 @@
 // 0.5 + 0.5 b1; the seam measure reads the latter.
 #pragma once
 
+#include <atomic>
 #include <cstdint>
 #include <iosfwd>
 #include <memory>
@@ -113,15 +114,19 @@ struct RenderOptions {
     std::vector<View> views{View::side, View::below};
     std::uint32_t size = 512; // even, so a pair of rows straddles the centre line
     FrameSource frames = FrameSource::per_pixel;
+    // Set (by a signal handler) to stop between renders.
+    const std::atomic<bool>* stop = nullptr;
 };
 
-// Every method in every view, on one Renderer.
+// Every method in every view, on one Renderer; fewer when options.stop was
+// set.
 std::vector<RenderResult> render_all(gpu::Device& device, const RenderOptions& options);
 
 // Writes <method>_<view>.png (shaded), <method>_<view>_b1.png (tangent field)
 // and sheet.png (contact_sheet) into `dir`, each whole or not at all
 // (io/output.hpp). Returns the file names, in that order per result, then
-// the sheet. Throws OutputError naming the file.
+// the sheet. Throws OutputError naming the file. `onb render` writes them
+// into a staging folder and moves them into place once all are written.
 std::vector<std::string> write_images(const std::vector<RenderResult>& results, const std::string& dir);
 
 // The table `onb render` prints, and its JSON (with the files written).
