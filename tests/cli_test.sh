@@ -207,11 +207,11 @@ if "$onb" check --count 5000 >check.txt 2>&1 && grep -q "$expect_name" check.txt
 # Both languages by default, each row naming its language, the same rows
 # for each (every method on every set), and the same figures: on lavapipe
 # the two kernels give the same bits.
-rows_glsl=$(grep -c '^glsl .* ok$' check.txt)
-if [ "$rows_glsl" -gt 0 ] && [ "$(grep -c '^hlsl .* ok$' check.txt)" -eq "$rows_glsl" ] &&
+rows_glsl=$(grep -c '^glsl .* exact$' check.txt)
+if [ "$rows_glsl" -gt 0 ] && [ "$(grep -c '^hlsl .* exact$' check.txt)" -eq "$rows_glsl" ] &&
     [ "$(grep '^glsl ' check.txt | cut -c6-)" = "$(grep '^hlsl ' check.txt | cut -c6-)" ]; then ok; else bad "check rows per language differ"; fi
 if "$onb" check --language hlsl --count 5000 >check-hlsl.txt 2>&1 && ! grep -q '^glsl ' check-hlsl.txt &&
-    [ "$(grep -c '^hlsl .* ok$' check-hlsl.txt)" -eq "$rows_glsl" ] && grep -q "all $rows_glsl .* agree" check-hlsl.txt; then ok; else bad "check --language hlsl: $(tail -2 check-hlsl.txt)"; fi
+    [ "$(grep -c '^hlsl .* exact$' check-hlsl.txt)" -eq "$rows_glsl" ] && grep -q "all $rows_glsl .* agree" check-hlsl.txt; then ok; else bad "check --language hlsl: $(tail -2 check-hlsl.txt)"; fi
 
 # Signals mid-run: tests/signal_test.sh.
 

@@ -29,11 +29,11 @@ expect() { # <name> <exit> <stdout pattern> -- <env and command...>
 check="$onb check --count 1000 --language glsl"
 fault_env=(LD_LIBRARY_PATH="$loader_dir" ONB_REAL_VULKAN="$real")
 expect "wrong kernel" 1 "rows disagree with the reference" -- "${fault_env[@]}" ONB_FAULT_SPIRV="$wrong" $check
-grep -q " FAIL" "$out" && ok || bad "wrong kernel: no FAIL row"
+grep -q " beyond bound$" "$out" && ok || bad "wrong kernel: no row beyond bound"
 expect "inversesqrt methods one ulp off" 1 "rows disagree with the reference" -- "${fault_env[@]}" \
     ONB_FAULT_SPIRV="$wrong_rsqrt" $check
-failing=$(awk '$NF == "FAIL" { print $2 }' "$out" | sort -u | tr '\n' ' ')
-if [ "$failing" = "hughes-moller stark " ]; then ok; else bad "inversesqrt plant: FAIL rows of '$failing', expected hughes-moller and stark"; fi
+failing=$(awk '/ beyond bound$/ { print $2 }' "$out" | sort -u | tr '\n' ' ')
+if [ "$failing" = "hughes-moller stark " ]; then ok; else bad "inversesqrt plant: rows beyond bound of '$failing', expected hughes-moller and stark"; fi
 expect "real kernel through the same loader" 0 "agree with the reference" -- "${fault_env[@]}" ONB_FAULT_SPIRV="$right" $check
 # In sanitizer builds the validation layer's own leak (tests/lsan.supp) cannot
 # be matched once the loader has unloaded it, so these two runs skip leak

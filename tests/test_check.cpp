@@ -166,7 +166,7 @@ TEST_F(CheckFails, OneUlpOffFailsTheRowAndExitsOne)
         const auto at = r.table.find(start);
         ASSERT_NE(at, std::string::npos) << start << " not in\n" << r.table;
         const std::string line = r.table.substr(at, r.table.find('\n', at) - at);
-        EXPECT_EQ(line.substr(line.size() - 4), "FAIL") << line;
+        EXPECT_EQ(line.substr(line.size() - 12), "beyond bound") << line;
     }
     EXPECT_EQ(failing, 10u);
     EXPECT_EQ(r.verdict, "10 of 12 language/method/set rows disagree with the reference beyond tolerance\n");

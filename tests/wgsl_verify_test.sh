@@ -43,14 +43,14 @@ expect 0 "all 182 wgsl rows agree" --denormals preserve
 # +0 where the reference has -0: b1.y of branchless at the first axis (+x with
 # +0, +0: b1 = (-0, 1, -0)... whatever it is, its sign bit flips).
 set_word frames_0.bin "np.flatnonzero((w & 0x7fffffff) == 0)[0]" "w[i] ^ 0x80000000"
-expect 1 "branchless .* FAIL" --denormals preserve
+expect 1 "branchless .* beyond bound" --denormals preserve
 fresh
 # One tangent word off by one angle code, for an exact reference method.
 set_word pack_6.bin "0" "w[i] ^ (1 << 20)"
-expect 1 "continuous .*tangent pack32 .* FAIL"
+expect 1 "continuous .*tangent pack32 .* beyond bound"
 fresh
 set_word unpack_0.bin "7" "w[i] ^ 1"
-expect 1 "branchless .*tangent unpack64 .* FAIL"
+expect 1 "branchless .*tangent unpack64 .* beyond bound"
 fresh
 # A NaN with another payload and sign agrees with NaN.
 set_word frames_3.bin "np.flatnonzero(((w & 0x7f800000) == 0x7f800000) & ((w & 0x7fffff) != 0))[0]" "0xffc00001"
@@ -59,8 +59,8 @@ fresh
 # A denormal result flushed to a zero of its sign: wrong for a device that
 # preserves, allowed under WGSL's rules.
 set_word frames_6.bin "np.flatnonzero(((w & 0x7f800000) == 0) & ((w & 0x7fffff) != 0))[0]" "w[i] & 0x80000000"
-expect 1 "continuous .*denormal component .* FAIL" --denormals preserve
-expect 0 "continuous .*denormal component .* ok, 1 flushed" --denormals either
+expect 1 "continuous .*denormal component .* beyond bound" --denormals preserve
+expect 0 "continuous .*denormal component .* exact, 1 flushed" --denormals either
 rm "$dir/pack_2.bin"
 expect 2 "pack_2.bin: cannot open"
 lib_summary

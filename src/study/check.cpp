@@ -94,7 +94,7 @@ void print_check(std::ostream& out, const gpu::DeviceInfo& info, ToleranceMode m
                       " %9" PRIu64 "  %s\n",
                       std::string(name(r.language)).c_str(), std::string(name(r.method)).c_str(), r.set.c_str(), r.device_errors.count, a.differing, ulp,
                       a.beyond_tolerance, r.device_errors.rms(), r.device_errors.max_error, r.device_errors.negative_det,
-                      r.device_errors.nonfinite, r.pass ? "ok" : "FAIL");
+                      r.device_errors.nonfinite, agreement_word(r.pass, a.differing));
         out << line;
     }
 }

@@ -43,6 +43,16 @@ Agreement compare(Method m, const Normals& normals, const gpu::Frames& device, T
 // and time linear in the count.
 inline constexpr std::size_t stream_chunk = std::size_t(1) << 21;
 
+// The last word of a row of onb check, of its WGSL twin and of web/check.js:
+// "exact" (every component has the reference's bits), "within bound" (some
+// differ, all within the rule: only off the exact drivers, or NaN payloads),
+// "beyond bound" (the row fails). Not a verdict on the frames' quality: a
+// reference's bad frame reproduced bit for bit is "exact".
+inline const char* agreement_word(bool pass, std::uint64_t differing)
+{
+    return !pass ? "beyond bound" : differing ? "within bound" : "exact";
+}
+
 // Adds `part`, the agreement of a chunk whose first frame is frame `first`
 // of the whole, to `total`: counts add, the largest ULP is kept, and the
 // first frame beyond the bound stays the whole's first.

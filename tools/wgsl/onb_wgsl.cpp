@@ -227,7 +227,8 @@ struct Tally {
 void print_frame_row(const NamedSet& s, Method m, const Agreement& a, const ErrorStats& e, bool pass,
                      std::uint64_t flushed)
 {
-    const std::string result = !pass ? "FAIL" : flushed ? "ok, " + std::to_string(flushed) + " flushed" : "ok";
+    const std::string word = agreement_word(pass, a.differing);
+    const std::string result = pass && flushed ? word + ", " + std::to_string(flushed) + " flushed" : word;
     char ulp[24];
     if (a.max_ulp == UINT64_MAX)
         std::snprintf(ulp, sizeof ulp, "nan");
@@ -354,7 +355,7 @@ bool within_one_angle_code(std::uint64_t got, std::uint64_t want, TangentBits l)
 void print_tangent_row(const char* what, Method ref, std::size_t count, std::size_t differ, std::size_t beyond, bool pass)
 {
     std::printf("%-4s %-14s %-24s %8zu %8zu %8s %9zu %10s %10s %7s %9s  %s\n", "wgsl", std::string(name(ref)).c_str(),
-                what, count, differ, "", beyond, "", "", "", "", pass ? "ok" : "FAIL");
+                what, count, differ, "", beyond, "", "", "", "", agreement_word(pass, differ));
 }
 
 void verify_pack(const std::string& dir, const Inputs& in, ToleranceMode mode, Tally& tally)
