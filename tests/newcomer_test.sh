@@ -149,6 +149,14 @@ expect_error "too wide for 64 bits: no hint" 2 "does not fit in 64 bits" -- \
     unpack --layout 64 --input wider.txt --output out.txt
 if grep -q -- "--layout 64" stderr.txt; then bad "64-bit layout suggests itself"; else ok; fi
 
+# --- Messages that pointed nowhere (issue 33, item 8).
+printf '0xe5523e5b\n' >word.txt
+expect_error "pack given words" 2 "(a packed word: 'onb unpack' reads those)" -- pack --input word.txt --output out.txt
+expect_error "empty --device" 2 "--device: empty; 'onb devices' lists the devices" -- check --device ''
+expect_error "stability as a command" 2 "the stability commands are disc, seams and bad-inputs" -- stability
+"$onb" devices >devices.txt 2>&1
+if grep -q ' $' devices.txt; then bad "devices: a line ends in a space ('$(grep ' $' devices.txt | head -1)')"; else ok; fi
+
 # --- bench without the CPU benchmarks says so on stderr (an installed onb
 # has no build folder); the JSON says "not built". --no-alu: the ALU section
 # is bench_quick's to check, and under ASan it was most of this run's time

@@ -98,6 +98,8 @@ std::string unknown_argument(const CLI::App& app)
         std::vector<std::string> commands;
         for (const CLI::App* sub : app.get_subcommands([](const CLI::App*) { return true; }))
             commands.push_back(sub->get_name());
+        // A family of commands named as one: its members.
+        if (extras.front() == "stability") return "unknown command 'stability' (the stability commands are disc, seams and bad-inputs)";
         const std::string hint = did_you_mean(extras.front(), commands);
         return "unknown command '" + extras.front() + "'" + (hint.empty() ? " (see 'onb --help')" : hint);
     }
@@ -118,7 +120,10 @@ std::string unknown_argument(const CLI::App& app)
 
 void add_device_option(CLI::App* sub, std::string& selector)
 {
-    sub->add_option("--device", selector, "lavapipe, swiftshader, a device index or a name substring (default: lavapipe; see 'onb devices')");
+    sub->add_option("--device", selector, "lavapipe, swiftshader, a device index or a name substring (default: lavapipe; see 'onb devices')")
+        ->check(CLI::Validator(
+            [](const std::string& s) { return s.empty() ? std::string("empty; 'onb devices' lists the devices") : ""; },
+            "", "non-empty"));
 }
 
 CLI::Validator count_notation()

@@ -80,7 +80,9 @@ DeviceInfo describe(const vk::raii::PhysicalDevice& pd, std::uint32_t index)
     DeviceInfo d;
     d.index = index;
     d.name = p.deviceName.data();
-    d.driver = std::string(drv.driverName.data()) + " " + drv.driverInfo.data();
+    // SwiftShader's driverInfo is empty: no trailing space then.
+    const std::string info = drv.driverInfo.data();
+    d.driver = std::string(drv.driverName.data()) + (info.empty() ? "" : " " + info);
     d.type = type_name(p.deviceType);
     d.api_version = version_string(p.apiVersion);
     d.subgroup_size = p11.subgroupSize;

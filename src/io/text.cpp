@@ -43,7 +43,12 @@ float parse_float(const char* first, const char* last, const Where& where)
             return float(d);
         throw InputError(where() + ": number " + quoted(first, last) + " does not fit in float32");
     }
-    if (ec != std::errc() || end != last) throw InputError(where() + ": " + quoted(first, last) + " is not a number");
+    if (ec != std::errc() || end != last) {
+        // A packed word where numbers belong: most likely unpack's input.
+        const bool word = last - first > 2 && first[0] == '0' && (first[1] == 'x' || first[1] == 'X');
+        throw InputError(where() + ": " + quoted(first, last) + " is not a number" +
+                         (word ? " (a packed word: 'onb unpack' reads those)" : ""));
+    }
     return f;
 }
 
