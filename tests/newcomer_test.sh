@@ -157,6 +157,18 @@ expect_error "stability as a command" 2 "the stability commands are disc, seams 
 "$onb" devices >devices.txt 2>&1
 if grep -q ' $' devices.txt; then bad "devices: a line ends in a space ('$(grep ' $' devices.txt | head -1)')"; else ok; fi
 
+# --- Non-unit input: frames as given, exit 0, one warning with the count and
+# the first (issue 33, item 7); unit input, no word.
+printf '0 0 1\n3 4 0\n0.6 0.8 0\n0 0 -2\n' >nonunit.txt
+if "$onb" frames --input nonunit.txt --output nonunit-out.txt 2>stderr.txt && [ "$(wc -l <nonunit-out.txt)" -eq 4 ] &&
+    [ "$(wc -l <stderr.txt)" -eq 1 ] && grep -q "2 of 4 vectors are not unit length .* the first is vector 2" stderr.txt; then
+    ok
+else bad "non-unit input: $(cat stderr.txt)"; fi
+printf '0 0 1\n0.6 0.8 0\n' >unit.txt
+if "$onb" frames --input unit.txt --output unit-out.txt 2>stderr.txt && [ ! -s stderr.txt ]; then ok; else
+    bad "unit input warned: $(cat stderr.txt)"
+fi
+
 # --- bench without the CPU benchmarks says so on stderr (an installed onb
 # has no build folder); the JSON says "not built". --no-alu: the ALU section
 # is bench_quick's to check, and under ASan it was most of this run's time

@@ -1,6 +1,8 @@
 // `onb devices`, `onb frames`, `onb check`: the device list and the frames
 // kernel over a file (frames) or the built-in sets (check).
 #include <algorithm>
+#include <cinttypes>
+#include <cmath>
 #include <cstdio>
 #include <iostream>
 #include <memory>
@@ -98,6 +100,31 @@ private:
 
 static_assert(sizeof(Basis<float>) == 6 * sizeof(float), "frames are written as six floats each");
 
+// Inputs whose length is off 1 by more than `slack` (40 times float's
+// rounding of a normalised vector): the methods assume unit input, so such
+// frames are not orthonormal. Counted and said once, at the end; the frames
+// are computed as given, and the exit status stays 0.
+struct OffUnitInputs {
+    static constexpr double slack = 1e-5;
+    std::uint64_t seen = 0, off = 0, first = 0;
+    void add(const Normals& chunk)
+    {
+        for (const auto& n : chunk) {
+            const double len = std::sqrt(double(n.x) * n.x + double(n.y) * n.y + double(n.z) * n.z);
+            if (!(std::abs(len - 1.0) <= slack) && off++ == 0) first = seen + 1;
+            seen++;
+        }
+    }
+    void report(const std::string& input) const
+    {
+        if (off == 0) return;
+        std::fprintf(stderr,
+                     "onb: warning: %s: %" PRIu64 " of %" PRIu64 " vectors are not unit length (|length - 1| > %g), "
+                     "the first is vector %" PRIu64 "; their frames are not orthonormal\n",
+                     input.c_str(), off, seen, slack, first);
+    }
+};
+
 } // namespace
 
 Action register_frames(CLI::App& app)
@@ -137,7 +164,9 @@ Action register_frames(CLI::App& app)
         Normals chunk;
         gpu::Frames frames;
         std::string text;
+        OffUnitInputs off_unit;
         while (input.next(chunk, std::size_t(1) << 20)) {
+            off_unit.add(chunk);
             runner.compute(method, chunk, frames);
             if (npy) {
                 npy->write(frames.data(), frames.size());
@@ -153,6 +182,7 @@ Action register_frames(CLI::App& app)
         }
         if (npy) npy->finish();
         out.commit();
+        off_unit.report(f->input);
         return 0;
     };
 }
