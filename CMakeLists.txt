@@ -207,6 +207,9 @@ endif()
 # use Debian's packages. They are part of `all`, not of onb_cli: `onb check`
 # needs neither (tools/bootstrap.sh check builds only onb_cli).
 include(ExternalProject)
+# `cmake --build BUILD --target cpubench` builds both (what onb bench's
+# "not built" line names).
+add_custom_target(cpubench)
 find_program(ONB_GXX NAMES g++ g++-12)
 find_program(ONB_CLANGXX NAMES clang++ clang++-14)
 foreach(c gcc clang)
@@ -226,6 +229,7 @@ foreach(c gcc clang)
     INSTALL_COMMAND ""
     BUILD_ALWAYS ON  # the sub-build tracks its own sources; this only asks it
     USES_TERMINAL_BUILD OFF)
+  add_dependencies(cpubench onb_cpubench_${c})
 endforeach()
 
 # Why our Table 1 differs from the paper's (CPU only; see docs/accuracy.md).

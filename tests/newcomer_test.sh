@@ -177,7 +177,7 @@ fi
 # refused.
 "$onb" bench --quick --no-alu --count 4096 --reps 1 --cpubench "$work/none" --json bench.json >/dev/null 2>stderr.txt
 rc=$?
-if ! grep -q "4 of 4 CPU benchmarks not built in $work/none" stderr.txt; then
+if ! grep -q "4 of 4 CPU benchmarks not built in $work/none .*--target cpubench" stderr.txt; then
     bad "bench without cpubench: stderr '$(grep -i cpu stderr.txt | head -3)'"
 elif [ "$rc" -eq 0 ]; then
     if grep -q '"not built: ' bench.json; then ok; else bad "bench without cpubench: the JSON does not say 'not built'"; fi

@@ -159,10 +159,17 @@ json cpu_section(const BenchOptions& o, std::size_t n, std::ostream& log)
         }
     // Said on stderr too: an installed onb has no build folder, and a JSON
     // entry alone goes unnoticed.
-    if (missing)
+    if (missing) {
+        // In onb's own build tree the fix is one build command; elsewhere
+        // the benchmarks are in some build tree or nowhere.
+        const std::string fix = dir == ONB_CPUBENCH_DIR
+                                    ? "build them: cmake --build " + std::filesystem::path(dir).parent_path().string() +
+                                          " --target cpubench"
+                                    : "build them in onb's build tree (cmake --build BUILD --target cpubench) and "
+                                      "pass --cpubench BUILD/cpubench";
         std::cerr << "onb bench: " << missing << " of " << total << " CPU benchmarks not built in " << dir
-                  << " (their JSON entries say 'not built'; build onb from source and pass --cpubench DIR, or "
-                     "--no-cpu)\n";
+                  << " (their JSON entries say 'not built'; " << fix << "; or --no-cpu)\n";
+    }
     return cpu;
 }
 
