@@ -363,6 +363,9 @@ else()
 endif()
 onb_require_part(${onb_wgpu_venv} "wgpu venv" ".venv with PyPI wgpu: tools/bootstrap.sh test makes it"
                  "wgsl_wgpu, wgsl_wgpu_swiftshader and docs_snippets_wgsl (without naga)")
+# A user's shader that starts with a directive: directives, then onb.wgsl (docs/wgsl.md).
+add_test(NAME wgsl_directives COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/wgsl_directives_test.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(wgsl_directives PROPERTIES SKIP_RETURN_CODE 77 LABELS no_host_code)
 # The verifier itself against planted errors (sign of zero, tangent words, NaN, denormals).
 add_test(NAME wgsl_verify COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/wgsl_verify_test.sh $<TARGET_FILE:onb_wgsl>
                                   ${ONB_SYSTEM_PYTHON3})

@@ -14,7 +14,10 @@ def main(paths):
     adapters = [a for a in wgpu.gpu.enumerate_adapters_sync() if a.info["backend_type"] == "Vulkan"]
     if not adapters:
         sys.exit("validate.py: no Vulkan adapter")
-    device = adapters[0].request_device_sync()
+    # shader-f16 where the adapter has it (lavapipe does), so that modules
+    # starting with `enable f16;` compile as they would in a user's app.
+    features = [f for f in ("shader-f16",) if f in adapters[0].features]
+    device = adapters[0].request_device_sync(required_features=features)
     failed = 0
     for path in paths:
         with open(path) as f:
