@@ -179,6 +179,10 @@ set_tests_properties(install PROPERTIES FIXTURES_SETUP onb_installed)
 
 add_test(NAME installed_cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/installed_cli_test.sh ${onb_prefix})
 set_tests_properties(installed_cli PROPERTIES FIXTURES_REQUIRED onb_installed)
+# docs/build.md's table of installed files is what the install wrote (issue 33).
+add_test(NAME install_table COMMAND ${ONB_SYSTEM_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/install_table_test.py
+                                    ${PROJECT_SOURCE_DIR} ${onb_prefix})
+set_tests_properties(install_table PROPERTIES FIXTURES_REQUIRED onb_installed)
 
 # onb_add_shaders' build step on its own: a module failing validation is removed.
 add_test(NAME shader_step
