@@ -175,6 +175,7 @@ add_library(onb_study STATIC
   src/study/bench_cpu.cpp
   src/study/bench_bda.cpp
   src/study/bench_machine.cpp
+  src/study/bench_table.cpp
   src/study/pack_accuracy.cpp
   src/study/pack_peers.cpp)
 target_sources(onb_study PRIVATE src/study/render.cpp src/study/render_sheet.cpp src/study/render_packed.cpp

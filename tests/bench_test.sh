@@ -215,6 +215,19 @@ PY
     fi
     plant over-one 'j["timestamp_coverage"]["max"] = 1.3' "timestamp_coverage.max"
     [ "$alu" = 1 ] && plant net-hint 'j["alu"]["stark"]["net_by_block"] = [-0.2, 0.1]' "no-alu skips the section"
+    # The table on stdout (issue 33): the machine line, then one row per
+    # method whose streaming figure is the JSON's, as printed (%.3g).
+    "$py" - "$work/results/bench-quick.json" "$work/log.txt" <<'PY' && ok || bad "the printed table (above)"
+import json, sys
+j = json.load(open(sys.argv[1]))
+log = open(sys.argv[2]).read().splitlines()
+head = [l for l in log if l.startswith("onb bench on ") and "normals" in l]
+rows = {l.split()[0]: l.split() for l in log if l.split() and l.split()[0] in j["streaming"]}
+missing = [m for m in j["streaming"] if isinstance(j["streaming"][m], dict) and "ns_per_frame" in j["streaming"][m]
+           and m != "copy" and (m not in rows or rows[m][1] != "%.3g" % j["streaming"][m]["ns_per_frame"])]
+if not head or missing:
+    print("table: machine line %r, rows missing or not the JSON's: %s" % (head[:1], missing)); sys.exit(1)
+PY
     "$onb" bench --check "$work/results/bench-quick.json" >"$work/check.out" 2>&1 && ok ||
         bad "the unplanted JSON fails --check: $(cat "$work/check.out")"
     "$onb" bench --check "$work/no-such.json" >/dev/null 2>"$work/err.txt"
@@ -290,6 +303,15 @@ if [ "$mode" = chart ]; then
     else
         bad "speed.py failed: $(tail -3 "$work/chart.txt")"
     fi
+    # A bench JSON of any name, given as a file, is read; a folder without
+    # bench*.json is an error that says what it looked for.
+    mkdir -p "$work/other" "$work/empty"
+    cp "$work/results/bench-quick.json" "$work/other/b.json"
+    if "$py" "$src/tools/onbcharts/speed.py" "$work/other/b.json" "$work/charts-b" >"$work/chart.txt" 2>&1 &&
+        [ -s "$work/charts-b/speed_table.md" ]; then ok; else bad "speed.py FILE: $(tail -3 "$work/chart.txt")"; fi
+    if "$py" "$src/tools/onbcharts/speed.py" "$work/other" "$work/charts-none" >"$work/chart.txt" 2>&1; then
+        bad "speed.py on a folder with only b.json exited 0"
+    elif grep -q "no bench\*.json in $work/other" "$work/chart.txt"; then ok; else bad "speed.py: $(cat "$work/chart.txt")"; fi
 fi
 
 lib_summary

@@ -73,7 +73,9 @@ Action register_bench(CLI::App& app)
         o.cpu = !f->no_cpu;
         o.alu = !f->no_alu;
         o.cpubench_dir = f->cpubench;
-        const auto j = study::run_bench(o, out ? std::cout : std::cerr);
+        std::ostream& log = out ? std::cout : std::cerr;
+        const auto j = study::run_bench(o, log);
+        study::print_bench_table(log, j);
         if (out) {
             out->stream() << j.dump(2) << '\n';
             out->commit();

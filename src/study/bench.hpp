@@ -38,6 +38,10 @@ struct BenchOptions {
 // Runs everything; progress lines go to `log`. Throws gpu::Error on device
 // failures.
 nlohmann::json run_bench(const BenchOptions& options, std::ostream& log);
+// A table of run_bench()'s figures (bench_table.cpp): the machine, then per
+// method streaming ns per frame, its ratio to the copy kernel, the ALU net
+// and the one-thread CPU columns; '-' for a skipped section.
+void print_bench_table(std::ostream& out, const nlohmann::json& j);
 
 // Figures of a bench document that no machine can produce (a null kernel
 // faster than the CPU's peak, a net cost whose block medians are not all

@@ -352,8 +352,27 @@ def render(results_dir: str, out_dir: str) -> list[str]:
     return written
 
 
-if __name__ == "__main__":
-    if len(sys.argv) != 3:
-        sys.exit("usage: speed.py RESULTS_DIR OUT_DIR")
-    for p in render(sys.argv[1], sys.argv[2]):
+def main(argv):
+    """Standalone: RESULTS is a results folder or one `onb bench` JSON file,
+    whatever its name. Exit 1, saying what was looked for, when nothing is
+    drawn."""
+    if len(argv) != 3:
+        sys.exit("usage: speed.py RESULTS_DIR|BENCH_JSON OUT_DIR")
+    src, out = argv[1], argv[2]
+    if os.path.isfile(src):
+        import shutil
+        import tempfile
+        with tempfile.TemporaryDirectory() as tmp:
+            shutil.copy(src, os.path.join(tmp, "bench.json"))
+            written = render(tmp, out)
+    else:
+        written = render(src, out)
+    if not written:
+        sys.exit(f"speed.py: no bench*.json in {src} nor in its subfolders (onb bench --json FILE writes one: "
+                 "give that file, or a folder of bench*.json)")
+    for p in written:
         print(p)
+
+
+if __name__ == "__main__":
+    main(sys.argv)
