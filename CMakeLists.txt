@@ -133,7 +133,7 @@ add_library(onb_vectors STATIC src/vectors/sets.cpp)
 target_include_directories(onb_vectors PUBLIC src)
 target_link_libraries(onb_vectors PUBLIC onb::onb onb_flags)
 
-add_library(onb_io STATIC src/io/text.cpp src/io/float_format.cpp src/io/npy.cpp)
+add_library(onb_io STATIC src/io/text.cpp src/io/float_format.cpp src/io/npy.cpp src/io/words.cpp)
 target_link_libraries(onb_io PUBLIC onb_vectors)
 # PNG images for `onb render` (Debian's libpng-dev).
 find_package(PNG REQUIRED)
@@ -177,6 +177,7 @@ add_library(onb_study STATIC
   src/study/bench_machine.cpp
   src/study/bench_table.cpp
   src/study/pack_accuracy.cpp
+  src/study/pack_exhaustive.cpp
   src/study/pack_peers.cpp)
 target_sources(onb_study PRIVATE src/study/render.cpp src/study/render_sheet.cpp src/study/render_packed.cpp
                                  src/study/bench_fragment.cpp)

@@ -450,7 +450,10 @@ def canonical(args):
 def write_input(sub, path):
     if path.endswith(".npy"):
         import numpy as np
-        np.save(path, np.array([[0, 0, 1], [1, 0, 0], [0.6, 0, -0.8]], dtype=np.float32))
+        rows = [[0, 0, 1], [1, 0, 0], [0.6, 0, -0.8]]
+        if sub == "pack":  # frames: normal, tangent, w
+            rows = [[0, 0, 1, 1, 0, 0, 1], [1, 0, 0, 0, 0, 1, -1], [0.6, 0, -0.8, 0.8, 0, 0.6, 1]]
+        np.save(path, np.array(rows, dtype=np.float32))
     else:
         with open(path, "w") as f:
             f.write(INPUTS.get(sub, INPUTS["frames"]))

@@ -12,6 +12,7 @@ onb=$1
 golden=$(realpath "${2:-$(dirname "${BASH_SOURCE[0]}")/data/tangent_golden.txt}")
 source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
 lib_init pack_cli_test
+py=/usr/bin/python3 # Debian's, with numpy (bootstrap.sh installs python3-numpy)
 
 cat >frames.txt <<'IN'
 # nx ny nz tx ty tz w
@@ -27,8 +28,9 @@ for layout in 32 64; do
     digits=$([ $layout = 32 ] && echo 8 || echo 16)
     if "$onb" pack --layout $layout --input frames.txt --output words.txt 2>stderr.txt &&
         "$onb" unpack --layout $layout --input words.txt --output back.txt 2>>stderr.txt; then
-        if [ "$(wc -l <words.txt)" -eq 7 ] && ! grep -qvE "^0x[0-9a-f]{$digits}$" words.txt; then ok; else
-            bad "pack $layout: words not 0x%0${digits}x, one per frame: $(head -3 words.txt)"; fi
+        if [ "$(head -1 words.txt)" = "# onb-tangent-1 layout=$layout reference=continuous" ] &&
+            [ "$(tail -n +2 words.txt | wc -l)" -eq 7 ] && ! tail -n +2 words.txt | grep -qvE "^0x[0-9a-f]{$digits}$"; then ok
+        else bad "pack $layout: not a record line, then 0x%0${digits}x words, one per frame: $(head -3 words.txt)"; fi
         # The axis frames come back exactly; the others within 0.2 degrees;
         # zero and NaN input come back as +z with the reference's b1.
         if awk -v layout=$layout 'NR == FNR { if ($0 !~ /^#/) { n++; for (i = 1; i <= 7; i++) f[n, i] = $i } ; next }
@@ -85,8 +87,9 @@ for layout in 32 64; do
             [ -s $f ] || bad "golden $layout $reference: no lines for $f"
         done
         golden_lines=$((golden_lines + $(wc -l <g_words_want.txt) + $(wc -l <g_words.txt)))
-        if "$onb" pack --layout $layout --reference $reference --input g_frames.txt --output g_words_got.txt 2>stderr.txt &&
-            diff g_words_want.txt g_words_got.txt >diff.txt; then ok; else
+        # (Some golden frames get a stand-in, which pack says on stderr.)
+        if "$onb" pack --layout $layout --reference $reference --input g_frames.txt --output g_words_got.txt \
+            >/dev/null 2>stderr.txt && diff g_words_want.txt <(grep -v '^#' g_words_got.txt) >diff.txt; then ok; else
             bad "golden pack $layout $reference: $(head -c 300 stderr.txt; head -4 diff.txt)"; fi
         if "$onb" unpack --layout $layout --reference $reference --input g_words.txt --output g_frames_got.txt 2>stderr.txt &&
             diff g_frames_want.txt g_frames_got.txt >diff.txt; then ok; else
@@ -100,4 +103,47 @@ done
 if "$onb" pack-accuracy --samples 100 --layout 32 --reference continuous --exhaustive --stride 65537 \
     --json acc.json >acc.txt 2>&1 && grep -q "continuous.*non-finite 0, w not +-1 0.*ok" acc.txt; then ok; else
     bad "strided exhaustive decode: $(tail -3 acc.txt)"; fi
+# --- Binary files and the record (issue 33, item 3): .npy (N, 7) frames in,
+# uint32 .npy and raw .bin words out, and back; the same frames from every
+# word format; the error table on stdout and the stand-ins on stderr; a
+# --layout or --reference that contradicts the record is refused.
+cat >mesh.txt <<'IN'
+0 0 1 1 0 0 1
+0.6 0.8 0 0 0 1 -1
+-1 0 -0 -1 0 0 1
+0.267261 0.534522 0.801784 0.963624 -0.148250 -0.222375 1
+IN
+"$py" -c 'import numpy as np, sys; np.save(sys.argv[2], np.loadtxt(sys.argv[1], dtype=np.float32).reshape(-1, 7))' mesh.txt mesh.npy
+for layout in 32 64; do
+    for out in w.txt w.npy w.bin; do
+        "$onb" pack --layout $layout --input mesh.npy --output $layout-$out >table.txt 2>stderr.txt || bad "pack $layout $out: $(cat stderr.txt)"
+        "$onb" unpack --layout $layout --input $layout-$out --output back-$layout-$out.txt 2>>stderr.txt ||
+            bad "unpack $layout $out: $(cat stderr.txt)"
+    done
+    if cmp -s back-$layout-w.txt.txt back-$layout-w.npy.txt && cmp -s back-$layout-w.txt.txt back-$layout-w.bin.txt; then ok; else
+        bad "layout $layout: text, .npy and .bin words unpack differently"; fi
+    "$py" - $layout $layout-w.npy $layout-w.bin $layout-w.txt <<'PY' && ok || bad "layout $layout: the word files disagree (above)"
+import sys, numpy as np
+bits, npy, bin_, txt = int(sys.argv[1]), np.load(sys.argv[2]), sys.argv[3], sys.argv[4]
+words = [int(l, 16) for l in open(txt) if not l.startswith("#")]
+raw = np.fromfile(bin_, dtype="<u4")
+want = np.array([[w & 0xffffffff, w >> 32] for w in words], dtype=np.uint32) if bits == 64 else np.array(words, np.uint32)
+assert npy.dtype == np.uint32 and npy.shape == ((4, 2) if bits == 64 else (4,)), (npy.dtype, npy.shape)
+assert (npy == want).all() and (raw == want.reshape(-1)).all(), (npy, raw, want)
+PY
+done
+"$onb" unpack --input 32-w.txt --output back.npy && "$py" -c 'import numpy as np, sys; a = np.load(sys.argv[1]); assert a.dtype == np.float32 and a.shape == (4, 7), a.shape' back.npy && ok ||
+    bad "unpack to .npy: not float32 (N, 7)"
+grep -q "^rotation " table.txt && grep -q "^4 frames, 1 given a stand-in" table.txt && ok || bad "pack's table: $(cat table.txt)"
+grep -q "1 frames got a stand-in .* the first is frame 3" stderr.txt && ok || bad "pack's stand-in line: $(cat stderr.txt)"
+"$onb" unpack --input 64-w.txt --output b.txt 2>stderr.txt && ok || bad "unpack does not take the record's layout: $(cat stderr.txt)"
+expect_error "reference against the record" 2 "--reference branchless: 32-w.txt records reference=continuous" --absent out.txt -- \
+    unpack --reference branchless --input 32-w.txt --output out.txt
+expect_error "layout against the record" 2 "--layout 64: 32-w.txt records layout=32" --absent out.txt -- \
+    unpack --layout 64 --input 32-w.txt --output out.txt
+expect_error "64-bit .npy as 32" 2 "32-w.npy: shape" --absent out.txt -- unpack --layout 64 --input 32-w.npy --output out.txt
+head -c 6 32-w.bin >odd.bin
+expect_error "a .bin of 6 bytes" 2 "odd.bin: 6 bytes, not a whole number of 4-byte words" --absent out.txt -- \
+    unpack --input odd.bin --output out.txt
+
 lib_summary

@@ -10,6 +10,7 @@
 #include "gpu/tangent_runner.hpp"
 #include "io/output.hpp"
 #include "io/text.hpp"
+#include "io/words.hpp"
 #include "onb/tangent.hpp"
 #include "study/pack_accuracy.hpp"
 
@@ -47,30 +48,61 @@ Action register_pack(CLI::App& app)
     auto* sub = app.add_subcommand("pack", "pack tangent frames on the device (onb_pack_tangent_frame)");
     add_reference_option(sub, f->reference);
     add_layout(sub, f->layout, false, "32 (10:10:11:1) or 64 (21:21:21:1) bits");
-    sub->add_option("--input", f->input, "text file: one frame per line, nx ny nz tx ty tz w")->required();
-    sub->add_option("--output", f->output, "text file: one word per line, 0x%08x (0x%016x for 64)")->required();
+    sub->add_option("--input", f->input, "frames: text, one per line, nx ny nz tx ty tz w; or float32 (N, 7) .npy")
+        ->required();
+    sub->add_option("--output", f->output,
+                    "words: text (a record line, then 0x%08x or 0x%016x per line), uint32 .npy ((N,), or (N, 2) "
+                    "for 64: low, high) or .bin (raw little-endian words)")
+        ->required();
     add_device_option(sub, f->device);
     return [sub, f] {
         if (!*sub) return -1;
         const Method reference = method_from("--reference", f->reference);
         const int bits = f->layout;
         io::refuse_overwrite({{"--input", f->input}}, {{"--output", f->output}});
-        io::VectorReader reader(f->input); // opens (or fails) before the device starts
+        io::PackFrameReader reader(f->input, io::word_format_of(f->input)); // fails before the device starts
         auto device = gpu::Device::open(gpu::DeviceOptions{f->device, false});
         gpu::TangentRunner runner(*device);
         io::AtomicOutput out(f->output);
+        io::WordWriter writer(out.stream(), io::word_format_of(f->output), {bits, f->reference});
         std::vector<TangentFrame> chunk;
-        char line[24];
-        while (reader.next_frames(chunk, chunk_frames))
-            for (const std::uint64_t w : runner.pack(reference, bits, chunk)) {
-                if (bits == 64) std::snprintf(line, sizeof line, "0x%016" PRIx64 "\n", w);
-                else std::snprintf(line, sizeof line, "0x%08" PRIx32 "\n", std::uint32_t(w));
-                out.stream() << line;
-            }
+        study::PackReport report;
+        while (reader.next(chunk, chunk_frames)) {
+            writer.write(runner.pack(reference, bits, chunk));
+            report.add(reference, study::tangent_bits(bits), chunk);
+        }
+        writer.finish();
         out.commit();
+        std::cout << "onb pack: " << f->output << ", " << study::tangent_bits_name(bits) << " with the "
+                  << f->reference << " reference\n";
+        study::print_pack_report(std::cout, report);
+        if (report.replaced)
+            std::fprintf(stderr, "onb: warning: %s: %" PRIu64 " frames got a stand-in (a zero or non-finite normal, or "
+                                 "a tangent zero, non-finite or parallel to the normal), the first is frame %" PRIu64 "\n",
+                         f->input.c_str(), report.replaced, report.first_replaced);
         return 0;
     };
 }
+
+namespace {
+
+// unpack's --layout and --reference against the record of a text file of
+// words: taken from it where not given, refused where they contradict it.
+void match_record(const CLI::App& sub, const std::string& input, int& layout, std::string& reference)
+{
+    const auto record = io::read_record(input);
+    if (!record) return;
+    const auto given = [&](const char* flag) { return sub.get_option(flag)->count() > 0; };
+    if (given("--layout") && layout != record->layout)
+        throw UsageError("--layout " + std::to_string(layout) + ": " + input + " records layout=" +
+                         std::to_string(record->layout));
+    if (given("--reference") && reference != record->reference)
+        throw UsageError("--reference " + reference + ": " + input + " records reference=" + record->reference);
+    layout = record->layout;
+    reference = record->reference;
+}
+
+} // namespace
 
 Action register_unpack(CLI::App& app)
 {
@@ -81,27 +113,35 @@ Action register_unpack(CLI::App& app)
     auto f = std::make_shared<Flags>();
     auto* sub = app.add_subcommand("unpack", "unpack tangent frames on the device (onb_unpack_tangent_frame)");
     add_reference_option(sub, f->reference);
-    add_layout(sub, f->layout, false, "32 or 64 bits");
-    sub->add_option("--input", f->input, "text file: one word per line (0x... hex or decimal)")->required();
-    sub->add_option("--output", f->output, "text file: nx ny nz tx ty tz w per line, %.9g")->required();
+    add_layout(sub, f->layout, false, "32 or 64 bits (a text file's record line gives it)");
+    sub->add_option("--input", f->input, "words: text (0x... hex or decimal), uint32 .npy or .bin, as pack writes them")
+        ->required();
+    sub->add_option("--output", f->output, "frames: text, nx ny nz tx ty tz w per line (%.9g); or float32 (N, 7) .npy")
+        ->required();
     add_device_option(sub, f->device);
     return [sub, f] {
         if (!*sub) return -1;
+        io::refuse_overwrite({{"--input", f->input}}, {{"--output", f->output}});
+        match_record(*sub, f->input, f->layout, f->reference);
         const Method reference = method_from("--reference", f->reference);
         const int bits = f->layout;
-        io::refuse_overwrite({{"--input", f->input}}, {{"--output", f->output}});
-        io::VectorReader reader(f->input);
+        io::WordReader reader(f->input, io::word_format_of(f->input), bits);
         auto device = gpu::Device::open(gpu::DeviceOptions{f->device, false});
         gpu::TangentRunner runner(*device);
         io::AtomicOutput out(f->output);
+        std::unique_ptr<io::NpyWriter> npy;
+        if (io::word_format_of(f->output) == io::WordFormat::npy)
+            npy = std::make_unique<io::NpyWriter>(out.stream(), io::NpyType::float32, std::vector<std::size_t>{7});
         std::vector<std::uint64_t> chunk;
-        std::string line;
-        while (reader.next_words(chunk, chunk_frames, bits))
-            for (const TangentFrame& frame : runner.unpack(reference, bits, chunk)) {
-                line = io::format_floats(&frame.n.x, 7);
-                line += '\n';
-                out.stream() << line;
-            }
+        std::string text;
+        while (reader.next(chunk, chunk_frames)) {
+            const auto frames = runner.unpack(reference, bits, chunk);
+            static_assert(sizeof(TangentFrame) == 7 * sizeof(float), "a frame is seven floats");
+            if (npy) npy->write(frames.data(), frames.size());
+            else
+                for (const TangentFrame& frame : frames) out.stream() << io::format_floats(&frame.n.x, 7) << '\n';
+        }
+        if (npy) npy->finish();
         out.commit();
         return 0;
     };

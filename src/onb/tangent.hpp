@@ -196,9 +196,12 @@ inline Codes split(std::uint64_t p, TangentBits l)
 } // namespace tangent_detail
 
 // Packs (n, t, w) with reference method `ref` in layout `l`. Any input gives
-// a word: see docs/tangent.md for zero, non-finite and parallel input.
+// a word: see docs/tangent.md for zero, non-finite and parallel input. With
+// `replaced`, it is set when the word holds a stand-in: +z for a zero or
+// non-finite normal, the reference's b1 for a zero, non-finite or parallel
+// tangent (what `onb pack` counts).
 inline std::uint64_t pack_tangent_frame(Method ref, TangentBits l, const glm::vec3& n,
-                                        const glm::vec3& t, float w)
+                                        const glm::vec3& t, float w, bool* replaced = nullptr)
 {
     using namespace tangent_detail;
     const int m = (1 << (l.normal_bits - 1)) - 1;
@@ -217,7 +220,11 @@ inline std::uint64_t pack_tangent_frame(Method ref, TangentBits l, const glm::ve
         const float u = dot3(tp, r.b1), v = dot3(tp, r.b2);
         // Parallel to n (sine below 2^-20): the reference's b1, code 0.
         if (std::max(std::abs(u), std::abs(v)) > 9.53674316e-7f) c.angle = angle_encode(u, v, l.angle_bits);
+        else if (replaced) *replaced = true;
+    } else if (replaced) {
+        *replaced = true;
     }
+    if (replaced && !(sn > 0.0f)) *replaced = true;
     return assemble(c, l);
 }
 

@@ -6,7 +6,7 @@
 #include <cstdio>
 #include <limits>
 #include <ostream>
-#include <thread>
+#include <tuple>
 
 #include <glm/geometric.hpp>
 #include <nlohmann/json.hpp>
@@ -245,6 +245,56 @@ PackStats measure_pack(Method ref, TangentBits layout, const FrameInputs& frames
     return s;
 }
 
+void PackReport::add(Method reference, TangentBits bits, const FrameInputs& chunk)
+{
+    FrameInputs measurable;
+    for (const FrameInput& f : chunk) {
+        bool stand_in = false;
+        pack_tangent_frame(reference, bits, f.n, f.t, f.w, &stand_in);
+        if (stand_in && replaced++ == 0) first_replaced = seen + 1;
+        if (!stand_in) measurable.push_back(f);
+        seen++;
+    }
+    const PackStats part = measure_pack(reference, bits, measurable);
+    const auto rms = [&](double total, double chunk_rms) {
+        const double n = double(stats.frames), m = double(part.frames);
+        return std::sqrt((total * total * n + chunk_rms * chunk_rms * m) / (n + m));
+    };
+    if (part.frames) {
+        stats.normal_rms = rms(stats.normal_rms, part.normal_rms);
+        stats.tangent_rms = rms(stats.tangent_rms, part.tangent_rms);
+        stats.rotation_rms = rms(stats.rotation_rms, part.rotation_rms);
+    }
+    stats.normal_max = std::max(stats.normal_max, part.normal_max);
+    stats.tangent_max = std::max(stats.tangent_max, part.tangent_max);
+    stats.rotation_max = std::max(stats.rotation_max, part.rotation_max);
+    stats.over_one_degree += part.over_one_degree;
+    stats.handedness_errors += part.handedness_errors;
+    stats.frames += part.frames;
+}
+
+void print_pack_report(std::ostream& out, const PackReport& r)
+{
+    const PackStats& s = r.stats;
+    char line[160];
+    std::snprintf(line, sizeof line,
+                  "%" PRIu64 " frames, %" PRIu64 " given a stand-in; errors in degrees of the other %zu against "
+                  "their input made orthonormal\n",
+                  r.seen, r.replaced, s.frames);
+    out << line;
+    std::snprintf(line, sizeof line, "%-9s %10s %10s\n", "", "rms", "max");
+    out << line;
+    for (const auto& [what, rms, max] : {std::tuple{"normal", s.normal_rms, s.normal_max},
+                                         std::tuple{"tangent", s.tangent_rms, s.tangent_max},
+                                         std::tuple{"rotation", s.rotation_rms, s.rotation_max}}) {
+        std::snprintf(line, sizeof line, "%-9s %10.3e %10.3e\n", what, rms, max);
+        out << line;
+    }
+    std::snprintf(line, sizeof line,
+                  "rotated by over 1 degree: %zu; handedness flips: %zu\n", s.over_one_degree, s.handedness_errors);
+    out << line;
+}
+
 TangentBits tangent_bits(int bits) { return bits == 64 ? tangent_bits64 : tangent_bits32; }
 
 std::string tangent_bits_name(int bits)
@@ -379,52 +429,6 @@ void run_exhaustive_decode(gpu::TangentRunner& runner, const std::string& device
                       report.decodes.back().pass ? "ok" : "FAIL");
         out << line << std::flush; // minutes per reference: show each as it ends
     }
-}
-
-namespace {
-
-bool finite3(const glm::vec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
-
-// onb_unpack_all.comp's fold over words first + k * stride, k = part, part +
-// parts, ... (mod 2^32), for one thread.
-gpu::UnpackAllResult unpack_part(Method m, std::uint32_t stride, std::uint64_t count, unsigned part, unsigned parts)
-{
-    gpu::UnpackAllResult r;
-    for (std::uint64_t k = part; k < count; k += parts) {
-        const TangentFrame f = unpack_tangent_frame(m, tangent_bits32, std::uint32_t(k * stride));
-        const glm::vec3 b = f.w * glm::cross(f.n, f.t);
-        r.words++;
-        if (f.w != 1.0f && f.w != -1.0f) r.bad_handedness++;
-        if (!finite3(f.n) || !finite3(f.t) || !finite3(b)) {
-            r.nonfinite++;
-            continue;
-        }
-        const float d = std::max({std::abs(glm::dot(f.n, f.n) - 1.0f), std::abs(glm::dot(f.t, f.t) - 1.0f),
-                                  std::abs(glm::dot(b, b) - 1.0f), std::abs(glm::dot(f.n, f.t)),
-                                  std::abs(glm::dot(f.n, b)), std::abs(glm::dot(f.t, b))});
-        r.largest_deviation = std::max(r.largest_deviation, d);
-    }
-    return r;
-}
-
-} // namespace
-
-gpu::UnpackAllResult unpack_all_on_cpu(Method reference, std::uint32_t stride, unsigned threads)
-{
-    const std::uint64_t count = ((std::uint64_t(1) << 32) + stride - 1) / stride;
-    std::vector<gpu::UnpackAllResult> parts(std::max(1u, threads));
-    std::vector<std::thread> pool;
-    for (unsigned i = 0; i < parts.size(); ++i)
-        pool.emplace_back([&, i] { parts[i] = unpack_part(reference, stride, count, i, unsigned(parts.size())); });
-    for (auto& t : pool) t.join();
-    gpu::UnpackAllResult all;
-    for (const auto& p : parts) {
-        all.words += p.words;
-        all.nonfinite += p.nonfinite;
-        all.bad_handedness += p.bad_handedness;
-        all.largest_deviation = std::max(all.largest_deviation, p.largest_deviation);
-    }
-    return all;
 }
 
 bool pack_accuracy_pass(const PackAccuracyReport& report)

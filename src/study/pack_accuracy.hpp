@@ -75,6 +75,18 @@ inline constexpr double perturbation_ulp = 8.0;
 
 PackStats measure_pack(Method reference, TangentBits bits, const FrameInputs& frames);
 
+// `onb pack`'s account of what it packed, chunk by chunk: the frames that got
+// a stand-in (a zero or non-finite normal, a zero, non-finite or parallel
+// tangent), and measure_pack()'s errors over the others (a stand-in's input
+// has no orthonormal frame to measure against).
+struct PackReport {
+    PackStats stats;
+    std::uint64_t seen = 0, replaced = 0, first_replaced = 0; // 1-based index of the first
+    void add(Method reference, TangentBits bits, const FrameInputs& chunk);
+};
+// The error table `onb pack` prints: RMS and max in degrees, flips, stand-ins.
+void print_pack_report(std::ostream& out, const PackReport& r);
+
 // The rotation angle (radians) between two frames given as (t, b, n).
 double rotation_angle(const glm::dvec3 (&a)[3], const glm::dvec3 (&b)[3]);
 
