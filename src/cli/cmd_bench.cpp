@@ -56,7 +56,7 @@ Action register_bench(CLI::App& app)
                   "skip the ALU-bound section (where the methods cost less than the device's noise: SwiftShader)");
     sub->add_option("--cpubench", f->cpubench, "folder of the cpubench builds (default: this build's)");
     sub->add_option("--check", f->check,
-                    "only check a saved bench JSON for physically impossible figures (exit 3 naming them)");
+                    "only check a saved bench JSON for physically impossible figures (exit 4 naming them)");
     add_device_option(sub, f->device);
     return [sub, f] {
         if (!*sub) return -1;
