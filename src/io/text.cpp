@@ -1,6 +1,7 @@
 #include "io/text.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cerrno>
 #include <charconv>
 #include <cmath>
@@ -45,7 +46,8 @@ float parse_float(const char* first, const char* last, const Where& where)
     }
     if (ec != std::errc() || end != last) {
         // A packed word where numbers belong: most likely unpack's input.
-        const bool word = last - first > 2 && first[0] == '0' && (first[1] == 'x' || first[1] == 'X');
+        const bool word = last - first > 2 && last - first <= 18 && first[0] == '0' && (first[1] == 'x' || first[1] == 'X') &&
+                          std::all_of(first + 2, last, [](char c) { return std::isxdigit(static_cast<unsigned char>(c)); });
         throw InputError(where() + ": " + quoted(first, last) + " is not a number" +
                          (word ? " (a packed word: 'onb unpack' reads those)" : ""));
     }
