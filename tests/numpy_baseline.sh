@@ -7,13 +7,15 @@
 set -euo pipefail
 python=$1
 shift
-features=$("$python" -c '
+# The dispatched features numpy uses here, as it starts under this environment.
+in_use() {
+    "$python" -W ignore -c '
 from numpy.core._multiarray_umath import __cpu_dispatch__, __cpu_features__
-print(" ".join(f for f in __cpu_dispatch__ if __cpu_features__.get(f)))')
+print(" ".join(f for f in __cpu_dispatch__ if __cpu_features__.get(f)))'
+}
+features=$(in_use)
 export NPY_DISABLE_CPU_FEATURES=$features
-left=$("$python" -W ignore -c '
-from numpy.core._multiarray_umath import __cpu_dispatch__, __cpu_features__
-print(" ".join(f for f in __cpu_dispatch__ if __cpu_features__.get(f)))')
+left=$(in_use)
 if [ -n "$left" ]; then
     echo "numpy_baseline: numpy still uses $left" >&2
     exit 1

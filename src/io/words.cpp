@@ -1,6 +1,7 @@
 #include "io/words.hpp"
 
 #include <bit>
+#include <cerrno>
 #include <cinttypes>
 #include <cstdio>
 #include <cstring>
