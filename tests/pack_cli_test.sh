@@ -141,7 +141,15 @@ expect_error "reference against the record" 2 "--reference branchless: 32-w.txt 
     unpack --reference branchless --input 32-w.txt --output out.txt
 expect_error "layout against the record" 2 "--layout 64: 32-w.txt records layout=32" --absent out.txt -- \
     unpack --layout 64 --input 32-w.txt --output out.txt
-expect_error "64-bit .npy as 32" 2 "32-w.npy: shape" --absent out.txt -- unpack --layout 64 --input 32-w.npy --output out.txt
+expect_error "reference against the .npy record" 2 "--reference branchless: 32-w.npy records reference=continuous" \
+    --absent out.txt -- unpack --reference branchless --input 32-w.npy --output out.txt
+expect_error "layout against the .npy record" 2 "--layout 64: 32-w.npy records layout=32" --absent out.txt -- \
+    unpack --layout 64 --input 32-w.npy --output out.txt
+"$onb" unpack --input 64-w.npy --output b.txt 2>stderr.txt && cmp -s b.txt back-64-w.txt.txt && ok ||
+    bad "unpack does not take the .npy record's layout: $(cat stderr.txt)"
+"$py" -c 'import numpy as np, sys; np.save(sys.argv[2], np.load(sys.argv[1]))' 64-w.npy plain64.npy
+expect_error "64-bit .npy without a record, as 32" 2 "plain64.npy: shape" --absent out.txt -- \
+    unpack --input plain64.npy --output out.txt
 head -c 6 32-w.bin >odd.bin
 expect_error "a .bin of 6 bytes" 2 "odd.bin: 6 bytes, not a whole number of 4-byte words" --absent out.txt -- \
     unpack --input odd.bin --output out.txt

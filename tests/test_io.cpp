@@ -190,6 +190,31 @@ TEST(Npy, WriterAndReaderRoundTripWithTheRowCountKnownOrNot)
     }
 }
 
+TEST(Npy, ACommentAfterTheDictionaryIsKeptAndTheHeaderStaysInPlace)
+{
+    const test::TempDir dir;
+    const auto path = dir / "c.npy";
+    const std::vector<std::uint32_t> words{1, 2, 3};
+    {
+        std::ofstream out(path, std::ios::binary);
+        NpyWriter w(out, NpyType::uint32, {}, NpyWriter::unknown, "onb-tangent-1 layout=32 reference=frisvad");
+        w.write(words.data(), words.size());
+        w.finish(); // rewrites the header: it must keep its length
+    }
+    NpyReader r(path.string(), NpyType::uint32, {});
+    EXPECT_EQ(r.comment(), "onb-tangent-1 layout=32 reference=frisvad");
+    std::vector<std::uint32_t> back;
+    ASSERT_TRUE(r.next(back, 10));
+    EXPECT_EQ(back, words);
+    for (const std::size_t rows : {std::size_t(1), std::size_t(-1)})
+        EXPECT_EQ(npy_header(NpyType::uint32, {rows}, true, std::string(60, 'c')).size(),
+                  npy_header(NpyType::uint32, {0}, true, std::string(60, 'c')).size());
+    const std::string bad = "{'descr': '<u4', 'fortran_order': False, 'shape': (1,), } # \x01";
+    std::string d = bad + std::string((64 - (10 + bad.size() + 1) % 64) % 64, ' ') + "\n";
+    d = std::string("\x93NUMPY\x01\x00", 8) + char(d.size()) + char(0) + d;
+    EXPECT_THROW(parse_npy_header(d.data(), d.size(), "bad"), InputError);
+}
+
 TEST(Npy, BadFilesAreOneLineErrorsNamingTheFile)
 {
     auto header = [](const std::string& dict) {

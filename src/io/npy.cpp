@@ -1,5 +1,6 @@
 #include "io/npy.hpp"
 
+#include <algorithm>
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
@@ -95,9 +96,22 @@ public:
         }
         return shape;
     }
-    bool at_end()
+    // After the dictionary: spaces, and a Python comment if any (onb's
+    // record of a packed-word file, which numpy's literal_eval skips).
+    bool at_end(std::string& comment)
     {
         skip_space();
+        if (p_ != end_ && *p_ == '#') {
+            const char* start = ++p_;
+            while (p_ != end_ && *p_ != '\n') {
+                if (*p_ < 0x20 || *p_ > 0x7e || std::size_t(p_ - start) > 200) fail("unsupported comment");
+                ++p_;
+            }
+            comment.assign(start, p_);
+            while (!comment.empty() && comment.front() == ' ') comment.erase(0, 1);
+            while (!comment.empty() && comment.back() == ' ') comment.pop_back();
+            skip_space();
+        }
         return p_ == end_;
     }
 
@@ -126,7 +140,7 @@ void parse_dictionary(Literal& in, NpyHeader& h)
             break;
         }
     }
-    if (!in.at_end()) in.fail("bytes after the dictionary");
+    if (!in.at_end(h.comment)) in.fail("bytes after the dictionary");
     if (!descr || !order || !shape) in.fail("needs 'descr', 'fortran_order' and 'shape'");
 }
 
@@ -178,13 +192,21 @@ NpyHeader parse_npy_header(const char* bytes, std::size_t size, const std::strin
     return h;
 }
 
-std::string npy_header(NpyType type, const std::vector<std::size_t>& shape, bool reserve)
+std::string npy_header(NpyType type, const std::vector<std::size_t>& shape, bool reserve, const std::string& comment)
 {
-    std::string dict = std::string("{'descr': '") + npy_descr(type) + "', 'fortran_order': False, 'shape': " +
-                       shape_text(shape) + ", }";
+    const auto dictionary = [&](const std::vector<std::size_t>& s) {
+        return std::string("{'descr': '") + npy_descr(type) + "', 'fortran_order': False, 'shape': " + shape_text(s) +
+               ", }" + (comment.empty() ? "" : " # " + comment);
+    };
     // Magic (6) + version (2) + length (2) + dictionary + '\n', padded to 64.
-    std::size_t total = (10 + dict.size() + 1 + 63) / 64 * 64;
-    if (reserve && total < 128) total = 128;
+    const auto padded = [](std::size_t dict_size) { return (10 + dict_size + 1 + 63) / 64 * 64; };
+    std::string dict = dictionary(shape);
+    std::size_t total = padded(dict.size());
+    if (reserve && !shape.empty()) { // room for any row count
+        std::vector<std::size_t> largest = shape;
+        largest[0] = std::numeric_limits<std::size_t>::max();
+        total = std::max(total, padded(dictionary(largest).size()));
+    }
     dict.append(total - 10 - dict.size() - 1, ' ');
     dict += '\n';
     std::string out(magic, magic_bytes);
@@ -213,6 +235,7 @@ NpyReader::NpyReader(const std::string& path, NpyType type, std::vector<std::siz
             !std::equal(row_shape.begin(), row_shape.end(), h.shape.begin() + 1))
             throw InputError(path + ": shape " + shape_text(h.shape) + ", expected " + expected_shape(row_shape));
         rows_ = h.shape[0];
+        comment_ = h.comment;
         if (rows_ == 0) throw InputError(path + ": shape " + shape_text(h.shape) + ", no vectors");
         for (std::size_t d : row_shape) row_values_ *= d;
         const auto file_bytes = std::filesystem::file_size(path, ec);
@@ -261,14 +284,15 @@ bool NpyReader::next(std::vector<float>& out, std::size_t max_rows)
     return read_rows(out.data(), max_rows) != 0;
 }
 
-NpyWriter::NpyWriter(std::ostream& out, NpyType type, std::vector<std::size_t> row_shape, std::size_t rows)
-    : out_(out), type_(type), row_shape_(std::move(row_shape)), declared_(rows)
+NpyWriter::NpyWriter(std::ostream& out, NpyType type, std::vector<std::size_t> row_shape, std::size_t rows,
+                     std::string comment)
+    : out_(out), type_(type), row_shape_(std::move(row_shape)), comment_(std::move(comment)), declared_(rows)
 {
     for (std::size_t d : row_shape_) row_bytes_ *= d;
     start_ = out_.tellp();
     std::vector<std::size_t> shape{rows == unknown ? 0 : rows};
     shape.insert(shape.end(), row_shape_.begin(), row_shape_.end());
-    out_ << npy_header(type_, shape, true);
+    out_ << npy_header(type_, shape, true, comment_);
 }
 
 void NpyWriter::write(const void* values, std::size_t rows)
@@ -288,7 +312,7 @@ void NpyWriter::finish()
     shape.insert(shape.end(), row_shape_.begin(), row_shape_.end());
     const std::streampos end = out_.tellp();
     out_.seekp(start_);
-    out_ << npy_header(type_, shape, true); // the same length: reserved
+    out_ << npy_header(type_, shape, true, comment_); // the same length: reserved
     out_.seekp(end);
     if (!out_) throw OutputError("npy: cannot seek back to write the header");
 }

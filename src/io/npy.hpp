@@ -28,20 +28,24 @@ struct NpyHeader {
     bool fortran_order = false;
     std::vector<std::size_t> shape; // empty for a scalar
     std::size_t data_offset = 0;    // bytes before the data
+    std::string comment;            // after '#' past the dictionary, trimmed; onb's record
 };
 
 // Parses the header at the start of `bytes` (format versions 1.0, 2.0 and
 // 3.0). Throws InputError("NAME: ...", one line) for a bad magic, version,
 // length or dictionary: the dictionary must hold exactly 'descr' (a string),
-// 'fortran_order' (True or False) and 'shape' (a tuple of whole numbers).
+// 'fortran_order' (True or False) and 'shape' (a tuple of whole numbers),
+// and may be followed by a '# ...' comment of printable ASCII.
 // `bytes` may extend past the header; fewer bytes than the header needs is
 // an error ("truncated header").
 NpyHeader parse_npy_header(const char* bytes, std::size_t size, const std::string& name);
 
 // The header of an array of this type and shape, padded so the data starts
-// at a multiple of 64 bytes; with `reserve` it is at least 128 bytes long, so
-// that a header for any row count up to 2^64 fits in the same space.
-std::string npy_header(NpyType type, const std::vector<std::size_t>& shape, bool reserve = false);
+// at a multiple of 64 bytes; with `reserve` it is as long as the header for
+// any row count up to 2^64, so that finish() can rewrite it in place. A
+// `comment` goes after the dictionary as '# comment' (numpy skips it).
+std::string npy_header(NpyType type, const std::vector<std::size_t>& shape, bool reserve = false,
+                       const std::string& comment = "");
 
 // Reads rows of a .npy file of `type` and shape (N, row_shape...) with N >= 1
 // in bounded memory. The constructor checks everything it can before any
@@ -56,6 +60,7 @@ public:
     ~NpyReader();
 
     std::size_t rows() const { return rows_; }
+    const std::string& comment() const { return comment_; } // the header's, if any
     std::size_t row_values() const { return row_values_; } // 4-byte values per row
     // Reads up to `max_rows` rows into `out` (4-byte values, resized);
     // false once all rows were read.
@@ -68,6 +73,7 @@ public:
 private:
     std::string path_;
     std::FILE* file_ = nullptr;
+    std::string comment_;
     std::size_t rows_ = 0, row_values_ = 1, done_ = 0;
 };
 
@@ -78,7 +84,8 @@ private:
 class NpyWriter {
 public:
     static constexpr std::size_t unknown = std::size_t(-1);
-    NpyWriter(std::ostream& out, NpyType type, std::vector<std::size_t> row_shape, std::size_t rows = unknown);
+    NpyWriter(std::ostream& out, NpyType type, std::vector<std::size_t> row_shape, std::size_t rows = unknown,
+              std::string comment = "");
     void write(const void* values, std::size_t rows);
     // Fills in the row count; throws OutputError when a known count was not met.
     void finish();
@@ -87,6 +94,7 @@ private:
     std::ostream& out_;
     NpyType type_;
     std::vector<std::size_t> row_shape_;
+    std::string comment_;
     std::size_t declared_, written_ = 0, row_bytes_ = 4;
     std::streampos start_;
 };

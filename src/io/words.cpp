@@ -23,33 +23,59 @@ WordFormat word_format_of(const std::string& path)
     return ends(".npy") ? WordFormat::npy : ends(".bin") ? WordFormat::bin : WordFormat::text;
 }
 
+std::string record_text(const TangentRecord& r)
+{
+    return std::string(tangent_format) + " layout=" + std::to_string(r.layout) + " reference=" + r.reference;
+}
+
 std::string record_line(const TangentRecord& r)
 {
-    return std::string("# ") + tangent_format + " layout=" + std::to_string(r.layout) + " reference=" + r.reference;
+    return "# " + record_text(r);
 }
+
+namespace {
+
+// "onb-tangent-1 layout=32 reference=continuous", from `where` ("F:1" or
+// "F: the .npy header"); nullopt for text that is no record.
+std::optional<TangentRecord> parse_record(const std::string& text, const std::string& where)
+{
+    if (text.rfind("onb-tangent-", 0) != 0) return std::nullopt;
+    std::istringstream words(text);
+    std::string format, token;
+    words >> format;
+    if (format != tangent_format)
+        throw InputError(where + ": '" + format + "' is not a format this onb reads (" + tangent_format + ")");
+    TangentRecord r;
+    while (words >> token) {
+        if (token == "layout=32" || token == "layout=64") r.layout = token == "layout=64" ? 64 : 32;
+        else if (token.rfind("reference=", 0) == 0) r.reference = token.substr(10);
+        else throw InputError(where + ": '" + token + "' in the record is neither layout=32|64 nor reference=M");
+    }
+    if (r.reference.empty()) throw InputError(where + ": the record names no reference");
+    return r;
+}
+
+} // namespace
 
 std::optional<TangentRecord> read_record(const std::string& path)
 {
+    const WordFormat format = word_format_of(path);
+    if (format == WordFormat::bin) return std::nullopt;
+    if (format == WordFormat::npy) {
+        std::ifstream in(path, std::ios::binary);
+        std::vector<char> head(4096);
+        in.read(head.data(), std::streamsize(head.size()));
+        head.resize(std::size_t(in.gcount()));
+        if (head.empty()) return std::nullopt; // the reader names the problem
+        return parse_record(parse_npy_header(head.data(), head.size(), path).comment, path + ": the .npy header");
+    }
     std::ifstream in(path);
     std::string line;
     if (!in || !std::getline(in, line)) return std::nullopt;
     if (line.rfind("\xEF\xBB\xBF", 0) == 0) line.erase(0, 3);
     if (!line.empty() && line.back() == '\r') line.pop_back();
-    const std::string start = "# onb-tangent-";
-    if (line.rfind(start, 0) != 0) return std::nullopt;
-    std::istringstream words(line.substr(2));
-    std::string format, token;
-    words >> format;
-    if (format != tangent_format)
-        throw InputError(path + ":1: '" + format + "' is not a format this onb reads (" + tangent_format + ")");
-    TangentRecord r;
-    while (words >> token) {
-        if (token == "layout=32" || token == "layout=64") r.layout = token == "layout=64" ? 64 : 32;
-        else if (token.rfind("reference=", 0) == 0) r.reference = token.substr(10);
-        else throw InputError(path + ":1: '" + token + "' in the record line is neither layout=32|64 nor reference=M");
-    }
-    if (r.reference.empty()) throw InputError(path + ":1: the record line names no reference");
-    return r;
+    if (line.rfind("# ", 0) != 0) return std::nullopt;
+    return parse_record(line.substr(2), path + ":1");
 }
 
 WordWriter::WordWriter(std::ostream& out, WordFormat format, const TangentRecord& record)
@@ -58,7 +84,8 @@ WordWriter::WordWriter(std::ostream& out, WordFormat format, const TangentRecord
     if (format_ == WordFormat::text) out_ << record_line(record) << '\n';
     if (format_ == WordFormat::npy)
         npy_ = std::make_unique<NpyWriter>(out_, NpyType::uint32,
-                                           bits_ == 64 ? std::vector<std::size_t>{2} : std::vector<std::size_t>{});
+                                           bits_ == 64 ? std::vector<std::size_t>{2} : std::vector<std::size_t>{},
+                                           NpyWriter::unknown, record_text(record));
 }
 
 void WordWriter::write(const std::vector<std::uint64_t>& words)

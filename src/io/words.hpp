@@ -22,16 +22,19 @@ enum class WordFormat { text, npy, bin };
 // By extension: .npy, .bin, anything else text.
 WordFormat word_format_of(const std::string& path);
 
-// What a text file of words records on its first line, so that unpack can
-// refuse a --layout or --reference that contradicts it:
+// What a file of words records, so that unpack can refuse a --layout or
+// --reference that contradicts it: a text file on its first line,
 //   # onb-tangent-1 layout=32 reference=continuous
+// a .npy file as a comment after its header's dictionary (numpy skips it),
+// a glTF file in the _TANGENT_FRAME accessor's extras. Raw .bin has none.
 struct TangentRecord {
     int layout = 32;
     std::string reference;
 };
-std::string record_line(const TangentRecord& r);
-// The record of a text file of words, if its first line is one. Throws
-// InputError naming the file for a record line it cannot read.
+std::string record_text(const TangentRecord& r); // onb-tangent-1 layout=32 reference=M
+std::string record_line(const TangentRecord& r); // "# " + record_text
+// The record of a text or .npy file of words, if it has one. Throws
+// InputError naming the file for a record it cannot read.
 std::optional<TangentRecord> read_record(const std::string& path);
 
 class WordWriter {
