@@ -139,6 +139,11 @@ target_link_libraries(onb_io PUBLIC onb_vectors)
 find_package(PNG REQUIRED)
 target_sources(onb_io PRIVATE src/io/png.cpp src/io/compose.cpp)
 target_link_libraries(onb_io PRIVATE PNG::PNG)
+# glTF assets for `onb pack` and `onb unpack` (Debian's libtinygltf-dev, a
+# shared library built with its own JSON and stb; we include only its header).
+find_package(TinyGLTF CONFIG REQUIRED)
+target_sources(onb_io PRIVATE src/io/gltf.cpp)
+target_link_libraries(onb_io PRIVATE TinyGLTF::TinyGLTF)
 
 add_library(onb_gpu STATIC src/gpu/device.cpp src/gpu/frames_kernel.cpp src/gpu/tangent_runner.cpp ${gen}/gpu/spirv.cpp)
 target_sources(onb_gpu PRIVATE src/gpu/graphics.cpp src/gpu/vk_instance.cpp src/gpu/vk_pipeline.cpp

@@ -140,6 +140,8 @@ add_test(NAME cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_
                   ${CMAKE_CURRENT_SOURCE_DIR}/data $<TARGET_FILE_DIR:onb_vulkan_stub>)
 # onb pack / unpack / pack-accuracy as a user runs them (issue 11).
 add_test(NAME pack_cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/pack_cli_test.sh $<TARGET_FILE:onb_cli>)
+# glTF assets through onb pack and back through onb unpack.
+add_test(NAME pack_gltf COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/pack_gltf_test.sh $<TARGET_FILE:onb_cli>)
 # What a newcomer hit (issue 26): outputs that are inputs, errors naming the
 # typo, count notation, BOM and CRLF, --layout 64, bench without cpubench.
 add_test(NAME newcomer COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/newcomer_test.sh $<TARGET_FILE:onb_cli>)

@@ -11,6 +11,7 @@ A comment line right before a code block marks what it needs (CONTRIBUTING.md#do
 Exit 0 when everything passes, 1 with one line per failure, 77 (ctest's skip) when the wgsl
 check has nothing to run with; the reason is printed.
 """
+import json
 import os
 import re
 import shlex
@@ -447,8 +448,34 @@ def canonical(args):
     return args[:1] + sorted(pairs)
 
 
-def write_input(sub, path):
-    if path.endswith(".npy"):
+def write_gltf_input(sub, path, onb):
+    """tests/make_gltf.py's mesh as PATH (.gltf with its buffer embedded, or
+    .glb); for `onb unpack`, packed by onb first."""
+    import base64
+    here = os.path.dirname(os.path.abspath(__file__))
+    with tempfile.TemporaryDirectory() as made:
+        subprocess.run([sys.executable, os.path.join(here, "make_gltf.py"), made], check=True)
+        src = os.path.join(made, "mesh.glb")
+        if path.endswith(".gltf"):
+            with open(os.path.join(made, "mesh.gltf")) as f:
+                asset = json.load(f)
+            with open(os.path.join(made, "mesh.bin"), "rb") as f:
+                data = base64.b64encode(f.read()).decode()
+            asset["buffers"][0]["uri"] = "data:application/octet-stream;base64," + data
+            del asset["images"]
+            src = os.path.join(made, "embedded.gltf")
+            with open(src, "w") as f:
+                json.dump(asset, f)
+        if sub == "unpack":
+            subprocess.run([onb, "pack", "--input", src, "--output", path], check=True, capture_output=True)
+        else:
+            shutil.copyfile(src, path)
+
+
+def write_input(sub, path, onb):
+    if path.endswith(".gltf") or path.endswith(".glb"):
+        write_gltf_input(sub, path, onb)
+    elif path.endswith(".npy"):
         import numpy as np
         rows = [[0, 0, 1], [1, 0, 0], [0.6, 0, -0.8]]
         if sub == "pack":  # frames: normal, tangent, w
@@ -500,7 +527,7 @@ def run_tiny(onb, env, args):
         except (IndexError, ValueError) as e:
             return f"cannot be made tiny: {e}"
         for sub, path in inputs:
-            write_input(sub, path)
+            write_input(sub, path, onb)
         e = dict(os.environ)
         e.update(kv.split("=", 1) for kv in env)
         try:

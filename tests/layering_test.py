@@ -4,7 +4,7 @@
 Layering: every include of the project's own headers in src/ is quoted and
 names a layer folder, and no layer includes one above it; an angle-bracket
 include that names a layer (<study/check.hpp>) is refused as well. Third-party
-headers are allowed per layer (THIRD_PARTY below: Vulkan only in gpu/, libpng
+headers are allowed per layer (THIRD_PARTY below: Vulkan only in gpu/, libpng and tinygltf
 only in io/, nlohmann-json in study/ and cli/, CLI11 in cli/; GLM everywhere,
 because it is the vocabulary of onb/'s API, whose vec3 every layer passes
 around). The public includes in shaders/ include nothing of shaders/kernels/.
@@ -42,6 +42,7 @@ THIRD_PARTY = {
     "glm": EVERY_LAYER,
     "vulkan": {"gpu"},
     "png.h": {"io"},
+    "tiny_gltf.h": {"io"},
     "nlohmann": {"study", "cli"},
     "CLI": {"cli"},
     # The x86 MXCSR intrinsics: the bad-input study's flush-to-zero reference.

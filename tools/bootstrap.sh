@@ -16,7 +16,7 @@ packages=(
     glslang-tools spirv-tools glslc
     mesa-vulkan-drivers libvulkan-dev vulkan-validationlayers
     libglm-dev googletest libgtest-dev libbenchmark-dev
-    libcli11-dev nlohmann-json3-dev libpng-dev
+    libcli11-dev nlohmann-json3-dev libpng-dev libtinygltf-dev
     python3 python3-matplotlib python3-numpy time
     python3-venv chromium
 )

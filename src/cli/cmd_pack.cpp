@@ -4,10 +4,12 @@
 #include <cstdio>
 #include <iostream>
 #include <memory>
+#include <optional>
 
 #include "cli/commands.hpp"
 #include "gpu/device.hpp"
 #include "gpu/tangent_runner.hpp"
+#include "io/gltf.hpp"
 #include "io/output.hpp"
 #include "io/text.hpp"
 #include "io/words.hpp"
@@ -36,61 +38,129 @@ void add_reference_option(CLI::App* sub, std::string& reference)
         ->capture_default_str();
 }
 
+struct PackFlags {
+    std::string reference = std::string(name(default_tangent_reference)), input, output, device;
+    int layout = 32;
+    bool drop_float = false;
+};
+
+// Packs `frames` on the device in chunks, measuring what it packed.
+std::vector<std::uint64_t> pack_all(gpu::TangentRunner& runner, Method reference, int bits,
+                                    const std::vector<TangentFrame>& frames, study::PackReport& report)
+{
+    std::vector<std::uint64_t> words;
+    for (std::size_t at = 0; at < frames.size(); at += chunk_frames) {
+        const std::vector<TangentFrame> chunk(frames.begin() + long(at),
+                                              frames.begin() + long(std::min(frames.size(), at + chunk_frames)));
+        const auto packed = runner.pack(reference, bits, chunk);
+        words.insert(words.end(), packed.begin(), packed.end());
+        report.add(reference, study::tangent_bits(bits), chunk);
+    }
+    return words;
+}
+
+// `first_replaced` names the first stand-in's frame ("frame 9" by default).
+void print_packed(const PackFlags& f, const study::PackReport& report, const std::string& first_replaced = "")
+{
+    std::cout << "onb pack: " << f.output << ", " << study::tangent_bits_name(f.layout) << " with the " << f.reference
+              << " reference\n";
+    study::print_pack_report(std::cout, report);
+    if (report.replaced)
+        std::fprintf(stderr, "onb: warning: %s: %" PRIu64 " frames got a stand-in (a zero or non-finite normal, or "
+                             "a tangent zero, non-finite or parallel to the normal), the first is %s\n",
+                     f.input.c_str(), report.replaced,
+                     first_replaced.empty() ? ("frame " + std::to_string(report.first_replaced)).c_str()
+                                            : first_replaced.c_str());
+}
+
+// glTF in: its frames packed into words, or into the asset as _TANGENT_FRAME.
+int pack_gltf(const PackFlags& f, Method reference)
+{
+    io::GltfAsset asset(f.input);
+    const std::vector<TangentFrame> frames = asset.frames(); // fails before the device starts
+    const io::TangentRecord record{f.layout, f.reference};
+    const bool into_asset = io::is_gltf(f.output);
+    if (!into_asset && f.drop_float) throw UsageError("--drop-float: only with a glTF --output");
+    const std::vector<std::string> morphed = asset.morphed();
+    if (f.drop_float && !morphed.empty())
+        throw UsageError("--drop-float: " + morphed[0] + ", which would have no NORMAL or TANGENT left to move");
+    for (const std::string& m : morphed)
+        std::fprintf(stderr, "onb: warning: %s; the packed frames are of the base mesh only\n", m.c_str());
+    auto device = gpu::Device::open(gpu::DeviceOptions{f.device, false});
+    gpu::TangentRunner runner(*device);
+    study::PackReport report;
+    const std::vector<std::uint64_t> words = pack_all(runner, reference, f.layout, frames, report);
+    const std::string first_replaced = report.replaced ? asset.frame_name(std::size_t(report.first_replaced) - 1) : "";
+    io::AtomicOutput out(f.output);
+    if (into_asset) {
+        asset.set_words(words, record, f.drop_float);
+        asset.write(out.stream(), f.output.size() > 4 && f.output.compare(f.output.size() - 4, 4, ".glb") == 0);
+    } else {
+        io::WordWriter writer(out.stream(), io::word_format_of(f.output), record);
+        writer.write(words);
+        writer.finish();
+    }
+    out.commit();
+    print_packed(f, report, first_replaced);
+    return 0;
+}
+
+int pack_file(const PackFlags& f, Method reference)
+{
+    if (io::is_gltf(f.output))
+        throw UsageError("--output " + f.output + ": words go into a glTF asset only from a glTF --input");
+    if (f.drop_float) throw UsageError("--drop-float: only with a glTF --input and --output");
+    io::PackFrameReader reader(f.input, io::word_format_of(f.input)); // fails before the device starts
+    auto device = gpu::Device::open(gpu::DeviceOptions{f.device, false});
+    gpu::TangentRunner runner(*device);
+    io::AtomicOutput out(f.output);
+    io::WordWriter writer(out.stream(), io::word_format_of(f.output), {f.layout, f.reference});
+    std::vector<TangentFrame> chunk;
+    study::PackReport report;
+    while (reader.next(chunk, chunk_frames)) {
+        writer.write(runner.pack(reference, f.layout, chunk));
+        report.add(reference, study::tangent_bits(f.layout), chunk);
+    }
+    writer.finish();
+    out.commit();
+    print_packed(f, report);
+    return 0;
+}
+
 } // namespace
 
 Action register_pack(CLI::App& app)
 {
-    struct Flags {
-        std::string reference = std::string(name(default_tangent_reference)), input, output, device;
-        int layout = 32;
-    };
-    auto f = std::make_shared<Flags>();
+    auto f = std::make_shared<PackFlags>();
     auto* sub = app.add_subcommand("pack", "pack tangent frames on the device (onb_pack_tangent_frame)");
     add_reference_option(sub, f->reference);
     add_layout(sub, f->layout, false, "32 (10:10:11:1) or 64 (21:21:21:1) bits");
-    sub->add_option("--input", f->input, "frames: text, one per line, nx ny nz tx ty tz w; or float32 (N, 7) .npy")
+    sub->add_option("--input", f->input,
+                    "frames: text, one per line, nx ny nz tx ty tz w; float32 (N, 7) .npy; or a glTF asset (.gltf, "
+                    ".glb) whose every primitive has NORMAL and TANGENT")
         ->required();
     sub->add_option("--output", f->output,
                     "words: text (a record line, then 0x%08x or 0x%016x per line), uint32 .npy ((N,), or (N, 2) "
-                    "for 64: low, high) or .bin (raw little-endian words)")
+                    "for 64: low, high), .bin (raw little-endian words); or, from a glTF input, the asset with a "
+                    "_TANGENT_FRAME attribute (.gltf or .glb, buffers embedded)")
         ->required();
+    sub->add_flag("--drop-float", f->drop_float, "glTF: remove NORMAL and TANGENT where _TANGENT_FRAME replaces them");
     add_device_option(sub, f->device);
     return [sub, f] {
         if (!*sub) return -1;
         const Method reference = method_from("--reference", f->reference);
-        const int bits = f->layout;
         io::refuse_overwrite({{"--input", f->input}}, {{"--output", f->output}});
-        io::PackFrameReader reader(f->input, io::word_format_of(f->input)); // fails before the device starts
-        auto device = gpu::Device::open(gpu::DeviceOptions{f->device, false});
-        gpu::TangentRunner runner(*device);
-        io::AtomicOutput out(f->output);
-        io::WordWriter writer(out.stream(), io::word_format_of(f->output), {bits, f->reference});
-        std::vector<TangentFrame> chunk;
-        study::PackReport report;
-        while (reader.next(chunk, chunk_frames)) {
-            writer.write(runner.pack(reference, bits, chunk));
-            report.add(reference, study::tangent_bits(bits), chunk);
-        }
-        writer.finish();
-        out.commit();
-        std::cout << "onb pack: " << f->output << ", " << study::tangent_bits_name(bits) << " with the "
-                  << f->reference << " reference\n";
-        study::print_pack_report(std::cout, report);
-        if (report.replaced)
-            std::fprintf(stderr, "onb: warning: %s: %" PRIu64 " frames got a stand-in (a zero or non-finite normal, or "
-                                 "a tangent zero, non-finite or parallel to the normal), the first is frame %" PRIu64 "\n",
-                         f->input.c_str(), report.replaced, report.first_replaced);
-        return 0;
+        return io::is_gltf(f->input) ? pack_gltf(*f, reference) : pack_file(*f, reference);
     };
 }
 
 namespace {
 
-// unpack's --layout and --reference against the record of a text file of
-// words: taken from it where not given, refused where they contradict it.
-void match_record(const CLI::App& sub, const std::string& input, int& layout, std::string& reference)
+// unpack's --layout and --reference against the record of its input: taken
+// from it where not given, refused where they contradict it.
+void match_record(const CLI::App& sub, const std::string& input, const std::optional<io::TangentRecord>& record,
+                  int& layout, std::string& reference)
 {
-    const auto record = io::read_record(input);
     if (!record) return;
     const auto given = [&](const char* flag) { return sub.get_option(flag)->count() > 0; };
     if (given("--layout") && layout != record->layout)
@@ -102,19 +172,46 @@ void match_record(const CLI::App& sub, const std::string& input, int& layout, st
     reference = record->reference;
 }
 
+// The words of unpack's input, a chunk at a time, whatever its format.
+class WordSource {
+public:
+    WordSource(const CLI::App& sub, const std::string& input, int& layout, std::string& reference)
+    {
+        if (io::is_gltf(input)) {
+            io::TangentRecord record;
+            words_ = io::GltfAsset(input).words(record);
+            match_record(sub, input, record, layout, reference);
+            return;
+        }
+        match_record(sub, input, io::read_record(input), layout, reference);
+        reader_ = std::make_unique<io::WordReader>(input, io::word_format_of(input), layout);
+    }
+    bool next(std::vector<std::uint64_t>& out)
+    {
+        if (reader_) return reader_->next(out, chunk_frames);
+        const std::size_t n = std::min(chunk_frames, words_.size() - done_);
+        out.assign(words_.begin() + long(done_), words_.begin() + long(done_ + n));
+        done_ += n;
+        return n > 0;
+    }
+
+private:
+    std::unique_ptr<io::WordReader> reader_;
+    std::vector<std::uint64_t> words_;
+    std::size_t done_ = 0;
+};
+
 } // namespace
 
 Action register_unpack(CLI::App& app)
 {
-    struct Flags {
-        std::string reference = std::string(name(default_tangent_reference)), input, output, device;
-        int layout = 32;
-    };
-    auto f = std::make_shared<Flags>();
+    auto f = std::make_shared<PackFlags>();
     auto* sub = app.add_subcommand("unpack", "unpack tangent frames on the device (onb_unpack_tangent_frame)");
     add_reference_option(sub, f->reference);
-    add_layout(sub, f->layout, false, "32 or 64 bits (a text file's record line gives it)");
-    sub->add_option("--input", f->input, "words: text (0x... hex or decimal), uint32 .npy or .bin, as pack writes them")
+    add_layout(sub, f->layout, false, "32 or 64 bits (the input's record gives it)");
+    sub->add_option("--input", f->input,
+                    "words: text (0x... hex or decimal), uint32 .npy or .bin, as pack writes them; or a glTF asset "
+                    "with _TANGENT_FRAME")
         ->required();
     sub->add_option("--output", f->output, "frames: text, nx ny nz tx ty tz w per line (%.9g); or float32 (N, 7) .npy")
         ->required();
@@ -122,10 +219,9 @@ Action register_unpack(CLI::App& app)
     return [sub, f] {
         if (!*sub) return -1;
         io::refuse_overwrite({{"--input", f->input}}, {{"--output", f->output}});
-        match_record(*sub, f->input, f->layout, f->reference);
+        if (io::is_gltf(f->output)) throw UsageError("--output " + f->output + ": frames go to text or .npy");
+        WordSource source(*sub, f->input, f->layout, f->reference);
         const Method reference = method_from("--reference", f->reference);
-        const int bits = f->layout;
-        io::WordReader reader(f->input, io::word_format_of(f->input), bits);
         auto device = gpu::Device::open(gpu::DeviceOptions{f->device, false});
         gpu::TangentRunner runner(*device);
         io::AtomicOutput out(f->output);
@@ -133,9 +229,8 @@ Action register_unpack(CLI::App& app)
         if (io::word_format_of(f->output) == io::WordFormat::npy)
             npy = std::make_unique<io::NpyWriter>(out.stream(), io::NpyType::float32, std::vector<std::size_t>{7});
         std::vector<std::uint64_t> chunk;
-        std::string text;
-        while (reader.next(chunk, chunk_frames)) {
-            const auto frames = runner.unpack(reference, bits, chunk);
+        while (source.next(chunk)) {
+            const auto frames = runner.unpack(reference, f->layout, chunk);
             static_assert(sizeof(TangentFrame) == 7 * sizeof(float), "a frame is seven floats");
             if (npy) npy->write(frames.data(), frames.size());
             else

@@ -33,10 +33,6 @@ std::string record_line(const TangentRecord& r)
     return "# " + record_text(r);
 }
 
-namespace {
-
-// "onb-tangent-1 layout=32 reference=continuous", from `where` ("F:1" or
-// "F: the .npy header"); nullopt for text that is no record.
 std::optional<TangentRecord> parse_record(const std::string& text, const std::string& where)
 {
     if (text.rfind("onb-tangent-", 0) != 0) return std::nullopt;
@@ -54,8 +50,6 @@ std::optional<TangentRecord> parse_record(const std::string& text, const std::st
     if (r.reference.empty()) throw InputError(where + ": the record names no reference");
     return r;
 }
-
-} // namespace
 
 std::optional<TangentRecord> read_record(const std::string& path)
 {

@@ -33,6 +33,9 @@ struct TangentRecord {
 };
 std::string record_text(const TangentRecord& r); // onb-tangent-1 layout=32 reference=M
 std::string record_line(const TangentRecord& r); // "# " + record_text
+// The record "onb-tangent-1 layout=32 reference=continuous" found at `where`
+// ("F:1", "F: the .npy header"); nullopt for text that is no record at all.
+std::optional<TangentRecord> parse_record(const std::string& text, const std::string& where);
 // The record of a text or .npy file of words, if it has one. Throws
 // InputError naming the file for a record it cannot read.
 std::optional<TangentRecord> read_record(const std::string& path);
