@@ -29,4 +29,20 @@ grows() { # NAME COMMAND-WITH-COUNT-LAST...: the peak at one chunk and at two
 grows check "$onb" check --language glsl --count
 grows bad-inputs "$onb" bad-inputs --method branchless --unit-count
 expect_error "pack-accuracy beyond what fits" 2 "10000000" -- pack-accuracy --samples 1e9
+# onb bench must keep its buffers resident (they are what it streams), 190 B
+# a normal: the largest --count, 2^28 (51 GB), is refused up front on any
+# machine with less than twice that available, naming the count that fits.
+available_kb=$(awk '/^MemAvailable:/ {print $2}' /proc/meminfo)
+if [ $((available_kb * 1024 / 2)) -lt $(((1 << 28) * 190)) ]; then
+    fits=$((available_kb * 1024 / 2 / 190))
+    expect_error "bench beyond what fits" 2 "onb bench keeps about 190 B a normal resident" -- \
+        bench --count 268435456 --no-cpu
+    grep -Eq "at most [0-9]+ normals fit" stderr.txt && ok || bad "bench's refusal names no count: $(cat stderr.txt)"
+    said=$(grep -Eo "at most [0-9]+" stderr.txt | grep -Eo "[0-9]+")
+    # Within 5 % of what this test reckons: the memory moved a little between the two readings.
+    [ -n "$said" ] && [ $((said / 100 * 95 / 100 * 100)) -le "$fits" ] && [ $((fits / 100 * 95 / 100 * 100)) -le "$said" ] && ok ||
+        bad "bench says ${said:-nothing} normals fit, this test reckons $fits"
+else
+    echo "bounded_memory: this machine has over 102 GB available; bench's refusal is not tried"
+fi
 lib_summary

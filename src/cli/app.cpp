@@ -250,6 +250,9 @@ int run(App& a)
     } catch (const onb::gpu::Error& e) {
         error_line(e.what());
         return exit_device;
+    } catch (const onb::study::CountTooLarge& e) {
+        error_line(e.what());
+        return exit_usage;
     } catch (const onb::study::ImplausibleFigures& e) {
         error_line(e.what());
         return exit_refused;

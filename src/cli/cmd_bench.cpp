@@ -44,7 +44,7 @@ Action register_bench(CLI::App& app)
                                             "layout sweep) and on the CPU (tools/cpubench)");
     sub->add_option("--json", f->json, "write the results here as JSON (default: standard output)");
     sub->add_flag("--quick", f->quick, "small sizes and few repetitions, for CI (seconds)");
-    sub->add_option("--count", f->count, "streaming normals (default 2^24, --quick 2^16)")
+    sub->add_option("--count", f->count, "streaming normals (default 2^24, --quick 2^16), ~190 B each resident")
         ->transform(count_notation())
         ->check(CLI::Range(std::size_t(4096), std::size_t(1) << 28));
     sub->add_option("--reps", f->reps, "timed repetitions (default 10, --quick 3)")

@@ -99,6 +99,10 @@ DeviceInfo describe(const vk::raii::PhysicalDevice& pd, std::uint32_t index)
     d.max_allocation_size = pd.getProperties2<vk::PhysicalDeviceProperties2, vk::PhysicalDeviceMaintenance3Properties>()
                                 .get<vk::PhysicalDeviceMaintenance3Properties>()
                                 .maxMemoryAllocationSize;
+    const auto memory = pd.getMemoryProperties();
+    for (std::uint32_t h = 0; h < memory.memoryHeapCount; ++h)
+        if (memory.memoryHeaps[h].flags & vk::MemoryHeapFlagBits::eDeviceLocal)
+            d.largest_device_heap = std::max<std::uint64_t>(d.largest_device_heap, memory.memoryHeaps[h].size);
     return d;
 }
 

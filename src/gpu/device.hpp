@@ -44,6 +44,7 @@ struct DeviceInfo {
     std::uint32_t max_local_size_x = 0;   // min(maxComputeWorkGroupSize[0], maxComputeWorkGroupInvocations)
     std::uint64_t max_storage_buffer_range = 0;
     std::uint64_t max_allocation_size = 0;
+    std::uint64_t largest_device_heap = 0; // bytes of the largest DEVICE_LOCAL memory heap
     // bufferDeviceAddress (Vulkan 1.2): enabled when supported, and then every
     // Buffer has a device_address() for kernels that take pointers
     // (GL_EXT_buffer_reference) in push constants instead of descriptors.

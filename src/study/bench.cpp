@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cstdlib>
+#include <fstream>
 #include <thread>
 
 #include "gpu/graphics.hpp"
@@ -95,6 +96,35 @@ json verify_kernels(StreamRig& rig, const Shape& shape, std::ostream& log)
     return verified;
 }
 
+// Half the device's largest heap; for a CPU device, whose "heap" is host
+// memory it does not enforce (lavapipe reports 2 GiB whatever the machine
+// has), half the memory the kernel reports available.
+std::uint64_t memory_budget(const gpu::DeviceInfo& info)
+{
+    if (info.type != "cpu") return info.largest_device_heap / 2;
+    std::ifstream meminfo("/proc/meminfo");
+    std::string key;
+    std::uint64_t kib = 0;
+    while (meminfo >> key >> kib)
+        if (key == "MemAvailable:") return kib * 1024 / 2;
+        else meminfo.ignore(256, '\n');
+    return info.largest_device_heap / 2; // no /proc: the heap is all there is to go by
+}
+
+void refuse_what_cannot_fit(std::size_t count, const gpu::DeviceInfo& info)
+{
+    const std::uint64_t budget = memory_budget(info);
+    if (std::uint64_t(count) * bench_bytes_per_normal <= budget) return;
+    const std::uint64_t fits = budget / bench_bytes_per_normal;
+    throw CountTooLarge("--count " + std::to_string(count) + ": onb bench keeps about " +
+                        std::to_string(bench_bytes_per_normal) + " B a normal resident, " +
+                        std::to_string(std::uint64_t(count) * bench_bytes_per_normal >> 20) + " MiB, over the " +
+                        std::to_string(budget >> 20) + " MiB it may take on '" + info.name +
+                        "' (" + (info.type == "cpu" ? "half the memory the kernel reports available" : "half its largest heap") +
+                        "); at most " +
+                        std::to_string(fits) + " normals fit");
+}
+
 } // namespace
 
 json run_bench(const BenchOptions& o, std::ostream& log)
@@ -105,6 +135,7 @@ json run_bench(const BenchOptions& o, std::ostream& log)
 
     auto device = gpu::Device::open(gpu::DeviceOptions{o.device, false});
     const auto& info = device->info();
+    refuse_what_cannot_fit(asked, info);
     StreamRig rig(*device, asked, o.seed);
     Timer timer(*device);
     const std::size_t N = rig.count();

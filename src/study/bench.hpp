@@ -50,6 +50,18 @@ void print_bench_table(std::ostream& out, const nlohmann::json& j);
 // document with it and throws ImplausibleFigures instead of returning such
 // figures; `onb bench --check FILE` checks a saved one.
 std::vector<std::string> implausible(const nlohmann::json& j);
+// What onb bench holds per streaming normal, host and device memory
+// together (its buffers must stay resident to be streamed): peak RSS on
+// lavapipe 370 MB at 2^20 and 955 MB at 2^22, 190 B a normal over a 170 MB
+// base (2026-12-24, the Zen 3 VM; docs/bench.md).
+inline constexpr std::uint64_t bench_bytes_per_normal = 190;
+
+// A --count whose buffers cannot fit: run_bench refuses it before it
+// allocates, naming the largest count that fits.
+struct CountTooLarge : std::runtime_error {
+    using std::runtime_error::runtime_error;
+};
+
 struct ImplausibleFigures : std::runtime_error {
     using std::runtime_error::runtime_error;
 };
