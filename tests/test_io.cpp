@@ -10,12 +10,16 @@
 #include <fstream>
 #include <limits>
 #include <new>
+#include <csignal>
+#include <sys/resource.h>
+#include <unistd.h>
 #include <random>
 #include <stdexcept>
 #include <sstream>
 #include <string>
 
 #include "io/npy.hpp"
+#include "io/output.hpp"
 #include "io/run_two.hpp"
 #include "io/text.hpp"
 #include "temp_dir.hpp"
@@ -188,6 +192,52 @@ TEST(Npy, WriterAndReaderRoundTripWithTheRowCountKnownOrNot)
         EXPECT_EQ(back, values);
         EXPECT_FALSE(r.next(back, 10));
     }
+}
+
+TEST(AtomicOutput, AFailedWriteIsSaidAsSuchAndLeavesNoFile)
+{
+    const test::TempDir dir;
+    const std::string path = (dir / "big.bin").string();
+    rlimit old{};
+    ASSERT_EQ(getrlimit(RLIMIT_FSIZE, &old), 0);
+    const auto old_handler = std::signal(SIGXFSZ, SIG_IGN); // a write past the limit fails with EFBIG instead
+    rlimit small = old;
+    small.rlim_cur = 1 << 16;
+    ASSERT_EQ(setrlimit(RLIMIT_FSIZE, &small), 0);
+    std::string message;
+    try {
+        AtomicOutput out(path);
+        const std::string block(1 << 20, 'x');
+        out.stream() << block;
+        errno = ENOENT; // what a stale errno said before
+        out.commit();
+    } catch (const OutputError& e) {
+        message = e.what();
+    }
+    setrlimit(RLIMIT_FSIZE, &old);
+    std::signal(SIGXFSZ, old_handler);
+    EXPECT_EQ(message, path + ": cannot write output (a write to " + path + ".onb-partial failed)");
+    EXPECT_FALSE(std::filesystem::exists(path));
+    EXPECT_FALSE(std::filesystem::exists(path + ".onb-partial"));
+}
+
+TEST(AtomicOutput, AnExistingFileTheUserMayNotWriteIsRefused)
+{
+    if (geteuid() == 0) GTEST_SKIP() << "root may write any file";
+    const test::TempDir dir;
+    const std::string path = (dir / "read-only.txt").string();
+    std::ofstream(path) << "keep\n";
+    std::filesystem::permissions(path, std::filesystem::perms::owner_read);
+    try {
+        AtomicOutput out(path);
+        ADD_FAILURE() << "no error";
+    } catch (const OutputError& e) {
+        EXPECT_EQ(std::string(e.what()), path + ": cannot write output (Permission denied)");
+    }
+    std::ifstream in(path);
+    std::string line;
+    std::getline(in, line);
+    EXPECT_EQ(line, "keep");
 }
 
 TEST(Npy, ACommentAfterTheDictionaryIsKeptAndTheHeaderStaysInPlace)

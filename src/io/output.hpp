@@ -89,11 +89,16 @@ public:
         std::error_code ec;
         if (std::filesystem::is_directory(path_, ec))
             throw OutputError(path_ + ": is a directory, cannot write output there");
+        // The rename in commit() would replace a file the user may not write,
+        // as `cp` would not: refuse it, with the reason writing it would give.
+        if (::access(path_.c_str(), F_OK) == 0 && ::access(path_.c_str(), W_OK) != 0) fail(errno);
         slot_ = detail::register_pending(tmp_);
+        errno = 0;
         out_.open(tmp_, std::ios::binary | std::ios::trunc);
         if (!out_) {
+            const int err = errno; // before anything else can change it
             detail::release_pending(slot_);
-            throw OutputError(path_ + ": cannot write output (" + std::strerror(errno) + ")");
+            fail(err);
         }
     }
     AtomicOutput(const AtomicOutput&) = delete;
@@ -109,13 +114,25 @@ public:
     std::ostream& stream() { return out_; }
     void commit()
     {
+        // A stream keeps no errno of a write that failed earlier, and errno
+        // now could be anyone's: such a failure is said as such.
+        const bool written = bool(out_);
+        errno = 0;
         out_.close();
-        if (!out_ || std::rename(tmp_.c_str(), path_.c_str()) != 0)
-            throw OutputError(path_ + ": cannot write output (" + std::strerror(errno) + ")");
+        if (!written) fail(0, "a write to " + tmp_ + " failed");
+        if (!out_) fail(errno, "closing " + tmp_ + " failed");
+        if (std::rename(tmp_.c_str(), path_.c_str()) != 0) fail(errno);
         committed_ = true;
     }
 
 private:
+    [[noreturn]] void fail(int err, const std::string& what = "") const
+    {
+        std::string why = what;
+        if (err != 0) why += (why.empty() ? "" : ": ") + std::string(std::strerror(err));
+        throw OutputError(path_ + ": cannot write output (" + (why.empty() ? "reason unknown" : why) + ")");
+    }
+
     std::string path_, tmp_;
     std::ofstream out_;
     bool committed_ = false;
