@@ -31,6 +31,21 @@
 #ifndef ONB_GLSL
 #define ONB_GLSL
 
+// Every float operation of every function here is `precise` (SPIR-V
+// NoContraction): no compiler may fuse a * b + c into an fma, and no
+// compiler or driver may reorder or otherwise rearrange the operations, so
+// the operation order written here is the one every conforming device runs
+// (tests/spirv_expressions.py proves it on the SPIR-V of every compiler we
+// ship for). Define ONB_ALLOW_CONTRACTION before the include to give that up
+// for the compiler's fmas (docs/api.md: what it costs and what it breaks).
+#ifndef ONB_PRECISE
+#ifdef ONB_ALLOW_CONTRACTION
+#define ONB_PRECISE
+#else
+#define ONB_PRECISE precise
+#endif
+#endif
+
 // Method ids shared with the host (src/onb/method.hpp) for kernels that pick a
 // method by specialization constant.
 #define ONB_METHOD_BRANCHLESS    0
@@ -60,11 +75,11 @@ float onb_copysign_one(float x)
 // radians per radian n moves. Bad input: zero gives the frame of +z (of -z
 // for z = -0); z = +-inf gives a finite frame that is not orthonormal; NaN in
 // x or y leaves some components finite; non-unit n stays right-handed.
-void onb_branchless(vec3 n, out vec3 b1, out vec3 b2)
+void onb_branchless(vec3 n, ONB_PRECISE out vec3 b1, ONB_PRECISE out vec3 b2)
 {
-    float sign = onb_copysign_one(n.z);
-    float a = -1.0 / (sign + n.z);
-    float b = n.x * n.y * a;
+    ONB_PRECISE float sign = onb_copysign_one(n.z);
+    ONB_PRECISE float a = -1.0 / (sign + n.z);
+    ONB_PRECISE float b = n.x * n.y * a;
     b1 = vec3(1.0 + sign * n.x * n.x * a, sign * b, -sign * n.x);
     b2 = vec3(b, sign + n.y * n.y * a, -n.y);
 }
@@ -74,16 +89,16 @@ void onb_branchless(vec3 n, out vec3 b1, out vec3 b2)
 // (this one goes north, see the contract above). Cost: as branchless plus a
 // branch, which diverges on GPUs when neighbouring lanes straddle the equator.
 // Fails: same equator seam as onb_branchless; bad input as branchless.
-void onb_revised(vec3 n, out vec3 b1, out vec3 b2)
+void onb_revised(vec3 n, ONB_PRECISE out vec3 b1, ONB_PRECISE out vec3 b2)
 {
     if (n.z < 0.0) {
-        float a = 1.0 / (1.0 - n.z);
-        float b = n.x * n.y * a;
+        ONB_PRECISE float a = 1.0 / (1.0 - n.z);
+        ONB_PRECISE float b = n.x * n.y * a;
         b1 = vec3(1.0 - n.x * n.x * a, -b, n.x);
         b2 = vec3(b, n.y * n.y * a - 1.0, -n.y);
     } else {
-        float a = 1.0 / (1.0 + n.z);
-        float b = -n.x * n.y * a;
+        ONB_PRECISE float a = 1.0 / (1.0 + n.z);
+        ONB_PRECISE float b = -n.x * n.y * a;
         b1 = vec3(1.0 - n.x * n.x * a, b, -n.x);
         b2 = vec3(b, 1.0 - n.y * n.y * a, -n.y);
     }
@@ -91,15 +106,15 @@ void onb_revised(vec3 n, out vec3 b1, out vec3 b2)
 
 // Frisvad's formula with its special case for n.z < threshold; the two
 // Frisvad variants below differ only in the threshold.
-void onb_frisvad_threshold(vec3 n, float threshold, out vec3 b1, out vec3 b2)
+void onb_frisvad_threshold(vec3 n, float threshold, ONB_PRECISE out vec3 b1, ONB_PRECISE out vec3 b2)
 {
     if (n.z < threshold) {
         b1 = vec3(0.0, -1.0, 0.0);
         b2 = vec3(-1.0, 0.0, 0.0);
         return;
     }
-    float a = 1.0 / (1.0 + n.z);
-    float b = -n.x * n.y * a;
+    ONB_PRECISE float a = 1.0 / (1.0 + n.z);
+    ONB_PRECISE float b = -n.x * n.y * a;
     b1 = vec3(1.0 - n.x * n.x * a, b, -n.x);
     b2 = vec3(b, 1.0 - n.y * n.y * a, -n.y);
 }
@@ -115,7 +130,7 @@ void onb_frisvad_threshold(vec3 n, float threshold, out vec3 b1, out vec3 b2)
 // Bad input: |n| > 1 is catastrophic (error 140 at |n| = 1.1), |n| < 1 gives
 // left-handed frames; NaN in x or y below the threshold returns the fixed
 // frame, since only z is tested.
-void onb_frisvad(vec3 n, out vec3 b1, out vec3 b2)
+void onb_frisvad(vec3 n, ONB_PRECISE out vec3 b1, ONB_PRECISE out vec3 b2)
 {
     onb_frisvad_threshold(n, -0.9999999, b1, b2);
 }
@@ -128,7 +143,7 @@ void onb_frisvad(vec3 n, out vec3 b1, out vec3 b2)
 // Fails: still far less precise than branchless for n.z near -1, and the
 // frame jumps (about 13 degrees) where the threshold switches to the fixed
 // frame. Bad input as onb_frisvad.
-void onb_frisvad_max(vec3 n, out vec3 b1, out vec3 b2)
+void onb_frisvad_max(vec3 n, ONB_PRECISE out vec3 b1, ONB_PRECISE out vec3 b2)
 {
     onb_frisvad_threshold(n, -0.99998796, b1, b2);
 }
@@ -143,15 +158,17 @@ void onb_frisvad_max(vec3 n, out vec3 b1, out vec3 b2)
 // NaN; for |n| != 1 b2 is still unit and the frame right-handed.
 // inversesqrt is not correctly rounded on most drivers (Vulkan allows 2 ULP),
 // so this one is compared with the C++ reference within a derived tolerance.
-void onb_hughes_moller(vec3 n, out vec3 b1, out vec3 b2)
+void onb_hughes_moller(vec3 n, ONB_PRECISE out vec3 b1, ONB_PRECISE out vec3 b2)
 {
     if (abs(n.x) > abs(n.z)) {
         b2 = vec3(-n.y, n.x, 0.0);
     } else {
         b2 = vec3(0.0, -n.z, n.y);
     }
-    b2 *= inversesqrt(dot(b2, b2));
-    b1 = cross(b2, n);
+    // dot and cross written out (glm's order): one fixed order of + and *.
+    ONB_PRECISE float l2 = b2.x * b2.x + b2.y * b2.y + b2.z * b2.z;
+    b2 *= inversesqrt(l2);
+    b1 = b2.yzx * n.zxy - b2.zxy * n.yzx;
 }
 
 // Stark 2009, "Efficient construction of perpendicular vectors without
@@ -162,16 +179,17 @@ void onb_hughes_moller(vec3 n, out vec3 b1, out vec3 b2)
 // Precision: 3.0e-8 RMS, 1.2e-7 largest error, everywhere.
 // Fails: jumps wherever the smallest component changes (where the two
 // smallest |components| tie). Bad input as onb_hughes_moller.
-void onb_stark(vec3 n, out vec3 b1, out vec3 b2)
+void onb_stark(vec3 n, ONB_PRECISE out vec3 b1, ONB_PRECISE out vec3 b2)
 {
-    vec3 m = abs(n);
+    ONB_PRECISE vec3 m = abs(n);
     bool x_smallest = m.x < m.y && m.x < m.z;
     bool y_smallest = !x_smallest && m.y < m.z;
-    vec3 e = vec3(x_smallest ? 1.0 : 0.0, y_smallest ? 1.0 : 0.0,
-                  (x_smallest || y_smallest) ? 0.0 : 1.0);
-    vec3 v = cross(n, e);
-    b1 = v * inversesqrt(dot(v, v));
-    b2 = cross(n, b1);
+    ONB_PRECISE vec3 e = vec3(x_smallest ? 1.0 : 0.0, y_smallest ? 1.0 : 0.0,
+                              (x_smallest || y_smallest) ? 0.0 : 1.0);
+    ONB_PRECISE vec3 v = n.yzx * e.zxy - n.zxy * e.yzx; // cross(n, e), written out
+    ONB_PRECISE float l2 = v.x * v.x + v.y * v.y + v.z * v.z;
+    b1 = v * inversesqrt(l2);
+    b2 = n.yzx * b1.zxy - n.zxy * b1.yzx;
 }
 
 // onb's own continuous frame: Frisvad's field (continuous everywhere but
@@ -200,22 +218,22 @@ void onb_stark(vec3 n, out vec3 b1, out vec3 b2)
 // b1 = (1, 0, -x), b2 = (0, -1, -y), or b1 = (-1, 0, -x), b2 = (0, 1, -y)
 // when x^2 > y^2 (both right-handed). Bad input: zero gives the frame of +z
 // (z = -0 goes north); non-unit n stays right-handed.
-void onb_continuous(vec3 n, out vec3 b1, out vec3 b2)
+void onb_continuous(vec3 n, ONB_PRECISE out vec3 b1, ONB_PRECISE out vec3 b2)
 {
     bool south = n.z < 0.0;
-    float xx = n.x * n.x;
-    float yy = n.y * n.y;
+    ONB_PRECISE float xx = n.x * n.x;
+    ONB_PRECISE float yy = n.y * n.y;
     // mix(p, q, bool) selects without branching.
-    float d = mix(1.0 + n.z, xx + yy, south);
-    float m = mix(-1.0, n.z - 1.0, south);
+    ONB_PRECISE float d = mix(1.0 + n.z, xx + yy, south);
+    ONB_PRECISE float m = mix(-1.0, n.z - 1.0, south);
     // d < 2^-100 only in the south, where x^2 and y^2 no longer say which
     // way the frame turns (or underflow).
-    float a = mix(m / d, 0.0, d < 7.88860905e-31);
-    float b = n.x * n.y * a;
+    ONB_PRECISE float a = mix(m / d, 0.0, d < 7.88860905e-31);
+    ONB_PRECISE float b = n.x * n.y * a;
     bool xbig = xx > yy;
-    float v = mix(xx, yy, xbig) * a;
-    float r = 1.0 + v;
-    float o = mix(1.0 + mix(yy, xx, xbig) * a, n.z - v, south);
+    ONB_PRECISE float v = mix(xx, yy, xbig) * a;
+    ONB_PRECISE float r = 1.0 + v;
+    ONB_PRECISE float o = mix(1.0 + mix(yy, xx, xbig) * a, n.z - v, south);
     b1 = vec3(mix(r, o, xbig), b, -n.x);
     b2 = vec3(b, mix(o, r, xbig), -n.y);
 }
@@ -224,7 +242,7 @@ void onb_continuous(vec3 n, out vec3 b1, out vec3 b2)
 // that order, so frame * (0, 0, 1) = n.
 mat3 onb_frame(vec3 n)
 {
-    vec3 b1, b2;
+    ONB_PRECISE vec3 b1, b2;
     onb_branchless(n, b1, b2);
     return mat3(b1, b2, n);
 }
@@ -232,14 +250,18 @@ mat3 onb_frame(vec3 n)
 // Local (tangent space, z along n) to world: frame * v.
 vec3 onb_to_world(mat3 frame, vec3 v)
 {
-    return frame * v;
+    ONB_PRECISE vec3 w = frame[0] * v.x + frame[1] * v.y + frame[2] * v.z; // frame * v, in this order
+    return w;
 }
 
 // World to local: transpose(frame) * v, computed as v * frame (one dot per
 // axis), exact inverse of onb_to_world for an orthonormal frame.
 vec3 onb_to_local(mat3 frame, vec3 v)
 {
-    return v * frame;
+    ONB_PRECISE vec3 l = vec3(v.x * frame[0].x + v.y * frame[0].y + v.z * frame[0].z,
+                              v.x * frame[1].x + v.y * frame[1].y + v.z * frame[1].z,
+                              v.x * frame[2].x + v.y * frame[2].y + v.z * frame[2].z);
+    return l;
 }
 
 #endif // ONB_GLSL

@@ -34,6 +34,21 @@
 #ifndef ONB_HLSL
 #define ONB_HLSL
 
+// Every float operation of every function here is `precise` (SPIR-V
+// NoContraction): no compiler may fuse a * b + c into an fma, and no
+// compiler or driver may reorder or otherwise rearrange the operations, so
+// the operation order written here is the one every conforming device runs
+// (tests/spirv_expressions.py proves it on the SPIR-V of every compiler we
+// ship for). Define ONB_ALLOW_CONTRACTION before the include to give that up
+// for the compiler's fmas (docs/api.md: what it costs and what it breaks).
+#ifndef ONB_PRECISE
+#ifdef ONB_ALLOW_CONTRACTION
+#define ONB_PRECISE
+#else
+#define ONB_PRECISE precise
+#endif
+#endif
+
 // Method ids shared with the host (src/onb/method.hpp) and with onb.glsl.
 #define ONB_METHOD_BRANCHLESS    0
 #define ONB_METHOD_REVISED       1
@@ -51,26 +66,26 @@ float onb_copysign_one(float x)
 }
 
 // Duff et al. 2017, Listing 3. The default. See onb.glsl.
-void onb_branchless(float3 n, out float3 b1, out float3 b2)
+void onb_branchless(float3 n, out ONB_PRECISE float3 b1, out ONB_PRECISE float3 b2)
 {
-    float sgn = onb_copysign_one(n.z);
-    float a = -1.0f / (sgn + n.z);
-    float b = n.x * n.y * a;
+    ONB_PRECISE float sgn = onb_copysign_one(n.z);
+    ONB_PRECISE float a = -1.0f / (sgn + n.z);
+    ONB_PRECISE float b = n.x * n.y * a;
     b1 = float3(1.0f + sgn * n.x * n.x * a, sgn * b, -sgn * n.x);
     b2 = float3(b, sgn + n.y * n.y * a, -n.y);
 }
 
 // Duff et al. 2017, Listing 2 (a branch on n.z < 0). See onb.glsl.
-void onb_revised(float3 n, out float3 b1, out float3 b2)
+void onb_revised(float3 n, out ONB_PRECISE float3 b1, out ONB_PRECISE float3 b2)
 {
     if (n.z < 0.0f) {
-        float a = 1.0f / (1.0f - n.z);
-        float b = n.x * n.y * a;
+        ONB_PRECISE float a = 1.0f / (1.0f - n.z);
+        ONB_PRECISE float b = n.x * n.y * a;
         b1 = float3(1.0f - n.x * n.x * a, -b, n.x);
         b2 = float3(b, n.y * n.y * a - 1.0f, -n.y);
     } else {
-        float a = 1.0f / (1.0f + n.z);
-        float b = -n.x * n.y * a;
+        ONB_PRECISE float a = 1.0f / (1.0f + n.z);
+        ONB_PRECISE float b = -n.x * n.y * a;
         b1 = float3(1.0f - n.x * n.x * a, b, -n.x);
         b2 = float3(b, 1.0f - n.y * n.y * a, -n.y);
     }
@@ -78,80 +93,83 @@ void onb_revised(float3 n, out float3 b1, out float3 b2)
 
 // Frisvad's formula with its special case for n.z < threshold; the two
 // Frisvad variants below differ only in the threshold.
-void onb_frisvad_threshold(float3 n, float threshold, out float3 b1, out float3 b2)
+void onb_frisvad_threshold(float3 n, float threshold, out ONB_PRECISE float3 b1, out ONB_PRECISE float3 b2)
 {
     if (n.z < threshold) {
         b1 = float3(0.0f, -1.0f, 0.0f);
         b2 = float3(-1.0f, 0.0f, 0.0f);
         return;
     }
-    float a = 1.0f / (1.0f + n.z);
-    float b = -n.x * n.y * a;
+    ONB_PRECISE float a = 1.0f / (1.0f + n.z);
+    ONB_PRECISE float b = -n.x * n.y * a;
     b1 = float3(1.0f - n.x * n.x * a, b, -n.x);
     b2 = float3(b, 1.0f - n.y * n.y * a, -n.y);
 }
 
 // Frisvad 2012 (Duff et al. 2017, Listing 1). See onb.glsl.
-void onb_frisvad(float3 n, out float3 b1, out float3 b2)
+void onb_frisvad(float3 n, out ONB_PRECISE float3 b1, out ONB_PRECISE float3 b2)
 {
     onb_frisvad_threshold(n, -0.9999999f, b1, b2);
 }
 
 // Frisvad's formula with Nelson Max's threshold (JCGT 6(1) 2017). See onb.glsl.
-void onb_frisvad_max(float3 n, out float3 b1, out float3 b2)
+void onb_frisvad_max(float3 n, out ONB_PRECISE float3 b1, out ONB_PRECISE float3 b2)
 {
     onb_frisvad_threshold(n, -0.99998796f, b1, b2);
 }
 
 // Hughes & Moller 1999. See onb.glsl. rsqrt, like GLSL's inversesqrt, is not
 // correctly rounded on most drivers (Vulkan allows 2 ULP).
-void onb_hughes_moller(float3 n, out float3 b1, out float3 b2)
+void onb_hughes_moller(float3 n, out ONB_PRECISE float3 b1, out ONB_PRECISE float3 b2)
 {
     if (abs(n.x) > abs(n.z)) {
         b2 = float3(-n.y, n.x, 0.0f);
     } else {
         b2 = float3(0.0f, -n.z, n.y);
     }
-    b2 *= rsqrt(dot(b2, b2));
-    b1 = cross(b2, n);
+    // dot and cross written out (glm's order): one fixed order of + and *.
+    ONB_PRECISE float l2 = b2.x * b2.x + b2.y * b2.y + b2.z * b2.z;
+    b2 *= rsqrt(l2);
+    b1 = b2.yzx * n.zxy - b2.zxy * n.yzx;
 }
 
 // Stark 2009 with Falcor's selection (ties go to the later axis). See onb.glsl.
-void onb_stark(float3 n, out float3 b1, out float3 b2)
+void onb_stark(float3 n, out ONB_PRECISE float3 b1, out ONB_PRECISE float3 b2)
 {
-    float3 m = abs(n);
+    ONB_PRECISE float3 m = abs(n);
     bool x_smallest = m.x < m.y && m.x < m.z;
     bool y_smallest = !x_smallest && m.y < m.z;
-    float3 e = float3(x_smallest ? 1.0f : 0.0f, y_smallest ? 1.0f : 0.0f,
-                      (x_smallest || y_smallest) ? 0.0f : 1.0f);
-    float3 v = cross(n, e);
-    b1 = v * rsqrt(dot(v, v));
-    b2 = cross(n, b1);
+    ONB_PRECISE float3 e = float3(x_smallest ? 1.0f : 0.0f, y_smallest ? 1.0f : 0.0f,
+                                  (x_smallest || y_smallest) ? 0.0f : 1.0f);
+    ONB_PRECISE float3 v = n.yzx * e.zxy - n.zxy * e.yzx; // cross(n, e), written out
+    ONB_PRECISE float l2 = v.x * v.x + v.y * v.y + v.z * v.z;
+    b1 = v * rsqrt(l2);
+    b2 = n.yzx * b1.zxy - n.zxy * b1.yzx;
 }
 
 // onb's own continuous frame: Frisvad's field without its cancellation in the
 // south. See onb.glsl for the derivation, cost and precision. Each select's
 // operands are computed first, as GLSL's mix(p, q, c) evaluates both.
-void onb_continuous(float3 n, out float3 b1, out float3 b2)
+void onb_continuous(float3 n, out ONB_PRECISE float3 b1, out ONB_PRECISE float3 b2)
 {
     bool south = n.z < 0.0f;
-    float xx = n.x * n.x;
-    float yy = n.y * n.y;
-    float d_north = 1.0f + n.z;
-    float d_south = xx + yy;
-    float d = south ? d_south : d_north;
-    float m = south ? n.z - 1.0f : -1.0f;
+    ONB_PRECISE float xx = n.x * n.x;
+    ONB_PRECISE float yy = n.y * n.y;
+    ONB_PRECISE float d_north = 1.0f + n.z;
+    ONB_PRECISE float d_south = xx + yy;
+    ONB_PRECISE float d = south ? d_south : d_north;
+    ONB_PRECISE float m = south ? n.z - 1.0f : -1.0f;
     // d < 2^-100 only in the south, where x^2 and y^2 no longer say which
     // way the frame turns (or underflow).
-    float q = m / d;
-    float a = (d < 7.88860905e-31f) ? 0.0f : q;
-    float b = n.x * n.y * a;
+    ONB_PRECISE float q = m / d;
+    ONB_PRECISE float a = (d < 7.88860905e-31f) ? 0.0f : q;
+    ONB_PRECISE float b = n.x * n.y * a;
     bool xbig = xx > yy;
-    float v = (xbig ? yy : xx) * a;
-    float r = 1.0f + v;
-    float o_north = 1.0f + (xbig ? xx : yy) * a;
-    float o_south = n.z - v;
-    float o = south ? o_south : o_north;
+    ONB_PRECISE float v = (xbig ? yy : xx) * a;
+    ONB_PRECISE float r = 1.0f + v;
+    ONB_PRECISE float o_north = 1.0f + (xbig ? xx : yy) * a;
+    ONB_PRECISE float o_south = n.z - v;
+    ONB_PRECISE float o = south ? o_south : o_north;
     b1 = float3(xbig ? o : r, b, -n.x);
     b2 = float3(b, xbig ? r : o, -n.y);
 }
@@ -163,24 +181,28 @@ void onb_continuous(float3 n, out float3 b1, out float3 b2)
 // HLSL rows as SPIR-V columns.)
 float3x3 onb_frame(float3 n)
 {
-    float3 b1, b2;
+    ONB_PRECISE float3 b1, b2;
     onb_branchless(n, b1, b2);
     return float3x3(b1, b2, n);
 }
 
-// Local (tangent space, z along n) to world: v.x b1 + v.y b2 + v.z n, the
-// same OpMatrixTimesVector as onb.glsl's frame * v.
+// Local (tangent space, z along n) to world: v.x b1 + v.y b2 + v.z n
+// (mul(v, frame)), written out in onb.glsl's order. frame[i] is row i here.
 float3 onb_to_world(float3x3 frame, float3 v)
 {
-    return mul(v, frame);
+    ONB_PRECISE float3 w = frame[0] * v.x + frame[1] * v.y + frame[2] * v.z;
+    return w;
 }
 
-// World to local: one dot per axis (b1.v, b2.v, n.v), the same
-// OpVectorTimesMatrix as onb.glsl's v * frame; the exact inverse of
-// onb_to_world for an orthonormal frame.
+// World to local: one dot per axis (b1.v, b2.v, n.v; mul(frame, v)), written
+// out in onb.glsl's order; the exact inverse of onb_to_world for an
+// orthonormal frame.
 float3 onb_to_local(float3x3 frame, float3 v)
 {
-    return mul(frame, v);
+    ONB_PRECISE float3 l = float3(v.x * frame[0].x + v.y * frame[0].y + v.z * frame[0].z,
+                                  v.x * frame[1].x + v.y * frame[1].y + v.z * frame[1].z,
+                                  v.x * frame[2].x + v.y * frame[2].y + v.z * frame[2].z);
+    return l;
 }
 
 #endif // ONB_HLSL

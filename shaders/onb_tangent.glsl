@@ -80,7 +80,7 @@ const int ONB_TANGENT64_ANGLE_BITS = 21;
 
 // The reference basis: the ONB_METHOD_* id ONB_TANGENT_REFERENCE. A
 // constant selector, so the compiler keeps only one case.
-void onb_tangent_reference(vec3 n, out vec3 b1, out vec3 b2)
+void onb_tangent_reference(vec3 n, ONB_PRECISE out vec3 b1, ONB_PRECISE out vec3 b2)
 {
     switch (ONB_TANGENT_REFERENCE) {
     case ONB_METHOD_BRANCHLESS: onb_branchless(n, b1, b2); break;
@@ -96,21 +96,23 @@ void onb_tangent_reference(vec3 n, out vec3 b1, out vec3 b2)
 // a.b written out, so no driver may reorder it differently from the C++ twin.
 float onb_tangent_dot(vec3 a, vec3 b)
 {
-    return a.x * b.x + a.y * b.y + a.z * b.z;
+    ONB_PRECISE float d = a.x * b.x + a.y * b.y + a.z * b.z;
+    return d;
 }
 
 // |a x b|^2, written out.
 float onb_tangent_cross_norm2(vec3 a, vec3 b)
 {
-    float x = a.y * b.z - a.z * b.y, y = a.z * b.x - a.x * b.z, z = a.x * b.y - a.y * b.x;
-    return x * x + y * y + z * z;
+    ONB_PRECISE float x = a.y * b.z - a.z * b.y, y = a.z * b.x - a.x * b.z, z = a.x * b.y - a.y * b.x;
+    ONB_PRECISE float l2 = x * x + y * y + z * z;
+    return l2;
 }
 
 // max |component|, or 0 when v has a NaN or Inf or is below 2^-126 (zero).
 float onb_tangent_scale(vec3 v)
 {
     if (any(isnan(v)) || any(isinf(v))) return 0.0;
-    float m = max(max(abs(v.x), abs(v.y)), abs(v.z));
+    ONB_PRECISE float m = max(max(abs(v.x), abs(v.y)), abs(v.z));
     return m < 1.17549435e-38 ? 0.0 : m;
 }
 
@@ -131,8 +133,9 @@ vec3 onb_oct_decode(int kx, int ky, int m)
         ky = (m - ax) * onb_tangent_sign(ky);
         kx = fx;
     }
-    vec3 v = vec3(float(kx), float(ky), float(z));
-    return v / sqrt(v.x * v.x + v.y * v.y + v.z * v.z);
+    ONB_PRECISE vec3 v = vec3(float(kx), float(ky), float(z));
+    ONB_PRECISE vec3 u = v / sqrt(v.x * v.x + v.y * v.y + v.z * v.z);
+    return u;
 }
 
 // The octahedral code of n (largest |component| 1): Cigolle et al.'s map,
@@ -141,21 +144,22 @@ vec3 onb_oct_decode(int kx, int ky, int m)
 // largest error at m = 511, 0.084 deg RMS.
 ivec2 onb_oct_encode(vec3 n, int m)
 {
-    float l1 = abs(n.x) + abs(n.y) + abs(n.z);
-    vec2 p = vec2(n.x / l1, n.y / l1);
+    ONB_PRECISE float l1 = abs(n.x) + abs(n.y) + abs(n.z);
+    ONB_PRECISE vec2 p = vec2(n.x / l1, n.y / l1);
     if (n.z < 0.0) {
         p = vec2((1.0 - abs(p.y)) * onb_tangent_sign(p.x), (1.0 - abs(p.x)) * onb_tangent_sign(p.y));
     }
-    float fm = float(m);
-    int lx = min(max(int(floor(p.x * fm)), -m), m - 1);
-    int ly = min(max(int(floor(p.y * fm)), -m), m - 1);
+    ONB_PRECISE float fm = float(m);
+    ONB_PRECISE float px = p.x * fm, py = p.y * fm;
+    int lx = min(max(int(floor(px)), -m), m - 1);
+    int ly = min(max(int(floor(py)), -m), m - 1);
     // Nearest by |decoded x n|^2, which keeps its digits where 1 - dot would
     // not (the 64-bit lattice's cells are 1e-6 rad).
-    float best = 0.0;
+    ONB_PRECISE float best = 0.0;
     ivec2 k = ivec2(lx, ly);
     for (int i = 0; i < 4; ++i) {
         ivec2 c = ivec2(lx + (i & 1), ly + (i >> 1));
-        float e = onb_tangent_cross_norm2(onb_oct_decode(c.x, c.y, m), n);
+        ONB_PRECISE float e = onb_tangent_cross_norm2(onb_oct_decode(c.x, c.y, m), n);
         if (i == 0 || e < best) {
             best = e;
             k = c;
@@ -179,18 +183,19 @@ vec2 onb_angle_decode(uint k, int bits)
     int h = bits - 3;
     uint quadrant = k >> uint(bits - 2);
     int j = int(k & ((1u << uint(bits - 2)) - 1u));
-    vec2 e;
+    ONB_PRECISE vec2 e;
     if (j <= (1 << h)) {
-        float f = ldexp(float(j), -h);
+        ONB_PRECISE float f = ldexp(float(j), -h);
         e = vec2(1.0 - f * ONB_OCT_K, f * ONB_OCT_C);
     } else {
-        float g = ldexp(float((2 << h) - j), -h);
+        ONB_PRECISE float g = ldexp(float((2 << h) - j), -h);
         e = vec2(g * ONB_OCT_C, 1.0 - g * ONB_OCT_K);
     }
     if (quadrant == 1u) e = vec2(-e.y, e.x);
     if (quadrant == 2u) e = vec2(-e.x, -e.y);
     if (quadrant == 3u) e = vec2(e.y, -e.x);
-    return e / sqrt(e.x * e.x + e.y * e.y);
+    ONB_PRECISE vec2 u = e / sqrt(e.x * e.x + e.y * e.y);
+    return u;
 }
 
 // The code of direction (u, v) != (0, 0): the octagon's edge parameter, then
@@ -198,21 +203,22 @@ vec2 onb_angle_decode(uint k, int bits)
 uint onb_angle_encode(float u, float v, int bits)
 {
     uint quadrant;
-    vec2 r;
+    ONB_PRECISE vec2 r;
     if (u > 0.0 && v >= 0.0) { quadrant = 0u; r = vec2(u, v); }
     else if (u <= 0.0 && v > 0.0) { quadrant = 1u; r = vec2(v, -u); }
     else if (u < 0.0 && v <= 0.0) { quadrant = 2u; r = vec2(-u, -v); }
     else { quadrant = 3u; r = vec2(-v, u); }
     int h = bits - 3;
-    float s;
+    ONB_PRECISE float s;
     if (r.y <= r.x) s = r.y / (r.x * ONB_OCT_C + r.y * ONB_OCT_K);
     else s = 2.0 - r.x / (r.y * ONB_OCT_C + r.x * ONB_OCT_K);
     int lo = min(int(floor(ldexp(s, h))), (2 << h) - 1);
     uint mask = (1u << uint(bits)) - 1u;
     uint c0 = ((quadrant << uint(bits - 2)) + uint(lo)) & mask;
     uint c1 = (c0 + 1u) & mask;
-    vec2 d0 = onb_angle_decode(c0, bits), d1 = onb_angle_decode(c1, bits);
-    return abs(d1.x * v - d1.y * u) < abs(d0.x * v - d0.y * u) ? c1 : c0;
+    ONB_PRECISE vec2 d0 = onb_angle_decode(c0, bits), d1 = onb_angle_decode(c1, bits);
+    ONB_PRECISE float off1 = d1.x * v - d1.y * u, off0 = d0.x * v - d0.y * u;
+    return abs(off1) < abs(off0) ? c1 : c0;
 }
 
 // The codes of (n, t, w) in a layout of `nbits` per octahedral axis and
@@ -221,19 +227,19 @@ void onb_tangent_encode(vec3 n, vec3 t, float w, int nbits, int abits, out ivec2
                         out bool negative_w)
 {
     int m = (1 << (nbits - 1)) - 1;
-    float sn = onb_tangent_scale(n);
-    vec3 ns = sn > 0.0 ? n / sn : vec3(0.0, 0.0, 1.0);
+    ONB_PRECISE float sn = onb_tangent_scale(n);
+    ONB_PRECISE vec3 ns = sn > 0.0 ? n / sn : vec3(0.0, 0.0, 1.0);
     k = onb_oct_encode(ns, m);
     negative_w = w < 0.0;
     angle = 0u;
-    float st = onb_tangent_scale(t);
+    ONB_PRECISE float st = onb_tangent_scale(t);
     if (st > 0.0) {
-        vec3 ts = t / st;
-        vec3 nu = ns / sqrt(onb_tangent_dot(ns, ns));
-        vec3 tp = ts - nu * onb_tangent_dot(ts, nu);
-        vec3 b1, b2;
+        ONB_PRECISE vec3 ts = t / st;
+        ONB_PRECISE vec3 nu = ns / sqrt(onb_tangent_dot(ns, ns));
+        ONB_PRECISE vec3 tp = ts - nu * onb_tangent_dot(ts, nu);
+        ONB_PRECISE vec3 b1, b2;
         onb_tangent_reference(onb_oct_decode(k.x, k.y, m), b1, b2);
-        float u = onb_tangent_dot(tp, b1), v = onb_tangent_dot(tp, b2);
+        ONB_PRECISE float u = onb_tangent_dot(tp, b1), v = onb_tangent_dot(tp, b2);
         if (max(abs(u), abs(v)) > 9.53674316e-7) angle = onb_angle_encode(u, v, abits);
     }
 }
@@ -241,14 +247,14 @@ void onb_tangent_encode(vec3 n, vec3 t, float w, int nbits, int abits, out ivec2
 // The frame of codes (k, angle, negative_w): n, t = e.x b1 + e.y b2 from the
 // reference basis of n, w = +-1. Cost: 1 oct decode, 1 reference basis,
 // 1 angle decode. For codes with |k| <= m.
-void onb_tangent_decode(ivec2 k, uint angle, bool negative_w, int nbits, int abits, out vec3 n, out vec3 t,
-                        out float w)
+void onb_tangent_decode(ivec2 k, uint angle, bool negative_w, int nbits, int abits, ONB_PRECISE out vec3 n, ONB_PRECISE out vec3 t,
+                        ONB_PRECISE out float w)
 {
     int m = (1 << (nbits - 1)) - 1;
     n = onb_oct_decode(k.x, k.y, m);
-    vec3 b1, b2;
+    ONB_PRECISE vec3 b1, b2;
     onb_tangent_reference(n, b1, b2);
-    vec2 e = onb_angle_decode(angle, abits);
+    ONB_PRECISE vec2 e = onb_angle_decode(angle, abits);
     t = b1 * e.x + b2 * e.y;
     w = negative_w ? -1.0 : 1.0;
 }
@@ -276,7 +282,7 @@ uint onb_pack_tangent_frame(vec3 n, vec3 t, float w)
 // it (both within ~2 ULP), w = +1 or -1. Cost: 1 sqrt + 3 div (normal), the
 // reference basis (continuous: 1 div, ~25 ops), 1 sqrt + 2 div (angle), ~30
 // other ops; no trigonometry, no table. Every word gives a finite frame.
-void onb_unpack_tangent_frame(uint p, out vec3 n, out vec3 t, out float w)
+void onb_unpack_tangent_frame(uint p, ONB_PRECISE out vec3 n, ONB_PRECISE out vec3 t, ONB_PRECISE out float w)
 {
     const int m = (1 << (ONB_TANGENT_NORMAL_BITS - 1)) - 1;
     ivec2 k = ivec2(min(int(bitfieldExtract(p, 0, 10)), 2 * m) - m, min(int(bitfieldExtract(p, 10, 10)), 2 * m) - m);
@@ -289,10 +295,11 @@ void onb_unpack_tangent_frame(uint p, out vec3 n, out vec3 t, out float w)
 // one cross product.
 mat3 onb_unpack_tbn(uint p)
 {
-    vec3 n, t;
-    float w;
+    ONB_PRECISE vec3 n, t;
+    ONB_PRECISE float w;
     onb_unpack_tangent_frame(p, n, t, w);
-    return mat3(t, w * cross(n, t), n);
+    ONB_PRECISE vec3 b = w * (n.yzx * t.zxy - n.zxy * t.yzx); // w cross(n, t), written out
+    return mat3(t, b, n);
 }
 
 // Bits [offset, offset + count) of a 64-bit value held as uvec2(low, high).
@@ -330,7 +337,7 @@ uvec2 onb_pack_tangent_frame64(vec3 n, vec3 t, float w)
     return uvec2(p.x, p.y | (negative_w ? 0x80000000u : 0u));
 }
 
-void onb_unpack_tangent_frame64(uvec2 p, out vec3 n, out vec3 t, out float w)
+void onb_unpack_tangent_frame64(uvec2 p, ONB_PRECISE out vec3 n, ONB_PRECISE out vec3 t, ONB_PRECISE out float w)
 {
     const int m = (1 << (ONB_TANGENT64_NORMAL_BITS - 1)) - 1;
     ivec2 k = ivec2(min(int(onb_tangent_get64(p, 0, 21)), 2 * m) - m, min(int(onb_tangent_get64(p, 21, 21)), 2 * m) - m);
@@ -340,10 +347,11 @@ void onb_unpack_tangent_frame64(uvec2 p, out vec3 n, out vec3 t, out float w)
 
 mat3 onb_unpack_tbn64(uvec2 p)
 {
-    vec3 n, t;
-    float w;
+    ONB_PRECISE vec3 n, t;
+    ONB_PRECISE float w;
     onb_unpack_tangent_frame64(p, n, t, w);
-    return mat3(t, w * cross(n, t), n);
+    ONB_PRECISE vec3 b = w * (n.yzx * t.zxy - n.zxy * t.yzx); // w cross(n, t), written out
+    return mat3(t, b, n);
 }
 
 #endif // ONB_TANGENT_GLSL

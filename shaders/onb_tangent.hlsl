@@ -38,7 +38,7 @@ static const int ONB_TANGENT64_ANGLE_BITS = 21;
 
 // The reference basis: the ONB_METHOD_* id ONB_TANGENT_REFERENCE. A
 // constant selector, so the compiler keeps only one case.
-void onb_tangent_reference(float3 n, out float3 b1, out float3 b2)
+void onb_tangent_reference(float3 n, out ONB_PRECISE float3 b1, out ONB_PRECISE float3 b2)
 {
     switch (ONB_TANGENT_REFERENCE) {
     case ONB_METHOD_BRANCHLESS: onb_branchless(n, b1, b2); break;
@@ -54,21 +54,23 @@ void onb_tangent_reference(float3 n, out float3 b1, out float3 b2)
 // a.b written out, so no driver may reorder it differently from the C++ twin.
 float onb_tangent_dot(float3 a, float3 b)
 {
-    return a.x * b.x + a.y * b.y + a.z * b.z;
+    ONB_PRECISE float d = a.x * b.x + a.y * b.y + a.z * b.z;
+    return d;
 }
 
 // |a x b|^2, written out.
 float onb_tangent_cross_norm2(float3 a, float3 b)
 {
-    float x = a.y * b.z - a.z * b.y, y = a.z * b.x - a.x * b.z, z = a.x * b.y - a.y * b.x;
-    return x * x + y * y + z * z;
+    ONB_PRECISE float x = a.y * b.z - a.z * b.y, y = a.z * b.x - a.x * b.z, z = a.x * b.y - a.y * b.x;
+    ONB_PRECISE float l2 = x * x + y * y + z * z;
+    return l2;
 }
 
 // max |component|, or 0 when v has a NaN or Inf or is below 2^-126 (zero).
 float onb_tangent_scale(float3 v)
 {
     if (any(isnan(v)) || any(isinf(v))) return 0.0f;
-    float m = max(max(abs(v.x), abs(v.y)), abs(v.z));
+    ONB_PRECISE float m = max(max(abs(v.x), abs(v.y)), abs(v.z));
     return m < 1.17549435e-38f ? 0.0f : m;
 }
 
@@ -82,7 +84,8 @@ uint onb_tangent_bits(uint v, int offset, int count)
 // from its bits (exact, as ldexp is; HLSL's ldexp takes a float exponent).
 float onb_tangent_ldexp(float x, int e)
 {
-    return x * asfloat(uint(127 + e) << 23);
+    ONB_PRECISE float r = x * asfloat(uint(127 + e) << 23);
+    return r;
 }
 
 int onb_tangent_sign(int k) { return k >= 0 ? 1 : -1; }
@@ -102,8 +105,9 @@ float3 onb_oct_decode(int kx, int ky, int m)
         ky = (m - ax) * onb_tangent_sign(ky);
         kx = fx;
     }
-    float3 v = float3(float(kx), float(ky), float(z));
-    return v / sqrt(v.x * v.x + v.y * v.y + v.z * v.z);
+    ONB_PRECISE float3 v = float3(float(kx), float(ky), float(z));
+    ONB_PRECISE float3 u = v / sqrt(v.x * v.x + v.y * v.y + v.z * v.z);
+    return u;
 }
 
 // The octahedral code of n (largest |component| 1): Cigolle et al.'s map,
@@ -112,21 +116,22 @@ float3 onb_oct_decode(int kx, int ky, int m)
 // largest error at m = 511, 0.084 deg RMS.
 int2 onb_oct_encode(float3 n, int m)
 {
-    float l1 = abs(n.x) + abs(n.y) + abs(n.z);
-    float2 p = float2(n.x / l1, n.y / l1);
+    ONB_PRECISE float l1 = abs(n.x) + abs(n.y) + abs(n.z);
+    ONB_PRECISE float2 p = float2(n.x / l1, n.y / l1);
     if (n.z < 0.0f) {
         p = float2((1.0f - abs(p.y)) * onb_tangent_sign(p.x), (1.0f - abs(p.x)) * onb_tangent_sign(p.y));
     }
-    float fm = float(m);
-    int lx = min(max(int(floor(p.x * fm)), -m), m - 1);
-    int ly = min(max(int(floor(p.y * fm)), -m), m - 1);
+    ONB_PRECISE float fm = float(m);
+    ONB_PRECISE float px = p.x * fm, py = p.y * fm;
+    int lx = min(max(int(floor(px)), -m), m - 1);
+    int ly = min(max(int(floor(py)), -m), m - 1);
     // Nearest by |decoded x n|^2, which keeps its digits where 1 - dot would
     // not (the 64-bit lattice's cells are 1e-6 rad).
-    float best = 0.0f;
+    ONB_PRECISE float best = 0.0f;
     int2 k = int2(lx, ly);
     for (int i = 0; i < 4; ++i) {
         int2 c = int2(lx + (i & 1), ly + (i >> 1));
-        float e = onb_tangent_cross_norm2(onb_oct_decode(c.x, c.y, m), n);
+        ONB_PRECISE float e = onb_tangent_cross_norm2(onb_oct_decode(c.x, c.y, m), n);
         if (i == 0 || e < best) {
             best = e;
             k = c;
@@ -150,18 +155,19 @@ float2 onb_angle_decode(uint k, int bits)
     int h = bits - 3;
     uint quadrant = k >> uint(bits - 2);
     int j = int(k & ((1u << uint(bits - 2)) - 1u));
-    float2 e;
+    ONB_PRECISE float2 e;
     if (j <= (1 << h)) {
-        float f = onb_tangent_ldexp(float(j), -h);
+        ONB_PRECISE float f = onb_tangent_ldexp(float(j), -h);
         e = float2(1.0f - f * ONB_OCT_K, f * ONB_OCT_C);
     } else {
-        float g = onb_tangent_ldexp(float((2 << h) - j), -h);
+        ONB_PRECISE float g = onb_tangent_ldexp(float((2 << h) - j), -h);
         e = float2(g * ONB_OCT_C, 1.0f - g * ONB_OCT_K);
     }
     if (quadrant == 1u) e = float2(-e.y, e.x);
     if (quadrant == 2u) e = float2(-e.x, -e.y);
     if (quadrant == 3u) e = float2(e.y, -e.x);
-    return e / sqrt(e.x * e.x + e.y * e.y);
+    ONB_PRECISE float2 u = e / sqrt(e.x * e.x + e.y * e.y);
+    return u;
 }
 
 // The code of direction (u, v) != (0, 0): the octagon's edge parameter, then
@@ -169,21 +175,22 @@ float2 onb_angle_decode(uint k, int bits)
 uint onb_angle_encode(float u, float v, int bits)
 {
     uint quadrant;
-    float2 r;
+    ONB_PRECISE float2 r;
     if (u > 0.0f && v >= 0.0f) { quadrant = 0u; r = float2(u, v); }
     else if (u <= 0.0f && v > 0.0f) { quadrant = 1u; r = float2(v, -u); }
     else if (u < 0.0f && v <= 0.0f) { quadrant = 2u; r = float2(-u, -v); }
     else { quadrant = 3u; r = float2(-v, u); }
     int h = bits - 3;
-    float s;
+    ONB_PRECISE float s;
     if (r.y <= r.x) s = r.y / (r.x * ONB_OCT_C + r.y * ONB_OCT_K);
     else s = 2.0f - r.x / (r.y * ONB_OCT_C + r.x * ONB_OCT_K);
     int lo = min(int(floor(onb_tangent_ldexp(s, h))), (2 << h) - 1);
     uint mask = (1u << uint(bits)) - 1u;
     uint c0 = ((quadrant << uint(bits - 2)) + uint(lo)) & mask;
     uint c1 = (c0 + 1u) & mask;
-    float2 d0 = onb_angle_decode(c0, bits), d1 = onb_angle_decode(c1, bits);
-    return abs(d1.x * v - d1.y * u) < abs(d0.x * v - d0.y * u) ? c1 : c0;
+    ONB_PRECISE float2 d0 = onb_angle_decode(c0, bits), d1 = onb_angle_decode(c1, bits);
+    ONB_PRECISE float off1 = d1.x * v - d1.y * u, off0 = d0.x * v - d0.y * u;
+    return abs(off1) < abs(off0) ? c1 : c0;
 }
 
 // The codes of (n, t, w) in a layout of `nbits` per octahedral axis and
@@ -192,19 +199,19 @@ void onb_tangent_encode(float3 n, float3 t, float w, int nbits, int abits, out i
                         out bool negative_w)
 {
     int m = (1 << (nbits - 1)) - 1;
-    float sn = onb_tangent_scale(n);
-    float3 ns = sn > 0.0f ? n / sn : float3(0.0f, 0.0f, 1.0f);
+    ONB_PRECISE float sn = onb_tangent_scale(n);
+    ONB_PRECISE float3 ns = sn > 0.0f ? n / sn : float3(0.0f, 0.0f, 1.0f);
     k = onb_oct_encode(ns, m);
     negative_w = w < 0.0f;
     angle = 0u;
-    float st = onb_tangent_scale(t);
+    ONB_PRECISE float st = onb_tangent_scale(t);
     if (st > 0.0f) {
-        float3 ts = t / st;
-        float3 nu = ns / sqrt(onb_tangent_dot(ns, ns));
-        float3 tp = ts - nu * onb_tangent_dot(ts, nu);
-        float3 b1, b2;
+        ONB_PRECISE float3 ts = t / st;
+        ONB_PRECISE float3 nu = ns / sqrt(onb_tangent_dot(ns, ns));
+        ONB_PRECISE float3 tp = ts - nu * onb_tangent_dot(ts, nu);
+        ONB_PRECISE float3 b1, b2;
         onb_tangent_reference(onb_oct_decode(k.x, k.y, m), b1, b2);
-        float u = onb_tangent_dot(tp, b1), v = onb_tangent_dot(tp, b2);
+        ONB_PRECISE float u = onb_tangent_dot(tp, b1), v = onb_tangent_dot(tp, b2);
         if (max(abs(u), abs(v)) > 9.53674316e-7f) angle = onb_angle_encode(u, v, abits);
     }
 }
@@ -212,14 +219,14 @@ void onb_tangent_encode(float3 n, float3 t, float w, int nbits, int abits, out i
 // The frame of codes (k, angle, negative_w): n, t = e.x b1 + e.y b2 from the
 // reference basis of n, w = +-1. Cost: 1 oct decode, 1 reference basis,
 // 1 angle decode. For codes with |k| <= m.
-void onb_tangent_decode(int2 k, uint angle, bool negative_w, int nbits, int abits, out float3 n, out float3 t,
-                        out float w)
+void onb_tangent_decode(int2 k, uint angle, bool negative_w, int nbits, int abits, out ONB_PRECISE float3 n, out ONB_PRECISE float3 t,
+                        out ONB_PRECISE float w)
 {
     int m = (1 << (nbits - 1)) - 1;
     n = onb_oct_decode(k.x, k.y, m);
-    float3 b1, b2;
+    ONB_PRECISE float3 b1, b2;
     onb_tangent_reference(n, b1, b2);
-    float2 e = onb_angle_decode(angle, abits);
+    ONB_PRECISE float2 e = onb_angle_decode(angle, abits);
     t = b1 * e.x + b2 * e.y;
     w = negative_w ? -1.0f : 1.0f;
 }
@@ -247,7 +254,7 @@ uint onb_pack_tangent_frame(float3 n, float3 t, float w)
 // it (both within ~2 ULP), w = +1 or -1. Cost: 1 sqrt + 3 div (normal), the
 // reference basis (continuous: 1 div, ~25 ops), 1 sqrt + 2 div (angle), ~30
 // other ops; no trigonometry, no table. Every word gives a finite frame.
-void onb_unpack_tangent_frame(uint p, out float3 n, out float3 t, out float w)
+void onb_unpack_tangent_frame(uint p, out ONB_PRECISE float3 n, out ONB_PRECISE float3 t, out ONB_PRECISE float w)
 {
     const int m = (1 << (ONB_TANGENT_NORMAL_BITS - 1)) - 1;
     int2 k = int2(min(int(onb_tangent_bits(p, 0, 10)), 2 * m) - m, min(int(onb_tangent_bits(p, 10, 10)), 2 * m) - m);
@@ -260,10 +267,11 @@ void onb_unpack_tangent_frame(uint p, out float3 n, out float3 t, out float w)
 // one cross product.
 float3x3 onb_unpack_tbn(uint p)
 {
-    float3 n, t;
-    float w;
+    ONB_PRECISE float3 n, t;
+    ONB_PRECISE float w;
     onb_unpack_tangent_frame(p, n, t, w);
-    return float3x3(t, w * cross(n, t), n);
+    ONB_PRECISE float3 b = w * (n.yzx * t.zxy - n.zxy * t.yzx); // w cross(n, t), written out
+    return float3x3(t, b, n);
 }
 
 // Bits [offset, offset + count) of a 64-bit value held as uint2(low, high).
@@ -301,7 +309,7 @@ uint2 onb_pack_tangent_frame64(float3 n, float3 t, float w)
     return uint2(p.x, p.y | (negative_w ? 0x80000000u : 0u));
 }
 
-void onb_unpack_tangent_frame64(uint2 p, out float3 n, out float3 t, out float w)
+void onb_unpack_tangent_frame64(uint2 p, out ONB_PRECISE float3 n, out ONB_PRECISE float3 t, out ONB_PRECISE float w)
 {
     const int m = (1 << (ONB_TANGENT64_NORMAL_BITS - 1)) - 1;
     int2 k = int2(min(int(onb_tangent_get64(p, 0, 21)), 2 * m) - m, min(int(onb_tangent_get64(p, 21, 21)), 2 * m) - m);
@@ -311,10 +319,11 @@ void onb_unpack_tangent_frame64(uint2 p, out float3 n, out float3 t, out float w
 
 float3x3 onb_unpack_tbn64(uint2 p)
 {
-    float3 n, t;
-    float w;
+    ONB_PRECISE float3 n, t;
+    ONB_PRECISE float w;
     onb_unpack_tangent_frame64(p, n, t, w);
-    return float3x3(t, w * cross(n, t), n);
+    ONB_PRECISE float3 b = w * (n.yzx * t.zxy - n.zxy * t.yzx); // w cross(n, t), written out
+    return float3x3(t, b, n);
 }
 
 #endif // ONB_TANGENT_HLSL
