@@ -270,6 +270,15 @@ add_test(NAME arb_include
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/arb_include_test.sh ${GLSLANG_VALIDATOR} "${GLSLC}" ${SPIRV_VAL}
                  ${ONB_SPIRV_ENV} ${ONB_GLSL_DIR})
 set_tests_properties(glslc arb_include PROPERTIES SKIP_RETURN_CODE 77)
+# One operation order, proven on the SPIR-V (issue 34): the frames kernel of
+# every language and compiler, symbolically executed per method, computes the
+# same expressions, with no Fma and NoContraction on every float operation;
+# a planted reassociation and ONB_ALLOW_CONTRACTION must fail it.
+if(GLSLC)
+  add_test(NAME spirv_expressions
+           COMMAND ${ONB_SYSTEM_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/spirv_expressions_test.py ${PROJECT_SOURCE_DIR}
+                   ${GLSLANG_VALIDATOR} ${GLSLC} ${SPIRV_DIS} "${ONB_SLANGC}")
+endif()
 # libFuzzer targets: clang only, in their own build (the `fuzz` preset).
 option(ONB_FUZZ "Build the libFuzzer targets in tests/fuzz (clang only)" OFF)
 if(ONB_FUZZ)
