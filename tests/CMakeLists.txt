@@ -278,6 +278,22 @@ if(GLSLC)
   add_test(NAME spirv_expressions
            COMMAND ${ONB_SYSTEM_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/spirv_expressions_test.py ${PROJECT_SOURCE_DIR}
                    ${GLSLANG_VALIDATOR} ${GLSLC} ${SPIRV_DIS} "${ONB_SLANGC}")
+  # ONB_ALLOW_CONTRACTION tested like the default: the frames kernel that
+  # glslc -O makes with it (Fma, as spirv_expressions asserts) run by the real
+  # `onb check` through the stand-in loader. lavapipe lowers Fma unfused, so
+  # it must still give the reference's bits there.
+  if(ONB_REAL_VULKAN_LOADER)
+    set(onb_contracted_spv ${CMAKE_CURRENT_BINARY_DIR}/spirv/contracted_frames.comp.spv)
+    add_custom_command(OUTPUT ${onb_contracted_spv}
+                       COMMAND ${GLSLC} -O --target-env=${ONB_SPIRV_ENV} -DONB_ALLOW_CONTRACTION -I${ONB_GLSL_DIR}
+                               -I${ONB_KERNEL_DIR} ${ONB_KERNEL_DIR}/onb_frames.comp -o ${onb_contracted_spv}
+                       DEPENDS ${ONB_KERNEL_DIR}/onb_frames.comp ${ONB_GLSL_DIR}/onb.glsl ${ONB_KERNEL_DIR}/onb_method.glsl
+                       COMMENT "glslc -O -DONB_ALLOW_CONTRACTION onb_frames.comp")
+    add_custom_target(onb_contracted_shader ALL DEPENDS ${onb_contracted_spv})
+    add_test(NAME allow_contraction
+             COMMAND env LD_LIBRARY_PATH=$<TARGET_FILE_DIR:onb_fault_loader> ONB_REAL_VULKAN=${ONB_REAL_VULKAN_LOADER}
+                     ONB_FAULT_SPIRV=${onb_contracted_spv} $<TARGET_FILE:onb_cli> check --language glsl --count 100000)
+  endif()
 endif()
 # libFuzzer targets: clang only, in their own build (the `fuzz` preset).
 option(ONB_FUZZ "Build the libFuzzer targets in tests/fuzz (clang only)" OFF)
