@@ -41,6 +41,9 @@
 // (tests/spirv_expressions.py proves it on the SPIR-V of every compiler we
 // ship for). Define ONB_ALLOW_CONTRACTION before the include to give that up
 // for the compiler's fmas (docs/api.md: what it costs and what it breaks).
+// Each method forms its results in precise locals before it assigns its out
+// parameters: Slang (onb.slang includes this file) drops `precise` from out
+// parameters, so their qualifier alone would not reach Slang's SPIR-V.
 #ifndef ONB_PRECISE
 #ifdef ONB_ALLOW_CONTRACTION
 #define ONB_PRECISE
@@ -71,24 +74,29 @@ void onb_branchless(float3 n, out ONB_PRECISE float3 b1, out ONB_PRECISE float3 
     ONB_PRECISE float sgn = onb_copysign_one(n.z);
     ONB_PRECISE float a = -1.0f / (sgn + n.z);
     ONB_PRECISE float b = n.x * n.y * a;
-    b1 = float3(1.0f + sgn * n.x * n.x * a, sgn * b, -sgn * n.x);
-    b2 = float3(b, sgn + n.y * n.y * a, -n.y);
+    ONB_PRECISE float3 r1 = float3(1.0f + sgn * n.x * n.x * a, sgn * b, -sgn * n.x);
+    ONB_PRECISE float3 r2 = float3(b, sgn + n.y * n.y * a, -n.y);
+    b1 = r1;
+    b2 = r2;
 }
 
 // Duff et al. 2017, Listing 2 (a branch on n.z < 0). See onb.glsl.
 void onb_revised(float3 n, out ONB_PRECISE float3 b1, out ONB_PRECISE float3 b2)
 {
+    ONB_PRECISE float3 r1, r2;
     if (n.z < 0.0f) {
         ONB_PRECISE float a = 1.0f / (1.0f - n.z);
         ONB_PRECISE float b = n.x * n.y * a;
-        b1 = float3(1.0f - n.x * n.x * a, -b, n.x);
-        b2 = float3(b, n.y * n.y * a - 1.0f, -n.y);
+        r1 = float3(1.0f - n.x * n.x * a, -b, n.x);
+        r2 = float3(b, n.y * n.y * a - 1.0f, -n.y);
     } else {
         ONB_PRECISE float a = 1.0f / (1.0f + n.z);
         ONB_PRECISE float b = -n.x * n.y * a;
-        b1 = float3(1.0f - n.x * n.x * a, b, -n.x);
-        b2 = float3(b, 1.0f - n.y * n.y * a, -n.y);
+        r1 = float3(1.0f - n.x * n.x * a, b, -n.x);
+        r2 = float3(b, 1.0f - n.y * n.y * a, -n.y);
     }
+    b1 = r1;
+    b2 = r2;
 }
 
 // Frisvad's formula with its special case for n.z < threshold; the two
@@ -102,8 +110,10 @@ void onb_frisvad_threshold(float3 n, float threshold, out ONB_PRECISE float3 b1,
     }
     ONB_PRECISE float a = 1.0f / (1.0f + n.z);
     ONB_PRECISE float b = -n.x * n.y * a;
-    b1 = float3(1.0f - n.x * n.x * a, b, -n.x);
-    b2 = float3(b, 1.0f - n.y * n.y * a, -n.y);
+    ONB_PRECISE float3 r1 = float3(1.0f - n.x * n.x * a, b, -n.x);
+    ONB_PRECISE float3 r2 = float3(b, 1.0f - n.y * n.y * a, -n.y);
+    b1 = r1;
+    b2 = r2;
 }
 
 // Frisvad 2012 (Duff et al. 2017, Listing 1). See onb.glsl.
@@ -122,15 +132,18 @@ void onb_frisvad_max(float3 n, out ONB_PRECISE float3 b1, out ONB_PRECISE float3
 // correctly rounded on most drivers (Vulkan allows 2 ULP).
 void onb_hughes_moller(float3 n, out ONB_PRECISE float3 b1, out ONB_PRECISE float3 b2)
 {
+    ONB_PRECISE float3 p;
     if (abs(n.x) > abs(n.z)) {
-        b2 = float3(-n.y, n.x, 0.0f);
+        p = float3(-n.y, n.x, 0.0f);
     } else {
-        b2 = float3(0.0f, -n.z, n.y);
+        p = float3(0.0f, -n.z, n.y);
     }
     // dot and cross written out (glm's order): one fixed order of + and *.
-    ONB_PRECISE float l2 = b2.x * b2.x + b2.y * b2.y + b2.z * b2.z;
-    b2 *= rsqrt(l2);
-    b1 = b2.yzx * n.zxy - b2.zxy * n.yzx;
+    ONB_PRECISE float l2 = p.x * p.x + p.y * p.y + p.z * p.z;
+    ONB_PRECISE float3 r2 = p * rsqrt(l2);
+    ONB_PRECISE float3 r1 = r2.yzx * n.zxy - r2.zxy * n.yzx;
+    b1 = r1;
+    b2 = r2;
 }
 
 // Stark 2009 with Falcor's selection (ties go to the later axis). See onb.glsl.
@@ -143,8 +156,10 @@ void onb_stark(float3 n, out ONB_PRECISE float3 b1, out ONB_PRECISE float3 b2)
                                   (x_smallest || y_smallest) ? 0.0f : 1.0f);
     ONB_PRECISE float3 v = n.yzx * e.zxy - n.zxy * e.yzx; // cross(n, e), written out
     ONB_PRECISE float l2 = v.x * v.x + v.y * v.y + v.z * v.z;
-    b1 = v * rsqrt(l2);
-    b2 = n.yzx * b1.zxy - n.zxy * b1.yzx;
+    ONB_PRECISE float3 r1 = v * rsqrt(l2);
+    ONB_PRECISE float3 r2 = n.yzx * r1.zxy - n.zxy * r1.yzx;
+    b1 = r1;
+    b2 = r2;
 }
 
 // onb's own continuous frame: Frisvad's field without its cancellation in the
@@ -170,8 +185,10 @@ void onb_continuous(float3 n, out ONB_PRECISE float3 b1, out ONB_PRECISE float3 
     ONB_PRECISE float o_north = 1.0f + (xbig ? xx : yy) * a;
     ONB_PRECISE float o_south = n.z - v;
     ONB_PRECISE float o = south ? o_south : o_north;
-    b1 = float3(xbig ? o : r, b, -n.x);
-    b2 = float3(b, xbig ? r : o, -n.y);
+    ONB_PRECISE float3 r1 = float3(xbig ? o : r, b, -n.x);
+    ONB_PRECISE float3 r2 = float3(b, xbig ? r : o, -n.y);
+    b1 = r1;
+    b2 = r2;
 }
 
 // The default shading frame from onb_branchless. HLSL's float3x3 constructor

@@ -148,78 +148,173 @@ class Module:
         return int(t[1][1]) if t[0] in ("OpTypeVector", "OpTypeMatrix") else 1
 
 
-def sort2(a, b):
-    return (a, b) if a <= b else (b, a)
+class E:
+    """An expression node: an operator and its operands (E, int or bool).
+    Leaves are E(name) for x, y, z and "undef", E("c", hex) for constants."""
+    __slots__ = ("op", "args", "_text", "_hash")
+
+    def __init__(self, op, *args):
+        self.op, self.args = op, args
+        self._text, self._hash = None, None
+
+    def __eq__(self, other):
+        return isinstance(other, E) and str(self) == str(other)
+
+    def __hash__(self):
+        if self._hash is None:
+            self._hash = hash(str(self))
+        return self._hash
+
+    def __lt__(self, other):
+        return str(self) < str(other)
+
+    def __str__(self):
+        if self._text is None:
+            if not self.args:
+                self._text = self.op
+            elif self.op == "c":
+                self._text = self.args[0]
+            elif self.op in INFIX:
+                self._text = f"({text(self.args[0])} {self.op} {text(self.args[1])})"
+            elif self.op == "neg":
+                self._text = f"(-{text(self.args[0])})"
+            else:
+                self._text = f"{self.op}({', '.join(text(a) for a in self.args)})"
+        return self._text
+
+    __repr__ = __str__
 
 
-SELECTS = {}  # the text of a select -> (condition, then, else), to simplify nested ones
+INFIX = {"+", "-", "*", "/", "<", "<=", "==", "u==", "and", "or", "&", "|", "^", "i+", "i-", "i*", "<<", ">>",
+         "i==", "i!=", "b==", "b!="}
+UNDEF = E("undef")
+
+
+def text(v):
+    if isinstance(v, bool):
+        return "true" if v else "false"
+    if isinstance(v, int):
+        return hex(v)
+    return str(v)
+
+
+def key(v):
+    return text(v)
+
+
+def mk(op, *args):
+    """A node, lightly normalised: commutative operands sorted, comparisons as
+    < <= == (swapped, or negated where unordered), logic on known booleans
+    folded, selects on a known condition or between equal operands dropped."""
+    if op in ("+", "*", "and", "or", "&", "|", "i==", "b==", "==", "u=="):
+        args = tuple(sorted(args, key=key))
+    if op in (">", ">="):
+        return mk("<" if op == ">" else "<=", args[1], args[0])
+    if op in ("u<", "u<=", "u>", "u>=", "!="):  # the negations of >=, >, <=, <, u==
+        return mk("not", mk({"u<": ">=", "u<=": ">", "u>": "<=", "u>=": "<", "!=": "u=="}[op], *args))
+    if op == "u!=":
+        return mk("not", mk("==", *args))
+    if op == "not":
+        a = args[0]
+        if isinstance(a, bool):
+            return not a
+        if isinstance(a, E) and a.op == "not":
+            return a.args[0]
+    if op in ("and", "or"):
+        a, b = args
+        absorbing, neutral = (False, True) if op == "and" else (True, False)
+        if a is absorbing or b is absorbing:
+            return absorbing
+        if a is neutral:
+            return b
+        if b is neutral:
+            return a
+        if a == b:
+            return a
+    if op == "select":
+        c, a, b = args
+        if isinstance(c, bool):
+            return a if c else b
+        if a == b:
+            return a
+        if a is True and b is False:
+            return c
+        if a is False and b is True:
+            return mk("not", c)
+        if isinstance(c, E) and c.op == "not":
+            return mk("select", c.args[0], b, a)
+    return E(op, *args)
 
 
 def select(cond, a, b):
-    if cond is True:
-        return a
-    if cond is False:
-        return b
-    if isinstance(a, tuple) != isinstance(b, tuple):  # an undefined composite against a defined one
-        a, b = (a if isinstance(a, tuple) else (a,) * len(b)), (b if isinstance(b, tuple) else (b,) * len(a))
-    if not isinstance(a, tuple):
-        # Under c, any select(c, p, q) inside is p; under not c, it is q.
-        a, b = assume(a, cond, 1), assume(b, cond, 2)
-    if a is True and b is False:
-        return cond
-    if a is False and b is True:
-        return negate(cond)
-    # Short-circuit && and || as branches (GLSL) and as OpLogicalAnd/Or (HLSL)
-    # are the same condition: c ? d : c is c && d, and c ? c : d is c || d.
-    if isinstance(cond, str) and b == cond and isinstance(a, str) and a.startswith("("):
-        return int_op("OpLogicalAnd", cond, a)
-    if isinstance(cond, str) and a == cond and isinstance(b, str) and b.startswith("("):
-        return int_op("OpLogicalOr", cond, b)
     if isinstance(a, tuple) or isinstance(b, tuple):
+        n = len(a) if isinstance(a, tuple) else len(b)
+        a = a if isinstance(a, tuple) else (a,) * n
+        b = b if isinstance(b, tuple) else (b,) * n
         return tuple(select(cond, p, q) for p, q in zip(a, b))
-    if a == b:
-        return a
-    m = re.fullmatch(r"not\((.*)\)", cond)
-    if m and balanced(m.group(1)):
-        return select(m.group(1), b, a)
-    text = f"select({cond}, {a}, {b})"
-    SELECTS[text] = (cond, a, b)
-    return text
-
-
-def assume(text, cond, side):
-    """`text` with every select on `cond` inside it replaced by its side (1: then, 2: else)."""
-    if not isinstance(text, str) or "select(" not in text:
-        return text
-    changed = True
-    while changed:
-        changed = False
-        for sel, (c, p, q) in list(SELECTS.items()):
-            if c == cond and sel in text:
-                text = text.replace(sel, str(p if side == 1 else q))
-                changed = True
-    return text
-
-
-def balanced(s):
-    depth = 0
-    for c in s:
-        depth += {"(": 1, ")": -1}.get(c, 0)
-        if depth < 0:
-            return False
-    return depth == 0
+    return mk("select", cond, a, b)
 
 
 def negate(cond):
-    if isinstance(cond, bool):
-        return not cond
-    m = re.fullmatch(r"\((.*) (u?(?:<=|>=|<|>|==|!=)) (.*)\)", cond)
-    if m and balanced(m.group(1)) and balanced(m.group(3)) and m.group(1).count("(") == m.group(1).count(")"):
-        return f"({m.group(1)} {NEGATE[m.group(2)]} {m.group(3)})"
-    m = re.fullmatch(r"not\((.*)\)", cond)
-    if m and balanced(m.group(1)):
-        return m.group(1)
-    return f"not({cond})"
+    return mk("not", cond)
+
+
+# -- canonical form ----------------------------------------------------------
+# Two compilers may place the same choice differently: select(c, x * A, x * B)
+# against x * select(c, A, B), a branch with stores against an OpSelect, c && d
+# as a branch. Per path the operations are the same, so the canonical form is
+# a decision tree on the conditions' atoms (split on the smallest atom left,
+# equal branches merged) whose leaves have no select at all.
+
+def substitute(v, env, memo):
+    if not isinstance(v, E) or not v.args:
+        return v
+    k = id(v)
+    if k in memo:
+        return memo[k][1]
+    if v in env:
+        out = env[v]
+    else:
+        out = mk(v.op, *(substitute(a, env, memo) for a in v.args))
+        if isinstance(out, E) and out in env:
+            out = env[out]
+    memo[k] = (v, out)
+    return out
+
+
+def atoms(v, found):
+    """The undecided conditions of every select in v."""
+    if not isinstance(v, E) or not v.args:
+        return
+    if v.op == "select":
+        cond_atoms(v.args[0], found)
+    for a in v.args:
+        atoms(a, found)
+
+
+def cond_atoms(c, found):
+    if isinstance(c, bool):
+        return
+    if c.op in ("and", "or", "not"):
+        for a in c.args:
+            cond_atoms(a, found)
+    else:
+        found.add(c)
+
+
+def canonical(v, env=None):
+    env = env or {}
+    v = substitute(v, env, {})
+    found = set()
+    atoms(v, found)
+    if not found:
+        return text(v)
+    # Atoms free of selects first, so that a choice made inside a condition
+    # is decided before the condition itself.
+    p = min(found, key=lambda a: ("select(" in str(a), str(a)))
+    t = canonical(v, {**env, p: True})
+    f = canonical(v, {**env, p: False})
+    return t if t == f else f"if {p} then [{t}] else [{f}]"
 
 
 class Executor:
@@ -243,18 +338,18 @@ class Executor:
         if op in ("OpConstant", "OpSpecConstant"):
             t = self.m.types[args[0]]
             if t[0] == "OpTypeFloat":
-                return float_text(args[1])
+                return E("c", float_text(args[1]))
             return int(args[1], 0)
         if op in ("OpConstantComposite", "OpSpecConstantComposite"):
             return tuple(self.value(a, {}) for a in args[1:])
         if op == "OpConstantNull":
             return self.zero(args[0])
-        return "undef"
+        return UNDEF
 
     def zero(self, type_id):
         t = self.m.types[type_id]
         if t[0] == "OpTypeFloat":
-            return float_text("0")
+            return E("c", float_text("0"))
         if t[0] in ("OpTypeVector", "OpTypeMatrix", "OpTypeArray"):
             n = int(t[1][1]) if t[0] != "OpTypeArray" else self.constant(t[1][1])
             return tuple(self.zero(t[1][0]) for _ in range(n))
@@ -276,16 +371,16 @@ class Executor:
         base, path = ptr
         if base[0] == "global":
             return self.load_global(base[1], path)
-        v = state.get(base, "undef")
+        v = state.get(base, UNDEF)
         for i in path:
-            v = v[i] if isinstance(v, tuple) else "undef"
+            v = v[i] if isinstance(v, tuple) else UNDEF
         return v
 
     def store(self, ptr, value, state):
         base, path = ptr
         if base[0] == "global":
             return self.store_global(base[1], path, value, state)
-        state[base] = self.put(state.get(base, "undef"), list(path), value, base, state)
+        state[base] = self.put(state.get(base, UNDEF), list(path), value, base, state)
 
     def put(self, old, path, value, base, state):
         if not path:
@@ -310,14 +405,14 @@ class Executor:
             return (0, 1, 0)[path[-1]] if path else (0, 1, 0)
         if role == "input":
             index = path[-1]
-            return ("x", "y", "z")[index]
+            return (E("x"), E("y"), E("z"))[index]
         raise Unsupported(f"load from {var} ({role})")
 
     def store_global(self, var, path, value, state):
         if self.role(var) != "output":
             raise Unsupported(f"store to {var}")
         k = path[-1]
-        self.outputs[k] = self.guarded(value, self.outputs.get(k, "unset"), state)
+        self.outputs[k] = self.guarded(value, self.outputs.get(k, UNDEF), state)
 
     def role(self, var):
         if var in self.m.builtins:
@@ -431,7 +526,7 @@ class Executor:
         for key in set(s1) | set(s2):
             if key in ("__merge",):
                 continue
-            a, b = s1.get(key, "undef"), s2.get(key, "undef")
+            a, b = s1.get(key, UNDEF), s2.get(key, UNDEF)
             state[key] = select(cond, a, b) if a is not None and b is not None else (a if b is None else b)
         r1, r2 = s1.get("returned", False), s2.get("returned", False)
         state["returned"] = simplify_or(before, cond, r1, r2)
@@ -482,12 +577,12 @@ class Executor:
         if op in BINARY:
             return self.lanes(lambda a, b: bin_text(BINARY[op], a, b), v(args[1]), v(args[2]))
         if op == "OpFNegate":
-            return lanes1(lambda a: f"(-{a})", v(args[1]))
+            return lanes1(lambda a: mk("neg", a), v(args[1]))
         if op == "OpVectorTimesScalar":
             s = v(args[2])
             return tuple(bin_text("*", a, s) for a in v(args[1]))
         if op in COMPARE:
-            return self.lanes(lambda a, b: f"({a} {COMPARE[op]} {b})", v(args[1]), v(args[2]))
+            return self.lanes(lambda a, b: mk(COMPARE[op], a, b), v(args[1]), v(args[2]))
         if op == "OpLogicalNot":
             return lanes1(negate, v(args[1]))
         if op in INT_BINARY:
@@ -517,16 +612,16 @@ class Executor:
         if op == "OpVectorShuffle":
             a, b = v(args[1]), v(args[2])
             both = tuple(a) + tuple(b)
-            return tuple(both[int(i)] if int(i) != 0xFFFFFFFF else "undef" for i in args[3:])
+            return tuple(both[int(i)] if int(i) != 0xFFFFFFFF else UNDEF for i in args[3:])
         if op == "OpCopyObject":
             return v(args[1])
         if op == "OpUndef":
-            return "undef"
+            return UNDEF
         if op == "OpBitcast":
-            return lanes1(lambda a: f"bitcast({a})", v(args[1]))
+            return lanes1(lambda a: mk("bitcast", a), v(args[1]))
         if op in ("OpConvertFToU", "OpConvertFToS", "OpConvertUToF", "OpConvertSToF", "OpUConvert", "OpSConvert",
                   "OpFConvert"):
-            return lanes1(lambda a: a if isinstance(a, int) and op in ("OpUConvert", "OpSConvert") else f"{op[2:]}({a})",
+            return lanes1(lambda a: a if isinstance(a, int) and op in ("OpUConvert", "OpSConvert") else mk(op[2:], a),
                           v(args[1]))
         if op == "OpExtInst":
             name = args[2]
@@ -534,17 +629,17 @@ class Executor:
             if name == "Fma":
                 return self.lanes3(lambda a, b, c: f"fma({a}, {b}, {c})", *operands)
             if not any(isinstance(o, tuple) for o in operands):
-                return f"{name}({', '.join(map(str, operands))})"
+                return mk(name, *operands)
             if name in COMPONENTWISE:
                 n = max(len(o) for o in operands if isinstance(o, tuple))
                 lane = lambda o, k: o[k] if isinstance(o, tuple) else o
-                return tuple(f"{name}({', '.join(str(lane(o, k)) for o in operands)})" for k in range(n))
-            whole = f"{name}({', '.join(map(str, operands))})"  # Cross, Normalize, ...: component k of the whole
-            return tuple(f"{whole}[{k}]" for k in range(self.m.components(t)))
+                return tuple(mk(name, *(lane(o, k) for o in operands)) for k in range(n))
+            whole = mk(name, *(mk("vec", *o) if isinstance(o, tuple) else o for o in operands))  # Cross, ...
+            return tuple(mk("component", whole, k) for k in range(self.m.components(t)))
         if op in ("OpDot", "OpMatrixTimesVector", "OpVectorTimesMatrix", "OpMatrixTimesScalar"):
-            return f"{op[2:]}({', '.join(str(v(a)) for a in args[1:])})"
+            return mk(op[2:], *(mk("vec", *x) if isinstance(x, tuple) else x for x in (v(a) for a in args[1:])))
         if op in ("OpIsNan", "OpIsInf", "OpAny", "OpAll", "OpNot", "OpSNegate"):
-            return lanes1(lambda a: f"{op[2:]}({a})", v(args[1]))
+            return lanes1(lambda a: mk(op[2:], a), v(args[1]))
         raise Unsupported(op)
 
     def lanes(self, fn, a, b):
@@ -563,7 +658,7 @@ class Executor:
 
 
 def is_undef(v):
-    return v in ("undef", "unset") or (isinstance(v, tuple) and all(is_undef(x) for x in v))
+    return v is UNDEF or (isinstance(v, tuple) and all(is_undef(x) for x in v))
 
 
 def lanes1(fn, a):
@@ -578,43 +673,18 @@ def insert(x, path, obj):
 
 
 def bin_text(sym, a, b):
-    if sym in COMMUTATIVE:
-        a, b = sort2(str(a), str(b))
-    return f"({a} {sym} {b})"
+    return mk(sym, a, b)
 
 
 def int_op(op, a, b):
-    if isinstance(a, (int, bool)) and isinstance(b, (int, bool)) and not isinstance(a, str):
+    if isinstance(a, (int, bool)) and isinstance(b, (int, bool)):
         r = INT_BINARY[op](a, b)
         return r & 0xFFFFFFFF if isinstance(r, int) and not isinstance(r, bool) else r
-    if op == "OpLogicalAnd":
-        if a is False or b is False:
-            return False
-        if a is True:
-            return b
-        if b is True:
-            return a
-    if op == "OpLogicalOr":
-        if a is True or b is True:
-            return True
-        if a is False:
-            return b
-        if b is False:
-            return a
-    fmt = lambda x: hex(x) if isinstance(x, int) and not isinstance(x, bool) else str(x)
-    a, b = fmt(a), fmt(b)
-    if op in ("OpLogicalAnd", "OpLogicalOr", "OpBitwiseAnd", "OpBitwiseOr", "OpLogicalEqual", "OpIEqual"):
-        a, b = sort2(a, b)
-    return f"({a} {INT_SYMBOL.get(op, op)} {b})"
+    return mk(INT_SYMBOL.get(op, op), a, b)
 
 
 def simplify_or(before, cond, r1, r2):
-    if r1 is False and r2 is False:
-        return before
-    merged = select(cond, r1, r2)
-    if before is False:
-        return merged
-    return f"({before} or {merged})"
+    return mk("or", before, select(cond, r1, r2))
 
 
 def expressions(spirv_dis, spv, method):
@@ -622,7 +692,7 @@ def expressions(spirv_dis, spv, method):
     m = Module(text)
     ex = Executor(m, method)
     ex.call(m.entry, [], {})
-    return [ex.outputs.get(k, "unset") for k in range(6)], m.fma, len(m.uncontracted)
+    return [canonical(ex.outputs.get(k, UNDEF)) for k in range(6)], m.fma, len(m.uncontracted)
 
 
 def main(argv):

@@ -90,7 +90,7 @@ def plant(root, tools, spirv_dis, tmp):
     shutil.copytree(os.path.join(root, "shaders"), planted)
     hlsl = os.path.join(planted, "onb.hlsl")
     text = open(hlsl).read()
-    old = "ONB_PRECISE float b = n.x * n.y * a;\n    b1 = float3(1.0f + sgn"
+    old = "ONB_PRECISE float b = n.x * n.y * a;\n    ONB_PRECISE float3 r1 = float3(1.0f + sgn"
     if old not in text:
         return ["the reassociation plant found no 'n.x * n.y * a' in onb.hlsl's branchless"]
     open(hlsl, "w").write(text.replace(old, old.replace("n.x * n.y * a", "n.x * (n.y * a)"), 1))

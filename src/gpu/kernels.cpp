@@ -9,7 +9,10 @@ using Constants = std::span<const SpecConstant>;
 
 AccuracyKernel::AccuracyKernel(Device& d, Constants c) : TypedKernel(d, spirv::onb_accuracy_comp, c) {}
 StabArithKernel::StabArithKernel(Device& d, Constants c) : TypedKernel(d, spirv::onb_stab_arith_comp, c) {}
-BenchAluKernel::BenchAluKernel(Device& d, Constants c) : TypedKernel(d, spirv::onb_bench_alu_comp, c) {}
+BenchAluKernel::BenchAluKernel(Device& d, Constants c, bool contracted)
+    : TypedKernel(d, contracted ? spirv::onb_bench_alu_contracted_comp : spirv::onb_bench_alu_comp, c)
+{
+}
 BenchStreamKernel::BenchStreamKernel(Device& d, Constants c) : TypedKernel(d, spirv::onb_bench_stream_comp, c) {}
 BenchBdaKernel::BenchBdaKernel(Device& d, Constants c) : TypedKernel(d, spirv::onb_bench_bda_comp, c) {}
 BenchTangentKernel::BenchTangentKernel(Device& d, Constants c) : TypedKernel(d, spirv::onb_bench_tangent_comp, c) {}

@@ -112,12 +112,13 @@ struct StabArithKernel : TypedKernel<2, StabArithPush> { // pairs in, results ou
     StabArithKernel(Device& device, std::span<const SpecConstant> constants);
 };
 
-// onb_bench_alu.comp: a method's arithmetic alone.
+// onb_bench_alu.comp: a method's arithmetic alone; `contracted`: built from
+// onb.glsl with ONB_ALLOW_CONTRACTION (onb_bench_alu_contracted.comp).
 struct BenchAluPush {
     std::uint32_t seed;
 };
 struct BenchAluKernel : TypedKernel<1, BenchAluPush> { // sums
-    BenchAluKernel(Device& device, std::span<const SpecConstant> constants);
+    BenchAluKernel(Device& device, std::span<const SpecConstant> constants, bool contracted = false);
 };
 
 // onb_bench_stream.comp: normals in, frames out, in one of its layouts.

@@ -50,6 +50,32 @@ json ratio_by_block(const Rounds& ns, Method num, Method den)
                 {"rounds_per_block", block_of(ns[0].size())}};
 }
 
+// The methods built with ONB_ALLOW_CONTRACTION (kernels 8..14): their net
+// and the ratio of the precise net to it, per block of rounds.
+json contracted_json(const Rounds& ns, double frames)
+{
+    json c;
+    c["what"] = "onb.glsl included with ONB_ALLOW_CONTRACTION: no NoContraction, so the driver may fuse";
+    for (std::size_t m = 0; m < all_methods.size(); ++m) {
+        const std::size_t k = 1 + all_methods.size() + m;
+        std::vector<double> net, ratio;
+        for (std::size_t r = 0; r < ns[0].size(); ++r) net.push_back(ns[k][r] - ns[0][r]);
+        const auto precise = net_by_block(ns, all_methods[m]);
+        Rounds pair{ns[0], ns[k]};
+        const auto loose = net_by_block(pair, all_methods[0]); // kernel 1 of the pair: the contracted one
+        for (std::size_t b = 0; b < precise.size(); ++b) ratio.push_back(precise[b] / loose[b]);
+        const Stats n = stats(net), q = stats(ratio);
+        c[std::string(name(all_methods[m]))] = {{"net_ns_per_frame", n.median / frames},
+                                                {"net_min", n.min / frames},
+                                                {"net_max", n.max / frames},
+                                                {"precise_over_contracted", {{"median", q.median},
+                                                                             {"min", q.min},
+                                                                             {"max", q.max},
+                                                                             {"blocks", ratio.size()}}}};
+    }
+    return c;
+}
+
 } // namespace
 
 json alu_section(gpu::Device& device, Timer& timer, std::uint32_t seed, bool quick, int reps)
@@ -63,12 +89,15 @@ json alu_section(gpu::Device& device, Timer& timer, std::uint32_t seed, bool qui
     auto sums = device.make_buffer(invocations * 16);
     std::vector<gpu::BenchAluKernel> kernels;
     std::vector<std::vector<gpu::Dispatch>> ks;
-    for (int m = -1; m < int(all_methods.size()); ++m) {
-        const gpu::SpecConstant c[] = {
-            {0, alu_local}, {1, std::uint32_t(std::max(m, 0))}, {2, std::uint32_t(m < 0)}, {3, iters}};
-        kernels.emplace_back(device, c);
-        ks.push_back({kernels.back().dispatch({sums.get()}, {seed}, std::uint32_t(invocations / alu_local))});
-    }
+    // The null kernel, the methods, then the methods without `precise`
+    // (ONB_ALLOW_CONTRACTION), all interleaved in each round.
+    for (const bool contracted : {false, true})
+        for (int m = contracted ? 0 : -1; m < int(all_methods.size()); ++m) {
+            const gpu::SpecConstant c[] = {
+                {0, alu_local}, {1, std::uint32_t(std::max(m, 0))}, {2, std::uint32_t(m < 0)}, {3, iters}};
+            kernels.emplace_back(device, c, contracted);
+            ks.push_back({kernels.back().dispatch({sums.get()}, {seed}, std::uint32_t(invocations / alu_local))});
+        }
     // The nets are a few tenths of a ns over a null kernel that costs more:
     // 4x the rounds (40 by default) to bring their medians out of the noise,
     // which costs seconds.
@@ -100,6 +129,7 @@ json alu_section(gpu::Device& device, Timer& timer, std::uint32_t seed, bool qui
         for (double& b : blocks) b /= frames;
         a[std::string(name(all_methods[m]))]["net_by_block"] = blocks;
     }
+    a["contracted"] = contracted_json(ns, frames);
     a["net_ratio_by_block"] = {
         {"continuous/branchless", ratio_by_block(ns, Method::continuous, Method::branchless)},
         {"branchless/frisvad", ratio_by_block(ns, Method::branchless, Method::frisvad)}};
