@@ -109,9 +109,9 @@ expect_error "empty output name" 2 "cannot write output" --absent out.txt -- fra
 
 class_is flag
 expect_error "unknown method" 2 "--method: unknown method 'fast'" --absent out.txt -- frames --method fast --input "$data/good.txt" --output out.txt
-expect_error "unknown language" 2 "--language: unknown language 'cg' (known: glsl, hlsl)" --absent out.txt -- frames --language cg --input "$data/good.txt" --output out.txt
-expect_error "frames language all" 2 "--language: unknown language 'all' (known: glsl, hlsl)" --absent out.txt -- frames --language all --input "$data/good.txt" --output out.txt
-expect_error "check language" 2 "--language: unknown language 'HLSL' (known: glsl, hlsl, all)" --absent out.txt -- check --language HLSL --count 10
+expect_error "unknown language" 2 "--language: unknown language 'cg' (known: glsl, hlsl, slang)" --absent out.txt -- frames --language cg --input "$data/good.txt" --output out.txt
+expect_error "frames language all" 2 "--language: unknown language 'all' (known: glsl, hlsl, slang)" --absent out.txt -- frames --language all --input "$data/good.txt" --output out.txt
+expect_error "check language" 2 "--language: unknown language 'HLSL' (known: glsl, hlsl, slang, all)" --absent out.txt -- check --language HLSL --count 10
 expect_error "empty method" 2 "--method: unknown method ''" --absent out.txt -- frames --method '' --input "$data/good.txt" --output out.txt
 expect_error "bad flag" 2 "--bogus" --absent out.txt -- frames --bogus --input "$data/good.txt" --output out.txt
 expect_error "missing --input" 2 "--input is required" --absent out.txt -- frames --output out.txt

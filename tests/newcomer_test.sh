@@ -116,7 +116,7 @@ if [ -s e.txt ] && cmp -s e.txt digits.txt; then ok; else bad "check --count 1e2
 
 # A flag that takes a name takes only its names: CLI11's CheckedTransformer
 # alone would also take the values they map to (--language 1 for hlsl).
-expect_error "frames --language 1" 2 "--language: unknown language '1' (known: glsl, hlsl)" --absent out.txt -- \
+expect_error "frames --language 1" 2 "--language: unknown language '1' (known: glsl, hlsl, slang)" --absent out.txt -- \
     frames --language 1 --input vectors.txt --output out.txt
 expect_error "unpack --layout 0" 2 "--layout: '0' is not a layout (32 or 64)" --absent out.txt -- \
     unpack --layout 0 --input words.txt --output out.txt

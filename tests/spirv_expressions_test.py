@@ -16,7 +16,7 @@ ONB_ALLOW_CONTRACTION (the opt-in must give the compiler its fmas back).
 WGSL is not here: no SPIR-V backend of a WGSL compiler is at hand (wgpu's
 naga is inside wgpu-native, which exposes no SPIR-V output); see docs/api.md.
 
-Usage: spirv_expressions_test.py ROOT GLSLANG GLSLC SPIRV_DIS [SLANGC]
+Usage: spirv_expressions_test.py ROOT GLSLANG GLSLC SPIRV_DIS [SLANGC SLANG_SPIRV_DIS]
 """
 import os
 import shutil
@@ -44,9 +44,10 @@ def compile_variants(root, tools, out, shaders=None):
         "hlsl glslangValidator -Od": [glslang, "-V", "-D", "-S", "comp", "-e", "main", "-Od", "--target-env",
                                       "vulkan1.1", *inc, os.path.join(k, "onb_frames.comp.hlsl")],
     }
-    if slangc:
-        jobs["slang slangc"] = [slangc, os.path.join(k, "onb_frames.comp.slang"), "-target", "spirv", "-entry",
-                                "main", "-stage", "compute", "-I", s, "-I", k]
+    if slangc:  # as tests/CMakeLists.txt and docs/api.md compile it: -fp-mode precise
+        jobs["slang slangc -fp-mode precise"] = [slangc, os.path.join(k, "onb_frames.comp.slang"), "-target", "spirv",
+                                                 "-entry", "main", "-stage", "compute", "-O0", "-fp-mode", "precise",
+                                                 "-I", s]
     spvs = {}
     for name, cmd in jobs.items():
         spv = os.path.join(out, name.replace(" ", "_").replace("-", "") + ".spv")
@@ -57,9 +58,10 @@ def compile_variants(root, tools, out, shaders=None):
     return spvs
 
 
-def analyse(spirv_dis, spvs):
-    """(method, variant) -> (six expressions, fma, uncontracted)."""
-    return {(m, v): spirv_expressions.expressions(spirv_dis, spv, i)
+def analyse(spirv_dis, spvs, slang_dis=None):
+    """(method, variant) -> (six expressions, fma, uncontracted). Slang's
+    SPIR-V needs a newer spirv-dis than Debian's (its OpSource)."""
+    return {(m, v): spirv_expressions.expressions(slang_dis if v.startswith("slang") else spirv_dis, spv, i)
             for v, spv in spvs.items() for i, m in enumerate(METHODS)}
 
 
@@ -117,10 +119,11 @@ def main(argv):
         print(__doc__)
         return 2
     root, glslang, glslc, spirv_dis = argv[1:5]
-    tools = {"glslang": glslang, "glslc": glslc, "slangc": argv[5] if len(argv) > 5 and argv[5] else None}
+    slangc = argv[5] if len(argv) > 6 and argv[5] and argv[6] else None
+    tools = {"glslang": glslang, "glslc": glslc, "slangc": slangc}
     with tempfile.TemporaryDirectory() as tmp:
         spvs = compile_variants(root, tools, tmp)
-        results = analyse(spirv_dis, spvs)
+        results = analyse(spirv_dis, spvs, argv[6] if slangc else None)
         for m in METHODS:
             sizes = ", ".join(str(sum(len(e) for e in results[(m, v)][0])) for v in spvs)
             print(f"{m:14} the same six expressions in {len(spvs)} variants ({sizes} characters)")

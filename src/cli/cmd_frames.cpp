@@ -21,15 +21,16 @@
 namespace onb::cli {
 
 namespace {
-// `--language glsl|hlsl`, and `all` (both, GLSL first) where `all_allowed`:
-// the value is an index into all_languages, or -1 for all.
+// `--language glsl|hlsl|slang`, and `all` (every language this build has,
+// GLSL first) where `all_allowed`: the value is an index into all_languages,
+// or -1 for all.
 CLI::Option* add_language(CLI::App* sub, int& language, bool all_allowed, const std::string& help)
 {
     std::vector<std::pair<std::string, int>> choices;
     for (std::size_t i = 0; i < gpu::all_languages.size(); ++i)
         choices.emplace_back(name(gpu::all_languages[i]), int(i));
     if (all_allowed) choices.emplace_back("all", -1);
-    const std::string known = all_allowed ? "glsl, hlsl, all" : "glsl, hlsl";
+    const std::string known = all_allowed ? "glsl, hlsl, slang, all" : "glsl, hlsl, slang";
     return add_choice(sub, "--language", language, choices,
                       [known](const std::string& s) { return "unknown language '" + s + "' (known: " + known + ")"; },
                       help);
@@ -37,8 +38,18 @@ CLI::Option* add_language(CLI::App* sub, int& language, bool all_allowed, const 
 
 std::vector<gpu::Language> languages_of(int language)
 {
-    if (language < 0) return {gpu::all_languages.begin(), gpu::all_languages.end()};
-    return {gpu::all_languages[std::size_t(language)]};
+    std::vector<gpu::Language> out;
+    if (language < 0) {
+        for (gpu::Language l : gpu::all_languages)
+            if (gpu::built(l)) out.push_back(l);
+        return out;
+    }
+    const gpu::Language l = gpu::all_languages[std::size_t(language)];
+    if (!gpu::built(l))
+        throw UsageError("--language " + std::string(name(l)) +
+                         ": this onb was built without slangc (tools/bootstrap.sh test pins slangtorch's in .venv; "
+                         "then reconfigure and rebuild)");
+    return {l};
 }
 } // namespace
 
@@ -138,7 +149,7 @@ Action register_frames(CLI::App& app)
     auto* sub = app.add_subcommand("frames", "compute frames on the device for a file of vectors");
     sub->add_option("--method", f->method, "branchless, revised, frisvad, hughes-moller, frisvad-max, stark, continuous")
         ->capture_default_str();
-    add_language(sub, f->language, false, "kernel: glsl (onb.glsl) or hlsl (onb.hlsl)");
+    add_language(sub, f->language, false, "kernel: glsl (onb.glsl), hlsl (onb.hlsl) or slang (import onb)");
     sub->add_option("--input", f->input, "vectors: text, one per line, three numbers; or float32 (N, 3) .npy")
         ->required();
     sub->add_option("--output", f->output, "frames: text, six numbers per line (b1, b2); or float32 (N, 2, 3) .npy")
@@ -203,7 +214,7 @@ Action register_check(CLI::App& app)
         ->transform(count_notation())
         ->check(CLI::Range(std::size_t(1), std::size_t(1) << 30));
     sub->add_option("--seed", f->seed, "seed of the random set")->capture_default_str();
-    add_language(sub, f->language, true, "kernels to check: glsl (onb.glsl), hlsl (onb.hlsl) or all");
+    add_language(sub, f->language, true, "kernels to check: glsl (onb.glsl), hlsl (onb.hlsl), slang (import onb) or all (those built)");
     sub->add_flag("--validation", f->validation, "run with the Vulkan validation layer; any message fails");
     add_device_option(sub, f->device);
     return [sub, f] {

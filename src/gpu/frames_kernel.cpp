@@ -24,11 +24,36 @@ std::uint32_t spirv_local_size_x(std::span<const std::uint32_t> spirv)
     return 0;
 }
 
+bool built(Language l)
+{
+#ifdef ONB_HAVE_SLANG
+    (void)l;
+    return true;
+#else
+    return l != Language::slang;
+#endif
+}
+
+namespace {
+
+std::span<const std::uint32_t> frames_spirv(Language language)
+{
+    if (language == Language::glsl) return spirv::onb_frames_comp;
+    if (language == Language::hlsl) return spirv::onb_frames_comp_hlsl;
+#ifdef ONB_HAVE_SLANG
+    return spirv::onb_frames_comp_slang;
+#else
+    throw Error("this onb was built without slangc, so it has no Slang kernel (tools/bootstrap.sh test pins "
+                "slangtorch's slangc in .venv; reconfigure after it)");
+#endif
+}
+
+} // namespace
+
 FramesKernel::FramesKernel(Device& device, FramesLimits limits, Language language)
-    : device_(device), limits_(limits), language_(language),
-      spirv_(language == Language::glsl ? spirv::onb_frames_comp : spirv::onb_frames_comp_hlsl),
-      // HLSL cannot make [numthreads] a specialization constant: take the
-      // module's own size, so the dispatches cover exactly the elements.
+    : device_(device), limits_(limits), language_(language), spirv_(frames_spirv(language)),
+      // HLSL and Slang cannot make [numthreads] a specialization constant:
+      // take the module's own size, so the dispatches cover exactly the elements.
       local_size_(language == Language::glsl ? limits.local_size : spirv_local_size_x(spirv_))
 {
     if (local_size_ == 0) throw Error("the " + std::string(name(language)) + " frames kernel has no workgroup size");

@@ -23,15 +23,19 @@ namespace onb::gpu {
 using Frames = std::vector<Basis<float>>;
 
 // The language of the frames kernel FramesKernel dispatches: onb_frames.comp
-// (onb.glsl) or onb_frames.comp.hlsl (onb.hlsl), with the same bindings, push
-// constants and method constant.
-enum class Language { glsl, hlsl };
-inline constexpr std::array<Language, 2> all_languages = {Language::glsl, Language::hlsl};
+// (onb.glsl), onb_frames.comp.hlsl (onb.hlsl) or onb_frames.comp.slang
+// (`import onb;`), with the same bindings, push constants and method constant.
+enum class Language { glsl, hlsl, slang };
+inline constexpr std::array<Language, 3> all_languages = {Language::glsl, Language::hlsl, Language::slang};
 
 constexpr std::string_view name(Language l)
 {
-    return l == Language::glsl ? "glsl" : "hlsl";
+    return l == Language::glsl ? "glsl" : l == Language::hlsl ? "hlsl" : "slang";
 }
+
+// Whether this build carries the language's kernel: Slang's only where
+// slangc was found at build time (tools/bootstrap.sh test pins it).
+bool built(Language l);
 
 inline std::optional<Language> parse_language(std::string_view s)
 {
