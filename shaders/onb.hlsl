@@ -34,6 +34,13 @@
 #ifndef ONB_HLSL
 #define ONB_HLSL
 
+// The version of onb these functions belong to, equal to the CMake project's
+// (tests/parity_test.py): a major version changes only where a stable function
+// (docs/api.md, "What is stable") changes its name, arguments or results.
+#define ONB_VERSION_MAJOR 0
+#define ONB_VERSION_MINOR 1
+#define ONB_VERSION_PATCH 0
+
 // Every float operation of every function here is `precise` (SPIR-V
 // NoContraction): no compiler may fuse a * b + c into an fma, and no
 // compiler or driver may reorder or otherwise rearrange the operations, so

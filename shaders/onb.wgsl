@@ -16,9 +16,9 @@
 //   * The formulas follow their sources operation for operation, so an
 //     implementation with correctly rounded division that does not fuse
 //     multiply-adds gives the bits of the C++ reference (src/onb/onb.hpp,
-//     built with -ffp-contract=off). tests/wgsl/ measures exactly that in wgpu
-//     on lavapipe and in Chromium (Dawn) on SwiftShader, docs/wgsl.md has the
-//     figures.
+//     built with -ffp-contract=off). tools/wgsl/ (the wgsl_* tests)
+//     measures exactly that in wgpu on lavapipe and in Chromium (Dawn) on
+//     SwiftShader; docs/wgsl.md has the figures.
 //   * Signed zero: onb_branchless takes its hemisphere from the sign bit of
 //     n.z (bitcast, a true copysign): n.z = -0.0 is the southern hemisphere.
 //     onb_revised keeps Listing 2's `n.z < 0.0`, which sends -0.0 north.
@@ -39,6 +39,12 @@ struct OnbBasis {
 }
 
 // Method ids shared with the host (src/onb/method.hpp), onb.glsl and onb.hlsl.
+// The version of onb these functions belong to, equal to the CMake project's
+// (tests/parity_test.py); see docs/api.md, "What is stable".
+const ONB_VERSION_MAJOR: i32 = 0;
+const ONB_VERSION_MINOR: i32 = 1;
+const ONB_VERSION_PATCH: i32 = 0;
+
 const ONB_METHOD_BRANCHLESS: i32 = 0;
 const ONB_METHOD_REVISED: i32 = 1;
 const ONB_METHOD_FRISVAD: i32 = 2;
@@ -140,7 +146,8 @@ fn onb_continuous(n: vec3f) -> OnbBasis {
 }
 
 // The method of id `method` (an ONB_METHOD_* value; a constant or an
-// `override` lets the compiler keep one case). Unknown ids give continuous.
+// `override` lets the compiler keep one case). An id that is no method gives
+// branchless, the default method, as in every language.
 fn onb_basis(method: i32, n: vec3f) -> OnbBasis {
     switch (method) {
         case ONB_METHOD_BRANCHLESS: { return onb_branchless(n); }
@@ -149,7 +156,8 @@ fn onb_basis(method: i32, n: vec3f) -> OnbBasis {
         case ONB_METHOD_HUGHES_MOLLER: { return onb_hughes_moller(n); }
         case ONB_METHOD_FRISVAD_MAX: { return onb_frisvad_max(n); }
         case ONB_METHOD_STARK: { return onb_stark(n); }
-        default: { return onb_continuous(n); }
+        case ONB_METHOD_CONTINUOUS: { return onb_continuous(n); }
+        default: { return onb_branchless(n); } // an id that is no method: the default method, as everywhere
     }
 }
 

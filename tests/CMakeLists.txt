@@ -165,6 +165,10 @@ if(NOT ONB_SYSTEM_PYTHON3)
 endif()
 # The source tree's layering: no layer of src/ includes one above it.
 add_test(NAME layering COMMAND ${ONB_SYSTEM_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/layering_test.py ${PROJECT_SOURCE_DIR})
+# The twins in step where no bit is checked (issue 37): function names and
+# arity, method ids, the fallback for an unknown id, the version, and every
+# path a comment cites; planted drift must fail it.
+add_test(NAME parity COMMAND ${ONB_SYSTEM_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/parity_test.py ${PROJECT_SOURCE_DIR})
 # Functions fit on a screen: no body in src/ over 60 lines, no file over 500.
 add_test(NAME function_length
          COMMAND ${ONB_SYSTEM_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/layering_test.py ${PROJECT_SOURCE_DIR} --function-lines 60)

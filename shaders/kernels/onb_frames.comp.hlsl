@@ -1,5 +1,5 @@
 // onb_frames.comp.hlsl — the HLSL twin of onb_frames.comp, run by the same host
-// code (src/gpu/runner.cpp) with the same bindings, push constants and
+// code (src/gpu/frames_kernel.cpp) with the same bindings, push constants and
 // method constant (constant_id 1): one frame per input normal. Input: tightly packed
 // float triples; output: six floats per frame (b1x b1y b1z b2x b2y b2z).
 // Compiled as compute, entry point main (the compound suffix .comp.hlsl).

@@ -16,6 +16,13 @@
 #include <glm/mat3x3.hpp>
 #include <glm/vec3.hpp>
 
+// The version of onb, equal to the CMake project's and to the shader
+// includes' ONB_VERSION_* (tests/parity_test.py); see docs/api.md, "What is
+// stable".
+#define ONB_VERSION_MAJOR 0
+#define ONB_VERSION_MINOR 1
+#define ONB_VERSION_PATCH 0
+
 namespace onb {
 
 template <typename T>
