@@ -222,8 +222,14 @@ inline Out frisvad_below(Tape& t, const vec3<float>& n, float threshold)
     const F b = t.mul(t.mul(t.neg(x), y), a);
     return {{t.madd(t.neg(t.mul(x, x)), a, one), b, t.neg(x), b, t.madd(t.neg(t.mul(y, y)), a, one), t.neg(y)}};
 }
-inline Out frisvad(Tape& t, const vec3<float>& n) { return frisvad_below(t, n, -0.9999999f); }
-inline Out frisvad_max(Tape& t, const vec3<float>& n) { return frisvad_below(t, n, -0.99998796f); }
+inline Out frisvad(Tape& t, const vec3<float>& n)
+{
+    return frisvad_below(t, n, -0.9999999f);
+}
+inline Out frisvad_max(Tape& t, const vec3<float>& n)
+{
+    return frisvad_below(t, n, -0.99998796f);
+}
 
 inline Out continuous(Tape& t, const vec3<float>& n)
 {
@@ -461,7 +467,10 @@ inline Allowance allowances(const std::vector<Node>& t)
             e.device[i] = std::max((hi - dn) + lo, (up - hi) - lo);
             range[i] = {dn, up};
         } else if (zero[d.a] || zero[d.b]) {
-            range[i] = zero[i] ? Range{0, 0} : zero[d.b] ? range[d.a] : d.op == Op::sub ? Range{-range[d.b].hi, -range[d.b].lo} : range[d.b];
+            range[i] = zero[i]           ? Range{0, 0}
+                       : zero[d.b]       ? range[d.a]
+                       : d.op == Op::sub ? Range{-range[d.b].hi, -range[d.b].lo}
+                                         : range[d.b];
         } else {
             range[i] = exact_range(d.op, range[d.a], range[d.b]);
             if (!exact_dev) e.device[i] = spacing(range[i].mag());
@@ -483,7 +492,8 @@ inline std::array<double, 6> first_order_bound(Method m, const vec3<float>& n, b
     std::array<double, 6> out{};
     for (int k = 0; k < 6; ++k) {
         const std::vector<double> g = t.adjoints(o.c[k].id);
-        for (std::size_t i = 0; i < g.size(); ++i) out[k] += std::abs(g[i]) * (e.device[i] + (reference ? e.reference[i] : 0));
+        for (std::size_t i = 0; i < g.size(); ++i)
+            out[k] += std::abs(g[i]) * (e.device[i] + (reference ? e.reference[i] : 0));
     }
     return out;
 }

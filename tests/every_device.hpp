@@ -45,7 +45,7 @@ public:
     F dot(const F (&v)[3]);
 
     struct Result {
-        double worst = 0, bound = 0; // in u times the component's magnitude
+        double worst = 0, bound = 0;  // in u times the component's magnitude
         std::array<float, 6> frame{}; // the worst driver's frame
         long drivers = 0;
     };
@@ -72,8 +72,8 @@ private:
     void walk_extremes(std::vector<double>& up, std::vector<double>& down) const;
 
     std::vector<Slot> slots_;
-    std::vector<int> choice_; // per slot: the option this run takes
-    std::vector<char> free_;  // per slot: in the component's cone
+    std::vector<int> choice_;  // per slot: the option this run takes
+    std::vector<char> free_;   // per slot: in the component's cone
     std::vector<float> value_; // per slot: this run's result
     std::size_t pos_ = 0;
 };

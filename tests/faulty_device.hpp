@@ -153,7 +153,10 @@ private:
         }
         ~FlippingBuffer() override { dev_.flipping_.erase(this); }
         std::size_t size() const override { return real_->size(); }
-        void write(const void* src, std::size_t bytes, std::size_t offset) override { real_->write(src, bytes, offset); }
+        void write(const void* src, std::size_t bytes, std::size_t offset) override
+        {
+            real_->write(src, bytes, offset);
+        }
         std::uint64_t device_address() const override { return real_->device_address(); }
         void read(void* dst, std::size_t bytes, std::size_t offset) override
         {

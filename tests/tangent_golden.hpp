@@ -26,8 +26,8 @@
 namespace onb::test {
 
 struct GoldenLine {
-    bool pack = false;         // pack: frame -> word; unpack: word -> frame
-    int layout = 32;           // 32 or 64
+    bool pack = false; // pack: frame -> word; unpack: word -> frame
+    int layout = 32;   // 32 or 64
     Method reference = Method::continuous;
     TangentFrame frame{};      // the input (pack) or the expected frame (unpack)
     std::string frame_text[7]; // the floats as written (%.9g)
@@ -95,7 +95,8 @@ inline GoldenTable read_golden(const char* path = ONB_TANGENT_GOLDEN)
             fields >> g.frame_text[k];
             char* end = nullptr;
             f[k] = std::strtof(g.frame_text[k].c_str(), &end);
-            if (g.frame_text[k].empty() || *end) throw std::runtime_error(where + ": '" + g.frame_text[k] + "' is not a float");
+            if (g.frame_text[k].empty() || *end)
+                throw std::runtime_error(where + ": '" + g.frame_text[k] + "' is not a float");
         }
         if (g.pack) fields >> word;
         std::string extra;

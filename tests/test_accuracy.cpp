@@ -332,7 +332,8 @@ TEST(Generators, AreUnitAndDistinct)
         EXPECT_NEAR(cs.x, std::cos(2 * M_PI * t), 2e-7);
         EXPECT_NEAR(cs.y, std::sin(2 * M_PI * t), 2e-7);
     }
-    for (float x = 1e-7f; x <= 1; x *= 1.37f) EXPECT_NEAR(log_unit(x), std::log(double(x)), 4e-7 * (1 + std::abs(std::log(x))));
+    for (float x = 1e-7f; x <= 1; x *= 1.37f)
+        EXPECT_NEAR(log_unit(x), std::log(double(x)), 4e-7 * (1 + std::abs(std::log(x))));
 }
 
 } // namespace

@@ -85,7 +85,8 @@ TEST(CheckTable, NamesTheBoundsItApplies)
     print_check(out, info, ToleranceMode::vulkan_rules, {});
     // The smallest and the largest method's bound, whichever methods those are.
     double least = tolerance_factor(Method::continuous), most = 0;
-    for (Method m : all_methods) least = std::min(least, tolerance_factor(m)), most = std::max(most, tolerance_factor(m));
+    for (Method m : all_methods)
+        least = std::min(least, tolerance_factor(m)), most = std::max(most, tolerance_factor(m));
     EXPECT_LT(least, most);
     char bounds[64];
     std::snprintf(bounds, sizeof bounds, "%.4gu to %.4gu x component magnitude", least, most);
@@ -118,7 +119,10 @@ TEST(Compare, NanSignAndPayloadAreTheOneException)
 class CheckFails : public ::testing::Test {
 protected:
     test::FaultyDevice dev{test::real_device()};
-    void TearDown() override { EXPECT_EQ(test::real_device().validation_messages(), 0u) << "validation layer messages"; }
+    void TearDown() override
+    {
+        EXPECT_EQ(test::real_device().validation_messages(), 0u) << "validation layer messages";
+    }
 
     struct Run {
         std::vector<CheckRow> rows;
@@ -147,7 +151,8 @@ protected:
 // FAIL, the verdict counts them, the status is 1.
 TEST_F(CheckFails, OneUlpOffFailsTheRowAndExitsOne)
 {
-    if (!dev.info().is_exact_cpu_driver()) GTEST_SKIP() << "one ulp is within the Vulkan bound off the exact CPU drivers";
+    if (!dev.info().is_exact_cpu_driver())
+        GTEST_SKIP() << "one ulp is within the Vulkan bound off the exact CPU drivers";
     dev.substitute_kernel = true;
     dev.fault = test::bit_flip;
     dev.fault_index = 5;
@@ -162,7 +167,8 @@ TEST_F(CheckFails, OneUlpOffFailsTheRowAndExitsOne)
         EXPECT_EQ(row.agreement.beyond_tolerance, 1u) << name(row.method) << " on " << row.set;
         EXPECT_EQ(row.agreement.first_beyond, 5u) << name(row.method) << " on " << row.set;
         // The row is printed as failing.
-        const std::string start = std::string(name(row.method)) + std::string(15 - name(row.method).size(), ' ') + row.set;
+        const std::string start =
+            std::string(name(row.method)) + std::string(15 - name(row.method).size(), ' ') + row.set;
         const auto at = r.table.find(start);
         ASSERT_NE(at, std::string::npos) << start << " not in\n" << r.table;
         const std::string line = r.table.substr(at, r.table.find('\n', at) - at);

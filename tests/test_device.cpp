@@ -65,8 +65,7 @@ TEST_P(DeviceMethod, AgreesWithReferenceOnEveryBuiltinSet)
     }
 }
 
-INSTANTIATE_TEST_SUITE_P(Methods, DeviceMethod, ::testing::ValuesIn(all_methods),
-                         test::NameParam());
+INSTANTIATE_TEST_SUITE_P(Methods, DeviceMethod, ::testing::ValuesIn(all_methods), test::NameParam());
 
 // Duff et al. 2017, Section 2, on the device.
 TEST_F(Device, PaperFailuresReproduce)
@@ -161,8 +160,9 @@ TEST_F(Device, AddressedCopyKernelStoresItsInput)
     const gpu::SpecConstant c[] = {{0, 64}, {1, 0}, {3, 1}};
     const gpu::BenchBdaKernel k(device(), c);
     const std::uint64_t s = src->device_address(), d = dst->device_address();
-    const gpu::Dispatch dispatch = k.dispatch({}, {0, std::uint32_t(n), std::uint32_t(s), std::uint32_t(s >> 32),
-                                                   std::uint32_t(d), std::uint32_t(d >> 32)}, 4);
+    const gpu::Dispatch dispatch = k.dispatch(
+        {}, {0, std::uint32_t(n), std::uint32_t(s), std::uint32_t(s >> 32), std::uint32_t(d), std::uint32_t(d >> 32)},
+        4);
     device().run({&dispatch, 1});
     std::vector<float> out(6 * n + 4);
     dst->read(out.data(), out.size() * 4);

@@ -49,7 +49,10 @@ protected:
     }
 };
 
-std::size_t frames_bytes(std::size_t count) { return (6 * count + 2 * gpu::guard_words) * sizeof(float); }
+std::size_t frames_bytes(std::size_t count)
+{
+    return (6 * count + 2 * gpu::guard_words) * sizeof(float);
+}
 
 // The canary of the poison: reruns (LVP_POISON_MEMORY=1): memory the device
 // never wrote reads back as the driver's poison, a non-zero byte repeated,
@@ -204,12 +207,13 @@ TEST_P(FaultyKernel, FailsLoudly)
     }
 }
 
-INSTANTIATE_TEST_SUITE_P(Kernel, FaultyKernel,
-                         ::testing::Values(KernelFault{1, "left output element 517 ", true},
-                                           KernelFault{2, "wrote outside its output range (guard word 0 after it", false},
-                                           KernelFault{3, "wrote outside its output range (guard word 0 before it", false},
-                                           KernelFault{4, "left output element 517 ", true}),
-                         [](const auto& info) { return fault_name(info.param.fault); });
+INSTANTIATE_TEST_SUITE_P(
+    Kernel, FaultyKernel,
+    ::testing::Values(KernelFault{1, "left output element 517 ", true},
+                      KernelFault{2, "wrote outside its output range (guard word 0 after it", false},
+                      KernelFault{3, "wrote outside its output range (guard word 0 before it", false},
+                      KernelFault{4, "left output element 517 ", true}),
+    [](const auto& info) { return fault_name(info.param.fault); });
 
 // The accuracy run's recheck (every 65536th sample recomputed on the CPU):
 // one bit flipped in what the host reads back of a rechecked sample fails the
@@ -229,7 +233,8 @@ TEST_F(Faults, AccuracyRecheckFailsTheRunOnAWrongSample)
     };
     const Plant plants[] = {
         // Dump 1 holds sample 65536; word 4 is its b1.x.
-        {Reduction::device, 1, 12 + 4, "accuracy: device frame of sample 65536 (continuous) disagrees with the CPU reference"},
+        {Reduction::device, 1, 12 + 4,
+         "accuracy: device frame of sample 65536 (continuous) disagrees with the CPU reference"},
         {Reduction::device, 1, 0, "accuracy: the device generated ("},
         {Reduction::cpu, 1, gpu::guard_words, "accuracy: device frame disagrees with the CPU reference"},
     };

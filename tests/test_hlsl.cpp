@@ -140,7 +140,8 @@ TEST_F(Hlsl, BadInputTableIsTheSameForBothLanguages)
         EXPECT_EQ(a.nan_payload_only, b.nan_payload_only) << where;
         EXPECT_EQ(a.beyond_tolerance, b.beyond_tolerance) << where;
         EXPECT_EQ(a.agrees, b.agrees) << where;
-        EXPECT_TRUE(bits(float(a.max_error)) == bits(float(b.max_error)) || (a.max_error != a.max_error && b.max_error != b.max_error))
+        EXPECT_TRUE(bits(float(a.max_error)) == bits(float(b.max_error)) ||
+                    (a.max_error != a.max_error && b.max_error != b.max_error))
             << where << ": " << a.max_error << " against " << b.max_error;
         EXPECT_EQ(differing_components({a.first_frame}, {b.first_frame}, true), 0u) << where;
     }
@@ -160,7 +161,8 @@ TEST_F(Hlsl, BadInputTableIsTheSameForBothLanguages)
 // bits on lavapipe, NaN sign bits aside.
 TEST_F(Hlsl, BadInputFramesMatchGlslBitForBit)
 {
-    if (!device().info().is_exact_cpu_driver()) GTEST_SKIP() << "kernel twins are bit-exact on lavapipe and SwiftShader";
+    if (!device().info().is_exact_cpu_driver())
+        GTEST_SKIP() << "kernel twins are bit-exact on lavapipe and SwiftShader";
     gpu::FramesKernel glsl(device(), {}, gpu::Language::glsl);
     gpu::FramesKernel hlsl(device(), {}, gpu::Language::hlsl);
     for (const auto& cls : study::bad_input_classes())
@@ -235,8 +237,8 @@ std::vector<std::uint32_t> run_tangent_twin(const char* spirv_path, Method m, co
     input->write(words.data(), words.size() * 4);
     std::vector<std::uint32_t> host(in.size() * twin_out_words, gpu::poison_word);
     out->write(host.data(), host.size() * 4);
-    gpu::Dispatch d{kernel.get(), {input.get(), out.get()}, {std::uint32_t(in.size())},
-                    std::uint32_t((in.size() + 63) / 64)};
+    gpu::Dispatch d{
+        kernel.get(), {input.get(), out.get()}, {std::uint32_t(in.size())}, std::uint32_t((in.size() + 63) / 64)};
     device().run({&d, 1});
     out->read(host.data(), host.size() * 4);
     return host;
@@ -299,7 +301,8 @@ TEST_F(Hlsl, TangentTwinGivesTheGlslAndCppBitsForEveryReference)
         SCOPED_TRACE(std::string(name(m)));
         EXPECT_EQ(unwritten, 0u);
         EXPECT_EQ(differ, 0u) << "of " << g.size() << " words, HLSL against GLSL";
-        for (std::size_t k = 0; k < twin_out_words; ++k) EXPECT_EQ(cpu_differ[k], 0u) << "output word " << k << ", HLSL against C++";
+        for (std::size_t k = 0; k < twin_out_words; ++k)
+            EXPECT_EQ(cpu_differ[k], 0u) << "output word " << k << ", HLSL against C++";
     }
 }
 
@@ -319,9 +322,12 @@ TEST_F(Hlsl, TangentTwinsGiveTheGoldenBits)
             if (g.reference != m) continue;
             lines.push_back(&g);
             TwinInput e;
-            if (g.pack) e.f = g.frame;
-            else if (g.layout == 32) e.p = std::uint32_t(g.word);
-            else e.q = g.word;
+            if (g.pack)
+                e.f = g.frame;
+            else if (g.layout == 32)
+                e.p = std::uint32_t(g.word);
+            else
+                e.q = g.word;
             in.push_back(e);
         }
         for (const char* spirv : {ONB_TANGENT_TWIN_GLSL, ONB_TANGENT_TWIN_HLSL}) {

@@ -64,7 +64,8 @@ TEST(FormatFloat, SameBytesAsPrintfWhereTheLayoutAndRoundingChange)
 {
     // Every float in [0.5, 0.53) and around the decimal exponents where %g
     // switches layout or the digit count carries (9.99999999e-5 -> 1e-4).
-    for (std::uint32_t u = 0x3f000000u; u < 0x3f080000u; ++u) ASSERT_EQ(fast9(std::bit_cast<float>(u)), printf9(std::bit_cast<float>(u)));
+    for (std::uint32_t u = 0x3f000000u; u < 0x3f080000u; ++u)
+        ASSERT_EQ(fast9(std::bit_cast<float>(u)), printf9(std::bit_cast<float>(u)));
     for (int e = -40; e <= 39; ++e) {
         const float p = std::pow(10.0f, float(e));
         float v = p;
@@ -102,8 +103,7 @@ TEST(FormatRows, AWorkersExceptionReachesTheCaller)
     EXPECT_THROW(run_two([&] { first_ran = true; }, [] { throw std::bad_alloc(); }), std::bad_alloc);
     EXPECT_TRUE(first_ran);
     // Both throw: the first half's error, as if run in order.
-    EXPECT_THROW(run_two([] { throw std::length_error("first"); }, [] { throw std::bad_alloc(); }),
-                 std::length_error);
+    EXPECT_THROW(run_two([] { throw std::length_error("first"); }, [] { throw std::bad_alloc(); }), std::length_error);
     // format_rows with more rows than a string can hold: each thread's
     // resize throws, and the caller gets the exception. (The values are never
     // read: the resize comes first.)
@@ -279,7 +279,8 @@ TEST(Npy, BadFilesAreOneLineErrorsNamingTheFile)
         {"PK\x03\x04 not numpy at all, long enough", "not a .npy file"},
         {std::string("\x93NUMPY\x04\x00", 8) + "xx", "unsupported .npy format version 4.0"},
         {header(good).substr(0, 40), "truncated .npy header"},
-        {header("{'descr': '<f8', 'fortran_order': False, 'shape': (2, 3), }") + data + data, "dtype '<f8', expected '<f4'"},
+        {header("{'descr': '<f8', 'fortran_order': False, 'shape': (2, 3), }") + data + data,
+         "dtype '<f8', expected '<f4'"},
         {header("{'descr': '>f4', 'fortran_order': False, 'shape': (2, 3), }") + data, "dtype '>f4'"},
         {header("{'descr': '<f4', 'fortran_order': True, 'shape': (2, 3), }") + data, "fortran_order True"},
         {header("{'descr': '<f4', 'fortran_order': False, 'shape': (2, 4), }") + data, "shape (2, 4), expected (N, 3)"},

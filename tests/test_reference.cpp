@@ -57,7 +57,8 @@ TEST_P(EveryMethod, RightHandedOrthonormalOnUniformSet)
         ASSERT_GT(determinant(n, f.b1, f.b2), 0.0);
         // b1 x b2 = n, every component.
         const vec3<double> c = glm::cross(vec3<double>(f.b1), vec3<double>(f.b2));
-        for (int k = 0; k < 3; ++k) ASSERT_NEAR(c[k], n[k], b.cross) << "component " << k << " of " << n.x << " " << n.y << " " << n.z;
+        for (int k = 0; k < 3; ++k)
+            ASSERT_NEAR(c[k], n[k], b.cross) << "component " << k << " of " << n.x << " " << n.y << " " << n.z;
 
         const vec3<double> nd = glm::normalize(vec3<double>(n));
         const auto g = compute(m, nd);
@@ -99,7 +100,8 @@ void expect_bits(const vec3<float>& b1, const vec3<float>& b2, const std::array<
 {
     const float got[6] = {b1.x, b1.y, b1.z, b2.x, b2.y, b2.z};
     for (int c = 0; c < 6; ++c)
-        EXPECT_EQ(bits(got[c]), bits(want[c])) << what << ", component " << c << ": " << got[c] << ", expected " << want[c];
+        EXPECT_EQ(bits(got[c]), bits(want[c]))
+            << what << ", component " << c << ": " << got[c] << ", expected " << want[c];
 }
 
 // The documented signed-zero rule (README, Conventions): branchless takes the

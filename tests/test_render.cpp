@@ -258,8 +258,8 @@ std::vector<Box> boxes(const study::SheetPlacement& l)
 {
     std::vector<Box> out;
     for (const auto& t : l.texts)
-        out.push_back({t.x, t.y, t.x + io::text_width(t.text, t.scale), t.y + io::text_height(t.scale),
-                       "text '" + t.text + "'"});
+        out.push_back(
+            {t.x, t.y, t.x + io::text_width(t.text, t.scale), t.y + io::text_height(t.scale), "text '" + t.text + "'"});
     for (const auto& i : l.images)
         out.push_back({i.x, i.y, i.x + l.cell, i.y + l.cell, "image " + std::to_string(i.result)});
     return out;

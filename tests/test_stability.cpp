@@ -281,8 +281,9 @@ TEST(FlushToZero, FiniteUnitInputsStayFiniteWhenDenormalsFlush)
     _mm_setcsr(saved | 0x8040u); // FTZ (bit 15) | DAZ (bit 6)
     std::vector<std::pair<std::string, gpu::Frames>> frames;
     for (const auto& c : unit)
-        for (Method m : all_methods) frames.emplace_back(c.name + ", " + std::string(name(m)), reference_frames(m, c.normals));
-    volatile float one = 1.0f; // not folded: a real multiply under the FTZ/DAZ mode
+        for (Method m : all_methods)
+            frames.emplace_back(c.name + ", " + std::string(name(m)), reference_frames(m, c.normals));
+    volatile float one = 1.0f;                        // not folded: a real multiply under the FTZ/DAZ mode
     const float flushed = unit[2].normals[0].x * one; // a denormal operand, read as zero
     _mm_setcsr(saved);
     ASSERT_EQ(flushed, 0.0f) << "the FTZ/DAZ mode did not take effect";

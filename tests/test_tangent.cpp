@@ -35,13 +35,17 @@ const float nan = std::numeric_limits<float>::quiet_NaN();
 std::vector<TangentFrame> all_test_frames(std::size_t random_count)
 {
     std::vector<TangentFrame> frames = study::random_frames(random_count, 7);
-    for (const auto& set : study::stress_frame_sets(7)) frames.insert(frames.end(), set.frames.begin(), set.frames.end());
+    for (const auto& set : study::stress_frame_sets(7))
+        frames.insert(frames.end(), set.frames.begin(), set.frames.end());
     const auto bad = study::bad_input_frames();
     frames.insert(frames.end(), bad.begin(), bad.end());
     return frames;
 }
 
-bool finite(const glm::vec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
+bool finite(const glm::vec3& v)
+{
+    return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
+}
 
 // --- The format on the CPU.
 
@@ -77,8 +81,9 @@ TEST(Tangent, RoundTripWithinBoundsOnRandomAndStressSets)
             unpack_tangent_frame(pack_tangent_frame(f.n, f.t, f.w), n, t, w);
             if (n != glm::vec3(0, 0, -1)) away_from_south.push_back(f);
         }
-        EXPECT_EQ(study::measure_pack(default_tangent_reference, tangent_bits32, away_from_south).perturbed_flips_absolute,
-                  0u);
+        EXPECT_EQ(
+            study::measure_pack(default_tangent_reference, tangent_bits32, away_from_south).perturbed_flips_absolute,
+            0u);
     }
 }
 
@@ -128,8 +133,10 @@ TEST(Tangent, BadInputIsDefined)
         EXPECT_EQ(w, -1.0f);
     }
     // w: only its sign; 0, -0 and NaN give +1.
-    for (const float pw : {0.0f, -0.0f, nan, 5.0f}) EXPECT_EQ(pack_tangent_frame(glm::vec3(0, 0, 1), glm::vec3(1, 0, 0), pw) >> 31, 0u);
-    for (const float nw : {-1e-30f, -7.0f, -inf}) EXPECT_EQ(pack_tangent_frame(glm::vec3(0, 0, 1), glm::vec3(1, 0, 0), nw) >> 31, 1u);
+    for (const float pw : {0.0f, -0.0f, nan, 5.0f})
+        EXPECT_EQ(pack_tangent_frame(glm::vec3(0, 0, 1), glm::vec3(1, 0, 0), pw) >> 31, 0u);
+    for (const float nw : {-1e-30f, -7.0f, -inf})
+        EXPECT_EQ(pack_tangent_frame(glm::vec3(0, 0, 1), glm::vec3(1, 0, 0), nw) >> 31, 1u);
     // Non-unit input: scaling by a power of two changes no bit; 1e38 (whose
     // squares overflow) still gives the frame within the round trip's bound.
     for (const auto& f : study::random_frames(2000, 11)) {
@@ -331,7 +338,8 @@ TEST(TangentGolden, TopOctahedralCodeDecodesAsTheOneBelow)
         for (const int shift : {0, l.normal_bits}) {
             const std::uint64_t field = top << shift;
             const std::uint64_t below = (g.word & ~field) | ((top - 1) << shift), at_top = g.word | field;
-            EXPECT_TRUE(same_bits(unpack_tangent_frame(g.reference, l, at_top), unpack_tangent_frame(g.reference, l, below)))
+            EXPECT_TRUE(
+                same_bits(unpack_tangent_frame(g.reference, l, at_top), unpack_tangent_frame(g.reference, l, below)))
                 << "line " << g.line << " shift " << shift;
         }
     }
@@ -344,7 +352,10 @@ protected:
     void TearDown() override { EXPECT_EQ(test::device().validation_messages(), 0u); }
 };
 
-bool exact_device() { return tolerance_mode(test::device().info()) == ToleranceMode::bit_exact; }
+bool exact_device()
+{
+    return tolerance_mode(test::device().info()) == ToleranceMode::bit_exact;
+}
 
 using test::within_one_angle_code;
 using test::within_unpack_tolerance;
@@ -378,8 +389,8 @@ TEST_F(DeviceTangent, UnpackEqualsTheTwinBitForBit)
     gpu::TangentRunner runner(test::device(), 64, 1 << 14);
     std::vector<std::uint64_t> words;
     for (std::uint64_t k = 0; k < 40000; ++k) words.push_back((k * 0x9e3779b97f4a7c15ull) >> 17);
-    for (const std::uint64_t special : {0ull, 0xffffffffull, 0x7fffffffull, 0x80000000ull, 0x000ffbffull,
-                                        0x000003ffull, 0xfffffc00ull})
+    for (const std::uint64_t special :
+         {0ull, 0xffffffffull, 0x7fffffffull, 0x80000000ull, 0x000ffbffull, 0x000003ffull, 0xfffffc00ull})
         words.push_back(special);
     for (const auto& f : all_test_frames(2000)) words.push_back(pack_tangent_frame(f.n, f.t, f.w));
     for (const int bits : {32, 64})
@@ -420,8 +431,10 @@ TEST_F(DeviceTangent, GoldenWordsAndFramesOnTheDevice)
             for (const auto& line : g.lines) {
                 if (line.layout != bits || line.reference != m) continue;
                 (line.pack ? packs : unpacks).push_back(&line);
-                if (line.pack) frames.push_back(line.frame);
-                else words.push_back(line.word);
+                if (line.pack)
+                    frames.push_back(line.frame);
+                else
+                    words.push_back(line.word);
             }
             const bool exact = exact_device();
             const auto got_words = runner.pack(m, bits, frames);
@@ -430,15 +443,15 @@ TEST_F(DeviceTangent, GoldenWordsAndFramesOnTheDevice)
                 SCOPED_TRACE("tangent_golden.txt:" + std::to_string(packs[i]->line));
                 if (exact) {
                     EXPECT_EQ(got_words[i], packs[i]->word);
-                }
-                else EXPECT_TRUE(within_one_angle_code(got_words[i], packs[i]->word, l));
+                } else
+                    EXPECT_TRUE(within_one_angle_code(got_words[i], packs[i]->word, l));
             }
             for (std::size_t i = 0; i < unpacks.size(); ++i, ++checked) {
                 SCOPED_TRACE("tangent_golden.txt:" + std::to_string(unpacks[i]->line));
                 if (exact) {
                     EXPECT_TRUE(same_bits(got_frames[i], unpacks[i]->frame));
-                }
-                else EXPECT_TRUE(within_unpack_tolerance(got_frames[i], unpacks[i]->frame));
+                } else
+                    EXPECT_TRUE(within_unpack_tolerance(got_frames[i], unpacks[i]->frame));
             }
         }
     EXPECT_GE(checked, 300u);
@@ -452,8 +465,8 @@ TEST_F(DeviceTangent, RoundTripOfStressSetsWithinBounds)
     std::vector<study::FrameSet> sets = study::stress_frame_sets(9);
     sets.push_back({"random", "", study::random_frames(100000, 9)});
     for (const auto& set : sets) {
-        const auto back = runner.unpack(default_tangent_reference, 32,
-                                        runner.pack(default_tangent_reference, 32, set.frames));
+        const auto back =
+            runner.unpack(default_tangent_reference, 32, runner.pack(default_tangent_reference, 32, set.frames));
         double normal_max = 0, rotation_max = 0;
         for (std::size_t i = 0; i < set.frames.size(); ++i) {
             const TangentFrame& f = set.frames[i];

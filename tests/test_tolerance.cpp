@@ -71,8 +71,14 @@ Basis<float> sloppy_frisvad_below(const V& n, int ulps, float threshold)
     const float b = -n.x * n.y * a;
     return {{std::fma(-n.x * n.x, a, 1.0f), b, -n.x}, {b, std::fma(-n.y * n.y, a, 1.0f), -n.y}};
 }
-Basis<float> sloppy_frisvad(const V& n, int ulps) { return sloppy_frisvad_below(n, ulps, -0.9999999f); }
-Basis<float> sloppy_frisvad_max(const V& n, int ulps) { return sloppy_frisvad_below(n, ulps, -0.99998796f); }
+Basis<float> sloppy_frisvad(const V& n, int ulps)
+{
+    return sloppy_frisvad_below(n, ulps, -0.9999999f);
+}
+Basis<float> sloppy_frisvad_max(const V& n, int ulps)
+{
+    return sloppy_frisvad_below(n, ulps, -0.99998796f);
+}
 
 // continuous: rho2 and the sums fused.
 Basis<float> sloppy_continuous(const V& n, int ulps)
@@ -126,9 +132,9 @@ struct Driver {
 };
 
 const Driver drivers[] = {
-    {Method::branchless, sloppy_branchless, 3},       {Method::revised, sloppy_revised, 3},
-    {Method::frisvad, sloppy_frisvad, 3},             {Method::hughes_moller, sloppy_hughes_moller, 2},
-    {Method::frisvad_max, sloppy_frisvad_max, 3},     {Method::stark, sloppy_stark, 2},
+    {Method::branchless, sloppy_branchless, 3},   {Method::revised, sloppy_revised, 3},
+    {Method::frisvad, sloppy_frisvad, 3},         {Method::hughes_moller, sloppy_hughes_moller, 2},
+    {Method::frisvad_max, sloppy_frisvad_max, 3}, {Method::stark, sloppy_stark, 2},
     {Method::continuous, sloppy_continuous, 3},
 };
 
@@ -155,7 +161,8 @@ TEST(Tolerance, EveryMethodModelledAsAConformingDriver)
         for (int ulps : {-d.conforming_ulps, d.conforming_ulps}) {
             const gpu::Frames f = run(n, d, ulps);
             const Agreement a = compare(d.method, n, f, ToleranceMode::vulkan_rules);
-            EXPECT_EQ(a.beyond_tolerance, 0u) << name(d.method) << " off by " << ulps << ", first at " << a.first_beyond;
+            EXPECT_EQ(a.beyond_tolerance, 0u)
+                << name(d.method) << " off by " << ulps << ", first at " << a.first_beyond;
             // The model is not the reference: the bound is doing work.
             EXPECT_GT(a.differing, n.size() / 10) << name(d.method) << " off by " << ulps;
         }
@@ -197,8 +204,14 @@ struct Reach {
     double over_binade = -1;     // its bound's largest excess over first_order_bound's
 };
 
-double component(const Basis<double>& b, int k) { return k < 3 ? b.b1[k] : b.b2[k - 3]; }
-double component(const Basis<float>& b, int k) { return k < 3 ? b.b1[k] : b.b2[k - 3]; }
+double component(const Basis<double>& b, int k)
+{
+    return k < 3 ? b.b1[k] : b.b2[k - 3];
+}
+double component(const Basis<float>& b, int k)
+{
+    return k < 3 ? b.b1[k] : b.b2[k - 3];
+}
 
 // Which inputs every_device.hpp searches (a few thousand drivers each): every
 // 16th of the set and the searched vectors at its end; every 128th under
@@ -300,20 +313,20 @@ Normals adversarial_set()
     for (const V& v : {
              V(-0x1.e4fae8p-13f, -0x1.0e4388p-10f, 0x1.ffffeep-1f), // branchless b, north: models 9.50
              V(0x1.c0239ep-11f, -0x1.247c36p-10f, -0x1.ffffdep-1f), // branchless b, south: models 9.50
-             V(-0x1.090878p-2f, 0x1.ee8dcp-1f, -0x1.4d259p-30f), // frisvad b: models 9.98
-             V(-0x1.fa787p-3f, -0x1.fb1ebcp-2f, -0x1.aa671ap-1f), // hughes-moller b1y: models 8.79
-             V(0x1.06266ep-4f, -0x1.fde0ep-1f, 0x1.08a1cp-4f), // stark b2z: models 8.68
+             V(-0x1.090878p-2f, 0x1.ee8dcp-1f, -0x1.4d259p-30f),    // frisvad b: models 9.98
+             V(-0x1.fa787p-3f, -0x1.fb1ebcp-2f, -0x1.aa671ap-1f),   // hughes-moller b1y: models 8.79
+             V(0x1.06266ep-4f, -0x1.fde0ep-1f, 0x1.08a1cp-4f),      // stark b2z: models 8.68
              V(-0x1.fefe28p-1f, -0x1.00cbacp-4f, -0x1.b7fffep-26f), // continuous b1x: models 14.35
-             V(0x1.08706ap-4f, -0x1.feee8ep-1f, -0x1.f40002p-22f), // continuous b2y: models 14.36
-             V(0x1.fdfd0ep-1f, 0x1.6ab916p-4f, -0x1.3ffffep-26f), // continuous b1x: models 14.54
-             V(-0x1.6ab916p-4f, 0x1.fdfd0ep-1f, -0x1.0ffffep-26f), // continuous b2y: models 14.59
-             V(0x1.15c26ap-13f, 0x1.d7ea3ep-10f, -0x1.ffffcap-1f), // branchless b: bound 9.50
+             V(0x1.08706ap-4f, -0x1.feee8ep-1f, -0x1.f40002p-22f),  // continuous b2y: models 14.36
+             V(0x1.fdfd0ep-1f, 0x1.6ab916p-4f, -0x1.3ffffep-26f),   // continuous b1x: models 14.54
+             V(-0x1.6ab916p-4f, 0x1.fdfd0ep-1f, -0x1.0ffffep-26f),  // continuous b2y: models 14.59
+             V(0x1.15c26ap-13f, 0x1.d7ea3ep-10f, -0x1.ffffcap-1f),  // branchless b: bound 9.50
              V(-0x1.ee864ep-1f, -0x1.093fcap-2f, -0x1.3c37fep-11f), // frisvad b: bound 9.99
-             V(-0x1.e3af34p-13f, 0x1.deef88p-12f, 0x1.fffffcp-1f), // hughes-moller bound 11.50
-             V(0x1.28482ep-12f, 0x1.deef88p-12f, 0x1.fffffcp-1f), // stark bound 11.50
-             V(-0x1.9cf284p-13f, 0x1.fffffap-12f, 0x1.fffffcp-1f), // hughes-moller every driver's bound 9.50
-             V(-0x1.8f0e38p-18f, 0x1.fef5fap-12f, 0x1.fffffcp-1f), // stark every driver's bound 9.49
-             V(-0x1.f7dd0cp-1f, 0x1.6ba962p-3f, -0x1.3ffffep-21f), // continuous b1x: bound 15.88
+             V(-0x1.e3af34p-13f, 0x1.deef88p-12f, 0x1.fffffcp-1f),  // hughes-moller bound 11.50
+             V(0x1.28482ep-12f, 0x1.deef88p-12f, 0x1.fffffcp-1f),   // stark bound 11.50
+             V(-0x1.9cf284p-13f, 0x1.fffffap-12f, 0x1.fffffcp-1f),  // hughes-moller every driver's bound 9.50
+             V(-0x1.8f0e38p-18f, 0x1.fef5fap-12f, 0x1.fffffcp-1f),  // stark every driver's bound 9.49
+             V(-0x1.f7dd0cp-1f, 0x1.6ba962p-3f, -0x1.3ffffep-21f),  // continuous b1x: bound 15.88
          })
         all.push_back(v);
     return all;
@@ -342,8 +355,9 @@ TEST(Tolerance, AdversarialDriversStayWithinTheBound)
         }
         // The count is attained at a power of two; the bound's own outward
         // widening (2^-50) and M's evaluation in double may exceed it by 1e-9.
-        EXPECT_LE(r.bound, derived_count(m) * (1 + 1e-6)) << name(m) << ": the first-order bound beyond the count at (" << n[r.bound_frame].x
-                                             << ", " << n[r.bound_frame].y << ", " << n[r.bound_frame].z << ")";
+        EXPECT_LE(r.bound, derived_count(m) * (1 + 1e-6))
+            << name(m) << ": the first-order bound beyond the count at (" << n[r.bound_frame].x << ", "
+            << n[r.bound_frame].y << ", " << n[r.bound_frame].z << ")";
         EXPECT_GE(r.bound, 0.95 * derived_count(m)) << name(m) << ": the count is not where the bound peaks";
     }
 }
@@ -456,7 +470,8 @@ TEST(Tolerance, WebPageHasTheSameCounts)
     std::ifstream js(ONB_SOURCE_DIR "/web/onb_ref.js");
     ASSERT_TRUE(js) << ONB_SOURCE_DIR "/web/onb_ref.js";
     std::string line;
-    while (std::getline(js, line) && line.rfind("const COUNTS = [", 0) != 0) {}
+    while (std::getline(js, line) && line.rfind("const COUNTS = [", 0) != 0) {
+    }
     ASSERT_EQ(line.rfind("const COUNTS = [", 0), 0u) << "no COUNTS line";
     const char* p = line.c_str() + line.find('[') + 1;
     for (Method m : all_methods) {
@@ -492,8 +507,8 @@ CrossSums cross_product_sums(Method m, int steps)
             if (S < (m == Method::stark ? 1 / (1 + a2) : 1 / (2 - a2))) continue;
             const double t1 = std::sqrt(a1), t2 = std::sqrt(a2), rs = std::sqrt(S);
             const double dot = (p(a1 * S) + p(a2 * S) + p(S)) / S, rsqrt = 4 * p(1 / rs) * rs;
-            const double c = (2 * p(rs) + 2 * std::max(p(a1 * rs), p(a2 * rs))) / rs +
-                             2 * (t1 * p(t1) + t2 * p(t2)) + rsqrt + dot;
+            const double c =
+                (2 * p(rs) + 2 * std::max(p(a1 * rs), p(a2 * rs))) / rs + 2 * (t1 * p(t1) + t2 * p(t2)) + rsqrt + dot;
             const double one = 2 + 2 * std::max(p(t1) / t1, p(t2) / t2) + rsqrt + dot;
             worst.c = std::max(worst.c, c), worst.one_product = std::max(worst.one_product, one);
         }

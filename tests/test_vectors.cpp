@@ -220,7 +220,7 @@ TEST(Reader, LinesAreCappedAt4KiB)
 {
     const std::size_t cap = VectorReader::max_line_bytes;
     const std::string pad(cap - 5, ' ');
-    EXPECT_EQ(reader_error("1 0 0" + pad + "\n"), "");                  // exactly the cap
+    EXPECT_EQ(reader_error("1 0 0" + pad + "\n"), ""); // exactly the cap
     EXPECT_EQ(reader_error("1 0 0" + pad + " \n"), ":1: line longer than 4096 bytes");
     EXPECT_EQ(reader_error("0 0 1\n#" + std::string(cap, 'c')), ":2: line longer than 4096 bytes");
     // Lines across the 64 KiB read buffer's edges are whole: 20 000 lines of
@@ -315,7 +315,8 @@ void stream_a_pipe_and_measure()
     std::printf("streamed %zu vectors in %.0f MiB: peak RSS %ld -> %ld KiB\n", vectors,
                 double(comment_lines * 4106 + short_lines * 6) / (1 << 20), before, after);
     // The marker the parent asks for: this process did measure, and passed.
-    if (!::testing::Test::HasFailure()) std::ofstream(std::getenv("ONB_READER_RSS_CHILD")) << "measured " << vectors << "\n";
+    if (!::testing::Test::HasFailure())
+        std::ofstream(std::getenv("ONB_READER_RSS_CHILD")) << "measured " << vectors << "\n";
 }
 
 // Memory stays bounded whatever the input's size: 256 MiB through a pipe
@@ -359,7 +360,8 @@ TEST(Reader, StreamsAPipeInBoundedMemory)
     ASSERT_EQ(::posix_spawn(&pid, exe.c_str(), nullptr, nullptr, argv, envp.data()), 0);
     int status = 0;
     ASSERT_EQ(::waitpid(pid, &status, 0), pid);
-    EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << "the measuring process failed (above), status " << status;
+    EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0)
+        << "the measuring process failed (above), status " << status;
     std::ifstream written(marker);
     std::string word;
     EXPECT_TRUE(written >> word && word == "measured") << "the measuring process (" << filter << ") did not measure";

@@ -27,8 +27,14 @@ using V = vec3<float>;
 
 namespace {
 
-double component(const Basis<double>& b, int k) { return k < 3 ? b.b1[k] : b.b2[k - 3]; }
-double component(const Basis<float>& b, int k) { return k < 3 ? b.b1[k] : b.b2[k - 3]; }
+double component(const Basis<double>& b, int k)
+{
+    return k < 3 ? b.b1[k] : b.b2[k - 3];
+}
+double component(const Basis<float>& b, int k)
+{
+    return k < 3 ? b.b1[k] : b.b2[k - 3];
+}
 
 // The models' largest |device - exact| / (u M) for component k of n (every
 // component for k < 0); with `bound`, the first-order bound there instead.
@@ -51,7 +57,8 @@ double score(Method m, const V& n, int k, bool bound)
     double best = 0;
     for (int dir : {-1, 1})
         for (bool fuse : {false, true})
-            best = std::max(best, std::abs(component(adversarial::worst_frame(m, n, k, dir, fuse), k) - component(exact, k)) / um);
+            best = std::max(
+                best, std::abs(component(adversarial::worst_frame(m, n, k, dir, fuse), k) - component(exact, k)) / um);
     return best;
 }
 
@@ -96,8 +103,8 @@ void run(const Search& s, std::uint64_t seed)
         const double v = score(s.method, n, s.component, s.bound);
         if (v > value) value = v, best = n;
     }
-    std::printf("V(%af, %af, %af), // %s %s %.2f\n", best.x, best.y, best.z, std::string(name(s.method)).c_str(), s.what,
-                value);
+    std::printf("V(%af, %af, %af), // %s %s %.2f\n", best.x, best.y, best.z, std::string(name(s.method)).c_str(),
+                s.what, value);
 }
 
 } // namespace

@@ -54,9 +54,18 @@ struct Input {
     V (*make)(std::uint64_t);
 };
 
-V double_rounded(std::uint64_t i) { return generate(Generator::double_rounded, 1, i); }
-V float_angles(std::uint64_t i) { return generate(Generator::float_angles, 1, i); }
-V gaussian(std::uint64_t i) { return generate(Generator::gaussian, 1, i); }
+V double_rounded(std::uint64_t i)
+{
+    return generate(Generator::double_rounded, 1, i);
+}
+V float_angles(std::uint64_t i)
+{
+    return generate(Generator::float_angles, 1, i);
+}
+V gaussian(std::uint64_t i)
+{
+    return generate(Generator::gaussian, 1, i);
+}
 // The double direction rounded, then normalised again in float (a common
 // "make sure it is unit" step): |n| - 1 grows.
 V renormalised(std::uint64_t i)

@@ -99,7 +99,8 @@ std::string unknown_argument(const CLI::App& app)
         for (const CLI::App* sub : app.get_subcommands([](const CLI::App*) { return true; }))
             commands.push_back(sub->get_name());
         // A family of commands named as one: its members.
-        if (extras.front() == "stability") return "unknown command 'stability' (the stability commands are disc, seams and bad-inputs)";
+        if (extras.front() == "stability")
+            return "unknown command 'stability' (the stability commands are disc, seams and bad-inputs)";
         const std::string hint = did_you_mean(extras.front(), commands);
         return "unknown command '" + extras.front() + "'" + (hint.empty() ? " (see 'onb --help')" : hint);
     }
@@ -120,7 +121,8 @@ std::string unknown_argument(const CLI::App& app)
 
 void add_device_option(CLI::App* sub, std::string& selector)
 {
-    sub->add_option("--device", selector, "lavapipe, swiftshader, a device index or a name substring (default: lavapipe; see 'onb devices')")
+    sub->add_option("--device", selector,
+                    "lavapipe, swiftshader, a device index or a name substring (default: lavapipe; see 'onb devices')")
         ->check(CLI::Validator(
             [](const std::string& s) { return s.empty() ? std::string("empty; 'onb devices' lists the devices") : ""; },
             "", "non-empty"));
@@ -190,18 +192,9 @@ App build_app()
     app.require_subcommand(1);
     app.set_version_flag("--version", std::string(ONB_VERSION));
     a.actions = {
-        register_devices(app),
-        register_frames(app),
-        register_check(app),
-        register_accuracy(app),
-        register_disc(app),
-        register_seams(app),
-        register_bad_inputs(app),
-        register_bench(app),
-        register_pack(app),
-        register_unpack(app),
-        register_pack_accuracy(app),
-        register_render(app),
+        register_devices(app), register_frames(app), register_check(app),         register_accuracy(app),
+        register_disc(app),    register_seams(app),  register_bad_inputs(app),    register_bench(app),
+        register_pack(app),    register_unpack(app), register_pack_accuracy(app), register_render(app),
     };
     return a;
 }

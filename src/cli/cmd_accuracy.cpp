@@ -62,8 +62,8 @@ public:
         const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
         if (elapsed < 1.0) return;
         const int width = 40, filled = int(fraction * width);
-        std::fprintf(stderr, "\r[%.*s%*s] %5.1f%%  %.0f s", filled, "========================================",
-                     width - filled, "", 100 * fraction, elapsed);
+        std::fprintf(stderr, "\r[%.*s%*s] %5.1f%%  %.0f s", filled,
+                     "========================================", width - filled, "", 100 * fraction, elapsed);
         shown_ = true;
     }
     // Ends the bar's line, so that what is printed next starts on its own.
@@ -83,9 +83,10 @@ private:
 void print_table(std::ostream& out, const study::AccuracyResult& r, const study::AccuracyOptions& o)
 {
     char line[256];
-    std::snprintf(line, sizeof line, "onb accuracy on %s: %" PRIu64 " samples per method, generator %s (seed %u), scored %s\n",
+    std::snprintf(line, sizeof line,
+                  "onb accuracy on %s: %" PRIu64 " samples per method, generator %s (seed %u), scored %s\n",
                   r.device.c_str(), o.samples, std::string(name(o.generator)).c_str(), o.seed,
-                  r.reduction == Reduction::device        ? "on the device in double"
+                  r.reduction == Reduction::device      ? "on the device in double"
                   : o.reduction == Reduction::automatic ? "on the CPU in double (the device has no shaderFloat64)"
                                                         : "on the CPU in double");
     out << line;
@@ -114,18 +115,20 @@ void add_generator(CLI::App* sub, Generator& generator)
     std::vector<std::pair<std::string, Generator>> generators;
     for (Generator g : {Generator::double_rounded, Generator::float_angles, Generator::gaussian})
         generators.emplace_back(name(g), g);
-    add_choice(sub, "--generator", generator, generators,
-               [](const std::string& s) { return "unknown generator '" + s + "' (double, float-angles, gaussian)"; },
-               "double (drawn in double, rounded), float-angles (z and phi in float), gaussian (normalised "
-               "float Gaussian)");
+    add_choice(
+        sub, "--generator", generator, generators,
+        [](const std::string& s) { return "unknown generator '" + s + "' (double, float-angles, gaussian)"; },
+        "double (drawn in double, rounded), float-angles (z and phi in float), gaussian (normalised "
+        "float Gaussian)");
 }
 
 void add_reduction(CLI::App* sub, Reduction& reduction)
 {
-    add_choice(sub, "--reduction", reduction,
-               {{"auto", Reduction::automatic}, {"device", Reduction::device}, {"cpu", Reduction::cpu}},
-               [](const std::string& s) { return "unknown '" + s + "' (auto, device, cpu)"; },
-               "auto, device (needs shaderFloat64) or cpu");
+    add_choice(
+        sub, "--reduction", reduction,
+        {{"auto", Reduction::automatic}, {"device", Reduction::device}, {"cpu", Reduction::cpu}},
+        [](const std::string& s) { return "unknown '" + s + "' (auto, device, cpu)"; },
+        "auto, device (needs shaderFloat64) or cpu");
 }
 
 } // namespace

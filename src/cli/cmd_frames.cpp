@@ -31,9 +31,9 @@ CLI::Option* add_language(CLI::App* sub, int& language, bool all_allowed, const 
         choices.emplace_back(name(gpu::all_languages[i]), int(i));
     if (all_allowed) choices.emplace_back("all", -1);
     const std::string known = all_allowed ? "glsl, hlsl, slang, all" : "glsl, hlsl, slang";
-    return add_choice(sub, "--language", language, choices,
-                      [known](const std::string& s) { return "unknown language '" + s + "' (known: " + known + ")"; },
-                      help);
+    return add_choice(
+        sub, "--language", language, choices,
+        [known](const std::string& s) { return "unknown language '" + s + "' (known: " + known + ")"; }, help);
 }
 
 std::vector<gpu::Language> languages_of(int language)
@@ -147,16 +147,18 @@ Action register_frames(CLI::App& app)
     };
     auto f = std::make_shared<Flags>();
     auto* sub = app.add_subcommand("frames", "compute frames on the device for a file of vectors");
-    sub->add_option("--method", f->method, "branchless, revised, frisvad, hughes-moller, frisvad-max, stark, continuous")
+    sub->add_option("--method", f->method,
+                    "branchless, revised, frisvad, hughes-moller, frisvad-max, stark, continuous")
         ->capture_default_str();
     add_language(sub, f->language, false, "kernel: glsl (onb.glsl), hlsl (onb.hlsl) or slang (import onb)");
     sub->add_option("--input", f->input, "vectors: text, one per line, three numbers; or float32 (N, 3) .npy")
         ->required();
     sub->add_option("--output", f->output, "frames: text, six numbers per line (b1, b2); or float32 (N, 2, 3) .npy")
         ->required();
-    add_choice(sub, "--format", f->format, {{"text", FileFormat::text}, {"npy", FileFormat::npy}},
-               [](const std::string& s) { return "unknown format '" + s + "' (text, npy)"; },
-               "text or npy for both files (default: .npy files are npy, others text)", false);
+    add_choice(
+        sub, "--format", f->format, {{"text", FileFormat::text}, {"npy", FileFormat::npy}},
+        [](const std::string& s) { return "unknown format '" + s + "' (text, npy)"; },
+        "text or npy for both files (default: .npy files are npy, others text)", false);
     add_device_option(sub, f->device);
     return [sub, f] {
         if (!*sub) return -1;
@@ -214,7 +216,8 @@ Action register_check(CLI::App& app)
         ->transform(count_notation())
         ->check(CLI::Range(std::size_t(1), std::size_t(1) << 30));
     sub->add_option("--seed", f->seed, "seed of the random set")->capture_default_str();
-    add_language(sub, f->language, true, "kernels to check: glsl (onb.glsl), hlsl (onb.hlsl), slang (import onb) or all (those built)");
+    add_language(sub, f->language, true,
+                 "kernels to check: glsl (onb.glsl), hlsl (onb.hlsl), slang (import onb) or all (those built)");
     sub->add_flag("--validation", f->validation, "run with the Vulkan validation layer; any message fails");
     add_device_option(sub, f->device);
     return [sub, f] {

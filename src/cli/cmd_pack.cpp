@@ -27,8 +27,9 @@ CLI::Option* add_layout(CLI::App* sub, int& bits, bool all_allowed, const std::s
 {
     std::vector<std::pair<std::string, int>> choices{{"32", 32}, {"64", 64}};
     if (all_allowed) choices.emplace_back("all", 0);
-    return add_choice(sub, "--layout", bits, choices,
-                      [](const std::string& s) { return "'" + s + "' is not a layout (32 or 64)"; }, help);
+    return add_choice(
+        sub, "--layout", bits, choices, [](const std::string& s) { return "'" + s + "' is not a layout (32 or 64)"; },
+        help);
 }
 
 void add_reference_option(CLI::App* sub, std::string& reference)
@@ -66,8 +67,9 @@ void print_packed(const PackFlags& f, const study::PackReport& report, const std
               << " reference\n";
     study::print_pack_report(std::cout, report);
     if (report.replaced)
-        std::fprintf(stderr, "onb: warning: %s: %" PRIu64 " frames got a stand-in (a zero or non-finite normal, or "
-                             "a tangent zero, non-finite or parallel to the normal), the first is %s\n",
+        std::fprintf(stderr,
+                     "onb: warning: %s: %" PRIu64 " frames got a stand-in (a zero or non-finite normal, or "
+                     "a tangent zero, non-finite or parallel to the normal), the first is %s\n",
                      f.input.c_str(), report.replaced,
                      first_replaced.empty() ? ("frame " + std::to_string(report.first_replaced)).c_str()
                                             : first_replaced.c_str());
@@ -164,8 +166,8 @@ void match_record(const CLI::App& sub, const std::string& input, const std::opti
     if (!record) return;
     const auto given = [&](const char* flag) { return sub.get_option(flag)->count() > 0; };
     if (given("--layout") && layout != record->layout)
-        throw UsageError("--layout " + std::to_string(layout) + ": " + input + " records layout=" +
-                         std::to_string(record->layout));
+        throw UsageError("--layout " + std::to_string(layout) + ": " + input +
+                         " records layout=" + std::to_string(record->layout));
     if (given("--reference") && reference != record->reference)
         throw UsageError("--reference " + reference + ": " + input + " records reference=" + record->reference);
     layout = record->layout;
@@ -232,7 +234,8 @@ Action register_unpack(CLI::App& app)
         while (source.next(chunk)) {
             const auto frames = runner.unpack(reference, f->layout, chunk);
             static_assert(sizeof(TangentFrame) == 7 * sizeof(float), "a frame is seven floats");
-            if (npy) npy->write(frames.data(), frames.size());
+            if (npy)
+                npy->write(frames.data(), frames.size());
             else
                 for (const TangentFrame& frame : frames) out.stream() << io::format_floats(&frame.n.x, 7) << '\n';
         }
@@ -255,7 +258,8 @@ Action register_pack_accuracy(CLI::App& app)
     auto* sub = app.add_subcommand("pack-accuracy", "errors of packed tangent frames, per layout and reference");
     // The random frames and their decodings stay in memory, about 55 B a
     // sample (552 MB measured at 1e7 with --peers): 1e7 keeps it under 1 GB.
-    sub->add_option("--samples", f->samples, "random frames per layout and reference (at most 1e7, ~55 B each in memory)")
+    sub->add_option("--samples", f->samples,
+                    "random frames per layout and reference (at most 1e7, ~55 B each in memory)")
         ->capture_default_str()
         ->transform(count_notation())
         ->check(CLI::Range(std::size_t(1), std::size_t(10000000)));

@@ -56,7 +56,8 @@ public:
     {
         namespace fs = std::filesystem;
         std::error_code ec;
-        if (!fs::exists(dir_, ec)) fs::rename(staging_, dir_, ec);
+        if (!fs::exists(dir_, ec))
+            fs::rename(staging_, dir_, ec);
         else
             for (const auto& f : files)
                 if (fs::rename(fs::path(staging_) / f, fs::path(dir_) / f, ec); ec) break;
@@ -127,9 +128,10 @@ Action register_render(CLI::App& app)
                                              "(offscreen): shaded and tangent-field PNGs, a contact sheet, "
                                              "frames checked against the reference, seam figures");
     sub->add_option("--method", f->method, "a method, or all")->capture_default_str();
-    add_choice(sub, "--view", f->view, {{"side", Views::side}, {"below", Views::below}, {"both", Views::both}},
-               [](const std::string& s) { return "unknown view '" + s + "' (known: side, below, both)"; },
-               "side (along y, z up), below (from -z), or both");
+    add_choice(
+        sub, "--view", f->view, {{"side", Views::side}, {"below", Views::below}, {"both", Views::both}},
+        [](const std::string& s) { return "unknown view '" + s + "' (known: side, below, both)"; },
+        "side (along y, z up), below (from -z), or both");
     sub->add_option("--frames", f->frames,
                     "per-pixel (built in the fragment shader from the interpolated normal) or packed (32 bits per "
                     "vertex, onb_tangent.glsl, decoded in the vertex shader; the method is the reference basis)")

@@ -112,7 +112,8 @@ Action register_seams(CLI::App& app)
         ->capture_default_str()
         ->check(CLI::Range(0.01, 45.0));
     sub->add_option("--json", f->json, "per-method summary (JSON)");
-    sub->add_option("--map", f->map, "seam maps (rad), float32 .npy of shape (methods, 2, height, width): [0] the largest turn to the "
+    sub->add_option("--map", f->map,
+                    "seam maps (rad), float32 .npy of shape (methods, 2, height, width): [0] the largest turn to the "
                     "neighbours delta away, [1] to the adjacent grid cells");
     add_device_option(sub, f->device);
     return [sub, f] {
@@ -135,8 +136,7 @@ Action register_seams(CLI::App& app)
                 all.insert(all.end(), s.turn.begin(), s.turn.end());
                 all.insert(all.end(), s.adjacent_turn.begin(), s.adjacent_turn.end());
             }
-            map->stream() << io::npy_float32({seams.methods.size(), 2, f->options.height, f->options.width},
-                                             all);
+            map->stream() << io::npy_float32({seams.methods.size(), 2, f->options.height, f->options.width}, all);
             map->commit();
         }
         bool pass = true;
@@ -152,7 +152,8 @@ Action register_bad_inputs(CLI::App& app)
         std::size_t unit_count = std::size_t(1) << 20;
     };
     auto f = std::make_shared<Flags>();
-    auto* sub = app.add_subcommand("bad-inputs", "what each method returns for non-unit, zero, NaN, Inf, denormal input");
+    auto* sub =
+        app.add_subcommand("bad-inputs", "what each method returns for non-unit, zero, NaN, Inf, denormal input");
     add_method_option(sub, f->method);
     sub->add_option("--unit-count", f->unit_count, "random unit inputs checked for finite frames, per method")
         ->capture_default_str()

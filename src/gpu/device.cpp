@@ -14,8 +14,8 @@ namespace onb::gpu {
 void detail::fail(const std::string& what, const vk::SystemError& e)
 {
     Error err(what + ": " + e.what());
-    err.out_of_memory = e.code() == vk::Result::eErrorOutOfDeviceMemory ||
-                        e.code() == vk::Result::eErrorOutOfHostMemory;
+    err.out_of_memory =
+        e.code() == vk::Result::eErrorOutOfDeviceMemory || e.code() == vk::Result::eErrorOutOfHostMemory;
     throw err;
 }
 
@@ -89,7 +89,8 @@ DeviceInfo describe(const vk::raii::PhysicalDevice& pd, std::uint32_t index)
     d.float64 = f.shaderFloat64;
     d.int64 = f.shaderInt64;
     d.timestamp_period_ns = p.limits.timestampPeriod;
-    if (auto q = compute_queue_family(pd)) d.timestamp_valid_bits = pd.getQueueFamilyProperties()[*q].timestampValidBits;
+    if (auto q = compute_queue_family(pd))
+        d.timestamp_valid_bits = pd.getQueueFamilyProperties()[*q].timestampValidBits;
     d.max_group_count_x = p.limits.maxComputeWorkGroupCount[0];
     d.max_local_size_x = std::min(p.limits.maxComputeWorkGroupSize[0], p.limits.maxComputeWorkGroupInvocations);
     d.max_storage_buffer_range = p.limits.maxStorageBufferRange;
@@ -153,8 +154,7 @@ private:
 class VulkanKernel final : public Kernel {
 public:
     VulkanKernel(const vk::raii::Device& device, std::uint32_t buffer_count, std::uint32_t push_bytes)
-        : pipeline(device, vk::PipelineBindPoint::eCompute, vk::ShaderStageFlagBits::eCompute, buffer_count,
-                   push_bytes)
+        : pipeline(device, vk::PipelineBindPoint::eCompute, vk::ShaderStageFlagBits::eCompute, buffer_count, push_bytes)
     {
     }
     detail::Pipeline pipeline;
@@ -173,8 +173,7 @@ void require(const DeviceFeatures& required, const DeviceFeatures& got, const st
     if (required.graphics_queue && !got.graphics_queue)
         throw Error("Vulkan device '" + device + "' has no graphics queue");
     if (required.shader_stores && !got.shader_stores)
-        throw Error("Vulkan device '" + device +
-                    "' lacks fragmentStoresAndAtomics or vertexPipelineStoresAndAtomics");
+        throw Error("Vulkan device '" + device + "' lacks fragmentStoresAndAtomics or vertexPipelineStoresAndAtomics");
 }
 
 class VulkanDevice final : public Device {
@@ -211,8 +210,7 @@ public:
     }
 
     std::unique_ptr<Kernel> make_kernel(std::span<const std::uint32_t> spirv, std::uint32_t buffer_count,
-                                        std::uint32_t push_bytes,
-                                        std::span<const SpecConstant> constants) override
+                                        std::uint32_t push_bytes, std::span<const SpecConstant> constants) override
     {
         try {
             auto k = std::make_unique<VulkanKernel>(device_, buffer_count, push_bytes);
@@ -301,8 +299,8 @@ public:
         else
             cmd.copyBuffer(target, *staging, vk::BufferCopy(offset, 0, bytes));
         vk::MemoryBarrier b(vk::AccessFlagBits::eTransferWrite, vk::AccessFlagBits::eShaderRead |
-                                                                   vk::AccessFlagBits::eShaderWrite |
-                                                                   vk::AccessFlagBits::eHostRead);
+                                                                    vk::AccessFlagBits::eShaderWrite |
+                                                                    vk::AccessFlagBits::eHostRead);
         cmd.pipelineBarrier(vk::PipelineStageFlagBits::eTransfer,
                             vk::PipelineStageFlagBits::eComputeShader | vk::PipelineStageFlagBits::eHost, {}, b, {},
                             {});
@@ -355,8 +353,8 @@ private:
     {
         vk::MemoryBarrier b(vk::AccessFlagBits::eShaderWrite | vk::AccessFlagBits::eShaderRead,
                             vk::AccessFlagBits::eShaderWrite | vk::AccessFlagBits::eShaderRead);
-        cmd.pipelineBarrier(vk::PipelineStageFlagBits::eComputeShader, vk::PipelineStageFlagBits::eComputeShader, {},
-                            b, {}, {});
+        cmd.pipelineBarrier(vk::PipelineStageFlagBits::eComputeShader, vk::PipelineStageFlagBits::eComputeShader, {}, b,
+                            {}, {});
     }
 
     Instance instance_;

@@ -32,16 +32,16 @@ public:
 struct DeviceInfo {
     std::uint32_t index = 0;
     std::string name;
-    std::string driver;        // driverName and driverInfo
-    std::string type;          // "cpu", "discrete-gpu", ...
-    std::string api_version;   // "1.3.230"
+    std::string driver;      // driverName and driverInfo
+    std::string type;        // "cpu", "discrete-gpu", ...
+    std::string api_version; // "1.3.230"
     std::uint32_t subgroup_size = 0;
-    bool float64 = false;      // shaderFloat64
-    bool int64 = false;        // shaderInt64
-    double timestamp_period_ns = 0;       // ns per timestamp tick
+    bool float64 = false;                   // shaderFloat64
+    bool int64 = false;                     // shaderInt64
+    double timestamp_period_ns = 0;         // ns per timestamp tick
     std::uint32_t timestamp_valid_bits = 0; // of the compute queue; 0: no timestamps
     std::uint32_t max_group_count_x = 0;
-    std::uint32_t max_local_size_x = 0;   // min(maxComputeWorkGroupSize[0], maxComputeWorkGroupInvocations)
+    std::uint32_t max_local_size_x = 0; // min(maxComputeWorkGroupSize[0], maxComputeWorkGroupInvocations)
     std::uint64_t max_storage_buffer_range = 0;
     std::uint64_t max_allocation_size = 0;
     std::uint64_t largest_device_heap = 0; // bytes of the largest DEVICE_LOCAL memory heap
@@ -145,10 +145,8 @@ public:
 
     virtual const DeviceInfo& info() const = 0;
     virtual std::unique_ptr<Buffer> make_buffer(std::size_t bytes) = 0;
-    virtual std::unique_ptr<Kernel> make_kernel(std::span<const std::uint32_t> spirv,
-                                                std::uint32_t buffer_count,
-                                                std::uint32_t push_bytes,
-                                                std::span<const SpecConstant> constants) = 0;
+    virtual std::unique_ptr<Kernel> make_kernel(std::span<const std::uint32_t> spirv, std::uint32_t buffer_count,
+                                                std::uint32_t push_bytes, std::span<const SpecConstant> constants) = 0;
     // Records the dispatches in order, with a barrier between each, submits
     // them and waits. With `timed`, returns each dispatch's GPU time in ns
     // (timestamps scaled by timestampPeriod, masked by timestampValidBits);

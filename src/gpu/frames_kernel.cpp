@@ -134,8 +134,8 @@ void FramesKernel::compute_chunk(Method method, const glm::vec3* normals, std::s
     const std::uint32_t local = local_size_;
     std::uint32_t max_groups = device_.info().max_group_count_x;
     if (limits_.max_groups) max_groups = std::min(max_groups, limits_.max_groups);
-    const auto dispatches = split_dispatches(kernel(method), {in_.get(), frames_.get()}, count, local,
-                                             max_groups, {std::uint32_t(count), std::uint32_t(guard_words)});
+    const auto dispatches = split_dispatches(kernel(method), {in_.get(), frames_.get()}, count, local, max_groups,
+                                             {std::uint32_t(count), std::uint32_t(guard_words)});
     device_.run(dispatches);
     stats_.dispatches += dispatches.size();
     // The frames straight into `out`, the guards beside them.
@@ -155,8 +155,8 @@ void FramesKernel::compute_chunk(Method method, const glm::vec3* normals, std::s
     const auto* words = reinterpret_cast<const std::uint32_t*>(out);
     for (std::size_t w = 0; w < 6 * count; ++w)
         if (words[w] == poison_word)
-            throw Error("device left output element " + where(w / 6) + " of " + where(count) +
-                        " unwritten on '" + device_.info().name + "'");
+            throw Error("device left output element " + where(w / 6) + " of " + where(count) + " unwritten on '" +
+                        device_.info().name + "'");
 }
 
 } // namespace onb::gpu

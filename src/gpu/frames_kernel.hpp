@@ -89,7 +89,7 @@ private:
     std::map<Method, std::unique_ptr<Kernel>> kernels_;
     std::unique_ptr<Buffer> in_, frames_; // for capacity_ elements
     std::size_t capacity_ = 0;
-    std::vector<std::uint32_t> poison_;        // what frames_ is filled with first
+    std::vector<std::uint32_t> poison_; // what frames_ is filled with first
 };
 
 // The x workgroup size a compute module fixes with OpExecutionMode LocalSize

@@ -52,7 +52,8 @@ public:
         // Not enabled: not asked for, or only desired and absent (a device
         // that lacks what is required is refused at open, naming it).
         if (!h_.graphics_family || !h_.shader_stores)
-            throw Error("Vulkan device '" + device.info().name + "' has no graphics queue and fragment stores "
+            throw Error("Vulkan device '" + device.info().name +
+                        "' has no graphics queue and fragment stores "
                         "enabled (require Offscreen::needs in DeviceOptions)");
         try {
             queue_.emplace(h_.physical, h_.device, *h_.graphics_family, device.info().name, "graphics", "draws");
@@ -117,8 +118,8 @@ public:
             vk::MemoryBarrier to_host(vk::AccessFlagBits::eTransferWrite,
                                       vk::AccessFlagBits::eHostRead | vk::AccessFlagBits::eTransferRead);
             cmd.pipelineBarrier(vk::PipelineStageFlagBits::eTransfer,
-                                vk::PipelineStageFlagBits::eHost | vk::PipelineStageFlagBits::eTransfer, {},
-                                to_host, {}, {});
+                                vk::PipelineStageFlagBits::eHost | vk::PipelineStageFlagBits::eTransfer, {}, to_host,
+                                {}, {});
             queue_->submit(cmd);
         } catch (const vk::SystemError& e) {
             detail::fail("cannot read back an offscreen image on '" + device_.info().name + "'", e);
@@ -148,10 +149,16 @@ private:
     ColourImage make_image()
     {
         ColourImage c;
-        c.image = vk::raii::Image(
-            h_.device, {{}, vk::ImageType::e2D, colour_format, {width_, height_, 1}, 1, 1, vk::SampleCountFlagBits::e1,
-                        vk::ImageTiling::eOptimal,
-                        vk::ImageUsageFlagBits::eColorAttachment | vk::ImageUsageFlagBits::eTransferSrc});
+        c.image = vk::raii::Image(h_.device,
+                                  {{},
+                                   vk::ImageType::e2D,
+                                   colour_format,
+                                   {width_, height_, 1},
+                                   1,
+                                   1,
+                                   vk::SampleCountFlagBits::e1,
+                                   vk::ImageTiling::eOptimal,
+                                   vk::ImageUsageFlagBits::eColorAttachment | vk::ImageUsageFlagBits::eTransferSrc});
         const auto req = c.image.getMemoryRequirements();
         // Device-local where it can be, else any.
         const auto type = detail::memory_type(h_.physical.getMemoryProperties(), req.memoryTypeBits,
@@ -159,8 +166,9 @@ private:
         if (!type) throw Error("Vulkan device '" + device_.info().name + "' has no memory type for colour images");
         c.memory = vk::raii::DeviceMemory(h_.device, {req.size, *type});
         c.image.bindMemory(*c.memory, 0);
-        c.view = vk::raii::ImageView(h_.device, {{}, *c.image, vk::ImageViewType::e2D, colour_format, {},
-                                                 {vk::ImageAspectFlagBits::eColor, 0, 1, 0, 1}});
+        c.view = vk::raii::ImageView(
+            h_.device,
+            {{}, *c.image, vk::ImageViewType::e2D, colour_format, {}, {vk::ImageAspectFlagBits::eColor, 0, 1, 0, 1}});
         return c;
     }
 
@@ -170,9 +178,8 @@ private:
         vk::raii::ShaderModule fs(h_.device, {{}, spec.fragment.size_bytes(), spec.fragment.data()});
         const detail::Specialization specialization(spec.constants);
         const vk::SpecializationInfo* sp = specialization.info();
-        const vk::PipelineShaderStageCreateInfo stages[] = {
-            {{}, vk::ShaderStageFlagBits::eVertex, *vs, "main", sp},
-            {{}, vk::ShaderStageFlagBits::eFragment, *fs, "main", sp}};
+        const vk::PipelineShaderStageCreateInfo stages[] = {{{}, vk::ShaderStageFlagBits::eVertex, *vs, "main", sp},
+                                                            {{}, vk::ShaderStageFlagBits::eFragment, *fs, "main", sp}};
         vk::PipelineVertexInputStateCreateInfo input;
         vk::PipelineInputAssemblyStateCreateInfo assembly({}, vk::PrimitiveTopology::eTriangleList);
         vk::Viewport viewport(0, 0, float(width_), float(height_), 0, 1);
@@ -180,10 +187,10 @@ private:
         vk::PipelineViewportStateCreateInfo viewports({}, viewport, scissor);
         // The vertex shaders flip y for Vulkan's downward framebuffer y, so
         // counter-clockwise with y up stays counter-clockwise here.
-        vk::PipelineRasterizationStateCreateInfo raster(
-            {}, false, false, vk::PolygonMode::eFill,
-            spec.cull_back ? vk::CullModeFlagBits::eBack : vk::CullModeFlagBits::eNone,
-            vk::FrontFace::eCounterClockwise, false, 0, 0, 0, 1.0f);
+        vk::PipelineRasterizationStateCreateInfo raster({}, false, false, vk::PolygonMode::eFill,
+                                                        spec.cull_back ? vk::CullModeFlagBits::eBack
+                                                                       : vk::CullModeFlagBits::eNone,
+                                                        vk::FrontFace::eCounterClockwise, false, 0, 0, 0, 1.0f);
         vk::PipelineMultisampleStateCreateInfo multisample;
         using C = vk::ColorComponentFlagBits;
         std::vector<vk::PipelineColorBlendAttachmentState> blend(images_.size());
@@ -219,8 +226,7 @@ private:
 std::unique_ptr<Offscreen> Offscreen::create(Device& device, std::uint32_t width, std::uint32_t height,
                                              std::uint32_t colour_images)
 {
-    if (width == 0 || height == 0 || colour_images == 0)
-        throw Error("internal: empty offscreen target");
+    if (width == 0 || height == 0 || colour_images == 0) throw Error("internal: empty offscreen target");
     return std::make_unique<VulkanOffscreen>(device, width, height, colour_images);
 }
 

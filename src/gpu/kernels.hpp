@@ -23,8 +23,8 @@ namespace onb::gpu {
 template <std::size_t N>
 struct Buffers {
     template <class... B>
-        requires(sizeof...(B) == N && (std::is_convertible_v<B, Buffer*> && ...))
-    Buffers(B... buffers) : list{static_cast<Buffer*>(buffers)...}
+    requires(sizeof...(B) == N && (std::is_convertible_v<B, Buffer*> && ...)) Buffers(B... buffers)
+        : list{static_cast<Buffer*>(buffers)...}
     {
     }
     std::vector<Buffer*> list;
@@ -132,8 +132,8 @@ struct BenchStreamKernel : TypedKernel<2, BenchStreamPush> { // src, dst
 
 // onb_bench_bda.comp: bench_stream's packed4 through buffer addresses.
 struct BenchBdaPush {
-    std::uint32_t first; // the dispatch's first invocation
-    std::uint32_t count; // elements in the buffers
+    std::uint32_t first;                          // the dispatch's first invocation
+    std::uint32_t count;                          // elements in the buffers
     std::uint32_t src_lo, src_hi, dst_lo, dst_hi; // Buffer::device_address()es
 };
 struct BenchBdaKernel : TypedKernel<0, BenchBdaPush> {

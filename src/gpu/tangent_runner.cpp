@@ -77,8 +77,7 @@ std::vector<std::uint64_t> TangentRunner::pack(Method reference, int layout_bits
     return out;
 }
 
-std::vector<TangentFrame> TangentRunner::unpack(Method reference, int layout_bits,
-                                                std::span<const std::uint64_t> words)
+std::vector<TangentFrame> TangentRunner::unpack(Method reference, int layout_bits, std::span<const std::uint64_t> words)
 {
     const std::size_t per = layout_bits == 64 ? 2 : 1;
     std::vector<TangentFrame> out(words.size());

@@ -69,16 +69,13 @@ vk::raii::Context load()
     }
 }
 
-
-VKAPI_ATTR VkBool32 VKAPI_CALL on_message(VkDebugUtilsMessageSeverityFlagBitsEXT,
-                                          VkDebugUtilsMessageTypeFlagsEXT,
+VKAPI_ATTR VkBool32 VKAPI_CALL on_message(VkDebugUtilsMessageSeverityFlagBitsEXT, VkDebugUtilsMessageTypeFlagsEXT,
                                           const VkDebugUtilsMessengerCallbackDataEXT* data, void* user)
 {
     static_cast<Instance*>(user)->messages++;
     std::fprintf(stderr, "onb: validation: %s\n", data->pMessage ? data->pMessage : "(no text)");
     return VK_FALSE;
 }
-
 
 } // namespace
 
@@ -89,8 +86,7 @@ Instance::Instance(bool validation) : context((add_swiftshader_driver(), load())
     if (validation) {
         const char* layer = "VK_LAYER_KHRONOS_validation";
         bool found = false;
-        for (const auto& l : context.enumerateInstanceLayerProperties())
-            found |= std::strcmp(l.layerName, layer) == 0;
+        for (const auto& l : context.enumerateInstanceLayerProperties()) found |= std::strcmp(l.layerName, layer) == 0;
         if (!found)
             throw Error("validation requested but VK_LAYER_KHRONOS_validation is not installed "
                         "(Debian package vulkan-validationlayers)");
@@ -98,8 +94,7 @@ Instance::Instance(bool validation) : context((add_swiftshader_driver(), load())
         extensions.push_back(VK_EXT_DEBUG_UTILS_EXTENSION_NAME);
         extensions.push_back(VK_EXT_VALIDATION_FEATURES_EXTENSION_NAME);
     }
-    const vk::ValidationFeatureEnableEXT enables[] = {
-        vk::ValidationFeatureEnableEXT::eSynchronizationValidation};
+    const vk::ValidationFeatureEnableEXT enables[] = {vk::ValidationFeatureEnableEXT::eSynchronizationValidation};
     vk::ValidationFeaturesEXT features(enables, {});
     vk::InstanceCreateInfo info({}, &app, layers, extensions, validation ? &features : nullptr);
     try {
@@ -114,12 +109,10 @@ Instance::Instance(bool validation) : context((add_swiftshader_driver(), load())
         using S = vk::DebugUtilsMessageSeverityFlagBitsEXT;
         using T = vk::DebugUtilsMessageTypeFlagBitsEXT;
         vk::DebugUtilsMessengerCreateInfoEXT m({}, S::eWarning | S::eError,
-                                               T::eGeneral | T::eValidation | T::ePerformance,
-                                               &on_message, this);
+                                               T::eGeneral | T::eValidation | T::ePerformance, &on_message, this);
         messenger = vk::raii::DebugUtilsMessengerEXT(instance, m);
     }
 }
-
 
 std::vector<vk::raii::PhysicalDevice> Instance::physical_devices() const
 {

@@ -114,10 +114,9 @@ std::vector<double> Submission::finish(vk::raii::CommandBuffer& cmd)
 {
     queue_.submit(cmd);
     if (!*queries_) return {};
-    auto [result, ticks] = queries_.getResults<std::uint64_t>(0, 2 * count_, 2 * count_ * sizeof(std::uint64_t),
-                                                              sizeof(std::uint64_t),
-                                                              vk::QueryResultFlagBits::e64 |
-                                                                  vk::QueryResultFlagBits::eWait);
+    auto [result, ticks] =
+        queries_.getResults<std::uint64_t>(0, 2 * count_, 2 * count_ * sizeof(std::uint64_t), sizeof(std::uint64_t),
+                                           vk::QueryResultFlagBits::e64 | vk::QueryResultFlagBits::eWait);
     if (result != vk::Result::eSuccess) throw Error("timestamp queries did not complete");
     const std::uint32_t bits = queue_.timestamp_valid_bits();
     const std::uint64_t mask = bits >= 64 ? ~std::uint64_t(0) : (std::uint64_t(1) << bits) - 1;

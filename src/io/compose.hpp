@@ -15,7 +15,10 @@ namespace onb::io {
 // Glyphs are 5 x 7 pixels on a 6-pixel advance, times `scale`.
 constexpr std::uint32_t glyph_rows = 7;
 std::uint32_t text_width(const std::string& text, int scale);
-inline std::uint32_t text_height(int scale) { return glyph_rows * std::uint32_t(scale); }
+inline std::uint32_t text_height(int scale)
+{
+    return glyph_rows * std::uint32_t(scale);
+}
 
 // Draws `text` with its top left corner at (x0, y0), in light grey; pixels
 // outside the image are dropped. Characters without a glyph leave a gap.

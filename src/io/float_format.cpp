@@ -18,10 +18,26 @@ char* format_float_slow(char* out, float v)
 // round(m 2^-s 10^p), ties to even, exactly: m < 2^24, 1 <= s <= 60, p <= 19.
 std::uint64_t scaled_round(std::uint32_t m, int s, int p)
 {
-    static constexpr std::uint64_t pow10[20] = {1ull, 10ull, 100ull, 1000ull, 10000ull, 100000ull, 1000000ull,
-        10000000ull, 100000000ull, 1000000000ull, 10000000000ull, 100000000000ull, 1000000000000ull,
-        10000000000000ull, 100000000000000ull, 1000000000000000ull, 10000000000000000ull,
-        100000000000000000ull, 1000000000000000000ull, 10000000000000000000ull};
+    static constexpr std::uint64_t pow10[20] = {1ull,
+                                                10ull,
+                                                100ull,
+                                                1000ull,
+                                                10000ull,
+                                                100000ull,
+                                                1000000ull,
+                                                10000000ull,
+                                                100000000ull,
+                                                1000000000ull,
+                                                10000000000ull,
+                                                100000000000ull,
+                                                1000000000000ull,
+                                                10000000000000ull,
+                                                100000000000000ull,
+                                                1000000000000000ull,
+                                                10000000000000000ull,
+                                                100000000000000000ull,
+                                                1000000000000000000ull,
+                                                10000000000000000000ull};
     if (p <= 11 && s < 64) { // m 10^p < 2^61: 64-bit arithmetic is enough
         const std::uint64_t x = m * pow10[p], q = x >> s, r = x & ((std::uint64_t(1) << s) - 1),
                             half = std::uint64_t(1) << (s - 1);

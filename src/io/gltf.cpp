@@ -51,8 +51,8 @@ std::vector<std::uint32_t> read_accessor(const tinygltf::Model& m, int index, in
     if (a.componentType != component_type || tinygltf::GetNumComponentsInType(std::uint32_t(a.type)) != components ||
         a.normalized)
         throw InputError(where + ": not " + (float_type ? "float" : "unsigned int") + " with " +
-                         std::to_string(components) + " components (componentType " +
-                         std::to_string(a.componentType) + ", type " + std::to_string(a.type) + ")");
+                         std::to_string(components) + " components (componentType " + std::to_string(a.componentType) +
+                         ", type " + std::to_string(a.type) + ")");
     if (a.sparse.isSparse || a.bufferView < 0 || std::size_t(a.bufferView) >= m.bufferViews.size())
         throw InputError(where + ": sparse, compressed or without a buffer view (onb reads plain buffer views)");
     const tinygltf::BufferView& view = m.bufferViews[std::size_t(a.bufferView)];
@@ -64,7 +64,8 @@ std::vector<std::uint32_t> read_accessor(const tinygltf::Model& m, int index, in
     if (!fits) throw InputError(where + ": its elements do not lie inside its buffer view and buffer");
     const unsigned char* bytes = m.buffers[std::size_t(view.buffer)].data.data() + start;
     std::vector<std::uint32_t> out(a.count * std::size_t(components));
-    for (std::size_t i = 0; i < a.count; ++i) std::memcpy(&out[i * std::size_t(components)], bytes + i * stride, element);
+    for (std::size_t i = 0; i < a.count; ++i)
+        std::memcpy(&out[i * std::size_t(components)], bytes + i * stride, element);
     return out;
 }
 
@@ -218,7 +219,8 @@ TangentRecord accessor_record(const tinygltf::Accessor& a, const std::string& wh
     const tinygltf::Value& v = a.extras.IsObject() ? a.extras.Get(record_key) : tinygltf::Value();
     const auto record = v.IsString() ? parse_record(v.Get<std::string>(), where) : std::nullopt;
     if (!record)
-        throw InputError(where + ": its accessor's extras hold no \"onb\" record (onb-tangent-1 layout=... reference=...)");
+        throw InputError(where +
+                         ": its accessor's extras hold no \"onb\" record (onb-tangent-1 layout=... reference=...)");
     return *record;
 }
 
@@ -258,8 +260,10 @@ std::vector<std::uint64_t> GltfAsset::words(TangentRecord& record) const
             seen[index] = true;
             if (std::size_t(index) >= m.accessors.size())
                 throw InputError(where + ": accessor " + std::to_string(index) + " does not exist");
-            const TangentRecord r = accessor_record(m.accessors[std::size_t(index)], where + " " + tangent_frame_attribute);
-            if (first_where.empty()) record = r, first_where = where;
+            const TangentRecord r =
+                accessor_record(m.accessors[std::size_t(index)], where + " " + tangent_frame_attribute);
+            if (first_where.empty())
+                record = r, first_where = where;
             else if (r.layout != record.layout || r.reference != record.reference)
                 throw InputError(where + ": its record (" + record_text(r) + ") differs from that of " + first_where);
             const auto halves = read_accessor(m, index, TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT, r.layout / 32,

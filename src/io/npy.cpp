@@ -22,10 +22,7 @@ class Literal {
 public:
     Literal(const char* p, const char* end, const std::string& name) : p_(p), end_(end), name_(name) {}
 
-    [[noreturn]] void fail(const std::string& what) const
-    {
-        throw InputError(name_ + ": bad .npy header: " + what);
-    }
+    [[noreturn]] void fail(const std::string& what) const { throw InputError(name_ + ": bad .npy header: " + what); }
     void skip_space()
     {
         while (p_ != end_ && (*p_ == ' ' || *p_ == '\t' || *p_ == '\n' || *p_ == '\r')) ++p_;
@@ -243,8 +240,8 @@ NpyReader::NpyReader(const std::string& path, NpyType type, std::vector<std::siz
         const std::size_t data = file_bytes - std::min<std::size_t>(file_bytes, h.data_offset);
         if (rows_ > data / 4 / row_values_ + 1 || rows_ * row_values_ * 4 > data)
             throw InputError(path + ": truncated: the header says " + std::to_string(rows_) + " rows (" +
-                             std::to_string(rows_ * row_values_ * 4) + " bytes), the file has " +
-                             std::to_string(data) + " bytes of data");
+                             std::to_string(rows_ * row_values_ * 4) + " bytes), the file has " + std::to_string(data) +
+                             " bytes of data");
         if (rows_ * row_values_ * 4 < data)
             throw InputError(path + ": " + std::to_string(data - rows_ * row_values_ * 4) +
                              " bytes after the data the header describes");

@@ -24,7 +24,7 @@ enum class NpyType { float32, uint32 };
 const char* npy_descr(NpyType type);
 
 struct NpyHeader {
-    std::string descr;              // as written, e.g. "<f4"
+    std::string descr; // as written, e.g. "<f4"
     bool fortran_order = false;
     std::vector<std::size_t> shape; // empty for a scalar
     std::size_t data_offset = 0;    // bytes before the data
@@ -61,7 +61,7 @@ public:
 
     std::size_t rows() const { return rows_; }
     const std::string& comment() const { return comment_; } // the header's, if any
-    std::size_t row_values() const { return row_values_; } // 4-byte values per row
+    std::size_t row_values() const { return row_values_; }  // 4-byte values per row
     // Reads up to `max_rows` rows into `out` (4-byte values, resized);
     // false once all rows were read.
     bool next(std::vector<std::uint32_t>& out, std::size_t max_rows);

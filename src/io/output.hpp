@@ -147,7 +147,8 @@ struct NamedPath {
 namespace detail {
 inline bool same_file(const std::string& a, const std::string& b)
 {
-    struct stat sa {}, sb {};
+    struct stat sa {
+    }, sb{};
     if (::stat(a.c_str(), &sa) == 0 && ::stat(b.c_str(), &sb) == 0)
         return sa.st_dev == sb.st_dev && sa.st_ino == sb.st_ino;
     // Not both there yet (two new outputs): the same path once normalised.
@@ -168,8 +169,8 @@ inline void refuse_overwrite(const std::vector<NamedPath>& inputs, const std::ve
         const NamedPath& out = outputs[o];
         if (out.path.empty()) continue;
         for (const NamedPath& in : inputs)
-            if (!in.path.empty() && (detail::same_file(out.path, in.path) ||
-                                     detail::same_file(out.path + ".onb-partial", in.path)))
+            if (!in.path.empty() &&
+                (detail::same_file(out.path, in.path) || detail::same_file(out.path + ".onb-partial", in.path)))
                 throw OutputError(out.flag + " " + out.path + ": same file as " + in.flag + " " + in.path +
                                   " (refusing to overwrite an input)");
         for (std::size_t p = 0; p < o; ++p)

@@ -46,8 +46,9 @@ float parse_float(const char* first, const char* last, const Where& where)
     }
     if (ec != std::errc() || end != last) {
         // A packed word where numbers belong: most likely unpack's input.
-        const bool word = last - first > 2 && last - first <= 18 && first[0] == '0' && (first[1] == 'x' || first[1] == 'X') &&
-                          std::all_of(first + 2, last, [](char c) { return std::isxdigit(static_cast<unsigned char>(c)); });
+        const bool word =
+            last - first > 2 && last - first <= 18 && first[0] == '0' && (first[1] == 'x' || first[1] == 'X') &&
+            std::all_of(first + 2, last, [](char c) { return std::isxdigit(static_cast<unsigned char>(c)); });
         throw InputError(where() + ": " + quoted(first, last) + " is not a number" +
                          (word ? " (a packed word: 'onb unpack' reads those)" : ""));
     }
@@ -122,12 +123,15 @@ bool parse_row(const char* p, const char* end, const Where& where, int bits, Row
         const char* start = p;
         while (p != end && !is_space(*p)) ++p;
         if (count == F::tokens) throw InputError(where() + ": more than " + count_name(F::tokens) + F::unit);
-        if constexpr (std::is_same_v<typename F::Token, float>) v[count++] = parse_float(start, p, where);
-        else v[count++] = parse_word(start, p, where, bits);
+        if constexpr (std::is_same_v<typename F::Token, float>)
+            v[count++] = parse_float(start, p, where);
+        else
+            v[count++] = parse_word(start, p, where, bits);
     }
     if (count == 0) return false;
     if (count != F::tokens)
-        throw InputError(where() + ": expected " + count_name(F::tokens) + F::unit + ", found " + std::to_string(count));
+        throw InputError(where() + ": expected " + count_name(F::tokens) + F::unit + ", found " +
+                         std::to_string(count));
     out = F::make(v);
     return true;
 }
@@ -135,7 +139,8 @@ bool parse_row(const char* p, const char* end, const Where& where, int bits, Row
 
 bool parse_vector_line(const std::string& line, const std::string& where, glm::vec3& out)
 {
-    return parse_row(line.data(), line.data() + line.size(), [&] { return where; }, 0, out);
+    return parse_row(
+        line.data(), line.data() + line.size(), [&] { return where; }, 0, out);
 }
 
 namespace {
@@ -187,11 +192,20 @@ std::string VectorReader::where() const
 
 // Each kind of row has its own pending rows.
 template <>
-VectorReader::Pending<glm::vec3>& VectorReader::pending() { return vectors_pending_; }
+VectorReader::Pending<glm::vec3>& VectorReader::pending()
+{
+    return vectors_pending_;
+}
 template <>
-VectorReader::Pending<TangentFrame>& VectorReader::pending() { return frames_pending_; }
+VectorReader::Pending<TangentFrame>& VectorReader::pending()
+{
+    return frames_pending_;
+}
 template <>
-VectorReader::Pending<std::uint64_t>& VectorReader::pending() { return words_pending_; }
+VectorReader::Pending<std::uint64_t>& VectorReader::pending()
+{
+    return words_pending_;
+}
 
 // Moves the unread tail to the front and reads more after it; false when
 // nothing was left to read.
@@ -201,14 +215,15 @@ bool VectorReader::refill()
     std::memmove(chunk_.data(), chunk_.data() + pos_, end_ - pos_);
     end_ -= pos_;
     pos_ = 0;
-    if (last_read_filled_ && chunk_.size() < read_chunk_bytes) chunk_.resize(std::min(read_chunk_bytes, 4 * chunk_.size()));
+    if (last_read_filled_ && chunk_.size() < read_chunk_bytes)
+        chunk_.resize(std::min(read_chunk_bytes, 4 * chunk_.size()));
     const std::size_t asked = chunk_.size() - end_;
     const std::size_t got = std::fread(chunk_.data() + end_, 1, asked, file_);
     last_read_filled_ = got == asked;
     if (got == 0) {
         if (std::ferror(file_))
-            throw InputError(path_ + ": read error after line " + std::to_string(line_) + " (" +
-                             std::strerror(errno) + ")");
+            throw InputError(path_ + ": read error after line " + std::to_string(line_) + " (" + std::strerror(errno) +
+                             ")");
         eof_ = true;
         return false;
     }

@@ -81,7 +81,7 @@ private:
     Pending<std::uint64_t> words_pending_;
     std::size_t pos_ = 0, end_ = 0;
     bool eof_ = false;
-    bool started_ = false; // the first block read (and a byte order mark skipped)
+    bool started_ = false;          // the first block read (and a byte order mark skipped)
     bool last_read_filled_ = false; // the last fread filled the block: grow it
 };
 

@@ -43,9 +43,12 @@ std::optional<TangentRecord> parse_record(const std::string& text, const std::st
         throw InputError(where + ": '" + format + "' is not a format this onb reads (" + tangent_format + ")");
     TangentRecord r;
     while (words >> token) {
-        if (token == "layout=32" || token == "layout=64") r.layout = token == "layout=64" ? 64 : 32;
-        else if (token.rfind("reference=", 0) == 0) r.reference = token.substr(10);
-        else throw InputError(where + ": '" + token + "' in the record is neither layout=32|64 nor reference=M");
+        if (token == "layout=32" || token == "layout=64")
+            r.layout = token == "layout=64" ? 64 : 32;
+        else if (token.rfind("reference=", 0) == 0)
+            r.reference = token.substr(10);
+        else
+            throw InputError(where + ": '" + token + "' in the record is neither layout=32|64 nor reference=M");
     }
     if (r.reference.empty()) throw InputError(where + ": the record names no reference");
     return r;
@@ -87,8 +90,10 @@ void WordWriter::write(const std::vector<std::uint64_t>& words)
     if (format_ == WordFormat::text) {
         char line[24];
         for (const std::uint64_t w : words) {
-            if (bits_ == 64) std::snprintf(line, sizeof line, "0x%016" PRIx64 "\n", w);
-            else std::snprintf(line, sizeof line, "0x%08" PRIx32 "\n", std::uint32_t(w));
+            if (bits_ == 64)
+                std::snprintf(line, sizeof line, "0x%016" PRIx64 "\n", w);
+            else
+                std::snprintf(line, sizeof line, "0x%08" PRIx32 "\n", std::uint32_t(w));
             out_ << line;
         }
         return;
@@ -98,8 +103,10 @@ void WordWriter::write(const std::vector<std::uint64_t>& words)
         halves.push_back(std::uint32_t(w));
         if (bits_ == 64) halves.push_back(std::uint32_t(w >> 32));
     }
-    if (npy_) npy_->write(halves.data(), words.size());
-    else out_.write(reinterpret_cast<const char*>(halves.data()), std::streamsize(halves.size() * 4));
+    if (npy_)
+        npy_->write(halves.data(), words.size());
+    else
+        out_.write(reinterpret_cast<const char*>(halves.data()), std::streamsize(halves.size() * 4));
 }
 
 void WordWriter::finish()
@@ -148,9 +155,12 @@ bool WordReader::next(std::vector<std::uint64_t>& out, std::size_t max_count)
 
 PackFrameReader::PackFrameReader(const std::string& path, WordFormat format)
 {
-    if (format == WordFormat::npy) npy_ = std::make_unique<NpyReader>(path, NpyType::float32, std::vector<std::size_t>{7});
-    else if (format == WordFormat::text) text_ = std::make_unique<VectorReader>(path);
-    else throw InputError(path + ": frames come as text or a float32 (N, 7) .npy, not raw .bin");
+    if (format == WordFormat::npy)
+        npy_ = std::make_unique<NpyReader>(path, NpyType::float32, std::vector<std::size_t>{7});
+    else if (format == WordFormat::text)
+        text_ = std::make_unique<VectorReader>(path);
+    else
+        throw InputError(path + ": frames come as text or a float32 (N, 7) .npy, not raw .bin");
 }
 
 bool PackFrameReader::next(std::vector<TangentFrame>& out, std::size_t max_count)

@@ -22,13 +22,13 @@ enum class Method : int {
 };
 
 inline constexpr std::array<Method, 7> all_methods = {
-    Method::branchless, Method::revised,     Method::frisvad,    Method::hughes_moller,
-    Method::frisvad_max, Method::stark,      Method::continuous,
+    Method::branchless,  Method::revised, Method::frisvad,    Method::hughes_moller,
+    Method::frisvad_max, Method::stark,   Method::continuous,
 };
 
 // The paper's Table 1 rows.
-inline constexpr std::array<Method, 4> paper_methods = {
-    Method::hughes_moller, Method::frisvad, Method::revised, Method::branchless};
+inline constexpr std::array<Method, 4> paper_methods = {Method::hughes_moller, Method::frisvad, Method::revised,
+                                                        Method::branchless};
 
 // Command-line name: "branchless", "hughes-moller", ...
 constexpr std::string_view name(Method m)

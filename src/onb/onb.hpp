@@ -126,8 +126,7 @@ void stark(const vec3<T>& n, vec3<T>& b1, vec3<T>& b2)
     const vec3<T> m = glm::abs(n);
     const bool x_smallest = m.x < m.y && m.x < m.z;
     const bool y_smallest = !x_smallest && m.y < m.z;
-    const vec3<T> e(x_smallest ? T(1) : T(0), y_smallest ? T(1) : T(0),
-                    (x_smallest || y_smallest) ? T(0) : T(1));
+    const vec3<T> e(x_smallest ? T(1) : T(0), y_smallest ? T(1) : T(0), (x_smallest || y_smallest) ? T(0) : T(1));
     const vec3<T> v = glm::cross(n, e);
     b1 = v * detail::inverse_sqrt(glm::dot(v, v));
     b2 = glm::cross(n, b1);

@@ -58,8 +58,14 @@ inline float usable_scale(const vec3f& v)
     return m < 1.17549435e-38f ? 0.0f : m;
 }
 
-inline int sign_not_zero(int k) { return k >= 0 ? 1 : -1; }
-inline float sign_not_zero(float x) { return x >= 0.0f ? 1.0f : -1.0f; }
+inline int sign_not_zero(int k)
+{
+    return k >= 0 ? 1 : -1;
+}
+inline float sign_not_zero(float x)
+{
+    return x >= 0.0f ? 1.0f : -1.0f;
+}
 
 // The octahedral lattice point (kx, ky), |k| <= m, as a unit normal. The fold
 // of the southern half is done on integers, so signs, zeros and ties are exact
@@ -77,7 +83,10 @@ inline vec3f oct_decode(int kx, int ky, int m)
     return v / std::sqrt(v.x * v.x + v.y * v.y + v.z * v.z);
 }
 
-inline float dot3(const vec3f& a, const vec3f& b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
+inline float dot3(const vec3f& a, const vec3f& b)
+{
+    return a.x * b.x + a.y * b.y + a.z * b.z;
+}
 
 // |a x b|^2, written out.
 inline float cross_norm2(const vec3f& a, const vec3f& b)
@@ -145,14 +154,25 @@ inline std::uint32_t angle_encode(float u, float v, int bits)
 {
     std::uint32_t quadrant;
     vec2f r; // (u, v) rotated into the first quadrant: r.x > 0, r.y >= 0
-    if (u > 0.0f && v >= 0.0f) { quadrant = 0; r = vec2f(u, v); }
-    else if (u <= 0.0f && v > 0.0f) { quadrant = 1; r = vec2f(v, -u); }
-    else if (u < 0.0f && v <= 0.0f) { quadrant = 2; r = vec2f(-u, -v); }
-    else { quadrant = 3; r = vec2f(-v, u); }
+    if (u > 0.0f && v >= 0.0f) {
+        quadrant = 0;
+        r = vec2f(u, v);
+    } else if (u <= 0.0f && v > 0.0f) {
+        quadrant = 1;
+        r = vec2f(v, -u);
+    } else if (u < 0.0f && v <= 0.0f) {
+        quadrant = 2;
+        r = vec2f(-u, -v);
+    } else {
+        quadrant = 3;
+        r = vec2f(-v, u);
+    }
     const int h = bits - 3;
     float s; // position along the quadrant's two edges, in [0, 2]
-    if (r.y <= r.x) s = r.y / (r.x * oct_c + r.y * oct_k);
-    else s = 2.0f - r.x / (r.y * oct_c + r.x * oct_k);
+    if (r.y <= r.x)
+        s = r.y / (r.x * oct_c + r.y * oct_k);
+    else
+        s = 2.0f - r.x / (r.y * oct_c + r.x * oct_k);
     const int lo = std::min(int(std::floor(std::ldexp(s, h))), (2 << h) - 1);
     const std::uint32_t mask = (1u << bits) - 1u;
     const std::uint32_t c0 = ((quadrant << (bits - 2)) + std::uint32_t(lo)) & mask;
@@ -200,8 +220,8 @@ inline Codes split(std::uint64_t p, TangentBits l)
 // `replaced`, it is set when the word holds a stand-in: +z for a zero or
 // non-finite normal, the reference's b1 for a zero, non-finite or parallel
 // tangent (what `onb pack` counts).
-inline std::uint64_t pack_tangent_frame(Method ref, TangentBits l, const glm::vec3& n,
-                                        const glm::vec3& t, float w, bool* replaced = nullptr)
+inline std::uint64_t pack_tangent_frame(Method ref, TangentBits l, const glm::vec3& n, const glm::vec3& t, float w,
+                                        bool* replaced = nullptr)
 {
     using namespace tangent_detail;
     const int m = (1 << (l.normal_bits - 1)) - 1;
@@ -219,8 +239,10 @@ inline std::uint64_t pack_tangent_frame(Method ref, TangentBits l, const glm::ve
         const Basis<float> r = compute(ref, oct_decode(c.kx, c.ky, m));
         const float u = dot3(tp, r.b1), v = dot3(tp, r.b2);
         // Parallel to n (sine below 2^-20): the reference's b1, code 0.
-        if (std::max(std::abs(u), std::abs(v)) > 9.53674316e-7f) c.angle = angle_encode(u, v, l.angle_bits);
-        else if (replaced) *replaced = true;
+        if (std::max(std::abs(u), std::abs(v)) > 9.53674316e-7f)
+            c.angle = angle_encode(u, v, l.angle_bits);
+        else if (replaced)
+            *replaced = true;
     } else if (replaced) {
         *replaced = true;
     }

@@ -87,8 +87,8 @@ bool same_bits(const float* a, const float* b, int n)
 // same vector (bit for bit on lavapipe, within 8 float ulps elsewhere, where
 // sqrt and division may be approximate), and the frame of that vector must
 // agree with the reference under the check's tolerance.
-std::uint64_t verify_dumps(const std::vector<Dump>& dumps, std::size_t used, const gpu::DeviceInfo& info,
-                           Method method, const AccuracyOptions& o)
+std::uint64_t verify_dumps(const std::vector<Dump>& dumps, std::size_t used, const gpu::DeviceInfo& info, Method method,
+                           const AccuracyOptions& o)
 {
     const ToleranceMode mode = tolerance_mode(info);
     Normals normals;
@@ -102,8 +102,9 @@ std::uint64_t verify_dumps(const std::vector<Dump>& dumps, std::size_t used, con
         const std::uint64_t index = (std::uint64_t(hi) << 32) | lo;
         const glm::vec3 cpu = generate(o.generator, o.seed, index);
         const glm::vec3 dev(d.n[0], d.n[1], d.n[2]);
-        const bool same = info.is_exact_cpu_driver() ? same_bits(&cpu.x, d.n, 3)
-                                             : glm::all(glm::lessThanEqual(glm::abs(cpu - dev), glm::vec3(8 * 0x1p-24f)));
+        const bool same = info.is_exact_cpu_driver()
+                              ? same_bits(&cpu.x, d.n, 3)
+                              : glm::all(glm::lessThanEqual(glm::abs(cpu - dev), glm::vec3(8 * 0x1p-24f)));
         if (!same)
             throw gpu::Error("accuracy: the device generated (" + io::format_floats(d.n, 3) + ") for sample " +
                              std::to_string(index) + ", the CPU (" + io::format_floats(&cpu.x, 3) + ")");
@@ -164,8 +165,9 @@ void run_on_device(gpu::Device& device, const AccuracyOptions& o, std::vector<Me
     // host, whose generator is the device's there, bit for bit (verify_dumps
     // checks it).
     const bool exact = o.exact_driver_shortcuts && device.info().is_exact_cpu_driver();
-    const gpu::SpecConstant constants[] = {{0, local_size}, {2, std::uint32_t(o.generator)}, {3, items},
-                                           {4, dump_stride}, {5, mask},    {6, exact ? 1u : 0u}};
+    const gpu::SpecConstant constants[] = {{0, local_size}, {2, std::uint32_t(o.generator)},
+                                           {3, items},      {4, dump_stride},
+                                           {5, mask},       {6, exact ? 1u : 0u}};
     const gpu::AccuracyKernel kernel(device, constants);
     const std::size_t invocation_slots = std::size_t(groups_per_dispatch) * local_size * dispatches_per_batch;
     const std::size_t dump_points = (samples_per_dispatch / dump_stride + 1) * dispatches_per_batch;
@@ -185,11 +187,11 @@ void run_on_device(gpu::Device& device, const AccuracyOptions& o, std::vector<Me
         for (std::uint32_t d = 0; d < dispatches_per_batch && next < o.samples; ++d) {
             const std::uint64_t count = std::min(samples_per_dispatch, o.samples - next);
             const auto groups = std::uint32_t((count + local_size * items - 1) / (local_size * items));
-            batch.push_back(kernel.dispatch({partials.get(), dumps.get()},
-                                            {o.seed, std::uint32_t(next), std::uint32_t(next >> 32),
-                                             std::uint32_t(count), d * groups_per_dispatch * local_size,
-                                             std::uint32_t(dump_used)},
-                                            groups));
+            batch.push_back(
+                kernel.dispatch({partials.get(), dumps.get()},
+                                {o.seed, std::uint32_t(next), std::uint32_t(next >> 32), std::uint32_t(count),
+                                 d * groups_per_dispatch * local_size, std::uint32_t(dump_used)},
+                                groups));
             dump_used += (count + dump_stride - 1) / dump_stride;
             next += count;
         }
@@ -256,8 +258,7 @@ AccuracyResult run_accuracy(gpu::Device& device, const AccuracyOptions& o)
                          "' has no shaderFloat64, needed to score on the device (use --reduction cpu)");
     std::vector<MethodAccuracy> methods;
     for (Method m : o.methods) {
-        if (std::find_if(methods.begin(), methods.end(), [m](const auto& x) { return x.method == m; }) ==
-            methods.end())
+        if (std::find_if(methods.begin(), methods.end(), [m](const auto& x) { return x.method == m; }) == methods.end())
             methods.push_back({.method = m});
     }
     const auto start = std::chrono::steady_clock::now();

@@ -25,31 +25,39 @@
 
 namespace onb::study {
 
+namespace {
+
+// Unit vectors with a denormal component: the component adds nothing to |n|
+// in float, so each is unit as given.
+Normals denormal_unit_set()
+{
+    Normals v;
+    for (float d : {1e-40f, -1e-40f, 1.4e-45f, -1.4e-45f, 1.17549e-38f}) {
+        v.push_back({d, 1, 0});
+        v.push_back({d, 0, 1});
+        v.push_back({d, 0, -1});
+        v.push_back({0, d, -1});
+        v.push_back({d, d, -1});
+        v.push_back({d, -d, 1});
+        v.push_back({1, 0, d});
+        v.push_back({0, -1, d});
+        v.push_back({0.6f, 0.8f, d});
+        v.push_back({-0.8f, 0.6f, d});
+        v.push_back({d, 0.6f, -0.8f});
+    }
+    return v;
+}
+
+} // namespace
+
 std::vector<InputClass> bad_input_classes()
 {
     std::vector<InputClass> out;
     const Normals unit = uniform_set(4096, 7);
     out.push_back({"unit", "4096 random unit vectors (reference row)", unit, true});
     out.push_back({"unit, +-0 components", "the six axes with every signed zero elsewhere", axes_set(), true});
-    {
-        // Unit vectors with a denormal component: the component adds nothing
-        // to |n| in float, so each is unit as given.
-        Normals v;
-        for (float d : {1e-40f, -1e-40f, 1.4e-45f, -1.4e-45f, 1.17549e-38f}) {
-            v.push_back({d, 1, 0});
-            v.push_back({d, 0, 1});
-            v.push_back({d, 0, -1});
-            v.push_back({0, d, -1});
-            v.push_back({d, d, -1});
-            v.push_back({d, -d, 1});
-            v.push_back({1, 0, d});
-            v.push_back({0, -1, d});
-            v.push_back({0.6f, 0.8f, d});
-            v.push_back({-0.8f, 0.6f, d});
-            v.push_back({d, 0.6f, -0.8f});
-        }
-        out.push_back({"unit, denormal component", "e.g. (1e-40, 1, 0), (0, 1e-40, -1), (0.6, 0.8, 1e-40)", v, true});
-    }
+    out.push_back({"unit, denormal component", "e.g. (1e-40, 1, 0), (0, 1e-40, -1), (0.6, 0.8, 1e-40)",
+                   denormal_unit_set(), true});
     for (float scale : {0.5f, 0.9f, 1.1f, 2.0f}) {
         Normals v;
         for (const auto& n : uniform_set(1024, 9)) v.push_back(n * scale);
@@ -64,18 +72,27 @@ std::vector<InputClass> bad_input_classes()
                 for (float z : {0.0f, -0.0f}) v.push_back({x, y, z});
         out.push_back({"zero", "(+-0, +-0, +-0), all eight", v, false});
     }
-    out.push_back({"tiny (denormal)", "all components denormal or zero, |n| << 1",
-                   {{1e-40f, 0, 0}, {0, 0, 1e-40f}, {0, 0, -1e-40f}, {1e-40f, 1e-40f, 1e-40f},
-                    {-1.4e-45f, 1.4e-45f, -1.4e-45f}, {1e-39f, -1e-39f, 0}},
+    out.push_back({"tiny (denormal)",
+                   "all components denormal or zero, |n| << 1",
+                   {{1e-40f, 0, 0},
+                    {0, 0, 1e-40f},
+                    {0, 0, -1e-40f},
+                    {1e-40f, 1e-40f, 1e-40f},
+                    {-1.4e-45f, 1.4e-45f, -1.4e-45f},
+                    {1e-39f, -1e-39f, 0}},
                    false});
-    out.push_back({"NaN in x", "(NaN, y, z), y, z unit-like", {{nan_f, 0.6f, 0.8f}, {nan_f, 0, -1}, {nan_f, 1, 0}}, false});
+    out.push_back(
+        {"NaN in x", "(NaN, y, z), y, z unit-like", {{nan_f, 0.6f, 0.8f}, {nan_f, 0, -1}, {nan_f, 1, 0}}, false});
     out.push_back({"NaN in y", "(x, NaN, z)", {{0.6f, nan_f, 0.8f}, {0, nan_f, -1}, {1, nan_f, 0}}, false});
     out.push_back({"NaN in z", "(x, y, NaN)", {{0.6f, 0.8f, nan_f}, {0, 1, nan_f}, {1, 0, nan_f}}, false});
     out.push_back({"NaN everywhere", "(NaN, NaN, NaN)", {{nan_f, nan_f, nan_f}}, false});
-    out.push_back({"+-Inf in x or y", "(+-Inf, y, z), (x, +-Inf, z)",
+    out.push_back({"+-Inf in x or y",
+                   "(+-Inf, y, z), (x, +-Inf, z)",
                    {{inf_f, 0, 0.5f}, {-inf_f, 0, -0.5f}, {0, inf_f, 0.5f}, {0, -inf_f, -0.5f}},
                    false});
-    out.push_back({"+-Inf in z", "(x, y, +-Inf)", {{0.6f, 0.8f, inf_f}, {0.6f, 0.8f, -inf_f}, {0, 0, inf_f}, {0, 0, -inf_f}},
+    out.push_back({"+-Inf in z",
+                   "(x, y, +-Inf)",
+                   {{0.6f, 0.8f, inf_f}, {0.6f, 0.8f, -inf_f}, {0, 0, inf_f}, {0, 0, -inf_f}},
                    false});
     out.push_back({"Inf everywhere", "(+-Inf, +-Inf, +-Inf)", {{inf_f, inf_f, inf_f}, {-inf_f, inf_f, -inf_f}}, false});
     return out;
@@ -100,12 +117,12 @@ DenormalBehaviour probe_denormals(gpu::Device& device)
 {
     const float d = 1e-40f; // denormal (float's smallest normal is 1.18e-38)
     const std::vector<std::pair<float, float>> pairs = {
-        {d, 1.0f},          // operand: d * 1 = d unless operands are flushed
-        {1e-30f, 1e-10f},   // result: 1e-40 unless results are flushed
+        {d, 1.0f},           // operand: d * 1 = d unless operands are flushed
+        {1e-30f, 1e-10f},    // result: 1e-40 unless results are flushed
         {2e-38f, -1.5e-38f}, // sum of normals: 5e-39
-        {d, 3.0f},          // d * 3, d / 3
-        {-d, d},            // -d + d = +0; -d / d = -1 unless flushed (0 / 0 = NaN)
-        {1.4e-45f, 0.5f},   // the smallest denormal halved: rounds to 0 or 1.4e-45
+        {d, 3.0f},           // d * 3, d / 3
+        {-d, d},             // -d + d = +0; -d / d = -1 unless flushed (0 / 0 = NaN)
+        {1.4e-45f, 0.5f},    // the smallest denormal halved: rounds to 0 or 1.4e-45
     };
     const auto dev = float_ops_on_device(device, pairs);
     const auto cpu = float_ops_on_cpu(pairs);
@@ -162,7 +179,8 @@ gpu::Frames reference_for(Method m, const Normals& normals, bool flushed)
 
 // The device's frames against the CPU's bit for bit, and their error and
 // handedness, into `row`.
-void score_frames(BadInputRow& row, const Normals& normals, const gpu::Frames& dev, const gpu::Frames& cpu, bool cpu_flushed)
+void score_frames(BadInputRow& row, const Normals& normals, const gpu::Frames& dev, const gpu::Frames& cpu,
+                  bool cpu_flushed)
 {
     double max_error = -1;
     for (std::size_t i = 0; i < dev.size(); ++i) {
@@ -224,8 +242,8 @@ BadInputReport run_bad_inputs(gpu::FramesKernel& runner, gpu::Device& device, co
             // Against the flushed reference every method is held bit for
             // bit (compare()'s bound is for the plain reference).
             const bool exact = bit_exact_required(tolerance_mode(device.info())) || report.cpu_flushed;
-            row.agrees = exact ? row.differing_bits == row.nan_payload_only
-                                                              : row.beyond_tolerance == 0 || !finite_inputs;
+            row.agrees =
+                exact ? row.differing_bits == row.nan_payload_only : row.beyond_tolerance == 0 || !finite_inputs;
             if (!row.agrees) report.device_matches_cpu = false;
             report.rows.push_back(row);
         }
@@ -271,12 +289,9 @@ std::string bad_inputs_json(const gpu::DeviceInfo& info, const BadInputReport& r
     ordered_json j;
     j["device"] = device_json(info);
     const auto& d = report.denormals;
-    j["denormals"] = {{"inputs_preserved", d.inputs_preserved},
-                      {"results_preserved", d.results_preserved},
-                      {"sums_preserved", d.sums_preserved},
-                      {"copies_preserved", d.copies_preserved},
-                      {"matches_cpu", d.matches_cpu},
-                      {"summary", d.summary()}};
+    j["denormals"] = {{"inputs_preserved", d.inputs_preserved}, {"results_preserved", d.results_preserved},
+                      {"sums_preserved", d.sums_preserved},     {"copies_preserved", d.copies_preserved},
+                      {"matches_cpu", d.matches_cpu},           {"summary", d.summary()}};
     j["unit_inputs_checked"] = report.unit_inputs_checked;
     j["unit_nonfinite_frames"] = report.unit_nonfinite_frames;
     j["device_matches_cpu"] = report.device_matches_cpu;
@@ -376,20 +391,21 @@ void print_bad_inputs(std::ostream& out, const BadInputReport& report)
                   "max err", "handedness", "device vs cpu");
     out << line;
     for (const auto& r : report.rows) {
-        std::string agree = !r.agrees                  ? "DIFFERENT"
+        std::string agree = !r.agrees               ? "DIFFERENT"
                             : r.differing_bits == 0 ? "identical"
                             : r.differing_bits == r.nan_payload_only
                                 ? "NaN payloads differ"
                                 : std::to_string(r.differing_bits) + " components differ";
         std::snprintf(line, sizeof line, "%-26s %-14s %7zu %7zu %10.3g %-16s %s\n", r.input_class.c_str(),
-                      std::string(name(r.method)).c_str(), r.count, r.finite_frames, r.max_error,
-                      handedness(r).c_str(), agree.c_str());
+                      std::string(name(r.method)).c_str(), r.count, r.finite_frames, r.max_error, handedness(r).c_str(),
+                      agree.c_str());
         out << line;
     }
     out << "random finite unit inputs: " << report.unit_inputs_checked << " frames, " << report.unit_nonfinite_frames
         << " non-finite\n";
     out << "denormals: " << report.denormals.summary() << "\n";
-    if (report.cpu_flushed) out << "the device flushes denormals: compared with the CPU reference run flushing them too\n";
+    if (report.cpu_flushed)
+        out << "the device flushes denormals: compared with the CPU reference run flushing them too\n";
     out << (report.pass ? "bad inputs: device == CPU, every finite unit input gives a finite frame\n"
                         : "bad inputs: FAIL\n");
 }

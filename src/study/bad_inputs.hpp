@@ -30,7 +30,7 @@ struct BadInputRow {
     std::string input_class;
     Method method;
     std::size_t count = 0, finite_frames = 0;
-    double max_error = 0;  // orthonormality of (n/|n|, b1, b2), or of (b1, b2) where n/|n| is undefined
+    double max_error = 0; // orthonormality of (n/|n|, b1, b2), or of (b1, b2) where n/|n| is undefined
     std::size_t right_handed = 0, left_handed = 0, degenerate = 0, undefined_handedness = 0;
     std::size_t differing_bits = 0;   // components whose bits differ between device and CPU
     std::size_t nan_payload_only = 0; // of those, NaN on both sides (sign or payload bits differ)
@@ -41,7 +41,7 @@ struct BadInputRow {
     // only for finite inputs, as Vulkan promises nothing for Inf and NaN.
     bool agrees = true;
     bool finite_unit = false;
-    Basis<float> first_frame{};       // the device's frame of the class's first input
+    Basis<float> first_frame{}; // the device's frame of the class's first input
     glm::vec3 first_input{0};
 };
 

@@ -89,8 +89,8 @@ json clocks(const json& j)
 json verify_kernels(StreamRig& rig, const Shape& shape, std::ostream& log)
 {
     json verified;
-    for (BufferLayout l : {BufferLayout::packed, BufferLayout::vec4, BufferLayout::packed4, BufferLayout::packed8,
-                           BufferLayout::soa})
+    for (BufferLayout l :
+         {BufferLayout::packed, BufferLayout::vec4, BufferLayout::packed4, BufferLayout::packed8, BufferLayout::soa})
         for (int m : {-1, int(Method::branchless)}) rig.verify(l, m, 32, verified, log);
     for (int m = -1; m < int(all_methods.size()); ++m) rig.verify(shape.layout, m, shape.local, verified, log);
     return verified;
@@ -106,8 +106,10 @@ std::uint64_t memory_budget(const gpu::DeviceInfo& info)
     std::string key;
     std::uint64_t kib = 0;
     while (meminfo >> key >> kib)
-        if (key == "MemAvailable:") return kib * 1024 / 2;
-        else meminfo.ignore(256, '\n');
+        if (key == "MemAvailable:")
+            return kib * 1024 / 2;
+        else
+            meminfo.ignore(256, '\n');
     return info.largest_device_heap / 2; // no /proc: the heap is all there is to go by
 }
 
@@ -116,13 +118,12 @@ void refuse_what_cannot_fit(std::size_t count, const gpu::DeviceInfo& info)
     const std::uint64_t budget = memory_budget(info);
     if (std::uint64_t(count) * bench_bytes_per_normal <= budget) return;
     const std::uint64_t fits = budget / bench_bytes_per_normal;
-    throw CountTooLarge("--count " + std::to_string(count) + ": onb bench keeps about " +
-                        std::to_string(bench_bytes_per_normal) + " B a normal resident, " +
-                        std::to_string(std::uint64_t(count) * bench_bytes_per_normal >> 20) + " MiB, over the " +
-                        std::to_string(budget >> 20) + " MiB it may take on '" + info.name +
-                        "' (" + (info.type == "cpu" ? "half the memory the kernel reports available" : "half its largest heap") +
-                        "); at most " +
-                        std::to_string(fits) + " normals fit");
+    throw CountTooLarge(
+        "--count " + std::to_string(count) + ": onb bench keeps about " + std::to_string(bench_bytes_per_normal) +
+        " B a normal resident, " + std::to_string(std::uint64_t(count) * bench_bytes_per_normal >> 20) +
+        " MiB, over the " + std::to_string(budget >> 20) + " MiB it may take on '" + info.name + "' (" +
+        (info.type == "cpu" ? "half the memory the kernel reports available" : "half its largest heap") +
+        "); at most " + std::to_string(fits) + " normals fit");
 }
 
 } // namespace
@@ -179,9 +180,8 @@ json run_bench(const BenchOptions& o, std::ostream& log)
     // (docs/bench.md), so compute timed on the same device afterwards would
     // measure nothing.
     log << "scene fragment pass\n" << std::flush;
-    j["scene"]["fragment_pass"] =
-        fragment_section(*gpu::Device::open(gpu::DeviceOptions{o.device, false, gpu::Offscreen::needs, {}}),
-                         std::max(reps, 10));
+    j["scene"]["fragment_pass"] = fragment_section(
+        *gpu::Device::open(gpu::DeviceOptions{o.device, false, gpu::Offscreen::needs, {}}), std::max(reps, 10));
     j["cpu"] = cpu_section(o, N, log);
     j["timestamp_coverage"] = timer.coverage_json();
     j["ratios"] = target_ratios(j);

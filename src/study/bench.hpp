@@ -25,14 +25,14 @@ inline constexpr BufferLayout default_buffer_layout = BufferLayout::packed4;
 inline constexpr std::uint32_t default_local_size = 256;
 
 struct BenchOptions {
-    std::string device;        // --device selector
-    bool quick = false;        // small sizes, few repetitions: seconds, for CI
-    std::size_t count = 0;     // streaming normals (0: 2^24, quick 2^16)
-    int reps = 0;              // timed repetitions (0: 10, quick 3)
-    std::uint32_t seed = 1;    // of the normals, shared with the CPU benchmark
-    bool cpu = true;           // run tools/cpubench too
-    bool alu = true;           // the ALU-bound section (off: a device whose methods cost less than its noise)
-    std::string cpubench_dir;  // where its binaries are ("" : the build's)
+    std::string device;       // --device selector
+    bool quick = false;       // small sizes, few repetitions: seconds, for CI
+    std::size_t count = 0;    // streaming normals (0: 2^24, quick 2^16)
+    int reps = 0;             // timed repetitions (0: 10, quick 3)
+    std::uint32_t seed = 1;   // of the normals, shared with the CPU benchmark
+    bool cpu = true;          // run tools/cpubench too
+    bool alu = true;          // the ALU-bound section (off: a device whose methods cost less than its noise)
+    std::string cpubench_dir; // where its binaries are ("" : the build's)
 };
 
 // Runs everything; progress lines go to `log`. Throws gpu::Error on device

@@ -22,7 +22,10 @@ double net_of(const Rounds& ns, Method m, std::size_t r)
 
 // Rounds [b0, b0 + block) of each block of `block` rounds (one block when
 // there are fewer than 20 rounds).
-std::size_t block_of(std::size_t rounds) { return rounds < 20 ? rounds : 10; }
+std::size_t block_of(std::size_t rounds)
+{
+    return rounds < 20 ? rounds : 10;
+}
 
 // The median net of method m per block: all must be positive (a method does
 // the null kernel's work and more), else the figure is noise.
@@ -46,7 +49,10 @@ json ratio_by_block(const Rounds& ns, Method num, Method den)
     std::vector<double> ratios;
     for (std::size_t i = 0; i < a.size(); ++i) ratios.push_back(a[i] / b[i]);
     const Stats st = stats(ratios);
-    return json{{"median", st.median}, {"min", st.min}, {"max", st.max}, {"blocks", ratios.size()},
+    return json{{"median", st.median},
+                {"min", st.min},
+                {"max", st.max},
+                {"blocks", ratios.size()},
                 {"rounds_per_block", block_of(ns[0].size())}};
 }
 
@@ -65,13 +71,12 @@ json contracted_json(const Rounds& ns, double frames)
         const auto loose = net_by_block(pair, all_methods[0]); // kernel 1 of the pair: the contracted one
         for (std::size_t b = 0; b < precise.size(); ++b) ratio.push_back(precise[b] / loose[b]);
         const Stats n = stats(net), q = stats(ratio);
-        c[std::string(name(all_methods[m]))] = {{"net_ns_per_frame", n.median / frames},
-                                                {"net_min", n.min / frames},
-                                                {"net_max", n.max / frames},
-                                                {"precise_over_contracted", {{"median", q.median},
-                                                                             {"min", q.min},
-                                                                             {"max", q.max},
-                                                                             {"blocks", ratio.size()}}}};
+        c[std::string(name(all_methods[m]))] = {
+            {"net_ns_per_frame", n.median / frames},
+            {"net_min", n.min / frames},
+            {"net_max", n.max / frames},
+            {"precise_over_contracted",
+             {{"median", q.median}, {"min", q.min}, {"max", q.max}, {"blocks", ratio.size()}}}};
     }
     return c;
 }
@@ -115,8 +120,7 @@ json alu_section(gpu::Device& device, Timer& timer, std::uint32_t seed, bool qui
     a["frames_per_dispatch"] = frames;
     a["rounds"] = alu_rounds;
     const Stats null_s = stats(ns[0]);
-    a["null"] = {{"ns_per_frame", null_s.median / frames}, {"min", null_s.min / frames},
-                 {"max", null_s.max / frames}};
+    a["null"] = {{"ns_per_frame", null_s.median / frames}, {"min", null_s.min / frames}, {"max", null_s.max / frames}};
     for (std::size_t m = 0; m < all_methods.size(); ++m) {
         std::vector<double> net;
         for (std::size_t r = 0; r < ns[0].size(); ++r) net.push_back(ns[m + 1][r] - ns[0][r]);
@@ -130,9 +134,8 @@ json alu_section(gpu::Device& device, Timer& timer, std::uint32_t seed, bool qui
         a[std::string(name(all_methods[m]))]["net_by_block"] = blocks;
     }
     a["contracted"] = contracted_json(ns, frames);
-    a["net_ratio_by_block"] = {
-        {"continuous/branchless", ratio_by_block(ns, Method::continuous, Method::branchless)},
-        {"branchless/frisvad", ratio_by_block(ns, Method::branchless, Method::frisvad)}};
+    a["net_ratio_by_block"] = {{"continuous/branchless", ratio_by_block(ns, Method::continuous, Method::branchless)},
+                               {"branchless/frisvad", ratio_by_block(ns, Method::branchless, Method::frisvad)}};
     return a;
 }
 

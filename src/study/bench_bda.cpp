@@ -17,8 +17,7 @@ namespace {
 
 gpu::BenchBdaKernel bda_kernel(gpu::Device& device, int method, std::uint32_t local)
 {
-    const gpu::SpecConstant c[] = {
-        {0, local}, {1, std::uint32_t(std::max(method, 0))}, {3, std::uint32_t(method < 0)}};
+    const gpu::SpecConstant c[] = {{0, local}, {1, std::uint32_t(std::max(method, 0))}, {3, std::uint32_t(method < 0)}};
     return gpu::BenchBdaKernel(device, c);
 }
 
@@ -93,8 +92,8 @@ json bda_section(gpu::Device& device, StreamRig& rig, Timer& timer, Shape shape,
 
     const auto copy_d = rig.all(BufferLayout::packed4, -1, shape.local);
     const auto frame_d = rig.all(BufferLayout::packed4, branchless, shape.local);
-    const auto ns = timer.interleaved({copy_d, by_address(copy_d, copy_k), frame_d, by_address(frame_d, frame_k)},
-                                      reps);
+    const auto ns =
+        timer.interleaved({copy_d, by_address(copy_d, copy_k), frame_d, by_address(frame_d, frame_k)}, reps);
     s["clock"] = timer.clock_json();
     const std::size_t bpf = in_bytes(BufferLayout::packed4) + out_bytes(BufferLayout::packed4);
     s["bytes_per_frame"] = bpf;
@@ -110,10 +109,10 @@ json bda_section(gpu::Device& device, StreamRig& rig, Timer& timer, Shape shape,
         frame_r.push_back(ns[2][r] / ns[3][r]);
     }
     const Stats cr = stats(copy_r), fr = stats(frame_r);
-    s["copy_speedup_over_packed4"] = {{"median", cr.median}, {"min", cr.min}, {"max", cr.max},
-                                      {"of_medians", med(ns[0]) / med(ns[1])}};
-    s["branchless_speedup_over_packed4"] = {{"median", fr.median}, {"min", fr.min}, {"max", fr.max},
-                                            {"of_medians", med(ns[2]) / med(ns[3])}};
+    s["copy_speedup_over_packed4"] = {
+        {"median", cr.median}, {"min", cr.min}, {"max", cr.max}, {"of_medians", med(ns[0]) / med(ns[1])}};
+    s["branchless_speedup_over_packed4"] = {
+        {"median", fr.median}, {"min", fr.min}, {"max", fr.max}, {"of_medians", med(ns[2]) / med(ns[3])}};
     const double mem = memcpy["all_threads"]["gb_per_s"].get<double>();
     s["copy_vs_memcpy_all_threads"] = s["copy"]["gb_per_s"].get<double>() / mem;
     s["packed4_copy_vs_memcpy_all_threads"] = s["packed4_copy"]["gb_per_s"].get<double>() / mem;

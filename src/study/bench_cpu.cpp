@@ -61,7 +61,7 @@ json run_cpubench(const std::filesystem::path& exe, std::size_t count, std::uint
                   std::ostream& log)
 {
     const auto out = std::filesystem::temp_directory_path() /
-                      ("onb-cpubench-" + std::to_string(::getpid()) + "-" + exe.filename().string() + ".json");
+                     ("onb-cpubench-" + std::to_string(::getpid()) + "-" + exe.filename().string() + ".json");
     const std::string cmd = shell_quote(exe.string()) + " --n=" + std::to_string(count) +
                             " --seed=" + std::to_string(seed) + " --benchmark_repetitions=" + std::to_string(reps) +
                             " --benchmark_min_time=" + (quick ? "0.005" : "0.2") +
@@ -123,7 +123,9 @@ json memcpy_section(std::size_t n, int reps)
         m[t == 1 ? "one_thread" : "all_threads"] = {{"threads", t},
                                                     {"gb_per_s", 3.0 * double(bytes) / s.median / 1e9},
                                                     {"ns_per_frame", s.median * 1e9 / double(n)},
-                                                    {"seconds", s.median}, {"min", s.min}, {"max", s.max}};
+                                                    {"seconds", s.median},
+                                                    {"min", s.min},
+                                                    {"max", s.max}};
         if (all == 1) break;
     }
     if (!m.contains("all_threads")) m["all_threads"] = m["one_thread"];

@@ -38,7 +38,9 @@ json fragment_section(gpu::Device& device, int rounds, std::uint32_t width, std:
             for (std::size_t k = 0; k < passes; ++k) ns[order[k]].push_back(t[k]);
     }
     const double pixels = double(width) * height;
-    const auto ms = [](const Stats& s) { return json{{"ms", s.median / 1e6}, {"min", s.min / 1e6}, {"max", s.max / 1e6}}; };
+    const auto ms = [](const Stats& s) {
+        return json{{"ms", s.median / 1e6}, {"min", s.min / 1e6}, {"max", s.max / 1e6}};
+    };
     json j;
     j["width"] = width;
     j["height"] = height;

@@ -61,11 +61,13 @@ std::string slug(const std::string& model, const std::string& generation, const 
     const bool numbered =
         std::any_of(model.begin(), model.end(), [](char c) { return std::isdigit(static_cast<unsigned char>(c)); });
     std::string s, raw = std::regex_replace(model, std::regex(R"(\((R|TM|tm)\)|CPU|@.*)"), " ") + " " +
-                        (numbered ? "" : generation + " ") + isa;
+                         (numbered ? "" : generation + " ") + isa;
     for (char c : raw) {
         const bool word = std::isalnum(static_cast<unsigned char>(c)) != 0;
-        if (word) s += char(std::tolower(static_cast<unsigned char>(c)));
-        else if (!s.empty() && s.back() != '-') s += '-';
+        if (word)
+            s += char(std::tolower(static_cast<unsigned char>(c)));
+        else if (!s.empty() && s.back() != '-')
+            s += '-';
     }
     while (!s.empty() && s.back() == '-') s.pop_back();
     return s + "-" + std::to_string(cores) + "cpu";
@@ -116,8 +118,8 @@ json machine_json(const gpu::DeviceInfo& info)
     m["lp_native_vector_width"] = env_or("LP_NATIVE_VECTOR_WIDTH", "default");
     m["gallium_override_cpu_caps"] = env_or("GALLIUM_OVERRIDE_CPU_CAPS", "none");
     const std::string generation = family.empty() ? "" : "f" + family + "m" + number;
-    m["slug"] = slug(m["cpu_model"].get<std::string>(), generation, m["isa"].get<std::string>(),
-                     m["cores"].get<unsigned>());
+    m["slug"] =
+        slug(m["cpu_model"].get<std::string>(), generation, m["isa"].get<std::string>(), m["cores"].get<unsigned>());
     return m;
 }
 
@@ -198,8 +200,9 @@ std::vector<std::string> implausible(const json& j)
         if (v.is_object() && v.contains("ns_per_frame") && !(v["ns_per_frame"].get<double>() > 0))
             why.push_back("streaming." + k + ".ns_per_frame = " + fmt(v["ns_per_frame"].get<double>()) + " ns");
     if (alu_count > 0)
-        why[alu_count - 1] += " (on a quieter machine they may resolve; where a device's methods cost less than its noise, "
-                      "as on SwiftShader, --no-alu skips the section: docs/drivers.md)";
+        why[alu_count - 1] +=
+            " (on a quieter machine they may resolve; where a device's methods cost less than its noise, "
+            "as on SwiftShader, --no-alu skips the section: docs/drivers.md)";
     return why;
 }
 

@@ -18,9 +18,18 @@ constexpr BufferLayout all_buffer_layouts[] = {BufferLayout::packed, BufferLayou
                                                BufferLayout::packed8, BufferLayout::soa};
 } // namespace
 
-std::size_t in_bytes(BufferLayout l) { return l == BufferLayout::vec4 ? 16 : 12; }
-std::size_t out_bytes(BufferLayout l) { return l == BufferLayout::vec4 ? 32 : 24; }
-std::uint32_t per_invocation(BufferLayout l) { return l == BufferLayout::packed4 ? 4 : l == BufferLayout::packed8 ? 8 : 1; }
+std::size_t in_bytes(BufferLayout l)
+{
+    return l == BufferLayout::vec4 ? 16 : 12;
+}
+std::size_t out_bytes(BufferLayout l)
+{
+    return l == BufferLayout::vec4 ? 32 : 24;
+}
+std::uint32_t per_invocation(BufferLayout l)
+{
+    return l == BufferLayout::packed4 ? 4 : l == BufferLayout::packed8 ? 8 : 1;
+}
 
 std::vector<float> buffer_words(BufferLayout l, const std::vector<glm::vec3>& n)
 {
@@ -28,9 +37,12 @@ std::vector<float> buffer_words(BufferLayout l, const std::vector<glm::vec3>& n)
     std::vector<float> w(N * in_bytes(l) / 4, 0.0f);
     for (std::size_t i = 0; i < N; ++i)
         for (int c = 0; c < 3; ++c) {
-            if (l == BufferLayout::vec4) w[4 * i + c] = n[i][c];
-            else if (l == BufferLayout::soa) w[c * N + i] = n[i][c];
-            else w[3 * i + c] = n[i][c];
+            if (l == BufferLayout::vec4)
+                w[4 * i + c] = n[i][c];
+            else if (l == BufferLayout::soa)
+                w[c * N + i] = n[i][c];
+            else
+                w[3 * i + c] = n[i][c];
         }
     return w;
 }
@@ -71,10 +83,8 @@ const gpu::BenchStreamKernel& StreamRig::kernel(BufferLayout l, int method, std:
 {
     const std::tuple key{int(l), method, local};
     if (const auto it = kernels_.find(key); it != kernels_.end()) return it->second;
-    const gpu::SpecConstant c[] = {{0, local},
-                                   {1, std::uint32_t(std::max(method, 0))},
-                                   {2, std::uint32_t(l)},
-                                   {3, std::uint32_t(method < 0)}};
+    const gpu::SpecConstant c[] = {
+        {0, local}, {1, std::uint32_t(std::max(method, 0))}, {2, std::uint32_t(l)}, {3, std::uint32_t(method < 0)}};
     return kernels_.try_emplace(key, device_, c).first->second;
 }
 
@@ -83,8 +93,9 @@ const gpu::BenchStreamKernel& StreamRig::kernel(BufferLayout l, int method, std:
 std::vector<gpu::Dispatch> StreamRig::dispatches(BufferLayout l, int method, std::uint32_t local, gpu::Buffer* src,
                                                  gpu::Buffer* dst, std::size_t count)
 {
-    return kernel(l, method, local).split({src, dst}, count / per_invocation(l), local,
-                                          device_.info().max_group_count_x, {0, std::uint32_t(count)});
+    return kernel(l, method, local)
+        .split({src, dst}, count / per_invocation(l), local, device_.info().max_group_count_x,
+               {0, std::uint32_t(count)});
 }
 
 std::vector<gpu::Dispatch> StreamRig::all(BufferLayout l, int method, std::uint32_t local)
@@ -103,7 +114,7 @@ float output_component(BufferLayout l, const std::vector<float>& got, std::size_
 {
     return l == BufferLayout::vec4  ? got[8 * i + c + (c >= 3)]
            : l == BufferLayout::soa ? got[c * chunk + i]
-                              : got[6 * i + c];
+                                    : got[6 * i + c];
 }
 } // namespace
 
@@ -167,7 +178,9 @@ json sweep_section(StreamRig& rig, Timer& timer, const std::vector<std::uint32_t
     for (BufferLayout l : all_buffer_layouts)
         for (std::uint32_t local : sizes) {
             const std::size_t b = in_bytes(l) + out_bytes(l);
-            json row = {{"layout", name(l)}, {"local_size", local}, {"per_invocation", per_invocation(l)},
+            json row = {{"layout", name(l)},
+                        {"local_size", local},
+                        {"per_invocation", per_invocation(l)},
                         {"bytes_per_frame", b}};
             row["copy"] = frame_json(ns[k++], rig.count(), b);
             row["branchless"] = frame_json(ns[k++], rig.count(), b);
@@ -214,7 +227,7 @@ json scene_section(gpu::Device& device, StreamRig& rig, Timer& timer, Shape shap
         {rig.dispatches(shape.layout, int(Method::branchless), shape.local, sin.get(), sout.get(), S)},
         std::max(reps, 10));
     const Stats s = stats(ns[0]);
-    return {{"clock", timer.clock_json()}, {"width", 1920}, {"height", 1080}, {"method", "branchless"},
+    return {{"clock", timer.clock_json()},  {"width", 1920},        {"height", 1080},     {"method", "branchless"},
             {"layout", name(shape.layout)}, {"ms", s.median / 1e6}, {"min", s.min / 1e6}, {"max", s.max / 1e6}};
 }
 

@@ -60,12 +60,14 @@ void print_bench_table(std::ostream& out, const json& j)
         const double s = number(streaming.value(key, json::object()), "ns_per_frame");
         std::string c[4];
         for (int k = 0; k < 4; ++k) {
-            const json& one = cpu.value(compilers[k], json::object()).value("threads", json::object()).value("1", json::object());
+            const json& one =
+                cpu.value(compilers[k], json::object()).value("threads", json::object()).value("1", json::object());
             c[k] = cell(number(one.value(key, json::object()), "ns_per_frame"));
         }
         std::snprintf(line, sizeof line, "%-14s %10s %8s %9s %11s %8s %13s %10s\n", key.c_str(), cell(s).c_str(),
-                      cell(s / copy, "%.2f").c_str(), cell(number(alu.value(key, json::object()), "net_ns_per_frame")).c_str(),
-                      c[0].c_str(), c[1].c_str(), c[2].c_str(), c[3].c_str());
+                      cell(s / copy, "%.2f").c_str(),
+                      cell(number(alu.value(key, json::object()), "net_ns_per_frame")).c_str(), c[0].c_str(),
+                      c[1].c_str(), c[2].c_str(), c[3].c_str());
         out << line;
     }
     out << "streaming: through storage buffers, x copy against the copy kernel (1 = memory-bound); ALU net: over the "

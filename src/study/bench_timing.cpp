@@ -109,9 +109,13 @@ std::vector<std::vector<double>> Timer::interleaved(const std::vector<std::vecto
         per_kernel.push_back(c >= min_coverage ? c : std::max(c, kernel_coverage(k, overhead)));
     }
     const Stats c = stats(cover), pk = stats(per_kernel);
-    json check = {{"median", c.median}, {"min", c.min}, {"max", c.max}, {"kernel_min", pk.min},
-                  {"kernel_max", pk.max}, {"what", "GPU timestamp intervals over host wall time: per round, "
-                                                   "and per kernel alone less an empty submission"}};
+    json check = {{"median", c.median},
+                  {"min", c.min},
+                  {"max", c.max},
+                  {"kernel_min", pk.min},
+                  {"kernel_max", pk.max},
+                  {"what", "GPU timestamp intervals over host wall time: per round, "
+                           "and per kernel alone less an empty submission"}};
     clock_ = json::object();
     if (c.median >= min_coverage && pk.min >= min_coverage) {
         clock_ = {{"used", "timestamps"}, {"timestamp_coverage", check}};
@@ -119,15 +123,16 @@ std::vector<std::vector<double>> Timer::interleaved(const std::vector<std::vecto
     }
     auto w = wall(kernels, reps);
     clock_["timestamp_coverage"] = check;
-    clock_["why"] = "timestamps covered less than " + std::to_string(min_coverage).substr(0, 3) +
-                    " of the wall time";
+    clock_["why"] = "timestamps covered less than " + std::to_string(min_coverage).substr(0, 3) + " of the wall time";
     return w;
 }
 
 json Timer::coverage_json() const
 {
     const Stats c = stats(coverage_);
-    return {{"median", c.median}, {"min", c.min}, {"max", c.max},
+    return {{"median", c.median},
+            {"min", c.min},
+            {"max", c.max},
             {"what", "sum of GPU timestamp intervals over host wall time, per submission"}};
 }
 

@@ -25,7 +25,8 @@ void check_set(gpu::FramesKernel& runner, ToleranceMode mode, const CheckOptions
             CheckRow& row = rows[row0 + k];
             const gpu::Frames device = runner.compute(row.method, normals);
             accumulate(row.agreement, compare(row.method, normals, device, mode), first);
-            for (std::size_t i = 0; i < normals.size(); ++i) row.device_errors.add(normals[i], device[i].b1, device[i].b2);
+            for (std::size_t i = 0; i < normals.size(); ++i)
+                row.device_errors.add(normals[i], device[i].b1, device[i].b2);
         }
     }
     for (std::size_t k = row0; k < rows.size(); ++k) rows[k].pass = rows[k].agreement.beyond_tolerance == 0;
@@ -37,8 +38,9 @@ std::vector<CheckRow> run_check(gpu::FramesKernel& runner, const gpu::DeviceInfo
 {
     const ToleranceMode mode = tolerance_mode(info);
     std::vector<CheckRow> rows;
-    check_set(runner, mode, options, uniform_set_name, options.uniform_count,
-              [&](std::size_t first, std::size_t n) { return uniform_set(n, options.seed, first); }, rows);
+    check_set(
+        runner, mode, options, uniform_set_name, options.uniform_count,
+        [&](std::size_t first, std::size_t n) { return uniform_set(n, options.seed, first); }, rows);
     for (const auto& set : fixed_builtin_sets()) {
         const auto slice = [&](std::size_t first, std::size_t n) {
             const auto begin = set.normals.begin() + std::ptrdiff_t(first);
@@ -58,7 +60,8 @@ int print_verdict(std::ostream& out, const std::vector<CheckRow>& rows, std::uin
     std::size_t failed = 0;
     for (const auto& r : rows) failed += !r.pass;
     if (failed)
-        out << failed << " of " << rows.size() << " language/method/set rows disagree with the reference beyond tolerance\n";
+        out << failed << " of " << rows.size()
+            << " language/method/set rows disagree with the reference beyond tolerance\n";
     else
         out << "all " << rows.size() << " language/method/set rows agree with the reference within tolerance\n";
     return failed ? 1 : 0;
@@ -80,8 +83,8 @@ void print_check(std::ostream& out, const gpu::DeviceInfo& info, ToleranceMode m
                       tolerance_factor(*least), tolerance_factor(*most));
         out << line;
     }
-    std::snprintf(line, sizeof line, "%-4s %-14s %-11s %8s %8s %8s %9s %10s %10s %7s %9s  %s\n", "lang", "method", "set",
-                  "frames", "differ", "max ulp", "beyond", "rms", "max err", "neg det", "nonfinite", "result");
+    std::snprintf(line, sizeof line, "%-4s %-14s %-11s %8s %8s %8s %9s %10s %10s %7s %9s  %s\n", "lang", "method",
+                  "set", "frames", "differ", "max ulp", "beyond", "rms", "max err", "neg det", "nonfinite", "result");
     out << line;
     for (const auto& r : rows) {
         const auto& a = r.agreement;
@@ -90,11 +93,13 @@ void print_check(std::ostream& out, const gpu::DeviceInfo& info, ToleranceMode m
             std::snprintf(ulp, sizeof ulp, "nan");
         else
             std::snprintf(ulp, sizeof ulp, "%" PRIu64, a.max_ulp);
-        std::snprintf(line, sizeof line, "%-4s %-14s %-11s %8" PRIu64 " %8" PRIu64 " %8s %9" PRIu64 " %10.3e %10.3e %7" PRIu64
-                      " %9" PRIu64 "  %s\n",
-                      std::string(name(r.language)).c_str(), std::string(name(r.method)).c_str(), r.set.c_str(), r.device_errors.count, a.differing, ulp,
-                      a.beyond_tolerance, r.device_errors.rms(), r.device_errors.max_error, r.device_errors.negative_det,
-                      r.device_errors.nonfinite, agreement_word(r.pass, a.differing));
+        std::snprintf(line, sizeof line,
+                      "%-4s %-14s %-11s %8" PRIu64 " %8" PRIu64 " %8s %9" PRIu64 " %10.3e %10.3e %7" PRIu64 " %9" PRIu64
+                      "  %s\n",
+                      std::string(name(r.language)).c_str(), std::string(name(r.method)).c_str(), r.set.c_str(),
+                      r.device_errors.count, a.differing, ulp, a.beyond_tolerance, r.device_errors.rms(),
+                      r.device_errors.max_error, r.device_errors.negative_det, r.device_errors.nonfinite,
+                      agreement_word(r.pass, a.differing));
         out << line;
     }
 }

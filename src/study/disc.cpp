@@ -34,14 +34,15 @@ DiscReport run_disc(gpu::FramesKernel& runner, const gpu::DeviceInfo& info, cons
         cell[k] = i * side + j;
     }
     for (Method m : methods) {
-        DiscMethod d{m, std::vector<float>(side * side, nan_f), {}, {}, bit_exact_required(tolerance_mode(info)), false};
+        DiscMethod d{m,  std::vector<float>(side * side, nan_f),   {},
+                     {}, bit_exact_required(tolerance_mode(info)), false};
         const gpu::Frames frames = runner.compute(m, normals);
         d.agreement = compare(m, normals, frames, tolerance_mode(info));
         d.stats = error_stats(normals, frames);
         for (std::size_t k = 0; k < normals.size(); ++k) {
             const auto& f = frames[k];
-            d.error[cell[k]] = all_finite(f.b1) && all_finite(f.b2) ? float(frame_error(normals[k], f.b1, f.b2))
-                                                                    : inf_f;
+            d.error[cell[k]] =
+                all_finite(f.b1) && all_finite(f.b2) ? float(frame_error(normals[k], f.b1, f.b2)) : inf_f;
         }
         d.pass = agreement_ok(d.agreement, d.must_be_bit_exact);
         report.methods.push_back(std::move(d));
@@ -83,14 +84,13 @@ std::string disc_json(const gpu::DeviceInfo& info, const DiscReport& disc, const
     ordered_json order = ordered_json::array();
     for (const auto& d : disc.methods) {
         order.push_back(std::string(name(d.method)));
-        methods[std::string(name(d.method))] = {
-            {"points", d.stats.count},
-            {"rms", d.stats.rms()},
-            {"max", d.stats.max_error},
-            {"negative_det", d.stats.negative_det},
-            {"nonfinite", d.stats.nonfinite},
-            {"agreement", agreement_json(d.agreement, d.must_be_bit_exact)},
-            {"pass", d.pass}};
+        methods[std::string(name(d.method))] = {{"points", d.stats.count},
+                                                {"rms", d.stats.rms()},
+                                                {"max", d.stats.max_error},
+                                                {"negative_det", d.stats.negative_det},
+                                                {"nonfinite", d.stats.nonfinite},
+                                                {"agreement", agreement_json(d.agreement, d.must_be_bit_exact)},
+                                                {"pass", d.pass}};
     }
     j["order"] = order;
     j["methods"] = methods;
@@ -113,7 +113,8 @@ void print_disc(std::ostream& out, const DiscReport& disc, const Figure2& fig2)
                   "neg det", "nonfinite", "differ", "result");
     out << line;
     for (const auto& d : disc.methods) {
-        std::snprintf(line, sizeof line, "%-14s %8" PRIu64 " %10.3e %10.3e %7" PRIu64 " %9" PRIu64 " %8" PRIu64 "  %s\n",
+        std::snprintf(line, sizeof line,
+                      "%-14s %8" PRIu64 " %10.3e %10.3e %7" PRIu64 " %9" PRIu64 " %8" PRIu64 "  %s\n",
                       std::string(name(d.method)).c_str(), d.stats.count, d.stats.rms(), d.stats.max_error,
                       d.stats.negative_det, d.stats.nonfinite, d.agreement.differing, d.pass ? "ok" : "FAIL");
         out << line;

@@ -43,7 +43,8 @@ std::vector<FloatOps> float_ops_on_device(gpu::Device& device, const std::vector
     for (std::size_t i = 0; i < pairs.size(); ++i) {
         const std::uint32_t* w = &out[5 * i];
         for (int k = 0; k < 5; ++k)
-            if (w[k] == gpu::poison_word) throw gpu::Error("device left arithmetic result " + std::to_string(i) + " unwritten");
+            if (w[k] == gpu::poison_word)
+                throw gpu::Error("device left arithmetic result " + std::to_string(i) + " unwritten");
         r[i] = {from_bits(w[0]), from_bits(w[1]), from_bits(w[2]), from_bits(w[3]), from_bits(w[4])};
     }
     return r;

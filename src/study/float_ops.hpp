@@ -16,7 +16,6 @@
 
 namespace onb::study {
 
-
 struct FloatOps {
     float product, sum, quotient, reciprocal_of_sum, copy; // a*b, a+b, a/b, 1/(a+b), a
 };

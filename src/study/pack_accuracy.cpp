@@ -78,8 +78,7 @@ std::uint64_t naive_pack(Method ref, TangentBits l, const FrameInput& f)
 
 // True when some sign pattern of a perturbation_ulp change (relative, or
 // absolute in units of 2^-24) of the decoded normal's components moves the decoded tangent by over 1 degree.
-bool flips_when_perturbed(Method ref, TangentBits l, std::uint64_t word, const TangentFrame& decoded,
-                          bool absolute)
+bool flips_when_perturbed(Method ref, TangentBits l, std::uint64_t word, const TangentFrame& decoded, bool absolute)
 {
     using namespace tangent_detail;
     const Codes c = split(word, l);
@@ -90,8 +89,10 @@ bool flips_when_perturbed(Method ref, TangentBits l, std::uint64_t word, const T
         const int s[3] = {pattern % 3 - 1, pattern / 3 % 3 - 1, pattern / 9 - 1};
         vec3f n = decoded.n;
         for (int i = 0; i < 3; ++i) {
-            if (absolute) n[i] += float(s[i]) * eps;
-            else n[i] *= 1.0f + float(s[i]) * eps;
+            if (absolute)
+                n[i] += float(s[i]) * eps;
+            else
+                n[i] *= 1.0f + float(s[i]) * eps;
         }
         const Basis<float> r = compute(ref, n);
         const vec3f t = r.b1 * e.x + r.b2 * e.y;
@@ -132,10 +133,24 @@ FrameInputs bad_input_frames()
 {
     const float inf = std::numeric_limits<float>::infinity();
     const float nan = std::numeric_limits<float>::quiet_NaN();
-    const std::vector<glm::vec3> vectors = {
-        {0, 0, 0}, {-0.0f, -0.0f, -0.0f}, {nan, 0, 1}, {0, inf, 0}, {-inf, 1, 1}, {inf, inf, inf},
-        {1e38f, 1e38f, 1e38f}, {1e-40f, 0, 0}, {1e-40f, 1e-40f, -1e-40f}, {1e-30f, 0, 0}, {0, 0, -1},
-        {0, 0, 1}, {-0.0f, 0.0f, -1.0f}, {1, 0, -0.0f}, {0, -1, 0}, {3, 4, 12}, {0.6f, 0.8f, -0.0f}, {1, 1, 1}};
+    const std::vector<glm::vec3> vectors = {{0, 0, 0},
+                                            {-0.0f, -0.0f, -0.0f},
+                                            {nan, 0, 1},
+                                            {0, inf, 0},
+                                            {-inf, 1, 1},
+                                            {inf, inf, inf},
+                                            {1e38f, 1e38f, 1e38f},
+                                            {1e-40f, 0, 0},
+                                            {1e-40f, 1e-40f, -1e-40f},
+                                            {1e-30f, 0, 0},
+                                            {0, 0, -1},
+                                            {0, 0, 1},
+                                            {-0.0f, 0.0f, -1.0f},
+                                            {1, 0, -0.0f},
+                                            {0, -1, 0},
+                                            {3, 4, 12},
+                                            {0.6f, 0.8f, -0.0f},
+                                            {1, 1, 1}};
     FrameInputs out;
     for (const glm::vec3& n : vectors) {
         std::vector<glm::vec3> tangents = vectors;
@@ -284,18 +299,21 @@ void print_pack_report(std::ostream& out, const PackReport& r)
     out << line;
     std::snprintf(line, sizeof line, "%-9s %10s %10s\n", "", "rms", "max");
     out << line;
-    for (const auto& [what, rms, max] : {std::tuple{"normal", s.normal_rms, s.normal_max},
-                                         std::tuple{"tangent", s.tangent_rms, s.tangent_max},
-                                         std::tuple{"rotation", s.rotation_rms, s.rotation_max}}) {
+    for (const auto& [what, rms, max] :
+         {std::tuple{"normal", s.normal_rms, s.normal_max}, std::tuple{"tangent", s.tangent_rms, s.tangent_max},
+          std::tuple{"rotation", s.rotation_rms, s.rotation_max}}) {
         std::snprintf(line, sizeof line, "%-9s %10.3e %10.3e\n", what, rms, max);
         out << line;
     }
-    std::snprintf(line, sizeof line,
-                  "rotated by over 1 degree: %zu; handedness flips: %zu\n", s.over_one_degree, s.handedness_errors);
+    std::snprintf(line, sizeof line, "rotated by over 1 degree: %zu; handedness flips: %zu\n", s.over_one_degree,
+                  s.handedness_errors);
     out << line;
 }
 
-TangentBits tangent_bits(int bits) { return bits == 64 ? tangent_bits64 : tangent_bits32; }
+TangentBits tangent_bits(int bits)
+{
+    return bits == 64 ? tangent_bits64 : tangent_bits32;
+}
 
 std::string tangent_bits_name(int bits)
 {
@@ -363,18 +381,28 @@ nlohmann::json to_json(const PackRow& r)
 
 nlohmann::json to_json(const PeerStats& p)
 {
-    return {{"name", p.name}, {"bits", p.bits}, {"source", p.source}, {"frames", p.frames},
-            {"normal_rms_deg", p.normal_rms}, {"normal_max_deg", p.normal_max},
-            {"rotation_rms_deg", p.rotation_rms}, {"rotation_max_deg", p.rotation_max},
+    return {{"name", p.name},
+            {"bits", p.bits},
+            {"source", p.source},
+            {"frames", p.frames},
+            {"normal_rms_deg", p.normal_rms},
+            {"normal_max_deg", p.normal_max},
+            {"rotation_rms_deg", p.rotation_rms},
+            {"rotation_max_deg", p.rotation_max},
             {"handedness_errors", p.handedness_errors}};
 }
 
 nlohmann::json to_json(const DecodeRow& d, std::uint32_t stride, const std::string& device)
 {
     const gpu::UnpackAllResult& r = d.result;
-    return {{"reference", name(d.reference)}, {"words", r.words}, {"stride", stride}, {"nonfinite", r.nonfinite},
-            {"bad_handedness", r.bad_handedness}, {"largest_deviation", r.largest_deviation},
-            {"device", device}, {"pass", d.pass}};
+    return {{"reference", name(d.reference)},
+            {"words", r.words},
+            {"stride", stride},
+            {"nonfinite", r.nonfinite},
+            {"bad_handedness", r.bad_handedness},
+            {"largest_deviation", r.largest_deviation},
+            {"device", device},
+            {"pass", d.pass}};
 }
 
 } // namespace
@@ -424,7 +452,8 @@ void run_exhaustive_decode(gpu::TangentRunner& runner, const std::string& device
         const gpu::UnpackAllResult r = runner.unpack_all(m, 0, stride, count);
         report.decodes.push_back({m, r, decode_pass(r)});
         std::snprintf(line, sizeof line,
-                      "%-14s non-finite %" PRIu64 ", w not +-1 %" PRIu64 ", largest deviation from orthonormal %.3e  %s\n",
+                      "%-14s non-finite %" PRIu64 ", w not +-1 %" PRIu64
+                      ", largest deviation from orthonormal %.3e  %s\n",
                       std::string(name(m)).c_str(), r.nonfinite, r.bad_handedness, double(r.largest_deviation),
                       report.decodes.back().pass ? "ok" : "FAIL");
         out << line << std::flush; // minutes per reference: show each as it ends

@@ -126,7 +126,7 @@ struct PackAccuracyReport {
     std::vector<PeerStats> peers; // with options.peers
     bool exhaustive = false;      // run_exhaustive_decode() ran
     std::uint32_t stride = 1;
-    std::string device;           // the device's name, when exhaustive
+    std::string device; // the device's name, when exhaustive
     std::vector<DecodeRow> decodes;
 };
 

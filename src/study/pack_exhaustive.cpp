@@ -13,7 +13,10 @@ namespace onb::study {
 
 namespace {
 
-bool finite3(const glm::vec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
+bool finite3(const glm::vec3& v)
+{
+    return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
+}
 
 // onb_unpack_all.comp's fold over words first + k * stride, k = part, part +
 // parts, ... (mod 2^32), for one thread.

@@ -20,7 +20,7 @@ namespace {
 
 using glm::dvec2;
 using glm::dvec3;
-using glm::dvec4; // quaternion (x, y, z, w)
+using glm::dvec4;       // quaternion (x, y, z, w)
 using Frame = dvec3[3]; // (t, b, n)
 constexpr double pi = 3.14159265358979323846;
 
@@ -36,7 +36,10 @@ double quantize_unorm(double x, int bits)
     return std::round(std::clamp(x, 0.0, 1.0) * s) / s;
 }
 
-double sign_not_zero(double x) { return x >= 0 ? 1.0 : -1.0; }
+double sign_not_zero(double x)
+{
+    return x >= 0 ? 1.0 : -1.0;
+}
 
 // Cigolle et al. 2014, in [-1, 1]^2.
 dvec2 oct_encode(const dvec3& n)
@@ -202,8 +205,8 @@ std::vector<Peer> peers()
 {
     const auto ours = [](TangentBits l) {
         return [l](const FrameInput& f, const Frame&, Frame& out) {
-            const TangentFrame d = unpack_tangent_frame(default_tangent_reference, l,
-                                                        pack_tangent_frame(default_tangent_reference, l, f.n, f.t, f.w));
+            const TangentFrame d = unpack_tangent_frame(
+                default_tangent_reference, l, pack_tangent_frame(default_tangent_reference, l, f.n, f.t, f.w));
             out[0] = dvec3(d.t);
             out[2] = dvec3(d.n);
             out[1] = double(d.w) * glm::cross(out[2], out[0]);

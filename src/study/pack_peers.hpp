@@ -14,8 +14,8 @@ namespace onb::study {
 
 struct PeerStats {
     std::string name;
-    int bits = 0;         // per vertex
-    std::string source;   // whose scheme, and what we assumed
+    int bits = 0;       // per vertex
+    std::string source; // whose scheme, and what we assumed
     std::size_t frames = 0;
     double normal_rms = 0, normal_max = 0;     // degrees
     double rotation_rms = 0, rotation_max = 0; // degrees, the whole frame

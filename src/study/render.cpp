@@ -17,7 +17,7 @@
 namespace onb::study {
 namespace {
 
-constexpr std::uint32_t record_floats = 9;      // n, b1, b2 per pixel (onb_render.frag)
+constexpr std::uint32_t record_floats = 9; // n, b1, b2 per pixel (onb_render.frag)
 constexpr std::uint32_t segments = sphere_segments, rings = sphere_rings;
 constexpr std::uint32_t vertex_count = segments * rings * 6;
 constexpr std::size_t grid_points = std::size_t(rings + 1) * segments;
@@ -226,14 +226,14 @@ void print_render(std::ostream& out, const gpu::DeviceInfo& info, const std::vec
     else
         out << "frames per pixel in the fragment shader, from the interpolated normal; compared with the C++ twin "
             << (tolerance_mode(info) == ToleranceMode::bit_exact ? "bit for bit where exact"
-                                                                                : "within the Vulkan bound")
+                                                                 : "within the Vulkan bound")
             << "\n";
     out << "seam: largest colour jump of 0.5 + 0.5 b1 between vertically adjacent pixels, across the centre row "
            "(side: the equator; below: through -z) and anywhere else\n";
-    out << std::left << std::setw(15) << "method" << std::setw(7) << "view" << std::right << std::setw(8)
-        << "pixels" << std::setw(8) << "differ" << std::setw(8) << "max ulp" << std::setw(8) << "beyond"
-        << std::setw(10) << "miscount" << std::setw(8) << "frames" << std::setw(9) << "centre" << std::setw(11)
-        << "elsewhere" << "\n";
+    out << std::left << std::setw(15) << "method" << std::setw(7) << "view" << std::right << std::setw(8) << "pixels"
+        << std::setw(8) << "differ" << std::setw(8) << "max ulp" << std::setw(8) << "beyond" << std::setw(10)
+        << "miscount" << std::setw(8) << "frames" << std::setw(9) << "centre" << std::setw(11) << "elsewhere"
+        << "\n";
     for (const auto& r : results) {
         const auto& a = r.check.agreement;
         out << std::left << std::setw(15) << name(r.method) << std::setw(7) << name(r.view) << std::right
@@ -243,9 +243,8 @@ void print_render(std::ostream& out, const gpu::DeviceInfo& info, const std::vec
             out << std::setw(8) << "-" << std::setw(8) << "-" << std::setw(8) << "-";
         else
             out << std::setw(8) << a.differing << std::setw(8) << a.max_ulp << std::setw(8) << a.beyond_tolerance;
-        out << std::setw(10) << r.check.miscounted << std::setw(8)
-            << (r.check.pass ? "ok" : "FAIL") << std::fixed << std::setprecision(3) << std::setw(9)
-            << r.seam.centre << std::setw(11) << r.seam.elsewhere << "\n";
+        out << std::setw(10) << r.check.miscounted << std::setw(8) << (r.check.pass ? "ok" : "FAIL") << std::fixed
+            << std::setprecision(3) << std::setw(9) << r.seam.centre << std::setw(11) << r.seam.elsewhere << "\n";
         if (packed)
             out << "    vertex stage: " << r.vertex.points << " grid points, " << r.vertex.unwritten << " unwritten, "
                 << r.vertex.differing << " components differ (largest " << std::scientific << std::setprecision(2)
@@ -261,8 +260,7 @@ nlohmann::json to_json(const gpu::DeviceInfo& info, const RenderOptions& options
     j["device"] = {{"index", info.index}, {"name", info.name}, {"driver", info.driver}};
     j["size"] = options.size;
     j["frames"] = name(options.frames);
-    j["tolerance"] = tolerance_mode(info) == ToleranceMode::bit_exact ? "bit-exact where possible"
-                                                                                      : "vulkan rules";
+    j["tolerance"] = tolerance_mode(info) == ToleranceMode::bit_exact ? "bit-exact where possible" : "vulkan rules";
     j["seam_what"] = "largest |channel difference|/255 of the tangent-field image (0.5 + 0.5 b1) between "
                      "vertically adjacent pixels within 0.95 of the sphere's radius: centre = the pair of rows "
                      "straddling the image centre (side: the equator z = 0; below: through -z), elsewhere = all "
@@ -271,18 +269,29 @@ nlohmann::json to_json(const gpu::DeviceInfo& info, const RenderOptions& options
     for (std::size_t i = 0; i < results.size(); ++i) {
         const auto& r = results[i];
         const auto& a = r.check.agreement;
-        nlohmann::json row = {
-            {"method", name(r.method)},
-            {"view", name(r.view)},
-            {"frames", {{"pixels", r.check.covered}, {"differing_components", a.differing}, {"max_ulp", a.max_ulp},
-                        {"beyond_tolerance", a.beyond_tolerance}, {"miscounted_pixels", r.check.miscounted},
-                        {"bit_exact_required", r.check.exact_required}, {"pass", r.check.pass}}},
-            {"seam", {{"centre", r.seam.centre}, {"centre_x", r.seam.centre_x}, {"elsewhere", r.seam.elsewhere},
-                      {"elsewhere_x", r.seam.elsewhere_x}, {"elsewhere_y", r.seam.elsewhere_y}}}};
+        nlohmann::json row = {{"method", name(r.method)},
+                              {"view", name(r.view)},
+                              {"frames",
+                               {{"pixels", r.check.covered},
+                                {"differing_components", a.differing},
+                                {"max_ulp", a.max_ulp},
+                                {"beyond_tolerance", a.beyond_tolerance},
+                                {"miscounted_pixels", r.check.miscounted},
+                                {"bit_exact_required", r.check.exact_required},
+                                {"pass", r.check.pass}}},
+                              {"seam",
+                               {{"centre", r.seam.centre},
+                                {"centre_x", r.seam.centre_x},
+                                {"elsewhere", r.seam.elsewhere},
+                                {"elsewhere_x", r.seam.elsewhere_x},
+                                {"elsewhere_y", r.seam.elsewhere_y}}}};
         if (options.frames == FrameSource::packed)
-            row["vertex_frames"] = {{"points", r.vertex.points}, {"unwritten", r.vertex.unwritten},
-                                    {"differing_components", r.vertex.differing}, {"max_abs", r.vertex.max_abs},
-                                    {"bit_exact_required", r.vertex.exact_required}, {"pass", r.vertex.pass}};
+            row["vertex_frames"] = {{"points", r.vertex.points},
+                                    {"unwritten", r.vertex.unwritten},
+                                    {"differing_components", r.vertex.differing},
+                                    {"max_abs", r.vertex.max_abs},
+                                    {"bit_exact_required", r.vertex.exact_required},
+                                    {"pass", r.vertex.pass}};
         if (2 * i + 1 < files.size()) row["files"] = {files[2 * i], files[2 * i + 1]};
         rows.push_back(row);
     }

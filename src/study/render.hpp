@@ -31,7 +31,10 @@ namespace onb::study {
 // through the image centre. `below` looks up from -z with y up: -z is at the
 // centre.
 enum class View { side, below };
-constexpr std::string_view name(View v) { return v == View::side ? "side" : "below"; }
+constexpr std::string_view name(View v)
+{
+    return v == View::side ? "side" : "below";
+}
 
 // The sphere's latitude-longitude grid (onb_render.vert): quads around z and
 // from pole to pole; grid points (rings + 1) x segments.
@@ -49,7 +52,7 @@ inline constexpr double seam_interior = 0.95;
 // of rows (side: the equator; below: through -z) against every other pair.
 struct Seam {
     double centre = 0, elsewhere = 0;
-    std::uint32_t centre_x = 0;                // column of the centre's largest jump
+    std::uint32_t centre_x = 0;                     // column of the centre's largest jump
     std::uint32_t elsewhere_x = 0, elsewhere_y = 0; // upper pixel of the other largest
 };
 
@@ -61,24 +64,27 @@ Seam seam_measure(const std::vector<std::uint8_t>& rgba, std::uint32_t width, st
 // (onb_tangent.glsl, tangent d/dphi, the method as its reference basis) and
 // decoded in the vertex shader.
 enum class FrameSource { per_pixel, packed };
-constexpr std::string_view name(FrameSource f) { return f == FrameSource::per_pixel ? "per-pixel" : "packed"; }
+constexpr std::string_view name(FrameSource f)
+{
+    return f == FrameSource::per_pixel ? "per-pixel" : "packed";
+}
 
 // With packed frames: the vertex stage's decoded frames (n, t, w) against
 // the C++ decoder (onb/tangent.hpp) on the same words.
 struct VertexCheck {
-    std::uint64_t points = 0;     // grid points
-    std::uint64_t unwritten = 0;  // points no vertex invocation stored
-    std::uint64_t differing = 0;  // components not bit-identical
-    double max_abs = 0;           // largest |device - reference| component
-    bool exact_required = false;  // bit for bit (lavapipe)
+    std::uint64_t points = 0;    // grid points
+    std::uint64_t unwritten = 0; // points no vertex invocation stored
+    std::uint64_t differing = 0; // components not bit-identical
+    double max_abs = 0;          // largest |device - reference| component
+    bool exact_required = false; // bit for bit (lavapipe)
     bool pass = false;
 };
 
 struct FrameCheck {
-    std::uint64_t covered = 0;     // pixels the sphere covers (alpha 255)
-    std::uint64_t miscounted = 0;  // pixels shaded other than exactly once (or covered but unshaded)
-    Agreement agreement;           // the stored frames against the C++ twin from the stored normals
-    bool exact_required = false;   // bit for bit (check.hpp's rule for this method and device)
+    std::uint64_t covered = 0;    // pixels the sphere covers (alpha 255)
+    std::uint64_t miscounted = 0; // pixels shaded other than exactly once (or covered but unshaded)
+    Agreement agreement;          // the stored frames against the C++ twin from the stored normals
+    bool exact_required = false;  // bit for bit (check.hpp's rule for this method and device)
     bool pass = false;
 };
 
@@ -86,8 +92,8 @@ struct RenderResult {
     Method method;
     View view;
     io::RgbImage shaded, tangent; // composited over the background
-    FrameCheck check;   // per-pixel frames (not compared with packed ones)
-    VertexCheck vertex; // packed frames only
+    FrameCheck check;             // per-pixel frames (not compared with packed ones)
+    VertexCheck vertex;           // packed frames only
     Seam seam;
 };
 
@@ -141,8 +147,8 @@ std::vector<std::uint32_t> pack_sphere_frames(Method reference);
 
 // The decoded frames the vertex stage stored (7 floats per grid point,
 // poison where none was stored) against onb::unpack_tangent_frame.
-VertexCheck check_decoded(Method reference, const std::vector<std::uint32_t>& words,
-                          const std::vector<float>& decoded, bool exact_required);
+VertexCheck check_decoded(Method reference, const std::vector<std::uint32_t>& words, const std::vector<float>& decoded,
+                          bool exact_required);
 
 // Where the contact sheet puts each text (top left corner, io/compose.hpp's
 // font at `scale`) and each half-size image (results[result], its shaded or

@@ -29,8 +29,8 @@ std::vector<std::uint32_t> pack_sphere_frames(Method reference)
     return words;
 }
 
-VertexCheck check_decoded(Method reference, const std::vector<std::uint32_t>& words,
-                          const std::vector<float>& decoded, bool exact_required)
+VertexCheck check_decoded(Method reference, const std::vector<std::uint32_t>& words, const std::vector<float>& decoded,
+                          bool exact_required)
 {
     VertexCheck c;
     c.points = words.size();

@@ -50,7 +50,7 @@ std::uint32_t index_of(const std::vector<T>& v, T x)
 // step smaller than the labels.
 struct Metrics {
     int scale = 3, legend = 2;
-    std::uint32_t cell = 0, column = 0, row = 0; // a row holds one image and its labels
+    std::uint32_t cell = 0, column = 0, row = 0;  // a row holds one image and its labels
     std::uint32_t line = 0, margin = 0, band = 0; // band: one view's two rows and seam line
 };
 

@@ -168,7 +168,8 @@ void neighbour_turns(const SeamGrid& g, const gpu::Frames& frames, Singularity s
         const bool in_cap = sing == Singularity::south_pole && dist <= cap;
         if (!in_cap && t > s.max_outside_cap) s.max_outside_cap = t, s.max_outside_cap_at = n;
         if (dist > cap && t > s.max_off_seams) s.max_off_seams = t, s.max_off_seams_at = n;
-        if (dist > cap) s.smooth_law_ratio = std::max(s.smooth_law_ratio, t / (o.delta * smooth_rate(sing, dist, o.delta)));
+        if (dist > cap)
+            s.smooth_law_ratio = std::max(s.smooth_law_ratio, t / (o.delta * smooth_rate(sing, dist, o.delta)));
     }
 }
 
@@ -263,12 +264,12 @@ std::string seams_json(const gpu::DeviceInfo& info, const SeamReport& seams)
         const Singularity sing = singularity(s.method);
         order.push_back(std::string(name(s.method)));
         ordered_json m = {{"singularity", describe(sing)},
-                  {"max_turn", s.max_turn},
-                  {"max_turn_at", vec_json(s.max_turn_at)},
-                  {"max_outside_cap", s.max_outside_cap},
-                  {"max_outside_cap_at", vec_json(s.max_outside_cap_at)},
-                  {"max_off_seams", s.max_off_seams},
-                  {"max_off_seams_at", vec_json(s.max_off_seams_at)}};
+                          {"max_turn", s.max_turn},
+                          {"max_turn_at", vec_json(s.max_turn_at)},
+                          {"max_outside_cap", s.max_outside_cap},
+                          {"max_outside_cap_at", vec_json(s.max_outside_cap_at)},
+                          {"max_off_seams", s.max_off_seams},
+                          {"max_off_seams_at", vec_json(s.max_off_seams_at)}};
         m["smooth_law_ratio"] = s.smooth_law_ratio;
         if (sing == Singularity::none_equator_seam) {
             m["equator_law_error"] = s.equator_law_error;

@@ -19,10 +19,10 @@ namespace onb::study {
 // ---- Seams: the rotation between the frames at n and at neighbours n' at angle delta.
 
 struct SeamOptions {
-    double delta = 1e-3;        // angle(n, n'), radians
-    std::size_t width = 720;    // longitudes, cell centres
-    std::size_t height = 361;   // latitudes from -90 to +90 degrees inclusive (odd: the equator is a row)
-    double cap_degrees = 5.0;   // radius of the cap or band left out around singular points and seams
+    double delta = 1e-3;      // angle(n, n'), radians
+    std::size_t width = 720;  // longitudes, cell centres
+    std::size_t height = 361; // latitudes from -90 to +90 degrees inclusive (odd: the equator is a row)
+    double cap_degrees = 5.0; // radius of the cap or band left out around singular points and seams
 };
 
 // Where a method's frame field is singular or jumps.
@@ -48,7 +48,7 @@ struct SeamMethod {
     glm::dvec3 max_turn_at{0};
     double max_outside_cap = 0; // leaving out the cap around a singular point (south_pole only)
     glm::dvec3 max_outside_cap_at{0};
-    double max_off_seams = 0;   // leaving out caps and seam bands too
+    double max_off_seams = 0; // leaving out caps and seam bands too
     glm::dvec3 max_off_seams_at{0};
     // Off caps and seam bands: the largest turn / (delta x the field's
     // largest turn rate there), <= 1 where the field is smooth (for the
@@ -58,10 +58,10 @@ struct SeamMethod {
     // none_equator_seam methods: on the equator row, the largest
     // |turn to the southern neighbour - acos(-cos 2 phi)| (radians).
     double equator_law_error = 0;
-    double equator_max_turn = 0;      // the largest turn across the equator
-    Agreement agreement;              // device frames against the CPU reference
+    double equator_max_turn = 0; // the largest turn across the equator
+    Agreement agreement;         // device frames against the CPU reference
     bool must_be_bit_exact = false;
-    bool pass = false;                // agreement and, where it applies, the law
+    bool pass = false; // agreement and, where it applies, the law
 };
 
 struct SeamReport {

@@ -91,7 +91,7 @@ double derived_count(Method m)
     case Method::continuous: return 16; // z - t a in the south, next to the equator
     case Method::frisvad:
     case Method::frisvad_max: return 10; // the product x y a, 1 + z just below 1
-    default: return 9.5; // the product x y a next to the poles
+    default: return 9.5;                 // the product x y a next to the poles
     }
 }
 

@@ -107,7 +107,8 @@ inline glm::vec2 cos_sin_turns(float t)
     const float f = 4.0f * t - q;
     const float a = f * 1.57079632679f;
     const float a2 = a * a;
-    const float s = a * (1.0f + a2 * (-0.166666667f + a2 * (0.00833333333f + a2 * (-0.000198412698f + a2 * 2.75573192e-6f))));
+    const float s =
+        a * (1.0f + a2 * (-0.166666667f + a2 * (0.00833333333f + a2 * (-0.000198412698f + a2 * 2.75573192e-6f))));
     const float c = 1.0f + a2 * (-0.5f + a2 * (0.0416666667f + a2 * (-0.00138888889f + a2 * 2.48015873e-5f)));
     switch (int(q) & 3) {
     case 0: return {c, s};

@@ -76,9 +76,8 @@ std::vector<std::uint32_t> read_spirv(const char* path)
 std::vector<Sample> make_samples(std::size_t random_count)
 {
     std::vector<glm::vec3> normals = {
-        {1, 0, 0},          {-1, 0, 0},          {0, 1, 0},      {0, -1, 0},      {0, 0, 1},
-        {0, 0, -1},         {1, 0, -0.0f},       {0, 1, -0.0f},  {0.6f, 0.8f, 0}, {0.6f, 0.8f, -0.0f},
-        {0.6f, 0, -0.8f},
+        {1, 0, 0},     {-1, 0, 0},    {0, 1, 0},       {0, -1, 0},          {0, 0, 1},        {0, 0, -1},
+        {1, 0, -0.0f}, {0, 1, -0.0f}, {0.6f, 0.8f, 0}, {0.6f, 0.8f, -0.0f}, {0.6f, 0, -0.8f},
     };
     std::mt19937 rng(20260214);
     std::normal_distribution<float> gauss;
@@ -97,19 +96,21 @@ std::vector<Sample> make_samples(std::size_t random_count)
     return samples;
 }
 
-bool same_bits(const glm::vec3& a, const glm::vec3& b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+bool same_bits(const glm::vec3& a, const glm::vec3& b)
+{
+    return std::memcmp(&a, &b, sizeof a) == 0;
+}
 
 // Two evaluations of sum_j m(row, j) * v[j], each with float mul and add in
 // any order (or fused), differ by at most 2 * gamma_3 * sum_j |m(row, j) v[j]|,
 // gamma_3 = 3u / (1 - 3u), u = 2^-24.
-bool within_product_bound(const onb::mat3<float>& m, const glm::vec3& v, const glm::vec3& gpu,
-                          const glm::vec3& cpu, bool transposed)
+bool within_product_bound(const onb::mat3<float>& m, const glm::vec3& v, const glm::vec3& gpu, const glm::vec3& cpu,
+                          bool transposed)
 {
     const double u = std::ldexp(1.0, -24), gamma3 = 3 * u / (1 - 3 * u);
     for (int row = 0; row < 3; ++row) {
         double magnitude = 0;
-        for (int j = 0; j < 3; ++j)
-            magnitude += std::abs(double(transposed ? m[row][j] : m[j][row]) * double(v[j]));
+        for (int j = 0; j < 3; ++j) magnitude += std::abs(double(transposed ? m[row][j] : m[j][row]) * double(v[j]));
         if (std::abs(double(gpu[row]) - double(cpu[row])) > 2 * gamma3 * magnitude) return false;
     }
     return true;
@@ -197,7 +198,8 @@ void create_instance(Gpu& g)
     if (!create) fail_setup("validation asked for, but vkCreateDebugUtilsMessengerEXT is missing");
     VkDebugUtilsMessengerCreateInfoEXT info{};
     info.sType = VK_STRUCTURE_TYPE_DEBUG_UTILS_MESSENGER_CREATE_INFO_EXT;
-    info.messageSeverity = VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT | VK_DEBUG_UTILS_MESSAGE_SEVERITY_WARNING_BIT_EXT;
+    info.messageSeverity =
+        VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT | VK_DEBUG_UTILS_MESSAGE_SEVERITY_WARNING_BIT_EXT;
     info.messageType = VK_DEBUG_UTILS_MESSAGE_TYPE_GENERAL_BIT_EXT | VK_DEBUG_UTILS_MESSAGE_TYPE_VALIDATION_BIT_EXT;
     info.pfnUserCallback = on_validation_message;
     check(create(g.instance, &info, nullptr, &g.messenger), "vkCreateDebugUtilsMessengerEXT");
@@ -372,8 +374,8 @@ void dispatch(const Gpu& g, const Pipeline& p, std::uint32_t count)
     barrier.sType = VK_STRUCTURE_TYPE_MEMORY_BARRIER;
     barrier.srcAccessMask = VK_ACCESS_SHADER_WRITE_BIT;
     barrier.dstAccessMask = VK_ACCESS_HOST_READ_BIT;
-    vkCmdPipelineBarrier(commands, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, VK_PIPELINE_STAGE_HOST_BIT, 0, 1, &barrier,
-                         0, nullptr, 0, nullptr);
+    vkCmdPipelineBarrier(commands, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, VK_PIPELINE_STAGE_HOST_BIT, 0, 1, &barrier, 0,
+                         nullptr, 0, nullptr);
     check(vkEndCommandBuffer(commands), "vkEndCommandBuffer");
     VkFenceCreateInfo fence_info{};
     fence_info.sType = VK_STRUCTURE_TYPE_FENCE_CREATE_INFO;

@@ -136,8 +136,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         auto fresh = onb::cli::build_app();
         const std::string want = parse(fresh, args, true);
         if (got != want) {
-            std::fprintf(stderr, "fuzz_cli: the reused app parsed differently from a fresh one\nreused: %s\nfresh: %s\n"
-                                 "the inputs since the check before (the last is this one):\n",
+            std::fprintf(stderr,
+                         "fuzz_cli: the reused app parsed differently from a fresh one\nreused: %s\nfresh: %s\n"
+                         "the inputs since the check before (the last is this one):\n",
                          got.c_str(), want.c_str());
             print_history(history);
             std::abort();

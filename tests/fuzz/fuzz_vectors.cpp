@@ -86,9 +86,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         }
         std::fclose(f);
     }
-    read_rows<onb::TangentFrame>(data, size, chunk, [](onb::io::VectorReader& r, auto& out, std::size_t n) {
-        return r.next_frames(out, n);
-    });
+    read_rows<onb::TangentFrame>(
+        data, size, chunk, [](onb::io::VectorReader& r, auto& out, std::size_t n) { return r.next_frames(out, n); });
     for (const int bits : {32, 64})
         read_rows<std::uint64_t>(data, size, chunk, [bits](onb::io::VectorReader& r, auto& out, std::size_t n) {
             const bool more = r.next_words(out, n, bits);

@@ -94,8 +94,8 @@ int main(int argc, char** argv)
     benchmark::AddCustomContext("n", std::to_string(n));
     const int all = int(std::max(1u, std::thread::hardware_concurrency()));
     for (onb::Method m : onb::all_methods) {
-        auto* b = benchmark::RegisterBenchmark(("frames/" + std::string(onb::name(m))).c_str(), frames_bench,
-                                               loop_for(m));
+        auto* b =
+            benchmark::RegisterBenchmark(("frames/" + std::string(onb::name(m))).c_str(), frames_bench, loop_for(m));
         b->UseRealTime()->Unit(benchmark::kMillisecond)->Threads(1);
         if (all > 1) b->Threads(all);
     }

@@ -80,8 +80,8 @@ void write_words(const std::string& path, const void* data, std::size_t words)
 struct NamedSet {
     std::string name;
     Normals normals;
-    bool bad_input = false;    // a class of `onb bad-inputs`
-    bool finite_input = true;  // every component finite
+    bool bad_input = false;   // a class of `onb bad-inputs`
+    bool finite_input = true; // every component finite
 };
 
 bool finite_normals(const Normals& v)
@@ -120,8 +120,8 @@ std::vector<std::uint64_t> tangent_words(const std::vector<TangentFrame>& frames
 {
     std::vector<std::uint64_t> words;
     for (std::uint64_t k = 0; k < 40000; ++k) words.push_back((k * 0x9e3779b97f4a7c15ull) >> 17);
-    for (const std::uint64_t special : {0ull, 0xffffffffull, 0x7fffffffull, 0x80000000ull, 0x000ffbffull,
-                                        0x000003ffull, 0xfffffc00ull, ~0ull, 0xffffffff00000000ull})
+    for (const std::uint64_t special : {0ull, 0xffffffffull, 0x7fffffffull, 0x80000000ull, 0x000ffbffull, 0x000003ffull,
+                                        0xfffffc00ull, ~0ull, 0xffffffff00000000ull})
         words.push_back(special);
     for (std::size_t i = 0; i < frames.size(); i += 8) {
         words.push_back(pack_tangent_frame(frames[i].n, frames[i].t, frames[i].w));
@@ -155,10 +155,8 @@ nlohmann::json manifest(const Inputs& in, std::size_t count, std::uint32_t seed)
     }
     nlohmann::json methods = nlohmann::json::array();
     for (Method m : all_methods) methods.push_back({{"id", int(m)}, {"name", std::string(name(m))}});
-    return {{"count", count},           {"seed", seed},
-            {"vectors", in.vectors},    {"tangent_frames", in.frames.size()},
-            {"words", in.words.size()}, {"sets", sets},
-            {"methods", methods}};
+    return {{"count", count},           {"seed", seed}, {"vectors", in.vectors}, {"tangent_frames", in.frames.size()},
+            {"words", in.words.size()}, {"sets", sets}, {"methods", methods}};
 }
 
 int run_export(const std::string& dir, std::size_t count, std::uint32_t seed)
@@ -171,8 +169,8 @@ int run_export(const std::string& dir, std::size_t count, std::uint32_t seed)
     write_words(dir + "/tangent_in.bin", in.frames.data(), 7 * in.frames.size());
     write_words(dir + "/words_in.bin", in.words.data(), 2 * in.words.size());
     std::ofstream(dir + "/manifest.json") << manifest(in, count, seed).dump(1) << "\n";
-    std::printf("onb_wgsl: %zu vectors in %zu sets, %zu tangent frames, %zu words in %s\n", in.vectors,
-                in.sets.size(), in.frames.size(), in.words.size(), dir.c_str());
+    std::printf("onb_wgsl: %zu vectors in %zu sets, %zu tangent frames, %zu words in %s\n", in.vectors, in.sets.size(),
+                in.frames.size(), in.words.size(), dir.c_str());
     return 0;
 }
 
@@ -235,9 +233,10 @@ void print_frame_row(const NamedSet& s, Method m, const Agreement& a, const Erro
     else
         std::snprintf(ulp, sizeof ulp, "%" PRIu64, a.max_ulp);
     const std::string set = (s.bad_input ? "bad: " : "") + s.name;
-    std::printf("%-4s %-14s %-24s %8" PRIu64 " %8" PRIu64 " %8s %9" PRIu64 " %10.3e %10.3e %7" PRIu64 " %9" PRIu64 "  %s\n",
-                "wgsl", std::string(name(m)).c_str(), set.c_str(), e.count, a.differing, ulp, a.beyond_tolerance, e.rms(),
-                e.max_error, e.negative_det, e.nonfinite, result.c_str());
+    std::printf("%-4s %-14s %-24s %8" PRIu64 " %8" PRIu64 " %8s %9" PRIu64 " %10.3e %10.3e %7" PRIu64 " %9" PRIu64
+                "  %s\n",
+                "wgsl", std::string(name(m)).c_str(), set.c_str(), e.count, a.differing, ulp, a.beyond_tolerance,
+                e.rms(), e.max_error, e.negative_det, e.nonfinite, result.c_str());
 }
 
 gpu::Frames frames_of(const std::vector<std::uint32_t>& words, std::size_t offset, std::size_t count)
@@ -258,13 +257,22 @@ enum class Denormals { preserve, either };
 class FlushDenormals {
 public:
 #ifdef ONB_WGSL_HAVE_FTZ
-    FlushDenormals() : saved_(_mm_getcsr()) { _mm_setcsr(saved_ | 0x8040u); } // FTZ bit 15, DAZ bit 6
-    ~FlushDenormals() { _mm_setcsr(saved_); }
+    FlushDenormals() : saved_(_mm_getcsr())
+    {
+        _mm_setcsr(saved_ | 0x8040u);
+    } // FTZ bit 15, DAZ bit 6
+    ~FlushDenormals()
+    {
+        _mm_setcsr(saved_);
+    }
 
 private:
     unsigned saved_;
 #else
-    FlushDenormals() { throw UsageError("--denormals either needs x86 (FTZ/DAZ for the reference)"); }
+    FlushDenormals()
+    {
+        throw UsageError("--denormals either needs x86 (FTZ/DAZ for the reference)");
+    }
 #endif
 };
 
@@ -323,8 +331,8 @@ Agreement compare_either(Method m, const Normals& normals, const gpu::Frames& de
 
 void verify_frames(const std::string& dir, const Inputs& in, ToleranceMode mode, Denormals denormals, Tally& tally)
 {
-    std::printf("%-4s %-14s %-24s %8s %8s %8s %9s %10s %10s %7s %9s  %s\n", "lang", "method", "set", "frames",
-                "differ", "max ulp", "beyond", "rms", "max err", "neg det", "nonfinite", "result");
+    std::printf("%-4s %-14s %-24s %8s %8s %8s %9s %10s %10s %7s %9s  %s\n", "lang", "method", "set", "frames", "differ",
+                "max ulp", "beyond", "rms", "max err", "neg det", "nonfinite", "result");
     for (Method m : all_methods) {
         const auto words = read_words(dir + "/frames_" + std::to_string(int(m)) + ".bin", 6 * in.vectors);
         std::size_t offset = 0;
@@ -335,7 +343,7 @@ void verify_frames(const std::string& dir, const Inputs& in, ToleranceMode mode,
             // WGSL's rules); bit-exact rules hold for every input.
             std::uint64_t flushed = 0;
             const Agreement a = denormals == Denormals::preserve ? compare(m, s.normals, dev, mode)
-                                                                : compare_either(m, s.normals, dev, mode, flushed);
+                                                                 : compare_either(m, s.normals, dev, mode, flushed);
             const bool pass = a.beyond_tolerance == 0 || (mode == ToleranceMode::vulkan_rules && !s.finite_input);
             print_frame_row(s, m, a, error_stats(s.normals, dev), pass, flushed);
             tally.add(pass);
@@ -352,7 +360,8 @@ bool within_one_angle_code(std::uint64_t got, std::uint64_t want, TangentBits l)
     return (got & ~angle_mask) == (want & ~angle_mask) && (d == 1 || d == (std::int64_t(1) << l.angle_bits) - 1);
 }
 
-void print_tangent_row(const char* what, Method ref, std::size_t count, std::size_t differ, std::size_t beyond, bool pass)
+void print_tangent_row(const char* what, Method ref, std::size_t count, std::size_t differ, std::size_t beyond,
+                       bool pass)
 {
     std::printf("%-4s %-14s %-24s %8zu %8zu %8s %9zu %10s %10s %7s %9s  %s\n", "wgsl", std::string(name(ref)).c_str(),
                 what, count, differ, "", beyond, "", "", "", "", agreement_word(pass, differ));
@@ -377,7 +386,8 @@ void verify_pack(const std::string& dir, const Inputs& in, ToleranceMode mode, T
         for (int b = 0; b < 2; ++b) {
             const bool exact = bit_exact_required(mode);
             const bool pass = beyond[b] == 0 && (!exact || differ[b] == 0);
-            print_tangent_row(b ? "tangent pack64" : "tangent pack32", ref, in.frames.size(), differ[b], beyond[b], pass);
+            print_tangent_row(b ? "tangent pack64" : "tangent pack32", ref, in.frames.size(), differ[b], beyond[b],
+                              pass);
             tally.add(pass);
         }
     }
