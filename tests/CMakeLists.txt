@@ -21,14 +21,14 @@ function(onb_require_part found part remedy suites)
 endfunction()
 # A part removed since the last configure is looked for again, not taken
 # from the cache.
-foreach(cached ONB_SWIFTSHADER_ICD GLSLC ONB_CHROMIUM)
+foreach(cached ONB_SWIFTSHADER_ICD GLSLC ONB_CHROMIUM CLANG_FORMAT)
   if(${cached} AND NOT EXISTS "${${cached}}")
     unset(${cached} CACHE)
   endif()
 endforeach()
 
 add_executable(onb_tests
-  test_reference.cpp
+  test_onb.cpp
   test_vectors.cpp
   test_device.cpp
   test_accuracy.cpp
@@ -169,6 +169,12 @@ add_test(NAME layering COMMAND ${ONB_SYSTEM_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}
 # arity, method ids, the fallback for an unknown id, the version, and every
 # path a comment cites; planted drift must fail it.
 add_test(NAME parity COMMAND ${ONB_SYSTEM_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/parity_test.py ${PROJECT_SOURCE_DIR})
+# The C++ as .clang-format says (issue 37): clang-format 14 from Debian.
+find_program(CLANG_FORMAT NAMES clang-format-14 clang-format)
+onb_require_part("${CLANG_FORMAT}" clang-format "Debian package clang-format" "the format test")
+if(CLANG_FORMAT)
+  add_test(NAME format COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/format_test.sh ${CLANG_FORMAT} ${PROJECT_SOURCE_DIR})
+endif()
 # Functions fit on a screen: no body in src/ over 60 lines, no file over 500.
 add_test(NAME function_length
          COMMAND ${ONB_SYSTEM_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/layering_test.py ${PROJECT_SOURCE_DIR} --function-lines 60)

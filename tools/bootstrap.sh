@@ -12,7 +12,7 @@ mode=${1:-check}
 case "$mode" in check | test) ;; *) echo "usage: $0 check|test" >&2; exit 2 ;; esac
 
 packages=(
-    cmake ninja-build g++ clang libclang-rt-14-dev pkg-config chromium-common
+    cmake ninja-build g++ clang libclang-rt-14-dev clang-format pkg-config chromium-common
     glslang-tools spirv-tools glslc
     mesa-vulkan-drivers libvulkan-dev vulkan-validationlayers
     libglm-dev googletest libgtest-dev libbenchmark-dev

@@ -1,4 +1,4 @@
-// The CPU reference: frames, conventions and the paper's failures.
+// src/onb/onb.hpp, the CPU reference: frames, conventions and the paper's failures.
 #include <gtest/gtest.h>
 
 #include <array>
