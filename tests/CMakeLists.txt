@@ -534,3 +534,20 @@ target_link_libraries(onb_tolerance_search PRIVATE onb_study)
 set_tests_properties(layering function_length shader_step hlsl_step hlsl_stages glslc arb_include bench_chart
                      speed_chart docs_links docs_snippets docs_snippets_wgsl web_check web_check_planted
                      PROPERTIES LABELS no_host_code)
+foreach(t spirv_expressions parity format slang_import install_table)
+  if(TEST ${t})
+    set_tests_properties(${t} PROPERTIES LABELS no_host_code)
+  endif()
+endforeach()
+# Host code that other tests already run under the sanitizers, at a cost
+# there that CI's 20 minutes cannot carry (ASan run, 2026-12-24): the
+# 4.4-million-operation adversarial sweep (98 s; the other Tolerance tests
+# run the same code on fewer frames), gpu_results_quick (48 s: the onb
+# subcommands that cli and bench_quick run) and slang_check (9 s: cli's
+# check loop on a third kernel). The asan test preset leaves out the label,
+# and the sweep by name (gtest_discover_tests names it only at build time).
+foreach(t gpu_results_quick slang_check)
+  if(TEST ${t})
+    set_tests_properties(${t} PROPERTIES LABELS asan_covered)
+  endif()
+endforeach()
