@@ -36,9 +36,6 @@ COMPARE = {"OpFOrdLessThan": "<", "OpFOrdGreaterThan": ">", "OpFOrdLessThanEqual
            "OpFOrdGreaterThanEqual": ">=", "OpFOrdEqual": "==", "OpFOrdNotEqual": "!=",
            "OpFUnordLessThan": "u<", "OpFUnordGreaterThan": "u>", "OpFUnordLessThanEqual": "u<=",
            "OpFUnordGreaterThanEqual": "u>=", "OpFUnordEqual": "u==", "OpFUnordNotEqual": "u!="}
-# Unordered comparisons are the negations of ordered ones: !(a < b) is a u>= b.
-NEGATE = {"<": "u>=", ">": "u<=", "<=": "u>", ">=": "u<", "==": "u!=", "!=": "u==",
-          "u<": ">=", "u>": "<=", "u<=": ">", "u>=": "<", "u==": "!=", "u!=": "=="}
 INT_BINARY = {"OpIAdd": lambda a, b: a + b, "OpISub": lambda a, b: a - b, "OpIMul": lambda a, b: a * b,
               "OpUDiv": lambda a, b: a // b, "OpSDiv": lambda a, b: int(a / b), "OpUMod": lambda a, b: a % b,
               "OpBitwiseAnd": lambda a, b: a & b, "OpBitwiseOr": lambda a, b: a | b,
@@ -81,7 +78,7 @@ def tokens(s):
     return re.findall(r'"[^"]*"|\S+', s)
 
 
-def float_text(token, bits=32):
+def float_text(token):
     """A float literal as the exact float32 it denotes, in hex (one spelling per value)."""
     v = float.fromhex(token) if "0x" in token.lower() else float(token)
     return struct.unpack("<f", struct.pack("<f", v))[0].hex()
@@ -135,14 +132,6 @@ class Module:
         self.uncontracted = [rid for rid, op, args in self.ins if op in FLOAT_ARITH and rid not in self.no_contraction]
         self.entry = next(args[1] for rid, op, args in self.ins if op == "OpEntryPoint")
 
-    def is_float(self, type_id):
-        t = self.types[type_id]
-        if t[0] == "OpTypeFloat":
-            return True
-        if t[0] in ("OpTypeVector", "OpTypeMatrix"):
-            return self.is_float(t[1][0])
-        return False
-
     def components(self, type_id):
         t = self.types[type_id]
         return int(t[1][1]) if t[0] in ("OpTypeVector", "OpTypeMatrix") else 1
@@ -164,9 +153,6 @@ class E:
         if self._hash is None:
             self._hash = hash(str(self))
         return self._hash
-
-    def __lt__(self, other):
-        return str(self) < str(other)
 
     def __str__(self):
         if self._text is None:
@@ -255,10 +241,6 @@ def select(cond, a, b):
     return mk("select", cond, a, b)
 
 
-def negate(cond):
-    return mk("not", cond)
-
-
 # -- canonical form ----------------------------------------------------------
 # Two compilers may place the same choice differently: select(c, x * A, x * B)
 # against x * select(c, A, B), a branch with stores against an OpSelect, c && d
@@ -323,8 +305,6 @@ class Executor:
         self.outputs = {}
         self.memory = {}     # (frame, variable) -> value
         self.frames = 0
-        self.buffers = {}    # global variable -> role
-        self.values = {}
 
     # -- constants and globals -------------------------------------------------
     def constant(self, rid):
@@ -518,8 +498,8 @@ class Executor:
         s1 = {k: val for k, val in state.items()}
         s2 = {k: val for k, val in state.items()}
         env1, env2 = dict(env), dict(env)
-        p1 = self.run(f, then, merge, env1, s1, frame, came_from=None) if then != merge else "edge"
-        p2 = self.run(f, other, merge, env2, s2, frame, came_from=None) if other != merge else "edge"
+        p1 = self.run(f, then, merge, env1, s1, frame) if then != merge else "edge"
+        p2 = self.run(f, other, merge, env2, s2, frame) if other != merge else "edge"
         # The values defined on each side stay visible (phis name them).
         env.update(env1)
         env.update(env2)
@@ -584,7 +564,7 @@ class Executor:
         if op in COMPARE:
             return self.lanes(lambda a, b: mk(COMPARE[op], a, b), v(args[1]), v(args[2]))
         if op == "OpLogicalNot":
-            return lanes1(negate, v(args[1]))
+            return lanes1(lambda a: mk("not", a), v(args[1]))
         if op in INT_BINARY:
             return self.lanes(lambda a, b: int_op(op, a, b), v(args[1]), v(args[2]))
         if op == "OpSelect":

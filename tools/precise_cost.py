@@ -34,7 +34,8 @@ def counts(spirv_dis, spv):
 
 
 def main(argv):
-    glslang, glslc, spirv_opt, spirv_dis = (argv[1:] + ["glslangValidator", "glslc", "spirv-opt", "spirv-dis"][len(argv) - 1:])[:4]
+    defaults = ["glslangValidator", "glslc", "spirv-opt", "spirv-dis"]
+    glslang, glslc, spirv_opt, spirv_dis = argv[1:5] + defaults[len(argv[1:5]):]
     s, k = os.path.join(ROOT, "shaders"), os.path.join(ROOT, "shaders", "kernels")
     src = os.path.join(k, "onb_frames.comp")
     compilers = {"glslangValidator": [glslang, "-V", "--target-env", "vulkan1.1", "-I" + s, "-I" + k, src],

@@ -96,7 +96,7 @@ int pack_gltf(const PackFlags& f, Method reference)
     io::AtomicOutput out(f.output);
     if (into_asset) {
         asset.set_words(words, record, f.drop_float);
-        asset.write(out.stream(), f.output.size() > 4 && f.output.compare(f.output.size() - 4, 4, ".glb") == 0);
+        asset.write(out.stream(), f.output.ends_with(".glb"));
     } else {
         io::WordWriter writer(out.stream(), io::word_format_of(f.output), record);
         writer.write(words);

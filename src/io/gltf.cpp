@@ -15,12 +15,6 @@ struct GltfAsset::Model {
 
 namespace {
 
-bool ends_with(const std::string& s, const char* ext)
-{
-    const std::size_t n = std::strlen(ext);
-    return s.size() >= n && s.compare(s.size() - n, n, ext) == 0;
-}
-
 // Images are neither decoded nor re-encoded: onb touches only meshes, so an
 // image keeps its URI or buffer view as it was.
 bool leave_image(tinygltf::Image*, const int, std::string*, std::string*, int, int, const unsigned char*, int, void*)
@@ -114,7 +108,7 @@ std::string load_error(const std::string& path, const std::string& err)
 
 bool is_gltf(const std::string& path)
 {
-    return ends_with(path, ".gltf") || ends_with(path, ".glb");
+    return path.ends_with(".gltf") || path.ends_with(".glb");
 }
 
 GltfAsset::GltfAsset(const std::string& path) : path_(path), model_(std::make_unique<Model>())
@@ -122,8 +116,8 @@ GltfAsset::GltfAsset(const std::string& path) : path_(path), model_(std::make_un
     tinygltf::TinyGLTF loader;
     loader.SetImageLoader(leave_image, nullptr);
     std::string err, warn;
-    const bool ok = ends_with(path, ".glb") ? loader.LoadBinaryFromFile(&model_->m, &err, &warn, path)
-                                            : loader.LoadASCIIFromFile(&model_->m, &err, &warn, path);
+    const bool ok = path.ends_with(".glb") ? loader.LoadBinaryFromFile(&model_->m, &err, &warn, path)
+                                           : loader.LoadASCIIFromFile(&model_->m, &err, &warn, path);
     if (!ok) throw InputError(load_error(path, err));
     for (std::size_t i = 0; i < model_->m.images.size(); ++i) {
         const tinygltf::Image& image = model_->m.images[i];

@@ -16,11 +16,7 @@ static_assert(std::endian::native == std::endian::little, ".bin words are writte
 
 WordFormat word_format_of(const std::string& path)
 {
-    const auto ends = [&](const char* ext) {
-        const std::size_t n = std::strlen(ext);
-        return path.size() >= n && path.compare(path.size() - n, n, ext) == 0;
-    };
-    return ends(".npy") ? WordFormat::npy : ends(".bin") ? WordFormat::bin : WordFormat::text;
+    return path.ends_with(".npy") ? WordFormat::npy : path.ends_with(".bin") ? WordFormat::bin : WordFormat::text;
 }
 
 std::string record_text(const TangentRecord& r)
