@@ -239,7 +239,7 @@ add_executable(onb_cli
   src/cli/cmd_stability.cpp
   src/cli/cmd_bench.cpp
   src/cli/cmd_pack.cpp)
-target_sources(onb_cli PRIVATE src/cli/cmd_render.cpp)
+target_sources(onb_cli PRIVATE src/cli/cmd_render.cpp src/cli/cmd_methods.cpp)
 set_target_properties(onb_cli PROPERTIES OUTPUT_NAME onb)
 target_link_libraries(onb_cli PRIVATE onb_study CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_definitions(onb_cli PRIVATE ONB_VERSION="${PROJECT_VERSION}")

@@ -29,6 +29,7 @@ endforeach()
 
 add_executable(onb_tests
   test_onb.cpp
+  test_method.cpp
   test_vectors.cpp
   test_device.cpp
   test_accuracy.cpp
@@ -169,6 +170,9 @@ add_test(NAME layering COMMAND ${ONB_SYSTEM_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}
 # arity, method ids, the fallback for an unknown id, the version, and every
 # path a comment cites; planted drift must fail it.
 add_test(NAME parity COMMAND ${ONB_SYSTEM_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/parity_test.py ${PROJECT_SOURCE_DIR})
+# The methods' record (onb::method_table) as the docs and the committed charts show it.
+add_test(NAME methods_doc COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/methods_doc_test.sh $<TARGET_FILE:onb_cli>
+                                  ${PROJECT_SOURCE_DIR})
 # The C++ as .clang-format says (issue 37): clang-format 14 from Debian.
 find_program(CLANG_FORMAT NAMES clang-format-14 clang-format)
 onb_require_part("${CLANG_FORMAT}" clang-format "Debian package clang-format" "the format test")

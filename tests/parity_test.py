@@ -21,7 +21,6 @@ import shutil
 import sys
 import tempfile
 
-METHODS = ["branchless", "revised", "frisvad", "hughes_moller", "frisvad_max", "stark", "continuous"]
 # Helpers that exist in one language only, and why.
 ONLY_HLSL = {"onb_tangent_bits": "HLSL has no bitfieldExtract", "onb_tangent_ldexp": "HLSL's ldexp rounds on some compilers"}
 ONLY_WGSL = {"onb_basis": "WGSL has no out parameters, so the method switch is public there",
@@ -74,12 +73,15 @@ def ids(text, pattern):
 
 
 def check_ids(root):
-    want = {m: i for i, m in enumerate(METHODS)}
+    # src/onb/method.hpp's enum is the record; every include must agree with it.
+    enum = re.search(r"enum class Method : int \{(.*?)\};", read(root, "src/onb/method.hpp"), re.S).group(1)
+    want = ids(enum, r"^\s+(\w+) = (\d+),")
+    if sorted(want.values()) != list(range(len(want))):
+        return [f"src/onb/method.hpp: the method ids {want} are not 0, 1, 2, ... in turn"]
     found = {
         "onb.glsl": ids(read(root, "shaders/onb.glsl"), r"#define ONB_METHOD_(\w+)\s+(\d+)"),
         "onb.hlsl": ids(read(root, "shaders/onb.hlsl"), r"#define ONB_METHOD_(\w+)\s+(\d+)"),
         "onb.wgsl": ids(read(root, "shaders/onb.wgsl"), r"const ONB_METHOD_(\w+): i32 = (\d+);"),
-        "method.hpp": ids(read(root, "src/onb/method.hpp"), r"^\s+(\w+) = (\d+),"),
     }
     return [f"{where}: method ids {got}, expected {want}" for where, got in found.items() if got != want]
 

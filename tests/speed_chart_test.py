@@ -18,6 +18,7 @@ import tempfile
 
 sys.path.insert(0, os.path.join(sys.argv[1], "tools"))
 from onbcharts import speed  # noqa: E402
+from onbcharts._common import records  # noqa: E402
 
 import matplotlib  # noqa: E402
 
@@ -53,7 +54,7 @@ with tempfile.TemporaryDirectory() as tmp:
     assert 900 <= width <= 2400 and 400 * bands <= height <= 600 * bands + 200, (width, height, bands)
     ink = (pixels < 0.9).any(axis=2).mean()
     assert 0.02 < ink < 0.6, "blank or solid: %.3f of the pixels are not white" % ink
-    for method, colour in speed.COLOURS.items():
+    for method, colour in ((m, r["colour"]) for m, r in records(RESULTS).items()):
         rgb = np.array([int(colour[i:i + 2], 16) / 255 for i in (1, 3, 5)])
         near = (np.abs(pixels - rgb) < 0.02).all(axis=2).sum()
         assert near >= 20, "%s's colour %s is missing (%d pixels)" % (method, colour, near)
@@ -88,7 +89,7 @@ with tempfile.TemporaryDirectory() as tmp:
         ss_run = json.load(f)
     kind = "(streaming)" if "skipped" in ss_run.get("alu", {}) else "(ALU net)"
     assert [label for label, _ in ss_group[2]] == ["SwiftShader Device (Subzero) " + kind], ss_group[2]
-    assert sorted(m for m, *_ in ss_group[2][0][1]) == sorted(speed.METHODS), ss_group[2][0][1]
+    assert sorted(m for m, *_ in ss_group[2][0][1]) == sorted(records(RESULTS)), ss_group[2][0][1]
 
     # Without the SwiftShader runs their groups (one panel wide) are gone
     # (every machine's: the chart is as wide as its widest band).

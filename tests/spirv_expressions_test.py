@@ -19,6 +19,7 @@ naga is inside wgpu-native, which exposes no SPIR-V output); see docs/api.md.
 Usage: spirv_expressions_test.py ROOT GLSLANG GLSLC SPIRV_DIS [SLANGC SLANG_SPIRV_DIS]
 """
 import os
+import re
 import shutil
 import subprocess
 import sys
@@ -27,7 +28,16 @@ import tempfile
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import spirv_expressions  # noqa: E402
 
-METHODS = ["branchless", "revised", "frisvad", "hughes-moller", "frisvad-max", "stark", "continuous"]
+def _method_names():
+    """The Method enum of src/onb/method.hpp (the methods' record), in id order, as the CLI names them."""
+    hpp = os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))), "src", "onb", "method.hpp")
+    with open(hpp) as f:
+        enum = re.search(r"enum class Method : int \{(.*?)\};", f.read(), re.S).group(1)
+    pairs = sorted((int(i), n) for n, i in re.findall(r"(\w+) = (\d+),", enum))
+    return [n.replace("_", "-") for _, n in pairs]
+
+
+METHODS = _method_names()
 
 
 def compile_variants(root, tools, out, shaders=None):

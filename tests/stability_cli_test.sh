@@ -39,7 +39,9 @@ expect_error "unwritable markdown" 2 "cannot write output" --absent x.json -- ba
 expect_error "side too small" 2 "side" --absent x.json -- disc --side 1 --json x.json
 expect_error "delta out of range" 2 "delta" --absent x.json -- seams --delta 2 --json x.json
 
-# Charts from those results and a made-up accuracy run.
+# Charts from those results and a made-up accuracy run, with the method
+# records they read (make_results.sh writes them the same way).
+if "$onb" methods --json results/methods.json >/dev/null; then ok; else bad "onb methods --json failed"; fi
 cat >results/accuracy-double.json <<'JSON'
 {"device": "test", "samples": 1000, "generator": "double", "methods": {
  "branchless": {"rms": 2.1e-8, "max": 1.0e-7, "negative_det": 0, "nonfinite": 0, "worst_input": [0.1, 0.2, -0.97]},

@@ -32,6 +32,8 @@ device=()
 if [ -n "${ONB_DEVICE:-}" ]; then device=(--device "$ONB_DEVICE"); fi
 [ -x "$onb" ] || { echo "make_results.sh: $onb not built (cmake --build --preset default)" >&2; exit 2; }
 mkdir -p "$results" "$charts"
+# The method records (labels, colours, order) that every chart reads.
+"$onb" methods --json "$results/methods.json" >/dev/null
 
 run() { echo "+ onb $*" >&2; "$onb" "$@" "${device[@]}"; }
 

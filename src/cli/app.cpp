@@ -152,9 +152,7 @@ CLI::Validator count_notation()
 Method method_from(const std::string& flag, const std::string& s)
 {
     if (auto m = parse_method(s)) return *m;
-    std::string known;
-    for (auto m : all_methods) known += (known.empty() ? "" : ", ") + std::string(name(m));
-    throw UsageError(flag + ": unknown method '" + s + "' (known: " + known + ")");
+    throw UsageError(flag + ": unknown method '" + s + "' (known: " + method_names() + ")");
 }
 
 namespace {
@@ -195,6 +193,7 @@ App build_app()
         register_devices(app), register_frames(app), register_check(app),         register_accuracy(app),
         register_disc(app),    register_seams(app),  register_bad_inputs(app),    register_bench(app),
         register_pack(app),    register_unpack(app), register_pack_accuracy(app), register_render(app),
+        register_methods(app),
     };
     return a;
 }

@@ -144,7 +144,8 @@ Action register_accuracy(CLI::App& app)
     auto f = std::make_shared<Flags>();
     auto* sub = app.add_subcommand("accuracy", "the paper's RMS and largest error over N random unit vectors");
     sub->add_option("--samples", f->samples, "unit vectors per method (1e9, 2^24, 1000)")->capture_default_str();
-    sub->add_option("--method", f->method, "a method, 'paper' (the four of Table 1) or 'all'")->capture_default_str();
+    sub->add_option("--method", f->method, method_names() + "; 'paper' (the rows of Table 1) or 'all'")
+        ->capture_default_str();
     add_generator(sub, f->generator);
     sub->add_option("--seed", f->seed, "generator seed")->capture_default_str();
     add_reduction(sub, f->reduction);

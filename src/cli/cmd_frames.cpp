@@ -147,9 +147,7 @@ Action register_frames(CLI::App& app)
     };
     auto f = std::make_shared<Flags>();
     auto* sub = app.add_subcommand("frames", "compute frames on the device for a file of vectors");
-    sub->add_option("--method", f->method,
-                    "branchless, revised, frisvad, hughes-moller, frisvad-max, stark, continuous")
-        ->capture_default_str();
+    sub->add_option("--method", f->method, method_names())->capture_default_str();
     add_language(sub, f->language, false, "kernel: glsl (onb.glsl), hlsl (onb.hlsl) or slang (import onb)");
     sub->add_option("--input", f->input, "vectors: text, one per line, three numbers; or float32 (N, 3) .npy")
         ->required();

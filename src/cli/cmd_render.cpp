@@ -127,7 +127,7 @@ Action register_render(CLI::App& app)
     auto* sub = app.add_subcommand("render", "one lit sphere per method through a vertex + fragment pipeline "
                                              "(offscreen): shaded and tangent-field PNGs, a contact sheet, "
                                              "frames checked against the reference, seam figures");
-    sub->add_option("--method", f->method, "a method, or all")->capture_default_str();
+    sub->add_option("--method", f->method, method_names() + ", or all")->capture_default_str();
     add_choice(
         sub, "--view", f->view, {{"side", Views::side}, {"below", Views::below}, {"both", Views::both}},
         [](const std::string& s) { return "unknown view '" + s + "' (known: side, below, both)"; },

@@ -29,7 +29,7 @@ std::vector<Method> methods_from(const std::string& s)
 
 void add_method_option(CLI::App* sub, std::string& method)
 {
-    sub->add_option("--method", method, "one method, or all")->capture_default_str();
+    sub->add_option("--method", method, method_names() + ", or all")->capture_default_str();
 }
 
 // Opened before the device work, so a bad path fails fast and leaves nothing.

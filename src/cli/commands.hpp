@@ -40,6 +40,8 @@ void add_device_option(CLI::App* sub, std::string& selector);
 CLI::Validator count_notation();
 // Parses a method name or throws UsageError naming the flag.
 Method method_from(const std::string& flag, const std::string& s);
+// "branchless, revised, ...": every name of onb::method_table, in id order.
+std::string method_names();
 
 // A parse error already of the form "--flag: what (the choices)", which
 // needs no "see --help" hint: an enum flag's unknown value (add_choice).
@@ -94,5 +96,7 @@ Action register_unpack(CLI::App& app);
 Action register_pack_accuracy(CLI::App& app);
 // cmd_render.cpp
 Action register_render(CLI::App& app);
+// cmd_methods.cpp
+Action register_methods(CLI::App& app);
 
 } // namespace onb::cli

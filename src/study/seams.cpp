@@ -20,16 +20,7 @@ namespace onb::study {
 
 Singularity singularity(Method m)
 {
-    switch (m) {
-    case Method::branchless:
-    case Method::revised: return Singularity::none_equator_seam;
-    case Method::frisvad:
-    case Method::frisvad_max:
-    case Method::continuous: return Singularity::south_pole;
-    case Method::hughes_moller: return Singularity::planes_x_eq_z;
-    case Method::stark: return Singularity::smallest_component;
-    }
-    return Singularity::none_equator_seam;
+    return info(m).singularity;
 }
 
 std::string describe(Singularity s)

@@ -25,13 +25,7 @@ struct SeamOptions {
     double cap_degrees = 5.0; // radius of the cap or band left out around singular points and seams
 };
 
-// Where a method's frame field is singular or jumps.
-enum class Singularity {
-    none_equator_seam,  // branchless, revised: smooth on each hemisphere, jumps at z = 0
-    south_pole,         // frisvad, frisvad-max, continuous: one singular point at -z
-    planes_x_eq_z,      // hughes-moller: jumps where |x| = |z|
-    smallest_component, // stark: jumps where the two smallest |components| tie
-};
+// Where a method's frame field is singular or jumps: its row of onb::method_table.
 Singularity singularity(Method m);
 std::string describe(Singularity s);
 

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numbers>
 
 namespace onb::study {
 
@@ -83,16 +82,7 @@ Basis<double> exact_frame(Method m, const vec3<float>& nf)
 
 double derived_count(Method m)
 {
-    switch (m) {
-    // The same-sign two-term cross-product component: next to |x| = |z|
-    // with y tiny for hughes-moller, next to a coordinate plane for both.
-    case Method::hughes_moller: return 4 + 4 * std::numbers::sqrt2;
-    case Method::stark: return 8 + std::numbers::sqrt2;
-    case Method::continuous: return 16; // z - t a in the south, next to the equator
-    case Method::frisvad:
-    case Method::frisvad_max: return 10; // the product x y a, 1 + z just below 1
-    default: return 9.5;                 // the product x y a next to the poles
-    }
+    return info(m).tolerance_count;
 }
 
 double tolerance_factor(Method m)

@@ -20,31 +20,30 @@ namespace {
 std::vector<glm::vec3> normals;
 std::vector<onb::Basis<float>> frames;
 
-// The method is a template argument, so compute()'s switch folds away and
-// the loop body is the method alone, as in the paper's timing loop.
+// The method is a template argument, so the table's formula pointer is a
+// constant and the loop body is the method alone, as in the paper's timing loop.
 template <onb::Method M>
 void loop(std::size_t lo, std::size_t hi)
 {
+    constexpr onb::Formula<float> formula = onb::info(M).f32;
     const glm::vec3* n = normals.data();
     onb::Basis<float>* f = frames.data();
-    for (std::size_t i = lo; i < hi; ++i) f[i] = onb::compute(M, n[i]);
+    for (std::size_t i = lo; i < hi; ++i) formula(n[i], f[i].b1, f[i].b2);
 }
 
 using Loop = void (*)(std::size_t, std::size_t);
 
+template <std::size_t... I>
+Loop loop_for(onb::Method m, std::index_sequence<I...>)
+{
+    Loop r = nullptr;
+    ((m == onb::all_methods[I] ? (r = loop<onb::all_methods[I]>) : r), ...);
+    return r;
+}
+
 Loop loop_for(onb::Method m)
 {
-    using enum onb::Method;
-    switch (m) {
-    case branchless: return loop<branchless>;
-    case revised: return loop<revised>;
-    case frisvad: return loop<frisvad>;
-    case hughes_moller: return loop<hughes_moller>;
-    case frisvad_max: return loop<frisvad_max>;
-    case stark: return loop<stark>;
-    case continuous: return loop<continuous>;
-    }
-    return nullptr;
+    return loop_for(m, std::make_index_sequence<onb::all_methods.size()>{});
 }
 
 void frames_bench(benchmark::State& state, Loop body)

@@ -5,16 +5,6 @@ import pathlib
 import numpy as np
 from matplotlib.colors import LinearSegmentedColormap
 
-METHOD_LABELS = {
-    "branchless": "Branchless (Duff et al., Listing 3)",
-    "revised": "Revised (Listing 2)",
-    "frisvad": "Frisvad 2012",
-    "hughes-moller": "Hughes-Möller 1999",
-    "frisvad-max": "Frisvad, Max's threshold",
-    "stark": "Stark 2009",
-    "continuous": "Continuous (onb)",
-}
-
 # The paper's Figure 1 scale on log10(error): blue <= 1e-9, green 1e-7,
 # yellow 1e-5, red 1e-3, white >= 1e-1.
 FIGURE1_LOG_RANGE = (-9.0, -1.0)
@@ -39,5 +29,17 @@ def load_npy(path):
     return np.load(path, allow_pickle=False)
 
 
-def label(method):
-    return METHOD_LABELS.get(method, method)
+def records(results_dir):
+    """onb::method_table as `onb methods --json` wrote it to RESULTS/methods.json
+    (tools/make_results.sh does): name -> record (label, colour, marker, ...),
+    in the charts' order: the paper's Table 1 rows first, then the others by id."""
+    path = pathlib.Path(results_dir) / "methods.json"
+    data = load_json(path)
+    if data is None:
+        raise FileNotFoundError(f"{path}: missing (tools/make_results.sh writes it: onb methods --json FILE)")
+    rows = sorted(data["methods"], key=lambda r: (r["paper_row"] == 0, r["paper_row"], r["id"]))
+    return {r["name"]: r for r in rows}
+
+
+def label(method, recs):
+    return recs[method]["label"] if method in recs else method

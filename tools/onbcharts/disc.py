@@ -7,7 +7,7 @@ import math
 import matplotlib.pyplot as plt
 import numpy as np
 
-from ._common import FIGURE1_CMAP, FIGURE1_LOG_RANGE, label, load_json, load_npy
+from ._common import FIGURE1_CMAP, FIGURE1_LOG_RANGE, label, load_json, records, load_npy
 
 
 def _log_error(grid):
@@ -44,6 +44,7 @@ def render(results_dir, out_dir):
     grids = load_npy(results_dir / "disc.npy")
     if meta is None or grids is None:
         return []
+    recs = records(results_dir)
     order = meta["order"]
     if grids.shape[0] != len(order):
         raise ValueError(f"disc.npy has {grids.shape[0]} methods, disc.json lists {len(order)}")
@@ -51,7 +52,7 @@ def render(results_dir, out_dir):
     for i, method in enumerate(order):
         stats = meta["methods"][method]
         fig, ax = plt.subplots(figsize=(5, 4.2))
-        im = _draw(ax, grids[i], f"{label(method)}\nRMS {stats['rms']:.2e}, max {stats['max']:.2e}")
+        im = _draw(ax, grids[i], f"{label(method, recs)}\nRMS {stats['rms']:.2e}, max {stats['max']:.2e}")
         _colorbar(fig, im, ax)
         fig.tight_layout()
         path = out_dir / f"disc_{method}.png"
@@ -62,7 +63,7 @@ def render(results_dir, out_dir):
     rows = math.ceil(len(order) / cols)
     fig, axes = plt.subplots(rows, cols, figsize=(3.3 * cols + 1, 3.2 * rows), squeeze=False, layout="constrained")
     for i, method in enumerate(order):
-        im = _draw(axes[i // cols][i % cols], grids[i], label(method))
+        im = _draw(axes[i // cols][i % cols], grids[i], label(method, recs))
     for j in range(len(order), rows * cols):
         axes[j // cols][j % cols].axis("off")
     _colorbar(fig, im, axes)

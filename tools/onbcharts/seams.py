@@ -12,7 +12,7 @@ import matplotlib.pyplot as plt
 import numpy as np
 from matplotlib.colors import LogNorm
 
-from ._common import label, load_json, load_npy
+from ._common import label, load_json, load_npy, records
 
 
 def _draw(ax, turn_rad, step, title):
@@ -58,6 +58,7 @@ def render(results_dir, out_dir):
     maps = load_npy(results_dir / "seams.npy")
     if meta is None or maps is None:
         return []
+    recs = records(results_dir)
     order = meta["order"]
     if maps.ndim != 4 or maps.shape[0] != len(order) or maps.shape[1] != 2:
         raise ValueError(f"seams.npy has shape {maps.shape}, expected ({len(order)}, 2, height, width)")
@@ -66,8 +67,8 @@ def render(results_dir, out_dir):
     written = []
     for i, m in enumerate(order):
         fig, axes = plt.subplots(1, 2, figsize=(13, 3.8), layout="constrained")
-        im0 = _draw(axes[0], maps[i][0], delta, f"{label(m)}: to neighbours {delta:g} rad away")
-        im1 = _draw(axes[1], maps[i][1], step, f"{label(m)}: to adjacent cells ({math.degrees(step):.2g} deg)")
+        im0 = _draw(axes[0], maps[i][0], delta, f"{label(m, recs)}: to neighbours {delta:g} rad away")
+        im1 = _draw(axes[1], maps[i][1], step, f"{label(m, recs)}: to adjacent cells ({math.degrees(step):.2g} deg)")
         fig.colorbar(im0, ax=axes[0], label="turn (deg)")
         fig.colorbar(im1, ax=axes[1], label="turn (deg)")
         path = out_dir / f"seams_{m}.png"
@@ -78,7 +79,7 @@ def render(results_dir, out_dir):
     rows = math.ceil(len(order) / cols)
     fig, axes = plt.subplots(rows, cols, figsize=(12, 3.1 * rows), squeeze=False, layout="constrained")
     for i, m in enumerate(order):
-        im = _draw(axes[i // cols][i % cols], maps[i][1], step, label(m))
+        im = _draw(axes[i // cols][i % cols], maps[i][1], step, label(m, recs))
     for j in range(len(order), rows * cols):
         axes[j // cols][j % cols].axis("off")
     fig.colorbar(im, ax=axes, label="turn (deg)", shrink=0.6)

@@ -15,8 +15,11 @@ import math
 import os
 import sys
 
-# The paper's Table 1 rows first, then ours.
-METHODS = ["hughes-moller", "frisvad", "revised", "branchless", "frisvad-max", "stark", "continuous"]
+try:
+    from ._common import records
+except ImportError:  # run as a script
+    from _common import records
+
 CPU_BUILDS = ["g++ scalar", "g++ vec", "clang scalar", "clang vec"]
 
 
@@ -107,7 +110,7 @@ def _fmt(v):
     return "–" if v is None else ("%.2f" % v if v >= 0.1 else "%.3f" % v)
 
 
-def _table(benches, accuracies):
+def _table(benches, accuracies, recs):
     lines = ["# Speed and accuracy (paper Table 1 layout)", ""]
     for path, b in benches:
         acc = _accuracy_for(b.get("device", ""), accuracies)
@@ -137,7 +140,7 @@ def _table(benches, accuracies):
         if "copy" in stream:
             row = ["copy kernel (no math)"] + [""] * len(builds) + [_fmt(stream["copy"]["ns_per_frame"]), "", "", ""]
             lines.append("| " + " | ".join(row) + " |")
-        for m in METHODS:
+        for m in recs:
             row = [m]
             for k in builds:
                 t = cpu[k]["threads"]
@@ -151,13 +154,6 @@ def _table(benches, accuracies):
             lines.append("| " + " | ".join(row) + " |")
         lines.append("")
     return "\n".join(lines) + "\n"
-
-
-# One colour and marker per method, the same in every panel.
-COLOURS = {"hughes-moller": "#1f77b4", "frisvad": "#d62728", "revised": "#2ca02c", "branchless": "#000000",
-           "frisvad-max": "#ff7f0e", "stark": "#9467bd", "continuous": "#17becf"}
-MARKERS = {"hughes-moller": "s", "frisvad": "v", "revised": "D", "branchless": "o", "frisvad-max": "^",
-           "stark": "P", "continuous": "X"}
 
 
 def _short(label):
@@ -236,7 +232,7 @@ def panel_groups(results_dir):
     return groups
 
 
-def _panels(fig, series, first):
+def _panels(fig, series, first, recs):
     """Two rows (RMS, largest error) by one column per series in FIG (a
     subfigure); shared log axes within it; each panel's Pareto front a
     dashed line through ringed points."""
@@ -246,7 +242,8 @@ def _panels(fig, series, first):
         for col, (label, pts) in enumerate(series):
             ax = axes[row][col]
             for p in pts:
-                ax.scatter([p[1]], [p[key]], color=COLOURS.get(p[0], "grey"), marker=MARKERS.get(p[0], "o"),
+                r = recs.get(p[0], {})  # one colour and marker per method, the same in every panel
+                ax.scatter([p[1]], [p[key]], color=r.get("colour", "grey"), marker=r.get("marker", "o"),
                            s=46, zorder=3, label=p[0])
             front = [(pts[i][1], pts[i][key]) for i in pareto([(p[1], p[key]) for p in pts])]
             ax.plot([f[0] for f in front], [f[1] for f in front], color="0.35", lw=1.2, ls="--", zorder=2,
@@ -283,7 +280,7 @@ def _decade(ax):
     ax.xaxis.set_minor_formatter(NullFormatter())
 
 
-def _small_multiples(plt, groups):
+def _small_multiples(plt, groups, recs):
     """One band per machine (captioned with its CPU), in it one group of
     panels per driver (captioned with the driver and the run): each method
     one colour everywhere. No text labels on points: the legend names them."""
@@ -306,12 +303,12 @@ def _small_multiples(plt, groups):
         subs = band.subfigures(1, len(widths), width_ratios=widths, squeeze=False)[0]
         for i, (run, series) in enumerate(runs):
             subs[i].suptitle("\n" * (lines - run.count("\n")) + run, fontsize=9.5)
-            axes = _panels(subs[i], series, i == 0)
+            axes = _panels(subs[i], series, i == 0, recs)
             _decade(axes[0][0])  # x is shared within the group
             for ax in axes.flat:
                 for h, l in zip(*ax.get_legend_handles_labels()):
                     handles.setdefault(l, h)
-    order = [m for m in METHODS if m in handles] + [l for l in handles if l not in METHODS]
+    order = [m for m in recs if m in handles] + [l for l in handles if l not in recs]
     rows[-1].legend([handles[l] for l in order], order, loc="center", ncol=len(order), fontsize=11, frameon=False)
     fig.suptitle("Speed against accuracy: lower left is better (device: ALU-bound net cost, or streaming where "
                  "marked; CPU: the GLM loop)",
@@ -334,7 +331,7 @@ def render(results_dir: str, out_dir: str) -> list[str]:
 
     table = os.path.join(out_dir, "speed_table.md")
     with open(table, "w") as f:
-        f.write(_table(benches + per_machine, accuracies))
+        f.write(_table(benches + per_machine, accuracies, records(results_dir)))
     written.append(table)
 
     groups = panel_groups(results_dir)
@@ -344,7 +341,7 @@ def render(results_dir: str, out_dir: str) -> list[str]:
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    _small_multiples(plt, groups)
+    _small_multiples(plt, groups, records(results_dir))
     chart = os.path.join(out_dir, "speed_accuracy.png")
     plt.savefig(chart, dpi=100)
     plt.close("all")
@@ -364,6 +361,10 @@ def main(argv):
         import tempfile
         with tempfile.TemporaryDirectory() as tmp:
             shutil.copy(src, os.path.join(tmp, "bench.json"))
+            # The method records beside the file, else the committed ones.
+            beside = os.path.join(os.path.dirname(os.path.abspath(src)), "methods.json")
+            committed = os.path.join(os.path.dirname(__file__), "..", "..", "docs", "results", "methods.json")
+            shutil.copy(beside if os.path.isfile(beside) else committed, os.path.join(tmp, "methods.json"))
             written = render(tmp, out)
     else:
         written = render(src, out)

@@ -6,7 +6,7 @@ import pathlib
 import matplotlib.pyplot as plt
 import numpy as np
 
-from ._common import label, load_json
+from ._common import label, load_json, records
 
 # Duff et al. 2017, Table 1 (1e9 random unit vectors); "copysign" is branchless.
 PAPER = {
@@ -31,6 +31,7 @@ def render(results_dir, out_dir):
     runs = _runs(results_dir)
     if not runs:
         return []
+    recs = records(results_dir)
     methods = list(PAPER)
     for run in runs:
         methods += [m for m in run["methods"] if m not in methods]
@@ -83,7 +84,7 @@ def render(results_dir, out_dir):
             ax.bar(x + (j + 1) * width, vals, width, label=run.get("generator", "?"))
         ax.set_yscale("log")
         ax.set_xticks(x + width * len(runs) / 2)
-        ax.set_xticklabels([label(m) for m in methods], rotation=30, ha="right", fontsize=7)
+        ax.set_xticklabels([label(m, recs) for m in methods], rotation=30, ha="right", fontsize=7)
         ax.set_title(title)
         ax.legend(fontsize=7)
     fig.suptitle("Table 1: measured beside the paper", fontsize=10)
