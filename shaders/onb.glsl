@@ -62,6 +62,14 @@
 #define ONB_METHOD_FRISVAD_MAX   4
 #define ONB_METHOD_STARK         5
 #define ONB_METHOD_CONTINUOUS    6
+#define ONB_METHOD_BRANCHLESS_EXACT 7
+
+// The exact forms' seed: the device's quotient, which they then correct. A
+// shader may define it before the include (a test plants the worst quotient
+// a conforming driver may return: tests/exact_seed_body.glsl).
+#ifndef ONB_EXACT_SEED
+#define ONB_EXACT_SEED(p, q) ((p) / (q))
+#endif
 
 // copysign(1.0, x): +1.0 or -1.0 with the sign bit of x, so -0.0 gives -1.0.
 // GLSL has no copysign and sign(0.0) is 0.0, which would divide by zero below.
@@ -243,6 +251,90 @@ void onb_continuous(vec3 n, ONB_PRECISE out vec3 b1, ONB_PRECISE out vec3 b2)
     ONB_PRECISE float o = mix(1.0 + mix(yy, xx, xbig) * a, n.z - v, south);
     b1 = vec3(mix(r, o, xbig), b, -n.x);
     b2 = vec3(b, mix(o, r, xbig), -n.y);
+}
+
+// ---- The exact forms: the same bits on every conforming driver ----
+// Vulkan lets a driver divide within 2.5 ULP and flush subnormals; + - * are
+// correctly rounded, to nearest where the module declares RoundingModeRTE
+// (docs/tolerance.md, "The exact forms", shows how and proves the rest). The
+// exact forms use the division only as a seed, correct it with + - * and
+// selects, and take components below 2^-60 as signed zeros, so nothing is
+// ever subnormal. The C++ twins are onb::exact and onb::branchless_exact.
+// Always `precise`, ONB_ALLOW_CONTRACTION or not: without NoContraction a
+// compiler may fold c - (c - x) to x (glslc -O does), and the split is gone.
+
+// v, or a zero with v's sign where |v| < 2^-60 (a subnormal the driver
+// flushed keeps its sign bit: it is read from the bits). Cost: compare, select.
+float onb_exact_flush(float v)
+{
+    return mix(v, uintBitsToFloat(floatBitsToUint(v) & 0x80000000u), abs(v) < 8.67361738e-19);
+}
+
+// Veltkamp's split, x = hi + lo exactly with 12-bit halves (|x| < 2^115,
+// round to nearest). Cost: 4 mul/add.
+void onb_exact_split(float x, precise out float hi, precise out float lo)
+{
+    precise float c = 4097.0 * x;
+    hi = c - (c - x);
+    lo = x - hi;
+}
+
+// p - q*s rounded once, as an fma would (Dekker's exact product q*s = h + l;
+// p - h is exact when h is within a factor 2 of p). qh, ql: q split.
+// Cost: 14 mul/add.
+float onb_exact_residual(float p, float qh, float ql, float q, float s)
+{
+    precise float sh, sl;
+    onb_exact_split(s, sh, sl);
+    precise float h = q * s;
+    precise float l = ((qh * sh - h) + qh * sl + ql * sh) + ql * sl;
+    precise float r = (p - h) - l;
+    return r;
+}
+
+// The correctly rounded p / q, from a seed within 2.5 ULP of it and y within
+// a few ULP of 1 / q: a Newton step with the exact residual makes it faithful;
+// the residual of that one (exact) says whether the neighbour toward p / q,
+// q1 -+ q1 (2^-24 + 2^-47), is nearer. Cost: ~40 mul/add, 2 selects.
+// Proven for branchless's divisors by exhaustion (tests/exact_proof.cpp).
+float onb_exact_quotient(float p, float q, float seed, float y)
+{
+    precise float qh, ql;
+    onb_exact_split(q, qh, ql);
+    precise float q1 = seed + onb_exact_residual(p, qh, ql, q, seed) * y;
+    precise float r1 = onb_exact_residual(p, qh, ql, q, q1);
+    bool away = (r1 < 0.0) == ((q < 0.0) != (q1 < 0.0)) && r1 != 0.0;
+    precise float step = q1 * 5.96046519e-8;
+    precise float nb = mix(q1 - step, q1 + step, away);
+    precise float half_gap = 0.5 * q * (nb - q1);
+    precise float r = mix(q1, nb, abs(r1) > abs(half_gap));
+    return r;
+}
+
+// onb_branchless with its quotient made exact: the same frame, the same bits
+// on every conforming driver that rounds to nearest (and on lavapipe the same
+// bits as onb_branchless, whose division is correctly rounded there, for
+// components of 2^-60 and more). Cost: onb_branchless plus ~40 mul/add.
+// Precision, seam and bad input as onb_branchless, except that components
+// below 2^-60 count as signed zeros.
+void onb_branchless_exact(vec3 n_in, precise out vec3 b1, precise out vec3 b2)
+{
+    vec3 n = vec3(onb_exact_flush(n_in.x), onb_exact_flush(n_in.y), onb_exact_flush(n_in.z));
+    precise float sign = onb_copysign_one(n.z);
+    precise float d = sign + n.z;
+    precise float seed = ONB_EXACT_SEED(-1.0, d);
+    precise float a = onb_exact_quotient(-1.0, d, seed, -seed);
+    precise float b = n.x * n.y * a;
+    b1 = vec3(1.0 + sign * n.x * n.x * a, sign * b, -sign * n.x);
+    b2 = vec3(b, sign + n.y * n.y * a, -n.y);
+}
+
+// mat3(b1, b2, n) from onb_branchless_exact.
+mat3 onb_frame_exact(vec3 n)
+{
+    precise vec3 b1, b2;
+    onb_branchless_exact(n, b1, b2);
+    return mat3(b1, b2, n);
 }
 
 // The default shading frame: mat3(b1, b2, n) from onb_branchless, columns in

@@ -67,6 +67,12 @@
 #define ONB_METHOD_FRISVAD_MAX   4
 #define ONB_METHOD_STARK         5
 #define ONB_METHOD_CONTINUOUS    6
+#define ONB_METHOD_BRANCHLESS_EXACT 7
+
+// The exact forms' seed, as in onb.glsl: define it first to plant another.
+#ifndef ONB_EXACT_SEED
+#define ONB_EXACT_SEED(p, q) ((p) / (q))
+#endif
 
 // copysign(1.0, x): +1.0 or -1.0 with the sign bit of x, so -0.0 gives -1.0
 // (sign(0.0) is 0 in HLSL too). Cost: one AND and one OR.
@@ -196,6 +202,69 @@ void onb_continuous(float3 n, out ONB_PRECISE float3 b1, out ONB_PRECISE float3 
     ONB_PRECISE float3 r2 = float3(b, xbig ? r : o, -n.y);
     b1 = r1;
     b2 = r2;
+}
+
+// ---- The exact forms (onb.glsl's, operation for operation) ----
+// Always `precise`, ONB_ALLOW_CONTRACTION or not (see onb.glsl).
+float onb_exact_flush(float v)
+{
+    return abs(v) < 8.67361738e-19f ? asfloat(asuint(v) & 0x80000000u) : v;
+}
+
+void onb_exact_split(float x, out precise float hi, out precise float lo)
+{
+    precise float c = 4097.0f * x;
+    precise float h = c - (c - x);
+    precise float l = x - h;
+    hi = h;
+    lo = l;
+}
+
+float onb_exact_residual(float p, float qh, float ql, float q, float s)
+{
+    precise float sh, sl;
+    onb_exact_split(s, sh, sl);
+    precise float h = q * s;
+    precise float l = ((qh * sh - h) + qh * sl + ql * sh) + ql * sl;
+    precise float r = (p - h) - l;
+    return r;
+}
+
+float onb_exact_quotient(float p, float q, float seed, float y)
+{
+    precise float qh, ql;
+    onb_exact_split(q, qh, ql);
+    precise float q1 = seed + onb_exact_residual(p, qh, ql, q, seed) * y;
+    precise float r1 = onb_exact_residual(p, qh, ql, q, q1);
+    bool away = (r1 < 0.0f) == ((q < 0.0f) != (q1 < 0.0f)) && r1 != 0.0f;
+    precise float step = q1 * 5.96046519e-8f;
+    precise float up = q1 + step;
+    precise float down = q1 - step;
+    precise float nb = away ? up : down;
+    precise float half_gap = 0.5f * q * (nb - q1);
+    precise float r = abs(r1) > abs(half_gap) ? nb : q1;
+    return r;
+}
+
+void onb_branchless_exact(float3 n_in, out precise float3 b1, out precise float3 b2)
+{
+    float3 n = float3(onb_exact_flush(n_in.x), onb_exact_flush(n_in.y), onb_exact_flush(n_in.z));
+    precise float sgn = onb_copysign_one(n.z);
+    precise float d = sgn + n.z;
+    precise float seed = ONB_EXACT_SEED(-1.0f, d);
+    precise float a = onb_exact_quotient(-1.0f, d, seed, -seed);
+    precise float b = n.x * n.y * a;
+    precise float3 r1 = float3(1.0f + sgn * n.x * n.x * a, sgn * b, -sgn * n.x);
+    precise float3 r2 = float3(b, sgn + n.y * n.y * a, -n.y);
+    b1 = r1;
+    b2 = r2;
+}
+
+float3x3 onb_frame_exact(float3 n)
+{
+    precise float3 b1, b2;
+    onb_branchless_exact(n, b1, b2);
+    return float3x3(b1, b2, n);
 }
 
 // The default shading frame from onb_branchless. HLSL's float3x3 constructor

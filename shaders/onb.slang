@@ -27,6 +27,7 @@ static const int onb_id_hughes_moller = ONB_METHOD_HUGHES_MOLLER;
 static const int onb_id_frisvad_max = ONB_METHOD_FRISVAD_MAX;
 static const int onb_id_stark = ONB_METHOD_STARK;
 static const int onb_id_continuous = ONB_METHOD_CONTINUOUS;
+static const int onb_id_branchless_exact = ONB_METHOD_BRANCHLESS_EXACT;
 static const int onb_tangent_format_version = ONB_TANGENT_FORMAT_VERSION;
 static const int onb_version_major = ONB_VERSION_MAJOR;
 static const int onb_version_minor = ONB_VERSION_MINOR;

@@ -52,6 +52,7 @@ const ONB_METHOD_HUGHES_MOLLER: i32 = 3;
 const ONB_METHOD_FRISVAD_MAX: i32 = 4;
 const ONB_METHOD_STARK: i32 = 5;
 const ONB_METHOD_CONTINUOUS: i32 = 6;
+const ONB_METHOD_BRANCHLESS_EXACT: i32 = 7;
 
 // copysign(1.0, x): +1.0 or -1.0 with the sign bit of x, so -0.0 gives -1.0
 // (sign(0.0) is 0 in WGSL too). Cost: one AND and one OR.
@@ -147,6 +148,54 @@ fn onb_continuous(n: vec3f) -> OnbBasis {
 
 // The method of id `method` (an ONB_METHOD_* value; a constant or an
 // `override` lets the compiler keep one case). An id that is no method gives
+// ---- The exact forms (onb.glsl's, operation for operation) ----
+// WGSL has no macros: the seed is the division itself, and WGSL neither
+// forbids contraction nor names a rounding mode (docs/tolerance.md, "The
+// exact forms"): what these promise there is said there.
+fn onb_exact_flush(v: f32) -> f32 {
+    return select(v, bitcast<f32>(bitcast<u32>(v) & 0x80000000u), abs(v) < 8.67361738e-19);
+}
+
+fn onb_exact_split(x: f32) -> vec2f {
+    let c = 4097.0 * x;
+    let hi = c - (c - x);
+    return vec2f(hi, x - hi);
+}
+
+fn onb_exact_residual(p: f32, qs: vec2f, q: f32, s: f32) -> f32 {
+    let ss = onb_exact_split(s);
+    let h = q * s;
+    let l = ((qs.x * ss.x - h) + qs.x * ss.y + qs.y * ss.x) + qs.y * ss.y;
+    return (p - h) - l;
+}
+
+fn onb_exact_quotient(p: f32, q: f32, seed: f32, y: f32) -> f32 {
+    let qs = onb_exact_split(q);
+    let q1 = seed + onb_exact_residual(p, qs, q, seed) * y;
+    let r1 = onb_exact_residual(p, qs, q, q1);
+    let away = (r1 < 0.0) == ((q < 0.0) != (q1 < 0.0)) && r1 != 0.0;
+    let step = q1 * 5.96046519e-8;
+    let nb = select(q1 - step, q1 + step, away);
+    let half_gap = 0.5 * q * (nb - q1);
+    return select(q1, nb, abs(r1) > abs(half_gap));
+}
+
+fn onb_branchless_exact(n_in: vec3f) -> OnbBasis {
+    let n = vec3f(onb_exact_flush(n_in.x), onb_exact_flush(n_in.y), onb_exact_flush(n_in.z));
+    let sign = onb_copysign_one(n.z);
+    let d = sign + n.z;
+    let seed = -1.0 / d;
+    let a = onb_exact_quotient(-1.0, d, seed, -seed);
+    let b = n.x * n.y * a;
+    return OnbBasis(vec3f(1.0 + sign * n.x * n.x * a, sign * b, -sign * n.x),
+                    vec3f(b, sign + n.y * n.y * a, -n.y));
+}
+
+fn onb_frame_exact(n: vec3f) -> mat3x3f {
+    let f = onb_branchless_exact(n);
+    return mat3x3f(f.b1, f.b2, n);
+}
+
 // branchless, the default method, as in every language.
 fn onb_basis(method: i32, n: vec3f) -> OnbBasis {
     switch (method) {
@@ -157,6 +206,7 @@ fn onb_basis(method: i32, n: vec3f) -> OnbBasis {
         case ONB_METHOD_FRISVAD_MAX: { return onb_frisvad_max(n); }
         case ONB_METHOD_STARK: { return onb_stark(n); }
         case ONB_METHOD_CONTINUOUS: { return onb_continuous(n); }
+        case ONB_METHOD_BRANCHLESS_EXACT: { return onb_branchless_exact(n); }
         default: { return onb_branchless(n); } // an id that is no method: the default method, as everywhere
     }
 }

@@ -48,6 +48,7 @@ void onb_tangent_reference(float3 n, out ONB_PRECISE float3 b1, out ONB_PRECISE 
     case ONB_METHOD_FRISVAD_MAX: onb_frisvad_max(n, b1, b2); break;
     case ONB_METHOD_STARK: onb_stark(n, b1, b2); break;
     case ONB_METHOD_CONTINUOUS: onb_continuous(n, b1, b2); break;
+    case ONB_METHOD_BRANCHLESS_EXACT: onb_branchless_exact(n, b1, b2); break;
     default: onb_branchless(n, b1, b2); break; // an id that is no method: the default method, as everywhere
     }
 }

@@ -134,7 +134,38 @@ if(ONB_REAL_VULKAN_LOADER)
       ${CMAKE_CURRENT_BINARY_DIR}/spirv/wrong_rsqrt_frames.comp.spv)
   add_test(NAME exit_status
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/exit_status_test.sh $<TARGET_FILE:onb_cli> ${onb_exit_status_args})
+  # The exact forms under every seed a conforming division may return (issue 36):
+  # onb_frames.comp with ONB_EXACT_SEED planted 2 floats below to 2 above the
+  # correctly rounded quotient, and the control (its sign flipped).
+  set(onb_exact_seed_dir ${CMAKE_CURRENT_BINARY_DIR}/exact_seed)
+  set(onb_exact_seed_sources "")
+  # The rte_ ones also declare RoundingModeRTE (where the device supports it: lavapipe).
+  set(onb_rte "#extension GL_EXT_spirv_intrinsics : require\nspirv_execution_mode(extensions = [\"SPV_KHR_float_controls\"], capabilities = [4467], 4462, 32);")
+  foreach(plant IN ITEMS "m2;-2" "m1;-1" "0;0" "p1;1" "p2;2" "flip;0" "rte_m2;-2" "rte_m1;-1" "rte_0;0" "rte_p1;1"
+                         "rte_p2;2")
+    list(GET plant 0 tag)
+    list(GET plant 1 ulps)
+    set(define "#define ONB_SEED_ULPS ${ulps}")
+    if(tag STREQUAL "flip")
+      set(define "#define ONB_SEED_FLIP")
+    elseif(tag MATCHES "^rte_")
+      set(define "${onb_rte}\n${define}")
+    endif()
+    file(CONFIGURE OUTPUT ${onb_exact_seed_dir}/exact_seed_${tag}.comp
+         CONTENT "#version 450\n#extension GL_GOOGLE_include_directive : require\n${define}\n#include \"exact_seed_body.glsl\"\n")
+    list(APPEND onb_exact_seed_sources ${onb_exact_seed_dir}/exact_seed_${tag}.comp)
+  endforeach()
+  onb_add_shaders(onb_test_shaders SOURCES ${onb_exact_seed_sources} OUTPUT_DIR ${CMAKE_CURRENT_BINARY_DIR}/spirv
+                  TARGET_ENV ${ONB_SPIRV_ENV} INCLUDE_DIRS ${CMAKE_CURRENT_SOURCE_DIR} ${ONB_KERNEL_DIR})
+  set(onb_exact_seed_args $<TARGET_FILE_DIR:onb_fault_loader> ${ONB_REAL_VULKAN_LOADER} ${CMAKE_CURRENT_BINARY_DIR}/spirv)
+  add_test(NAME exact_seed
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/exact_seed_test.sh $<TARGET_FILE:onb_cli> ${onb_exact_seed_args})
 endif()
+# The CPU proof of onb::exact::quotient over every branchless divisor and every
+# seed within 2.5 ULP (issue 36): seconds, so in the ci stage.
+add_executable(onb_exact_proof exact_proof.cpp)
+target_link_libraries(onb_exact_proof PRIVATE onb)
+add_test(NAME exact_proof COMMAND onb_exact_proof)
 
 # The command line as a user runs it.
 add_test(NAME cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_FILE:onb_cli>
@@ -478,6 +509,8 @@ if(ONB_SWIFTSHADER_ICD)
   if(TARGET onb_fault_loader)
     add_test(NAME swiftshader:exit_status
              COMMAND ${onb_ss} bash ${CMAKE_CURRENT_SOURCE_DIR}/exit_status_test.sh ${onb_ss_cli} ${onb_exit_status_args})
+    add_test(NAME swiftshader:exact_seed
+             COMMAND ${onb_ss} bash ${CMAKE_CURRENT_SOURCE_DIR}/exact_seed_test.sh ${onb_ss_cli} ${onb_exact_seed_args})
   endif()
   # Not bench_quick nor gpu_results_quick: `onb bench --quick` takes minutes
   # on SwiftShader (docs/drivers.md); both were run by hand. Nor

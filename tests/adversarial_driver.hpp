@@ -306,6 +306,9 @@ inline Out model(Method m, Tape& t, const vec3<float>& n)
     case Method::frisvad_max: return frisvad_max(t, n);
     case Method::stark: return stark(t, n);
     case Method::continuous: return continuous(t, n);
+    // Its models are branchless's: an exact form is proven, not modelled
+    // (tests/exact_proof.cpp, docs/tolerance.md).
+    case Method::branchless_exact: return branchless(t, n);
     }
     return {};
 }

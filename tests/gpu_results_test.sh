@@ -1,6 +1,6 @@
 #!/bin/bash
 # tools/gpu-results.sh --quick --device lavapipe (or DEVICE): every file it
-# promises, the accuracy run with all seven methods, the bench JSON naming
+# promises, the accuracy run with every method of `onb methods`, the bench JSON naming
 # the device, the charts drawn, and a bad argument refused with exit 2.
 # (--device lavapipe was refused before issue 26: lavapipe calls itself
 # llvmpipe.)
@@ -17,12 +17,14 @@ for f in devices.txt check.txt accuracy-double.txt accuracy-double.json bench.js
          charts/speed_accuracy.png charts/speed_table.md; do
     [ -s "$out/r/$f" ] && ok || bad "missing or empty: $f"
 done
-"$py" - "$out/r" "$device" <<'PY' && ok || bad "JSON contents"
+"$onb" methods --json "$out/methods.json" >/dev/null
+"$py" - "$out/r" "$device" "$out/methods.json" <<'PY' && ok || bad "JSON contents"
 import json, sys
 d = sys.argv[1]
 want = {"lavapipe": "llvmpipe", "swiftshader": "SwiftShader"}.get(sys.argv[2], sys.argv[2])
 a = json.load(open(d + "/accuracy-double.json"))
-assert len(a["methods"]) == 7 and a["samples"] == 1000000, (len(a["methods"]), a["samples"])
+k = len(json.load(open(sys.argv[3]))["methods"])
+assert len(a["methods"]) == k and a["samples"] == 1000000, (len(a["methods"]), k, a["samples"])
 b = json.load(open(d + "/bench.json"))
 assert b["device"] == a["device"], (b["device"], a["device"])
 assert want.lower() in a["device"].lower(), (want, a["device"])

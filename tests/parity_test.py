@@ -74,8 +74,7 @@ def ids(text, pattern):
 
 def check_ids(root):
     # src/onb/method.hpp's enum is the record; every include must agree with it.
-    enum = re.search(r"enum class Method : int \{(.*?)\};", read(root, "src/onb/method.hpp"), re.S).group(1)
-    want = ids(enum, r"^\s+(\w+) = (\d+),")
+    want = method_enum(root)
     if sorted(want.values()) != list(range(len(want))):
         return [f"src/onb/method.hpp: the method ids {want} are not 0, 1, 2, ... in turn"]
     found = {
@@ -86,14 +85,49 @@ def check_ids(root):
     return [f"{where}: method ids {got}, expected {want}" for where, got in found.items() if got != want]
 
 
+SWITCHES = ("shaders/kernels/onb_method.glsl", "shaders/kernels/onb_method.hlsl", "shaders/onb_tangent.glsl",
+            "shaders/onb_tangent.hlsl", "shaders/kernels/onb_frames.comp.slang", "shaders/onb.wgsl")
+
+
+def method_enum(root):
+    """name -> id of src/onb/method.hpp's Method enum (the record)."""
+    enum = re.search(r"enum class Method : int \{(.*?)\};", read(root, "src/onb/method.hpp"), re.S).group(1)
+    return ids(enum, r"^\s+(\w+) = (\d+),")
+
+
 def check_fallback(root):
     """The default: of every method switch is branchless."""
     problems = []
-    for rel in ("shaders/kernels/onb_method.glsl", "shaders/kernels/onb_method.hlsl", "shaders/onb_tangent.glsl",
-                "shaders/onb_tangent.hlsl", "shaders/kernels/onb_frames.comp.slang", "shaders/onb.wgsl"):
+    for rel in SWITCHES:
         defaults = re.findall(r"default:\s*\{?\s*(?:return\s+)?onb_(\w+)\(", read(root, rel))
         if not defaults or any(d != "branchless" for d in defaults):
             problems.append(f"{rel}: an unknown method id falls back to {defaults or 'nothing'}, not branchless")
+    return problems
+
+
+def check_limits(root):
+    """The accuracy kernel scores at most MAX_METHODS methods at once: every one."""
+    m = re.search(r"const uint MAX_METHODS = (\d+)u;", read(root, "shaders/kernels/onb_accuracy.comp"))
+    n = len(method_enum(root))
+    if not m or int(m.group(1)) != n:
+        return [f"shaders/kernels/onb_accuracy.comp: MAX_METHODS is {m and m.group(1)}, not the {n} methods"]
+    return []
+
+
+def check_cases(root):
+    """Every method switch has a case for every method but the default: a
+    missing one would run branchless silently."""
+    want = set(method_enum(root)) - {"branchless"}
+    problems = []
+    for rel in SWITCHES:
+        text = read(root, rel)
+        cases = {c.lower() for c in re.findall(r"case\s+(?:ONB_METHOD_|onb_id_)(\w+)\s*:", text)}
+        # Each case must call its own method.
+        for c, f in re.findall(r"case\s+(?:ONB_METHOD_|onb_id_)(\w+)\s*:\s*\{?\s*(?:return\s+)?onb_(\w+)\(", text):
+            if c.lower() != f:
+                problems.append(f"{rel}: the case of {c.lower()} calls onb_{f}")
+        if want - cases:
+            problems.append(f"{rel}: no case for {', '.join(sorted(want - cases))}")
     return problems
 
 
@@ -145,7 +179,7 @@ def check_paths(root):
 
 
 def check(root):
-    return check_functions(root) + check_ids(root) + check_fallback(root) + check_version(root) + check_paths(root)
+    return check_functions(root) + check_ids(root) + check_fallback(root) + check_cases(root) + check_limits(root) + check_version(root) + check_paths(root)
 
 
 def planted(root, tmp, rel, old, new):
@@ -184,7 +218,11 @@ def main(argv):
               ("a stale path", "shaders/onb.glsl", "// onb.glsl — ", "// tests/wgsl/harness.wgsl: onb.glsl — ",
                "tests/wgsl/harness.wgsl"),
               ("another fallback", "shaders/onb.wgsl", "default: { return onb_branchless(n); }",
-               "default: { return onb_continuous(n); }", "falls back")]
+               "default: { return onb_continuous(n); }", "falls back"),
+              ("a switch without a method", "shaders/onb_tangent.glsl",
+               "    case ONB_METHOD_BRANCHLESS_EXACT: onb_branchless_exact(n, b1, b2); break;\n", "", "no case for"),
+              ("a case calling another method", "shaders/kernels/onb_method.hlsl",
+               "case ONB_METHOD_STARK: onb_stark(", "case ONB_METHOD_STARK: onb_continuous(", "calls onb_")]
     missed = 0
     with tempfile.TemporaryDirectory() as tmp:
         for what, rel, old, new, expect in plants:
@@ -192,7 +230,7 @@ def main(argv):
             if found is None or not any(expect in f for f in found):
                 print(f"FAIL (plant): {what} in {rel} was not caught: {found}")
                 missed += 1
-    print(f"parity: functions, ids, fallback, version and cited paths; {len(problems)} problems, "
+    print(f"parity: functions, ids, fallback, every switch's cases, version and cited paths; {len(problems)} problems, "
           f"{len(plants) - missed} of {len(plants)} plants caught")
     return 1 if problems or missed else 0
 

@@ -46,6 +46,17 @@ def drivers(groups, cpu):
     return [run[0].split(":")[0] for c, run, _, _ in groups if c == cpu]
 
 
+def benched(folder):
+    """The methods of the record that some bench run in FOLDER timed (a run
+    made before a method existed lacks it)."""
+    runs = glob.glob(os.path.join(folder, "*", "bench*.json")) + glob.glob(os.path.join(folder, "bench*.json"))
+    timed = set()
+    for path in runs:
+        with open(path) as f:
+            timed |= set(json.load(f).get("streaming", {}))
+    return [m for m in records(RESULTS) if m in timed]
+
+
 with tempfile.TemporaryDirectory() as tmp:
     width, height, pixels = draw(RESULTS, os.path.join(tmp, "committed"))
     # Wide enough for one panel per series at a readable size, not a poster:
@@ -54,7 +65,8 @@ with tempfile.TemporaryDirectory() as tmp:
     assert 900 <= width <= 2400 and 400 * bands <= height <= 600 * bands + 200, (width, height, bands)
     ink = (pixels < 0.9).any(axis=2).mean()
     assert 0.02 < ink < 0.6, "blank or solid: %.3f of the pixels are not white" % ink
-    for method, colour in ((m, r["colour"]) for m, r in records(RESULTS).items()):
+    assert len(benched(RESULTS)) >= 7, benched(RESULTS)
+    for method, colour in ((m, records(RESULTS)[m]["colour"]) for m in benched(RESULTS)):
         rgb = np.array([int(colour[i:i + 2], 16) / 255 for i in (1, 3, 5)])
         near = (np.abs(pixels - rgb) < 0.02).all(axis=2).sum()
         assert near >= 20, "%s's colour %s is missing (%d pixels)" % (method, colour, near)
@@ -89,7 +101,8 @@ with tempfile.TemporaryDirectory() as tmp:
         ss_run = json.load(f)
     kind = "(streaming)" if "skipped" in ss_run.get("alu", {}) else "(ALU net)"
     assert [label for label, _ in ss_group[2]] == ["SwiftShader Device (Subzero) " + kind], ss_group[2]
-    assert sorted(m for m, *_ in ss_group[2][0][1]) == sorted(records(RESULTS)), ss_group[2][0][1]
+    want = sorted(m for m in records(RESULTS) if m in ss_run.get("streaming", {}))
+    assert sorted(m for m, *_ in ss_group[2][0][1]) == want, (ss_group[2][0][1], want)
 
     # Without the SwiftShader runs their groups (one panel wide) are gone
     # (every machine's: the chart is as wide as its widest band).

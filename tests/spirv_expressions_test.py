@@ -3,7 +3,7 @@
 (issue 34): the frames kernel in GLSL (glslangValidator, and glslc -O as
 release builds use it), HLSL (glslang's front end with and without -Od) and
 Slang (where slangc is given) is symbolically executed per method
-(tests/spirv_expressions.py), and for each of the seven methods:
+(tests/spirv_expressions.py), and for each method of src/onb/method.hpp:
 
   * every variant computes the same expression for each stored component;
   * the module has no Fma;

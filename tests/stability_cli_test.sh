@@ -22,12 +22,14 @@ for f in disc.json disc.npy seams.json seams.npy bad-inputs.json bad-inputs.md; 
 done
 # An even height has no equator row: the seam law is not measured, not failed.
 if "$onb" seams --method branchless --width 16 --height 10 >even.txt 2>&1 && grep -q "nan deg" even.txt; then ok; else bad "seams --height 10: $(cat even.txt)"; fi
-# The .npy shapes the charts rely on.
+# The .npy shapes the charts rely on: one plane per method of the record.
+"$onb" methods --json methods.json >/dev/null
 if "$python" - <<'PY'
 import json, numpy as np
+k = len(json.load(open("methods.json"))["methods"])
 d = np.load("results/disc.npy"); s = np.load("results/seams.npy")
-assert d.shape == (7, 48, 48), d.shape
-assert s.shape == (7, 2, 25, 48), s.shape
+assert d.shape == (k, 48, 48), (d.shape, k)
+assert s.shape == (k, 2, 25, 48), (s.shape, k)
 assert json.load(open("results/disc.json"))["order"][0] == "branchless"
 PY
 then ok; else bad "npy shapes"; fi

@@ -29,10 +29,9 @@ struct Bound {
 };
 
 // Measured with `onb accuracy --samples 1e6 --method all --generator G` on
-// lavapipe (seed 1). The runs are deterministic, so on lavapipe both figures
-// must come back within 1% on either side: a scoring bug that under-reports
-// fails as surely as a method that got worse. Other drivers round
-// differently and get the old one-sided margins (RMS +10%, largest +25%).
+// lavapipe (seed 1; branchless-exact measured 2026-12-24, branchless's figures). The runs are deterministic, so on
+// lavapipe both figures must come back within 1% on either side: a scoring bug that under-reports fails as surely as a
+// method that got worse. Other drivers round differently and get the old one-sided margins (RMS +10%, largest +25%).
 const std::map<Generator, std::map<Method, Bound>> measured = {
     {Generator::double_rounded,
      {{Method::branchless, {1.906e-08, 8.338e-08}},
@@ -41,7 +40,8 @@ const std::map<Generator, std::map<Method, Bound>> measured = {
       {Method::hughes_moller, {2.975e-08, 1.110e-07}},
       {Method::frisvad_max, {4.032e-06, 1.869e-03}},
       {Method::stark, {3.006e-08, 1.110e-07}},
-      {Method::continuous, {2.056e-08, 1.152e-07}}}},
+      {Method::continuous, {2.056e-08, 1.152e-07}},
+      {Method::branchless_exact, {1.906e-08, 8.338e-08}}}},
     {Generator::float_angles,
      {{Method::branchless, {2.363e-08, 1.348e-07}},
       {Method::revised, {2.363e-08, 1.348e-07}},
@@ -49,7 +49,8 @@ const std::map<Generator, std::map<Method, Bound>> measured = {
       {Method::hughes_moller, {3.175e-08, 1.123e-07}},
       {Method::frisvad_max, {4.104e-06, 1.953e-03}},
       {Method::stark, {3.212e-08, 1.141e-07}},
-      {Method::continuous, {2.368e-08, 1.215e-07}}}},
+      {Method::continuous, {2.368e-08, 1.215e-07}},
+      {Method::branchless_exact, {2.363e-08, 1.348e-07}}}},
     {Generator::gaussian,
      {{Method::branchless, {3.397e-08, 1.781e-07}},
       {Method::revised, {3.397e-08, 1.781e-07}},
@@ -57,7 +58,8 @@ const std::map<Generator, std::map<Method, Bound>> measured = {
       {Method::hughes_moller, {3.792e-08, 1.398e-07}},
       {Method::frisvad_max, {1.080e-05, 4.995e-03}},
       {Method::stark, {3.819e-08, 1.398e-07}},
-      {Method::continuous, {3.358e-08, 1.781e-07}}}},
+      {Method::continuous, {3.358e-08, 1.781e-07}},
+      {Method::branchless_exact, {3.397e-08, 1.781e-07}}}},
 };
 
 bool stable(Method m)

@@ -68,7 +68,9 @@ TEST(Compare, SignOfZeroIsAMismatchInZeroUlpMode)
         EXPECT_EQ(exact.max_ulp, 1u) << name(m);
         EXPECT_EQ(exact.beyond_tolerance, 1u) << name(m) << ": a sign flip of zero passed as bit-exact";
         EXPECT_EQ(exact.first_beyond, i) << name(m);
-        EXPECT_EQ(compare(m, n, f, ToleranceMode::vulkan_rules).beyond_tolerance, 0u) << name(m);
+        // An exact form owes its bits under the Vulkan rules too.
+        EXPECT_EQ(compare(m, n, f, ToleranceMode::vulkan_rules).beyond_tolerance, info(m).exact_form ? 1u : 0u)
+            << name(m);
     }
 }
 
@@ -168,7 +170,7 @@ TEST_F(CheckFails, OneUlpOffFailsTheRowAndExitsOne)
         EXPECT_EQ(row.agreement.first_beyond, 5u) << name(row.method) << " on " << row.set;
         // The row is printed as failing.
         const std::string start =
-            std::string(name(row.method)) + std::string(15 - name(row.method).size(), ' ') + row.set;
+            std::string(name(row.method)) + std::string(17 - name(row.method).size(), ' ') + row.set;
         const auto at = r.table.find(start);
         ASSERT_NE(at, std::string::npos) << start << " not in\n" << r.table;
         const std::string line = r.table.substr(at, r.table.find('\n', at) - at);

@@ -57,7 +57,8 @@ TEST(MethodTable, ChartsGetAColourAndMarkerForEach)
         EXPECT_EQ(i.colour.size(), 7u) << i.name;
         EXPECT_FALSE(i.marker.empty()) << i.name;
         EXPECT_TRUE(colours.insert(i.colour).second) << i.name << " shares its colour";
-        EXPECT_GT(i.tolerance_count, 0) << i.name;
+        // An exact form is held to the bits, so its count is 0; every other has one.
+        EXPECT_EQ(i.tolerance_count == 0, i.exact_form) << i.name;
     }
 }
 

@@ -40,6 +40,8 @@ const std::map<Method, UniformBound> uniform_bounds = {
     {Method::stark, {1.0e-7, 2.9e-7, 2.6e-16}},
     // measured 9.38e-8, 3.23e-7 (z), 2.87e-16
     {Method::continuous, {1.03e-7, 3.6e-7, 3.2e-16}},
+    // branchless's frames (its quotient is the correctly rounded one)
+    {Method::branchless_exact, {7.2e-8, 1.7e-7, 3.2e-16}},
 };
 
 // Right-handed and orthonormal on random unit vectors, in float and in

@@ -289,8 +289,9 @@ TEST(Sheet, TextNeverOverlapsAndStaysOnTheSheetAtEverySize)
         const study::SheetPlacement l = study::sheet_placement(sized_results(size, false));
         EXPECT_EQ(l.cell, size / 2);
         const auto all = boxes(l);
-        EXPECT_EQ(l.images.size(), 7 * 2 * 2u);
-        EXPECT_GE(l.texts.size(), 7 * 2 + 7 + 2 * 4 + 2u); // seams, names, row labels, the legend's lines
+        const std::size_t k = all_methods.size();
+        EXPECT_EQ(l.images.size(), k * 2 * 2u);
+        EXPECT_GE(l.texts.size(), k * 2 + k + 2 * 4 + 2u); // seams, names, row labels, the legend's lines
         for (std::size_t i = 0; i < all.size(); ++i) {
             EXPECT_TRUE(all[i].x1 <= l.width && all[i].y1 <= l.height) << all[i].what << " leaves the sheet";
             for (std::size_t j = i + 1; j < all.size(); ++j)

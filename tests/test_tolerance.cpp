@@ -155,7 +155,9 @@ Normals stress()
 
 TEST(Tolerance, EveryMethodModelledAsAConformingDriver)
 {
-    ASSERT_EQ(std::size(drivers), all_methods.size());
+    // Every method a bound applies to: the exact forms owe their bits instead.
+    ASSERT_EQ(std::size(drivers), std::size_t(std::count_if(all_methods.begin(), all_methods.end(),
+                                                            [](Method m) { return !info(m).exact_form; })));
     const Normals n = stress();
     for (const Driver& d : drivers) {
         for (int ulps : {-d.conforming_ulps, d.conforming_ulps}) {
@@ -336,6 +338,7 @@ TEST(Tolerance, AdversarialDriversStayWithinTheBound)
 {
     const Normals n = adversarial_set();
     for (Method m : all_methods) {
+        if (info(m).exact_form) continue; // held to the reference's bits, no bound
         std::uint64_t beyond = 0;
         const Reach r = adversarial_reach(m, n, beyond);
         std::printf("%-14s models reach %5.2f u*M off the exact frame (%5.1f %% of the count %g), component %d of "
@@ -415,6 +418,7 @@ TEST(Tolerance, TwiceTheBoundFails)
 {
     const Normals n = stress();
     for (Method m : all_methods) {
+        if (info(m).exact_form) continue; // held to the reference's bits, no bound
         const gpu::Frames ref = reference_frames(m, n);
         for (double scale : {2.0, 0.999}) {
             gpu::Frames f = ref;

@@ -16,6 +16,9 @@ dir=$work
 fail() { bad "$*" >&2; lib_summary; exit 1; }
 "$tool" export "$dir" --count 4096 >/dev/null
 "$tool" reference "$dir"
+# One row per method and set, and four tangent rows (pack and unpack, 32 and 64 bits) per method.
+rows=$("$py" -c 'import json, sys; m = json.load(open(sys.argv[1])); print(len(m["methods"]) * (len(m["sets"]) + 4))' \
+    "$dir/manifest.json")
 fresh() { "$tool" reference "$dir"; }
 verify() { "$tool" verify "$dir" --implementation test "$@" >"$dir/out.txt" 2>&1; }
 expect() { # expect <exit status> <text in the output> [verify options]
@@ -39,7 +42,7 @@ w[i] = eval(value, {"w": w, "i": i, "np": np})
 w.tofile(f"{d}/{name}")
 PY
 }
-expect 0 "all 182 wgsl rows agree" --denormals preserve
+expect 0 "all $rows wgsl rows agree" --denormals preserve
 # +0 where the reference has -0: b1.y of branchless at the first axis (+x with
 # +0, +0: b1 = (-0, 1, -0)... whatever it is, its sign bit flips).
 set_word frames_0.bin "np.flatnonzero((w & 0x7fffffff) == 0)[0]" "w[i] ^ 0x80000000"
@@ -54,7 +57,7 @@ expect 1 "branchless .*tangent unpack64 .* beyond bound"
 fresh
 # A NaN with another payload and sign agrees with NaN.
 set_word frames_3.bin "np.flatnonzero(((w & 0x7f800000) == 0x7f800000) & ((w & 0x7fffff) != 0))[0]" "0xffc00001"
-expect 0 "all 182 wgsl rows agree" --denormals preserve
+expect 0 "all $rows wgsl rows agree" --denormals preserve
 fresh
 # A denormal result flushed to a zero of its sign: wrong for a device that
 # preserves, allowed under WGSL's rules.

@@ -1,4 +1,4 @@
-// onb_ref.js — the reference for the page's check: the seven methods of
+// onb_ref.js — the reference for the page's check: the eight methods of
 // shaders/onb.wgsl in float32 arithmetic, written with Math.fround after every
 // operation. For +, -, *, / and sqrt, rounding the double result to float
 // gives the correctly rounded float result (a double has more than twice
@@ -20,9 +20,10 @@ export function floatBits(x) {
   return bits[0];
 }
 
-export const METHODS = ["branchless", "revised", "frisvad", "hughes-moller", "frisvad-max", "stark", "continuous"];
+export const METHODS = ["branchless", "revised", "frisvad", "hughes-moller", "frisvad-max", "stark", "continuous",
+  "branchless-exact"];
 // The ONB_METHOD_* ids of onb.wgsl are the indices above.
-export const EXACT = [true, true, true, false, true, false, true]; // no inverseSqrt
+export const EXACT = [true, true, true, false, true, false, true, true]; // no inverseSqrt
 
 // Each method takes the rounding `f` after every operation: Math.fround for
 // the float32 reference, the identity for the exact frame (double along the
@@ -32,6 +33,16 @@ function branchless(f, x, y, z) {
   const a = f(-1 / f(s + z));
   const b = f(f(x * y) * a);
   return [f(1 + f(f(f(s * x) * x) * a)), f(s * b), f(-s * x), b, f(s + f(f(y * y) * a)), -y];
+}
+
+// onb_branchless_exact: components below 2^-60 become zeros of their sign,
+// then branchless. Its correction yields the correctly rounded quotient for
+// every seed a conforming division returns (tests/exact_proof.cpp proves it
+// over every divisor), which is what f(-1 / d) is here, so the reference
+// needs only the result, not the steps.
+function branchlessExact(f, x, y, z) {
+  const flush = (v) => (Math.abs(v) < 2 ** -60 ? (signBit(v) ? -0 : 0) : v);
+  return branchless(f, flush(x), flush(y), flush(z));
 }
 
 function revised(f, x, y, z) {
@@ -94,7 +105,7 @@ function continuous(f, x, y, z) {
 
 const T_FRISVAD = Math.fround(-0.9999999), T_MAX = Math.fround(-0.99998796);
 const FUNCS = [branchless, revised, (f, x, y, z) => frisvadThreshold(f, x, y, z, T_FRISVAD), hughesMoller,
-  (f, x, y, z) => frisvadThreshold(f, x, y, z, T_MAX), stark, continuous];
+  (f, x, y, z) => frisvadThreshold(f, x, y, z, T_MAX), stark, continuous, branchlessExact];
 const exactly = (v) => v;
 
 // b1, b2 of method id `m` for float n = (x, y, z): six floats.
@@ -108,7 +119,7 @@ export function basis(m, x, y, z) {
 // the exact frame; plus the reference's own distance from that frame.
 // In METHODS' order, as doubles (hughes-moller 4 + 4 sqrt 2, stark 8 + sqrt 2);
 // Tolerance.WebPageHasTheSameCounts compares them with derived_count.
-const COUNTS = [9.5, 9.5, 10, 9.65685424949238, 10, 9.414213562373096, 16];
+const COUNTS = [9.5, 9.5, 10, 9.65685424949238, 10, 9.414213562373096, 16, 0];
 const U = 2 ** -24;
 
 function frisvadShape(x, y, a) {
@@ -123,7 +134,7 @@ function crossMagnitude(p, q) {
 
 function magnitude(m, x, y, z, ref) {
   switch (m) {
-    case 0: case 1: return frisvadShape(x, y, 1 / (1 + Math.abs(z)));
+    case 0: case 1: case 7: return frisvadShape(x, y, 1 / (1 + Math.abs(z)));
     case 2: case 4: return z < (m === 2 ? T_FRISVAD : T_MAX) ? [0, 0, 0, 0, 0, 0] : frisvadShape(x, y, 1 / (1 + z));
     case 3: return [...crossMagnitude(ref.slice(3), [x, y, z]), ...ref.slice(3).map(Math.abs)];
     case 5: return [...ref.slice(0, 3).map(Math.abs), ...crossMagnitude([x, y, z], ref.slice(0, 3))];

@@ -40,7 +40,7 @@ layout(constant_id = 5) const uint METHOD_MASK = 1u;  // bit i: score method ONB
 // (AccuracyKernel.ExactDriverShortcutsChangeNoFigure).
 layout(constant_id = 6) const bool EXACT_DRIVER = false;
 
-const uint MAX_METHODS = 7u;
+const uint MAX_METHODS = 8u; // every ONB_METHOD_* id (tests/parity_test.py)
 const uint MARKS = EXACT_DRIVER ? 1u : MAX_METHODS; // per-method Marks (onb_add_exact)
 const uint GROUP = 4u; // samples hashed together (more spills registers on AVX2/AVX-512)
 

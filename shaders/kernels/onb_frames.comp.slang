@@ -16,6 +16,7 @@ void onb_method(float3 n, out float3 b1, out float3 b2)
     case onb_id_frisvad_max: onb_frisvad_max(n, b1, b2); break;
     case onb_id_stark: onb_stark(n, b1, b2); break;
     case onb_id_continuous: onb_continuous(n, b1, b2); break;
+    case onb_id_branchless_exact: onb_branchless_exact(n, b1, b2); break;
     default: onb_branchless(n, b1, b2); break;
     }
 }

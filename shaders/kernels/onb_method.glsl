@@ -16,6 +16,7 @@ void onb_method_id(int id, vec3 n, out vec3 b1, out vec3 b2)
     case ONB_METHOD_FRISVAD_MAX: onb_frisvad_max(n, b1, b2); break;
     case ONB_METHOD_STARK: onb_stark(n, b1, b2); break;
     case ONB_METHOD_CONTINUOUS: onb_continuous(n, b1, b2); break;
+    case ONB_METHOD_BRANCHLESS_EXACT: onb_branchless_exact(n, b1, b2); break;
     default: onb_branchless(n, b1, b2); break;
     }
 }

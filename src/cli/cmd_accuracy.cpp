@@ -91,14 +91,14 @@ void print_table(std::ostream& out, const study::AccuracyResult& r, const study:
                                                         : "on the CPU in double");
     out << line;
     // In one pass every method's time is the pass's: it is printed once, below.
-    std::snprintf(line, sizeof line, "%-14s %10s %13s %8s %9s  %-44s %8s\n", "method", "RMS error", "largest error",
+    std::snprintf(line, sizeof line, "%-16s %10s %13s %8s %9s  %-44s %8s\n", "method", "RMS error", "largest error",
                   "neg det", "nonfinite", "worst input", r.one_pass ? "" : "time");
     out << line;
     for (const auto& m : r.methods) {
         const std::string worst = "(" + io::format_floats(&m.worst_input.x, 3) + ")";
         char time[32] = "";
         if (!r.one_pass) std::snprintf(time, sizeof time, "%7.2fs", m.seconds);
-        std::snprintf(line, sizeof line, "%-14s %10.3e %13.3e %8" PRIu64 " %9" PRIu64 "  %-44s %8s\n",
+        std::snprintf(line, sizeof line, "%-16s %10.3e %13.3e %8" PRIu64 " %9" PRIu64 "  %-44s %8s\n",
                       std::string(name(m.method)).c_str(), m.rms, m.max_error, m.negative_det, m.nonfinite,
                       worst.c_str(), time);
         out << line;

@@ -206,6 +206,7 @@ Action register_check(CLI::App& app)
         std::size_t count = std::size_t(1) << 20;
         std::uint32_t seed = 1;
         bool validation = false;
+        std::string method = "all";
     };
     auto f = std::make_shared<Flags>();
     auto* sub = app.add_subcommand("check", "every method over every built-in set, device against reference");
@@ -214,6 +215,7 @@ Action register_check(CLI::App& app)
         ->transform(count_notation())
         ->check(CLI::Range(std::size_t(1), std::size_t(1) << 30));
     sub->add_option("--seed", f->seed, "seed of the random set")->capture_default_str();
+    sub->add_option("--method", f->method, method_names() + ", or all")->capture_default_str();
     add_language(sub, f->language, true,
                  "kernels to check: glsl (onb.glsl), hlsl (onb.hlsl), slang (import onb) or all (those built)");
     sub->add_flag("--validation", f->validation, "run with the Vulkan validation layer; any message fails");
@@ -221,8 +223,9 @@ Action register_check(CLI::App& app)
     return [sub, f] {
         if (!*sub) return -1;
         const auto languages = languages_of(f->language);
-        auto device = gpu::Device::open(gpu::DeviceOptions{f->device, f->validation});
         study::CheckOptions options;
+        if (f->method != "all") options.methods = {method_from("--method", f->method)};
+        auto device = gpu::Device::open(gpu::DeviceOptions{f->device, f->validation});
         options.uniform_count = f->count;
         options.seed = f->seed;
         std::vector<study::CheckRow> rows;

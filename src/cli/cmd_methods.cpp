@@ -82,7 +82,7 @@ Action register_methods(CLI::App& app)
             return 0;
         }
         for (const MethodInfo& i : method_table)
-            std::printf("%d  %-14s %s; %s\n", int(i.method), std::string(i.name).c_str(), std::string(i.label).c_str(),
+            std::printf("%d  %-16s %s; %s\n", int(i.method), std::string(i.name).c_str(), std::string(i.label).c_str(),
                         study::describe(i.singularity).c_str());
         return 0;
     };

@@ -24,6 +24,7 @@ enum class Method : int {
     frisvad_max = 4,
     stark = 5,
     continuous = 6,
+    branchless_exact = 7,
 };
 
 // Where a method's frame field is singular or jumps (the seams study).
@@ -48,6 +49,9 @@ struct MethodInfo {
     // inexact conforming driver (docs/tolerance.md derives each), and where.
     double tolerance_count;
     std::string_view tolerance_where;
+    // An exact form: its bits are the twin's on every conforming driver that
+    // rounds to nearest, so every check holds it to them (no tolerance).
+    bool exact_form;
     Formula<float> f32;
     Formula<double> f64;
 
@@ -64,24 +68,27 @@ struct MethodInfo {
 // In id order (a test keeps it so).
 inline constexpr std::array method_table = {
     MethodInfo{Method::branchless, "branchless", "Branchless (Duff et al., Listing 3)", "#000000", "o", 4,
-               Singularity::none_equator_seam, 9.5, "the product x y a next to the poles", &branchless<float>,
+               Singularity::none_equator_seam, 9.5, "the product x y a next to the poles", false, &branchless<float>,
                &branchless<double>},
     MethodInfo{Method::revised, "revised", "Revised (Listing 2)", "#2ca02c", "D", 3, Singularity::none_equator_seam,
-               9.5, "the product x y a next to the poles", &revised<float>, &revised<double>},
+               9.5, "the product x y a next to the poles", false, &revised<float>, &revised<double>},
     MethodInfo{Method::frisvad, "frisvad", "Frisvad 2012", "#d62728", "v", 2, Singularity::south_pole, 10,
-               "the product x y a, 1 + z just below 1", &frisvad<float>, &frisvad<double>},
+               "the product x y a, 1 + z just below 1", false, &frisvad<float>, &frisvad<double>},
     MethodInfo{Method::hughes_moller, "hughes-moller", "Hughes-Möller 1999", "#1f77b4", "s", 1,
                Singularity::planes_x_eq_z, 4 + 4 * 1.4142135623730951,
-               "the same-sign two-term cross-product component next to |x| = |z| with y tiny", &hughes_moller<float>,
-               &hughes_moller<double>},
+               "the same-sign two-term cross-product component next to |x| = |z| with y tiny", false,
+               &hughes_moller<float>, &hughes_moller<double>},
     MethodInfo{Method::frisvad_max, "frisvad-max", "Frisvad, Max's threshold", "#ff7f0e", "^", 0,
-               Singularity::south_pole, 10, "the product x y a, 1 + z just below 1", &frisvad_max<float>,
+               Singularity::south_pole, 10, "the product x y a, 1 + z just below 1", false, &frisvad_max<float>,
                &frisvad_max<double>},
     MethodInfo{Method::stark, "stark", "Stark 2009", "#9467bd", "P", 0, Singularity::smallest_component,
                8 + 1.4142135623730951, "the same-sign two-term cross-product component next to a coordinate plane",
-               &stark<float>, &stark<double>},
+               false, &stark<float>, &stark<double>},
     MethodInfo{Method::continuous, "continuous", "Continuous (onb)", "#17becf", "X", 0, Singularity::south_pole, 16,
-               "z - t a in the south, next to the equator", &continuous<float>, &continuous<double>},
+               "z - t a in the south, next to the equator", false, &continuous<float>, &continuous<double>},
+    MethodInfo{Method::branchless_exact, "branchless-exact", "Branchless, exact quotient (onb)", "#8c564b", "*", 0,
+               Singularity::none_equator_seam, 0, "none: held to the reference's bits on every driver", true,
+               &branchless_exact<float>, &branchless_exact<double>},
 };
 
 constexpr const MethodInfo& info(Method m)

@@ -152,12 +152,109 @@ void continuous(const vec3<T>& n, vec3<T>& b1, vec3<T>& b2)
     b2 = vec3<T>(b, xbig ? r : o, -n.y);
 }
 
+// ---- The exact forms: the same bits from every conforming driver ----
+// A conforming Vulkan driver may divide within 2.5 ULP and flush subnormals.
+// The exact forms take the driver's quotient only as a seed and correct it
+// with + - * alone (the GLSL onb_exact_quotient), and take every component
+// below 2^-60 as a signed zero first, so no intermediate is ever subnormal.
+// With round to nearest even (RoundingModeRTE, or a driver that rounds so)
+// and no contraction (every operation precise), every bit is then fixed.
+// docs/tolerance.md, "The exact forms", gives the proof; the CPU proof
+// (tests/exact_proof.cpp) runs this code over every branchless divisor and
+// every seed a conforming division may return.
+namespace exact {
+
+// 2^-60: a product of two components (and a factor in [0.5, 1]) at or above
+// it squared stays at or above 2^-121, normal; below it a component is zero.
+inline constexpr float flush_below = 0x1p-60f;
+
+inline float flush(float v)
+{
+    return std::fabs(v) < flush_below ? std::copysign(0.0f, v) : v;
+}
+
+// Veltkamp's split: x = hi + lo exactly, each half 12 bits (|x| < 2^115).
+inline void split(float x, float& hi, float& lo)
+{
+    const float c = 4097.0f * x;
+    hi = c - (c - x);
+    lo = x - hi;
+}
+
+// RN(p - q*s) in one rounding, as an fma would give it (Dekker's product:
+// q*s = h + l exactly; p - h is exact by Sterbenz when h is within a factor
+// 2 of p, which a quotient seed within 2.5 ULP ensures).
+inline float residual(float p, float qh, float ql, float q, float s)
+{
+    float sh, sl;
+    split(s, sh, sl);
+    const float h = q * s;
+    const float l = ((qh * sh - h) + qh * sl + ql * sh) + ql * sl;
+    return (p - h) - l;
+}
+
+// The correctly rounded p / q from a seed within 2.5 ULP of it and y, an
+// approximation of 1 / q within a few ULP: one Newton step with the exact
+// residual makes the quotient faithful (within one ULP, the two floats either
+// side); the residual of that one, exact now, says whether the neighbour
+// toward p / q is nearer. Every operation is + - * or a select. kSteps < 2
+// drops the last step (the proof's plant: it must fail).
+template <int kSteps = 2>
+float quotient(float p, float q, float seed, float y)
+{
+    float qh, ql;
+    split(q, qh, ql);
+    const float q1 = seed + residual(p, qh, ql, q, seed) * y;
+    if constexpr (kSteps < 2) return q1;
+    const float r1 = residual(p, qh, ql, q, q1); // exact: q1 is faithful
+    // |p/q| > |q1| when r1 / q has q1's sign: step away from zero, else
+    // toward it; q1 * (2^-24 + 2^-47) is more than half an ULP and less
+    // than one and a half, so the sum rounds to the neighbour.
+    const bool away = (r1 < 0.0f) == ((q < 0.0f) != (q1 < 0.0f)) && r1 != 0.0f;
+    const float step = q1 * 0x1.000002p-24f;
+    const float nb = away ? q1 + step : q1 - step;
+    // Half the gap times q, exact (a power of two times q): the midpoint's
+    // residual. No quotient of floats lies on a midpoint, so no tie.
+    const float half = 0.5f * q * (nb - q1);
+    return std::fabs(r1) > std::fabs(half) ? nb : q1;
+}
+
+} // namespace exact
+
+// onb_branchless_exact: branchless with the flush and the exact quotient.
+// In double, the plain division is correctly rounded already.
+template <typename T>
+void branchless_exact(const vec3<T>& n_in, vec3<T>& b1, vec3<T>& b2)
+{
+    if constexpr (sizeof(T) != sizeof(float)) {
+        branchless(n_in, b1, b2);
+    } else {
+        const vec3<float> n(exact::flush(n_in.x), exact::flush(n_in.y), exact::flush(n_in.z));
+        const float sign = copysign_one(n.z);
+        const float d = sign + n.z;
+        const float seed = -1.0f / d;
+        const float a = exact::quotient(-1.0f, d, seed, -seed); // 1 / d = -a
+        const float b = n.x * n.y * a;
+        b1 = vec3<float>(1.0f + sign * n.x * n.x * a, sign * b, -sign * n.x);
+        b2 = vec3<float>(b, sign + n.y * n.y * a, -n.y);
+    }
+}
+
 // mat3(b1, b2, n) from branchless: frame * (0, 0, 1) = n.
 template <typename T>
 mat3<T> frame(const vec3<T>& n)
 {
     vec3<T> b1, b2;
     branchless(n, b1, b2);
+    return mat3<T>(b1, b2, n);
+}
+
+// mat3(b1, b2, n) from branchless_exact.
+template <typename T>
+mat3<T> frame_exact(const vec3<T>& n)
+{
+    vec3<T> b1, b2;
+    branchless_exact(n, b1, b2);
     return mat3<T>(b1, b2, n);
 }
 

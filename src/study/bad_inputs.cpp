@@ -387,7 +387,7 @@ std::string bad_inputs_markdown(const gpu::DeviceInfo& info, const BadInputRepor
 void print_bad_inputs(std::ostream& out, const BadInputReport& report)
 {
     char line[256];
-    std::snprintf(line, sizeof line, "%-26s %-14s %7s %7s %10s %-16s %s\n", "input", "method", "inputs", "finite",
+    std::snprintf(line, sizeof line, "%-26s %-16s %7s %7s %10s %-16s %s\n", "input", "method", "inputs", "finite",
                   "max err", "handedness", "device vs cpu");
     out << line;
     for (const auto& r : report.rows) {
@@ -396,7 +396,7 @@ void print_bad_inputs(std::ostream& out, const BadInputReport& report)
                             : r.differing_bits == r.nan_payload_only
                                 ? "NaN payloads differ"
                                 : std::to_string(r.differing_bits) + " components differ";
-        std::snprintf(line, sizeof line, "%-26s %-14s %7zu %7zu %10.3g %-16s %s\n", r.input_class.c_str(),
+        std::snprintf(line, sizeof line, "%-26s %-16s %7zu %7zu %10.3g %-16s %s\n", r.input_class.c_str(),
                       std::string(name(r.method)).c_str(), r.count, r.finite_frames, r.max_error, handedness(r).c_str(),
                       agree.c_str());
         out << line;

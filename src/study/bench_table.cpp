@@ -50,10 +50,10 @@ void print_bench_table(std::ostream& out, const json& j)
     const double copy = number(streaming.value("copy", json::object()), "ns_per_frame");
     const char* compilers[] = {"g++ scalar", "g++ vec", "clang scalar", "clang vec"};
     char line[256];
-    std::snprintf(line, sizeof line, "%-14s %10s %8s %9s %11s %8s %13s %10s\n", "method", "streaming", "x copy",
+    std::snprintf(line, sizeof line, "%-16s %10s %8s %9s %11s %8s %13s %10s\n", "method", "streaming", "x copy",
                   "ALU net", compilers[0], compilers[1], compilers[2], compilers[3]);
     out << line;
-    std::snprintf(line, sizeof line, "%-14s %10s %8s\n", "copy kernel", cell(copy).c_str(), "1");
+    std::snprintf(line, sizeof line, "%-16s %10s %8s\n", "copy kernel", cell(copy).c_str(), "1");
     out << line;
     for (Method m : all_methods) {
         const std::string key(name(m));
@@ -64,7 +64,7 @@ void print_bench_table(std::ostream& out, const json& j)
                 cpu.value(compilers[k], json::object()).value("threads", json::object()).value("1", json::object());
             c[k] = cell(number(one.value(key, json::object()), "ns_per_frame"));
         }
-        std::snprintf(line, sizeof line, "%-14s %10s %8s %9s %11s %8s %13s %10s\n", key.c_str(), cell(s).c_str(),
+        std::snprintf(line, sizeof line, "%-16s %10s %8s %9s %11s %8s %13s %10s\n", key.c_str(), cell(s).c_str(),
                       cell(s / copy, "%.2f").c_str(),
                       cell(number(alu.value(key, json::object()), "net_ns_per_frame")).c_str(), c[0].c_str(),
                       c[1].c_str(), c[2].c_str(), c[3].c_str());

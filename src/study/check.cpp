@@ -83,7 +83,7 @@ void print_check(std::ostream& out, const gpu::DeviceInfo& info, ToleranceMode m
                       tolerance_factor(*least), tolerance_factor(*most));
         out << line;
     }
-    std::snprintf(line, sizeof line, "%-4s %-14s %-11s %8s %8s %8s %9s %10s %10s %7s %9s  %s\n", "lang", "method",
+    std::snprintf(line, sizeof line, "%-4s %-16s %-11s %8s %8s %8s %9s %10s %10s %7s %9s  %s\n", "lang", "method",
                   "set", "frames", "differ", "max ulp", "beyond", "rms", "max err", "neg det", "nonfinite", "result");
     out << line;
     for (const auto& r : rows) {
@@ -94,7 +94,7 @@ void print_check(std::ostream& out, const gpu::DeviceInfo& info, ToleranceMode m
         else
             std::snprintf(ulp, sizeof ulp, "%" PRIu64, a.max_ulp);
         std::snprintf(line, sizeof line,
-                      "%-4s %-14s %-11s %8" PRIu64 " %8" PRIu64 " %8s %9" PRIu64 " %10.3e %10.3e %7" PRIu64 " %9" PRIu64
+                      "%-4s %-16s %-11s %8" PRIu64 " %8" PRIu64 " %8s %9" PRIu64 " %10.3e %10.3e %7" PRIu64 " %9" PRIu64
                       "  %s\n",
                       std::string(name(r.language)).c_str(), std::string(name(r.method)).c_str(), r.set.c_str(),
                       r.device_errors.count, a.differing, ulp, a.beyond_tolerance, r.device_errors.rms(),

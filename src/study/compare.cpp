@@ -24,7 +24,8 @@ ErrorStats error_stats(const Normals& normals, const gpu::Frames& frames)
 Agreement compare(Method m, const Normals& normals, const gpu::Frames& device, ToleranceMode mode)
 {
     const gpu::Frames ref = reference_frames(m, normals);
-    const bool exact = bit_exact_required(mode);
+    // An exact form owes its bits on every driver (docs/tolerance.md).
+    const bool exact = bit_exact_required(mode) || info(m).exact_form;
     Agreement a;
     for (std::size_t i = 0; i < normals.size(); ++i) {
         const float* d = &device[i].b1.x;

@@ -109,12 +109,12 @@ void print_disc(std::ostream& out, const DiscReport& disc, const Figure2& fig2)
     char line[256];
     out << "Figure 1 disc, " << disc.side << " x " << disc.side
         << " grid, footnote-1 error of the device's frames; device against the CPU reference\n";
-    std::snprintf(line, sizeof line, "%-14s %8s %10s %10s %7s %9s %8s  %s\n", "method", "points", "rms", "max",
+    std::snprintf(line, sizeof line, "%-16s %8s %10s %10s %7s %9s %8s  %s\n", "method", "points", "rms", "max",
                   "neg det", "nonfinite", "differ", "result");
     out << line;
     for (const auto& d : disc.methods) {
         std::snprintf(line, sizeof line,
-                      "%-14s %8" PRIu64 " %10.3e %10.3e %7" PRIu64 " %9" PRIu64 " %8" PRIu64 "  %s\n",
+                      "%-16s %8" PRIu64 " %10.3e %10.3e %7" PRIu64 " %9" PRIu64 " %8" PRIu64 "  %s\n",
                       std::string(name(d.method)).c_str(), d.stats.count, d.stats.rms(), d.stats.max_error,
                       d.stats.negative_det, d.stats.nonfinite, d.agreement.differing, d.pass ? "ok" : "FAIL");
         out << line;

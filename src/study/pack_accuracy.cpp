@@ -335,7 +335,7 @@ void print_row(std::ostream& out, const PackRow& r)
     const PackStats& s = r.stats;
     char line[320];
     std::snprintf(line, sizeof line,
-                  "%-11s %-14s %-19s %8zu  %9.3e %9.3e    %9.3e %9.3e    %9.3e %9.3e    %5zu %5zu %6zu %6zu %9zu\n",
+                  "%-11s %-16s %-19s %8zu  %9.3e %9.3e    %9.3e %9.3e    %9.3e %9.3e    %5zu %5zu %6zu %6zu %9zu\n",
                   tangent_bits_name(r.bits).c_str(), std::string(name(r.reference)).c_str(), r.set.c_str(), s.frames,
                   s.normal_rms, s.normal_max, s.tangent_rms, s.tangent_max, s.rotation_rms, s.rotation_max,
                   s.over_one_degree, s.handedness_errors, s.naive_failures, s.perturbed_flips,
@@ -452,7 +452,7 @@ void run_exhaustive_decode(gpu::TangentRunner& runner, const std::string& device
         const gpu::UnpackAllResult r = runner.unpack_all(m, 0, stride, count);
         report.decodes.push_back({m, r, decode_pass(r)});
         std::snprintf(line, sizeof line,
-                      "%-14s non-finite %" PRIu64 ", w not +-1 %" PRIu64
+                      "%-16s non-finite %" PRIu64 ", w not +-1 %" PRIu64
                       ", largest deviation from orthonormal %.3e  %s\n",
                       std::string(name(m)).c_str(), r.nonfinite, r.bad_handedness, double(r.largest_deviation),
                       report.decodes.back().pass ? "ok" : "FAIL");

@@ -285,14 +285,14 @@ void print_seams(std::ostream& out, const SeamReport& seams)
                   "caps and seam bands of %.3g deg left out\n",
                   o.delta, o.width, o.height, o.cap_degrees);
     out << line;
-    std::snprintf(line, sizeof line, "%-14s %11s %15s %15s %20s %8s  %s\n", "method", "max (deg)", "outside cap (deg)",
+    std::snprintf(line, sizeof line, "%-16s %11s %15s %15s %20s %8s  %s\n", "method", "max (deg)", "outside cap (deg)",
                   "off seams (deg)", "smooth law, seam law", "differ", "result");
     out << line;
     for (const auto& s : seams.methods) {
         const Singularity sing = singularity(s.method);
         std::string law = sci(s.smooth_law_ratio);
         if (sing == Singularity::none_equator_seam) law += ", " + sci(s.equator_law_error * deg) + " deg";
-        std::snprintf(line, sizeof line, "%-14s %11.4g %15.4g %15.4g %20s %8" PRIu64 "  %s\n",
+        std::snprintf(line, sizeof line, "%-16s %11.4g %15.4g %15.4g %20s %8" PRIu64 "  %s\n",
                       std::string(name(s.method)).c_str(), s.max_turn * deg, s.max_outside_cap * deg,
                       s.max_off_seams * deg, law.c_str(), s.agreement.differing, s.pass ? "ok" : "FAIL");
         out << line;

@@ -27,6 +27,7 @@ std::array<double, 6> component_magnitude(Method m, const vec3<float>& nf, const
     const double x = n.x, y = n.y, z = n.z;
     switch (m) {
     case Method::branchless:
+    case Method::branchless_exact:
     case Method::revised: // both divide by 1 + |z|, each hemisphere its own way
         return frisvad_shape(x, y, 1.0 / (1.0 + std::abs(z)));
     case Method::frisvad:

@@ -29,14 +29,20 @@ def load_npy(path):
     return np.load(path, allow_pickle=False)
 
 
+# The records of this checkout, which the test methods_doc keeps equal to
+# `onb methods --json`: for a results folder without its own.
+CHECKOUT_RECORDS = pathlib.Path(__file__).resolve().parents[2] / "docs" / "results" / "methods.json"
+
+
 def records(results_dir):
     """onb::method_table as `onb methods --json` wrote it to RESULTS/methods.json
-    (tools/make_results.sh does): name -> record (label, colour, marker, ...),
-    in the charts' order: the paper's Table 1 rows first, then the others by id."""
+    (tools/make_results.sh does), else this checkout's: name -> record (label,
+    colour, marker, ...), in the charts' order: the paper's Table 1 rows
+    first, then the others by id."""
     path = pathlib.Path(results_dir) / "methods.json"
-    data = load_json(path)
+    data = load_json(path if path.is_file() else CHECKOUT_RECORDS)
     if data is None:
-        raise FileNotFoundError(f"{path}: missing (tools/make_results.sh writes it: onb methods --json FILE)")
+        raise FileNotFoundError(f"{path}: missing, and so is {CHECKOUT_RECORDS} (onb methods --json FILE writes it)")
     rows = sorted(data["methods"], key=lambda r: (r["paper_row"] == 0, r["paper_row"], r["id"]))
     return {r["name"]: r for r in rows}
 

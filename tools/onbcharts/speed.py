@@ -361,10 +361,10 @@ def main(argv):
         import tempfile
         with tempfile.TemporaryDirectory() as tmp:
             shutil.copy(src, os.path.join(tmp, "bench.json"))
-            # The method records beside the file, else the committed ones.
+            # The method records beside the file, else the checkout's (records()).
             beside = os.path.join(os.path.dirname(os.path.abspath(src)), "methods.json")
-            committed = os.path.join(os.path.dirname(__file__), "..", "..", "docs", "results", "methods.json")
-            shutil.copy(beside if os.path.isfile(beside) else committed, os.path.join(tmp, "methods.json"))
+            if os.path.isfile(beside):
+                shutil.copy(beside, os.path.join(tmp, "methods.json"))
             written = render(tmp, out)
     else:
         written = render(src, out)

@@ -25,7 +25,7 @@ import time
 import headless  # beside this file
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
-RESULT = re.compile(r"^/result/((frames|pack|unpack)_[0-6]\.bin)$")
+RESULT = re.compile(r"^/result/((frames|pack|unpack)_[0-9]+\.bin)$")  # one per method id
 TYPES = {".html": "text/html", ".js": "text/javascript", ".wgsl": "text/plain", ".json": "application/json"}
 
 

@@ -31,7 +31,7 @@ async function main() {
   const module = await compileModule(device, SOURCES, "WGSL harness");
   const manifest = await (await fetch("/data/manifest.json")).json();
   const normals = await words("normals.bin"), frames = await words("tangent_in.bin"), packed = await words("words_in.bin");
-  for (let m = 0; m < 7; ++m) {
+  for (const { id: m } of manifest.methods) { // every method of onb::method_table
     await post(`/result/frames_${m}.bin`,
       await run(device, module, "onb_harness_frames", { ONB_HARNESS_METHOD: m }, normals, manifest.vectors, 6));
     await post(`/result/pack_${m}.bin`,

@@ -18,7 +18,6 @@ import wgpu
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 SOURCES = [ROOT / "shaders/onb.wgsl", ROOT / "shaders/onb_tangent.wgsl", ROOT / "tools/wgsl/harness.wgsl"]
-METHODS = range(7)  # src/onb/method.hpp ids
 WORKGROUP = 64
 
 
@@ -74,7 +73,7 @@ def main():
     runner = Runner(adapter.request_device_sync())
     load = lambda name: np.fromfile(args.dir / name, dtype="<u4")
     normals, frames, words = load("normals.bin"), load("tangent_in.bin"), load("words_in.bin")
-    for m in METHODS:
+    for m in (row["id"] for row in manifest["methods"]):  # every method of onb::method_table
         out = runner.run("onb_harness_frames", {"ONB_HARNESS_METHOD": m}, normals, manifest["vectors"], 6)
         out.tofile(args.dir / f"frames_{m}.bin")
         out = runner.run("onb_harness_pack", {"ONB_TANGENT_REFERENCE": m}, frames, manifest["tangent_frames"], 3)
