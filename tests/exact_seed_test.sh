@@ -8,7 +8,8 @@
 # seed with its sign flipped, must fail: the plant reaches the kernel. On a
 # device that supports shaderRoundingModeRTEFloat32 (lavapipe; not
 # SwiftShader, which ONB_DEVICE names), the same plants again with the kernel
-# declaring RoundingModeRTE, run under the validation layer.
+# declaring RoundingModeRTE, run under the validation layer. And the real
+# kernel: onb check names whether it declares RoundingModeRTE.
 # Usage: exact_seed_test.sh <onb> <dir of the fault loader's libvulkan.so>
 #        <real libvulkan.so.1> <folder of exact_seed_*.comp.spv> [--device D]
 set -u
@@ -39,4 +40,12 @@ done
 env "${fault_env[@]}" ONB_FAULT_SPIRV="$spv/exact_seed_flip.comp.spv" "${check[@]}" >"$out" 2>&1
 rc=$?
 if [ "$rc" -eq 1 ] && grep -q "beyond bound" "$out"; then ok; else bad "flipped seed: exit $rc, expected 1"; tail -5 "$out"; fi
+# The real kernel: onb check says whether it declares RoundingModeRTE, as the device allows.
+"${check[@]}" >"$out" 2>&1
+want="declares RoundingModeRTE"
+[ "${ONB_DEVICE:-}" = swiftshader ] && want="cannot declare RoundingModeRTE here"
+if grep -q "^exact forms: 0 ULP on every device; the GLSL kernel $want" "$out"; then ok; else
+    bad "onb check does not say '$want'"
+    head -4 "$out"
+fi
 lib_summary

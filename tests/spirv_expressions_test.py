@@ -49,6 +49,9 @@ def compile_variants(root, tools, out, shaders=None):
     jobs = {
         "glsl glslangValidator": [glslang, "-V", "--target-env", "vulkan1.1", *inc, os.path.join(k, "onb_frames.comp")],
         "glsl glslc -O": [glslc, "-O", "--target-env=vulkan1.1", *inc, os.path.join(k, "onb_frames.comp")],
+        # The kernel onb loads where the device can round to nearest even by declaration.
+        "glsl RTE glslangValidator": [glslang, "-V", "--target-env", "vulkan1.2", *inc,
+                                      os.path.join(k, "onb_frames_rte.comp")],
         "hlsl glslangValidator": [glslang, "-V", "-D", "-S", "comp", "-e", "main", "--target-env", "vulkan1.1", *inc,
                                   os.path.join(k, "onb_frames.comp.hlsl")],
         "hlsl glslangValidator -Od": [glslang, "-V", "-D", "-S", "comp", "-e", "main", "-Od", "--target-env",
@@ -138,6 +141,9 @@ def main(argv):
             sizes = ", ".join(str(sum(len(e) for e in results[(m, v)][0])) for v in spvs)
             print(f"{m:14} the same six expressions in {len(spvs)} variants ({sizes} characters)")
         bad = failures(results, spvs)
+        dis = subprocess.run([spirv_dis, spvs["glsl RTE glslangValidator"]], capture_output=True, text=True).stdout
+        if "OpExecutionMode %main RoundingModeRTE 32" not in dis:
+            bad.append("onb_frames_rte.comp declares no RoundingModeRTE for 32-bit floats")
         missed = plant(root, tools, spirv_dis, tmp)
     for f in bad:
         print("FAIL:", f)

@@ -85,14 +85,20 @@ TEST(CheckTable, NamesTheBoundsItApplies)
     info.name = "a GPU";
     std::ostringstream out;
     print_check(out, info, ToleranceMode::vulkan_rules, {});
-    // The smallest and the largest method's bound, whichever methods those are.
+    // The smallest and the largest method's bound, whichever methods those
+    // are, among the methods a bound applies to (an exact form owes its bits).
     double least = tolerance_factor(Method::continuous), most = 0;
     for (Method m : all_methods)
-        least = std::min(least, tolerance_factor(m)), most = std::max(most, tolerance_factor(m));
+        if (!onb::info(m).exact_form)
+            least = std::min(least, tolerance_factor(m)), most = std::max(most, tolerance_factor(m));
     EXPECT_LT(least, most);
     char bounds[64];
     std::snprintf(bounds, sizeof bounds, "%.4gu to %.4gu x component magnitude", least, most);
     EXPECT_NE(out.str().find(bounds), std::string::npos) << out.str();
+    // And what the exact forms get there: the bits, with or without the declaration.
+    EXPECT_NE(out.str().find("exact forms: 0 ULP on every device; the GLSL kernel cannot declare RoundingModeRTE"),
+              std::string::npos)
+        << out.str();
 }
 
 TEST(Compare, NanSignAndPayloadAreTheOneException)

@@ -65,6 +65,7 @@ Action register_devices(CLI::App& app)
                         d.api_version.c_str());
             std::printf("   subgroup size: %u, shaderFloat64: %s, shaderInt64: %s\n", d.subgroup_size,
                         d.float64 ? "yes" : "no", d.int64 ? "yes" : "no");
+            std::printf("   shaderRoundingModeRTEFloat32: %s\n", d.rounding_rte_float32 ? "yes" : "no");
             std::printf("   timestampPeriod: %g ns, timestampValidBits: %u\n", d.timestamp_period_ns,
                         d.timestamp_valid_bits);
             std::printf("   workgroup size up to %u (x), %u groups (x)\n", d.max_local_size_x, d.max_group_count_x);

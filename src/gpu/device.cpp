@@ -97,6 +97,11 @@ DeviceInfo describe(const vk::raii::PhysicalDevice& pd, std::uint32_t index)
     d.buffer_device_address = pd.getFeatures2<vk::PhysicalDeviceFeatures2, vk::PhysicalDeviceVulkan12Features>()
                                   .get<vk::PhysicalDeviceVulkan12Features>()
                                   .bufferDeviceAddress;
+    if (p.apiVersion >= VK_API_VERSION_1_2)
+        d.rounding_rte_float32 =
+            pd.getProperties2<vk::PhysicalDeviceProperties2, vk::PhysicalDeviceFloatControlsProperties>()
+                .get<vk::PhysicalDeviceFloatControlsProperties>()
+                .shaderRoundingModeRTEFloat32;
     d.max_allocation_size = pd.getProperties2<vk::PhysicalDeviceProperties2, vk::PhysicalDeviceMaintenance3Properties>()
                                 .get<vk::PhysicalDeviceMaintenance3Properties>()
                                 .maxMemoryAllocationSize;

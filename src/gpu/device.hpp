@@ -38,6 +38,7 @@ struct DeviceInfo {
     std::uint32_t subgroup_size = 0;
     bool float64 = false;                   // shaderFloat64
     bool int64 = false;                     // shaderInt64
+    bool rounding_rte_float32 = false;      // shaderRoundingModeRTEFloat32 (float controls, Vulkan 1.2)
     double timestamp_period_ns = 0;         // ns per timestamp tick
     std::uint32_t timestamp_valid_bits = 0; // of the compute queue; 0: no timestamps
     std::uint32_t max_group_count_x = 0;

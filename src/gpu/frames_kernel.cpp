@@ -36,9 +36,9 @@ bool built(Language l)
 
 namespace {
 
-std::span<const std::uint32_t> frames_spirv(Language language)
+std::span<const std::uint32_t> frames_spirv(Language language, bool rte)
 {
-    if (language == Language::glsl) return spirv::onb_frames_comp;
+    if (language == Language::glsl) return rte ? spirv::onb_frames_rte_comp : spirv::onb_frames_comp;
     if (language == Language::hlsl) return spirv::onb_frames_comp_hlsl;
 #ifdef ONB_HAVE_SLANG
     return spirv::onb_frames_comp_slang;
@@ -51,7 +51,8 @@ std::span<const std::uint32_t> frames_spirv(Language language)
 } // namespace
 
 FramesKernel::FramesKernel(Device& device, FramesLimits limits, Language language)
-    : device_(device), limits_(limits), language_(language), spirv_(frames_spirv(language)),
+    : device_(device), limits_(limits), language_(language),
+      rte_(language == Language::glsl && device.info().rounding_rte_float32), spirv_(frames_spirv(language, rte_)),
       // HLSL and Slang cannot make [numthreads] a specialization constant:
       // take the module's own size, so the dispatches cover exactly the elements.
       local_size_(language == Language::glsl ? limits.local_size : spirv_local_size_x(spirv_))

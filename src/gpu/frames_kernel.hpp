@@ -74,6 +74,9 @@ public:
     Language language() const { return language_; }
     // The workgroup size the dispatches use.
     std::uint32_t local_size() const { return local_size_; }
+    // Whether the module declares RoundingModeRTE for 32-bit floats: the GLSL
+    // kernel does on a device with shaderRoundingModeRTEFloat32.
+    bool declares_rte() const { return rte_; }
 
 private:
     const Kernel& kernel(Method method);
@@ -83,6 +86,7 @@ private:
     Device& device_;
     FramesLimits limits_;
     Language language_;
+    bool rte_;
     std::span<const std::uint32_t> spirv_;
     std::uint32_t local_size_;
     FramesStats stats_;

@@ -75,14 +75,22 @@ void print_check(std::ostream& out, const gpu::DeviceInfo& info, ToleranceMode m
     if (mode == ToleranceMode::bit_exact) {
         out << "tolerance: 0 ULP for every method (IEEE division, no contraction, inversesqrt as 1 / sqrt)\n";
     } else {
-        const auto by_factor = [](Method a, Method b) { return tolerance_factor(a) < tolerance_factor(b); };
-        const auto [least, most] = std::minmax_element(all_methods.begin(), all_methods.end(), by_factor);
+        double least = 1e300, most = 0; // over the methods a bound applies to
+        for (Method m : all_methods) {
+            if (onb::info(m).exact_form) continue;
+            least = std::min(least, tolerance_factor(m));
+            most = std::max(most, tolerance_factor(m));
+        }
         std::snprintf(line, sizeof line,
                       "tolerance: Vulkan precision rules, %.4gu to %.4gu x component magnitude off the exact frame by "
                       "method, plus the reference's own error (docs/tolerance.md)\n",
-                      tolerance_factor(*least), tolerance_factor(*most));
+                      least, most);
         out << line;
     }
+    // The exact forms owe the reference's bits everywhere (compare()).
+    out << "exact forms: 0 ULP on every device; the GLSL kernel "
+        << (info.rounding_rte_float32 ? "declares RoundingModeRTE\n"
+                                      : "cannot declare RoundingModeRTE here (no shaderRoundingModeRTEFloat32)\n");
     std::snprintf(line, sizeof line, "%-4s %-16s %-11s %8s %8s %8s %9s %10s %10s %7s %9s  %s\n", "lang", "method",
                   "set", "frames", "differ", "max ulp", "beyond", "rms", "max err", "neg det", "nonfinite", "result");
     out << line;
